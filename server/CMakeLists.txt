@@ -1,0 +1,6 @@
+# The server's components, inner to outer: domain -> {world, planner, allocator} -> db -> api -> app.
+foreach(component domain world planner allocator db api app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()

@@ -1,0 +1,7 @@
+add_library(roomwise_domain
+  clock.cpp
+  task.cpp
+)
+target_include_directories(roomwise_domain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(roomwise_domain PRIVATE roomwise::warnings)
+add_library(roomwise::domain ALIAS roomwise_domain)

@@ -1,0 +1,21 @@
+#include "domain/clock.hpp"
+
+namespace roomwise::domain {
+
+Timestamp wall_now() { return std::chrono::system_clock::now(); }
+
+Timestamp SystemClock::now() const { return wall_now(); }
+
+ScaledClock::ScaledClock(Timestamp epoch, double speed, Timestamp wall_anchor)
+    : epoch_(epoch), speed_(speed), anchor_(wall_anchor) {}
+
+ScaledClock::ScaledClock(Timestamp epoch, double speed) : ScaledClock(epoch, speed, wall_now()) {}
+
+Timestamp ScaledClock::now() const {
+    const auto wall = wall_now() - anchor_;
+    const auto scaled = std::chrono::duration_cast<Duration>(
+        std::chrono::duration<double, Duration::period>(static_cast<double>(wall.count()) * speed_));
+    return epoch_ + scaled;
+}
+
+}  // namespace roomwise::domain

@@ -1,0 +1,74 @@
+#include "domain/task.hpp"
+
+#include <array>
+#include <utility>
+
+namespace roomwise::domain {
+namespace {
+constexpr std::array<std::pair<TaskType, std::string_view>, 3> kTypeNames{{
+    {TaskType::kGatherEnvironmentInfo, "GatherEnvironmentInfo"},
+    {TaskType::kExecute, "Execute"},
+    {TaskType::kCharging, "Charging"},
+}};
+constexpr std::array<std::pair<TaskStatus, std::string_view>, 5> kStatusNames{{
+    {TaskStatus::kPending, "Pending"},
+    {TaskStatus::kRunning, "Running"},
+    {TaskStatus::kRanToCompletion, "RanToCompletion"},
+    {TaskStatus::kCanceled, "Canceled"},
+    {TaskStatus::kError, "Error"},
+}};
+}  // namespace
+
+std::string_view to_string(TaskType t) {
+    for (const auto& [v, n] : kTypeNames) {
+        if (v == t) return n;
+    }
+    return "Unknown";
+}
+std::string_view to_string(TaskStatus s) {
+    for (const auto& [v, n] : kStatusNames) {
+        if (v == s) return n;
+    }
+    return "Unknown";
+}
+std::optional<TaskType> task_type_from_string(std::string_view s) {
+    for (const auto& [v, n] : kTypeNames) {
+        if (n == s) return v;
+    }
+    return std::nullopt;
+}
+std::optional<TaskStatus> task_status_from_string(std::string_view s) {
+    for (const auto& [v, n] : kStatusNames) {
+        if (n == s) return v;
+    }
+    return std::nullopt;
+}
+
+}  // namespace roomwise::domain
+
+#include "domain/fleet_state.hpp"
+
+namespace roomwise::domain {
+namespace {
+constexpr std::array<std::pair<StationStatus, std::string_view>, 4> kStationNames{{
+    {StationStatus::kFree, "Free"},
+    {StationStatus::kCharging, "Charging"},
+    {StationStatus::kChargingFinished, "ChargingFinished"},
+    {StationStatus::kReserved, "Reserved"},
+}};
+}  // namespace
+
+std::string_view to_string(StationStatus s) {
+    for (const auto& [v, n] : kStationNames) {
+        if (v == s) return n;
+    }
+    return "Unknown";
+}
+std::optional<StationStatus> station_status_from_string(std::string_view s) {
+    for (const auto& [v, n] : kStationNames) {
+        if (n == s) return v;
+    }
+    return std::nullopt;
+}
+
+}  // namespace roomwise::domain
