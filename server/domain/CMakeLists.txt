@@ -1,6 +1,7 @@
 add_library(roomwise_domain
   clock.cpp
   task.cpp
+  fleet_state.cpp
 )
 target_include_directories(roomwise_domain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_domain PRIVATE roomwise::warnings)
