@@ -1,0 +1,46 @@
+# Roomwise: the two commands a new user needs are `make run` and `make test`.
+BUILD_DIR ?= build
+BUILD_TYPE ?= RelWithDebInfo
+JOBS ?= $(shell nproc)
+ROBOTS ?= 4
+SPEED ?= 60
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure build test test-unit test-pg test-e2e run bench test-containers clean
+
+all: build
+
+deps:
+	@scripts/install-deps
+
+$(BUILD_DIR)/build.ninja:
+	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
+
+configure: deps $(BUILD_DIR)/build.ninja
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+test-unit: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -L unit -j $(JOBS)
+
+test-pg: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -L pg
+
+test-e2e: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -L e2e
+
+run: build
+	scripts/run-fleet --build-dir $(BUILD_DIR) --robots $(ROBOTS) --speed $(SPEED)
+
+bench: build
+	scripts/run-bench $(BUILD_DIR)
+
+test-containers: deps
+	docker/test.sh
+
+clean:
+	rm -rf $(BUILD_DIR)
