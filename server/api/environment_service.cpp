@@ -1,0 +1,200 @@
+#include "api/environment_service.hpp"
+
+#include "absl/strings/str_cat.h"
+#include "api/convert.hpp"
+#include "api/task_service.hpp"
+
+namespace roomwise::api {
+namespace {
+
+int cell_value(world::CellState s) {
+    switch (s) {
+        case world::CellState::kFree: return 0;
+        case world::CellState::kOccupied: return 100;
+        case world::CellState::kUnknown: return -1;
+    }
+    return -1;
+}
+
+}  // namespace
+
+EnvironmentServiceImpl::EnvironmentServiceImpl(db::EnvironmentRepository& env,
+                                               db::MeasurementRepository& measurements,
+                                               const world::World& world,
+                                               const domain::Clock& clock,
+                                               std::function<v1::ClockInfo()> clock_info)
+    : env_(env), measurements_(measurements), world_(world), clock_(clock),
+      clock_info_(std::move(clock_info)) {
+    const auto& g = world_.grid;
+    building_.set_name(world_.building.name);
+    building_.set_origin_x(g.origin().x_m);
+    building_.set_origin_y(g.origin().y_m);
+    building_.set_resolution(g.resolution_m());
+    building_.set_width(g.width());
+    building_.set_height(g.height());
+    // Run-length encoding, image order: row 0 is the top (max y), as in the PGM.
+    int run_value = 2;
+    int run_length = 0;
+    for (int y = g.height() - 1; y >= 0; --y) {
+        for (int x = 0; x < g.width(); ++x) {
+            const int v = cell_value(g.at({x, y}));
+            if (v == run_value) {
+                ++run_length;
+                continue;
+            }
+            if (run_length > 0) {
+                building_.add_occupancy_rle(run_value);
+                building_.add_occupancy_rle(run_length);
+            }
+            run_value = v;
+            run_length = 1;
+        }
+    }
+    if (run_length > 0) {
+        building_.add_occupancy_rle(run_value);
+        building_.add_occupancy_rle(run_length);
+    }
+    for (const auto& r : world_.building.rooms) to_proto(r, building_.add_rooms());
+}
+
+grpc::Status EnvironmentServiceImpl::ListRooms(grpc::ServerContext*, const v1::ListRoomsRequest*,
+                                               v1::ListRoomsResponse* out) {
+    return guarded("ListRooms", [&] {
+        for (const auto& r : env_.list_rooms()) to_proto(r, out->add_rooms());
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::ListDoors(grpc::ServerContext*, const v1::ListDoorsRequest*,
+                                               v1::ListDoorsResponse* out) {
+    return guarded("ListDoors", [&] {
+        for (const auto& d : env_.list_doors()) to_proto(d, out->add_doors());
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::ListOpenPossibilities(
+    grpc::ServerContext*, const v1::ListOpenPossibilitiesRequest* req,
+    v1::ListOpenPossibilitiesResponse* out) {
+    return guarded("ListOpenPossibilities", [&] {
+        if (req->weekday() < 0 || req->weekday() > 7) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                absl::StrCat("weekday must be 1 (Monday) .. 7 (Sunday) or 0 for any, got ",
+                                             req->weekday()));
+        }
+        if (req->door_id() < 0) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                absl::StrCat("door_id must be a door id or 0 for any, got ", req->door_id()));
+        }
+        db::OpenPossibilityFilter f;
+        if (req->door_id() != 0) f.door_id = req->door_id();
+        if (req->weekday() != 0) f.iso_weekday = req->weekday();
+        for (const auto& p : env_.list_open_possibilities(f)) to_proto(p, out->add_possibilities());
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::ListMeasurements(grpc::ServerContext*,
+                                                      const v1::ListMeasurementsRequest* req,
+                                                      v1::ListMeasurementsResponse* out) {
+    return guarded("ListMeasurements", [&] {
+        if (req->page_size() < 0) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                absl::StrCat("page_size must not be negative, got ", req->page_size()));
+        }
+        db::MeasurementFilter f;
+        if (req->door_id() != 0) f.door_id = req->door_id();
+        if (!req->robot_id().empty()) {
+            return grpc::Status(grpc::StatusCode::UNIMPLEMENTED,
+                                "filtering measurements by robot_id is not supported yet");
+        }
+        auto page = measurements_.list_measurements(f, req->page_size(), req->page_token());
+        if (!page.ok()) return to_grpc(page.status());
+        for (const auto& m : page->measurements) {
+            auto* o = out->add_measurements();
+            o->set_id(m.id);
+            o->set_door_id(m.door_id);
+            o->set_robot_id(m.robot_id.value_or(""));
+            to_proto(m.measured_at, o->mutable_measured_at());
+            o->set_open(m.open);
+        }
+        out->set_next_page_token(page->next_page_token);
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::ListChargingStations(grpc::ServerContext*,
+                                                          const v1::ListChargingStationsRequest*,
+                                                          v1::ListChargingStationsResponse* out) {
+    return guarded("ListChargingStations", [&] {
+        for (const auto& s : env_.list_stations()) to_proto(s, out->add_stations());
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::UpdateChargingStation(
+    grpc::ServerContext*, const v1::UpdateChargingStationRequest* req, v1::ChargingStation* out) {
+    return guarded("UpdateChargingStation", [&] {
+        auto status = from_proto(req->status());
+        if (!status) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                absl::StrCat("status must be a station status, got ", req->status()));
+        }
+        if (!std::isfinite(req->battery_level()) || req->battery_level() < 0 ||
+            req->battery_level() > 100) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                absl::StrCat("battery_level must be 0..100, got ", req->battery_level()));
+        }
+        if (!std::isfinite(req->remaining_seconds()) || req->remaining_seconds() < 0) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                absl::StrCat("remaining_seconds must be >= 0, got ",
+                                             req->remaining_seconds()));
+        }
+        std::optional<domain::RobotId> robot;
+        if (!req->robot_id().empty()) robot = req->robot_id();
+        auto st = env_.update_station_state(req->id(), *status, robot, req->battery_level(),
+                                            domain::Seconds(req->remaining_seconds()), clock_.now());
+        if (!st.ok()) return to_grpc(st);
+        for (const auto& s : env_.list_stations()) {
+            if (s.station.id == req->id()) to_proto(s, out);
+        }
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::ListRobots(grpc::ServerContext*, const v1::ListRobotsRequest*,
+                                                v1::ListRobotsResponse* out) {
+    return guarded("ListRobots", [&] {
+        for (const auto& r : env_.list_robots()) {
+            auto* o = out->add_robots();
+            o->set_id(r.id);
+            o->set_battery(r.battery_pct.value_or(0));
+            if (r.pose) {
+                o->mutable_pose()->set_x(r.pose->x_m);
+                o->mutable_pose()->set_y(r.pose->y_m);
+                o->mutable_pose()->set_yaw(r.pose->yaw_rad);
+            }
+            o->set_connected(r.connected);
+            if (r.last_seen) to_proto(*r.last_seen, o->mutable_last_seen());
+        }
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::GetClock(grpc::ServerContext*, const v1::GetClockRequest*,
+                                              v1::ClockInfo* out) {
+    *out = clock_info_();
+    return grpc::Status::OK;
+}
+
+grpc::Status EnvironmentServiceImpl::GetBuilding(grpc::ServerContext*, const v1::GetBuildingRequest*,
+                                                 v1::Building* out) {
+    return guarded("GetBuilding", [&] {
+        *out = building_;
+        for (const auto& d : env_.list_doors()) to_proto(d, out->add_doors());
+        for (const auto& s : env_.list_stations()) to_proto(s, out->add_stations());
+        return grpc::Status::OK;
+    });
+}
+
+}  // namespace roomwise::api

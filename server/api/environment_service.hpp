@@ -1,0 +1,48 @@
+#pragma once
+
+#include <functional>
+
+#include "db/environment_repository.hpp"
+#include "db/measurement_repository.hpp"
+#include "domain/clock.hpp"
+#include "roomwise/v1/environment.grpc.pb.h"
+#include "world/world.hpp"
+
+namespace roomwise::api {
+
+/// roomwise.v1.EnvironmentService: queries of the world model and of what has been learned,
+/// and the charging-station nodes' state updates.
+class EnvironmentServiceImpl final : public v1::EnvironmentService::Service {
+public:
+    EnvironmentServiceImpl(db::EnvironmentRepository& env, db::MeasurementRepository& measurements,
+                           const world::World& world, const domain::Clock& clock,
+                           std::function<v1::ClockInfo()> clock_info);
+
+    grpc::Status ListRooms(grpc::ServerContext*, const v1::ListRoomsRequest*,
+                           v1::ListRoomsResponse*) override;
+    grpc::Status ListDoors(grpc::ServerContext*, const v1::ListDoorsRequest*,
+                           v1::ListDoorsResponse*) override;
+    grpc::Status ListOpenPossibilities(grpc::ServerContext*, const v1::ListOpenPossibilitiesRequest*,
+                                       v1::ListOpenPossibilitiesResponse*) override;
+    grpc::Status ListMeasurements(grpc::ServerContext*, const v1::ListMeasurementsRequest*,
+                                  v1::ListMeasurementsResponse*) override;
+    grpc::Status ListChargingStations(grpc::ServerContext*, const v1::ListChargingStationsRequest*,
+                                      v1::ListChargingStationsResponse*) override;
+    grpc::Status UpdateChargingStation(grpc::ServerContext*, const v1::UpdateChargingStationRequest*,
+                                       v1::ChargingStation*) override;
+    grpc::Status ListRobots(grpc::ServerContext*, const v1::ListRobotsRequest*,
+                            v1::ListRobotsResponse*) override;
+    grpc::Status GetClock(grpc::ServerContext*, const v1::GetClockRequest*, v1::ClockInfo*) override;
+    grpc::Status GetBuilding(grpc::ServerContext*, const v1::GetBuildingRequest*,
+                             v1::Building*) override;
+
+private:
+    db::EnvironmentRepository& env_;
+    db::MeasurementRepository& measurements_;
+    const world::World& world_;
+    const domain::Clock& clock_;
+    std::function<v1::ClockInfo()> clock_info_;
+    v1::Building building_;  ///< static part, built once
+};
+
+}  // namespace roomwise::api

@@ -1,0 +1,331 @@
+#include "api/robot_link_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <set>
+
+#include "absl/strings/str_cat.h"
+#include "api/convert.hpp"
+#include "api/task_service.hpp"
+#include "db/errors.hpp"
+
+namespace roomwise::api {
+
+struct RobotLinkService::Session {
+    grpc::ServerReaderWriter<v1::ServerMessage, v1::RobotMessage>* stream = nullptr;
+    std::mutex write_mu;
+    domain::RobotId robot_id;  ///< empty until Hello
+    double battery = 100.0;
+    domain::Pose2 pose;
+    std::optional<domain::TaskId> current_task;
+    std::weak_ptr<Session> self;
+    bool closed = false;  ///< guarded by write_mu; the stream is gone once Connect returns
+
+    bool write(const v1::ServerMessage& m) {
+        std::lock_guard lock(write_mu);
+        return !closed && stream->Write(m);
+    }
+    void close() {
+        std::lock_guard lock(write_mu);
+        closed = true;
+    }
+};
+
+namespace {
+
+bool valid_battery(double b) { return std::isfinite(b) && b >= 0.0 && b <= 100.0; }
+bool valid_pose(const v1::Pose& p) {
+    return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.yaw()) &&
+           std::abs(p.x()) < 1e6 && std::abs(p.y()) < 1e6;
+}
+domain::Pose2 from_proto_pose(const v1::Pose& p) { return {p.x(), p.y(), p.yaw()}; }
+
+void fill_goal(const services::Assignment& a, v1::TaskGoal* g) {
+    for (const auto& t : a.tasks) {
+        g->add_task_ids(t.id);
+        g->add_target_ids(t.target_id);
+    }
+    g->set_type(a.tasks.empty() ? v1::TASK_TYPE_UNSPECIFIED : to_proto(a.tasks.front().type));
+    for (std::size_t i = 0; i < a.goals.size(); ++i) {
+        const auto& goal = a.goals[i];
+        auto* out = g->add_goals();
+        out->set_task_id(goal.task_id.value_or(0));
+        out->set_target_id(goal.target_id);
+        out->mutable_point()->set_x(goal.position.x_m);
+        out->mutable_point()->set_y(goal.position.y_m);
+        to_proto(goal.expected_arrival, out->mutable_expected_arrival());
+        if (i < a.goal_doors.size() && a.goal_doors[i]) out->set_door_id(*a.goal_doors[i]);
+    }
+    for (const auto& w : a.path) {
+        auto* wp = g->add_path();
+        wp->set_x(w.position.x_m);
+        wp->set_y(w.position.y_m);
+        wp->set_qz(w.orientation.z);
+        wp->set_qw(w.orientation.w);
+    }
+    g->set_attempt_token(a.attempt_token);
+    g->set_cost(a.cost);
+    g->set_explanation(a.explanation);
+    if (a.station) g->set_station_id(*a.station);
+    if (a.door) g->set_door_id(*a.door);
+    g->set_charge_to(a.charge_to_pct);
+}
+
+}  // namespace
+
+RobotLinkService::RobotLinkService(services::Dispatcher& dispatcher, db::TaskRepository& tasks,
+                                   services::FleetEvents& events, const domain::Clock& clock,
+                                   std::function<v1::ClockInfo()> clock_info, Options options)
+    : dispatcher_(dispatcher), tasks_(tasks), events_(events), clock_(clock),
+      clock_info_(std::move(clock_info)), options_(options) {}
+
+std::size_t RobotLinkService::connected() const {
+    std::lock_guard lock(mu_);
+    return sessions_.size();
+}
+
+bool RobotLinkService::notify_cancel(const domain::RobotId& robot,
+                                     const std::vector<domain::TaskId>& task_ids,
+                                     const std::string& reason) {
+    std::shared_ptr<Session> s;
+    {
+        std::lock_guard lock(mu_);
+        auto it = sessions_.find(robot);
+        if (it == sessions_.end()) return false;
+        s = it->second;
+    }
+    v1::ServerMessage m;
+    auto* c = m.mutable_cancel();
+    for (auto id : task_ids) c->add_task_ids(id);
+    c->set_reason(reason);
+    return s->write(m);
+}
+
+grpc::Status RobotLinkService::Connect(
+    grpc::ServerContext* ctx, grpc::ServerReaderWriter<v1::ServerMessage, v1::RobotMessage>* stream) {
+    if (streams_.fetch_add(1) >= options_.max_streams) {
+        streams_.fetch_sub(1);
+        return {grpc::StatusCode::RESOURCE_EXHAUSTED,
+                absl::StrCat("too many robot streams (limit ", options_.max_streams, ")")};
+    }
+    auto session = std::make_shared<Session>();
+    session->stream = stream;
+    session->self = session;
+    v1::RobotMessage msg;
+    grpc::Status result = grpc::Status::OK;
+    while (!ctx->IsCancelled() && stream->Read(&msg)) {
+        if (session->robot_id.empty() && !msg.has_hello()) {
+            result = {grpc::StatusCode::FAILED_PRECONDITION,
+                      "the first message on a robot stream must be Hello"};
+            break;
+        }
+        if (msg.has_hello() &&
+            (msg.hello().robot_id().empty() || msg.hello().robot_id().size() > 128)) {
+            result = {grpc::StatusCode::INVALID_ARGUMENT,
+                      absl::StrCat("hello.robot_id must be 1..128 characters, got '",
+                                   msg.hello().robot_id().substr(0, 140), "'")};
+            break;
+        }
+        try {
+            handle(*session, msg);
+        } catch (...) {
+            const auto st = db::status_from_current_exception();
+            spdlog::warn("robot {}: {}", session->robot_id, std::string(st.message()));
+            v1::ServerMessage m;
+            m.mutable_ack()->set_seq(msg.seq());
+            m.mutable_ack()->set_ok(false);
+            m.mutable_ack()->set_error(std::string(st.message()));
+            session->write(m);
+        }
+    }
+    if (!session->robot_id.empty()) {
+        {
+            std::lock_guard lock(mu_);
+            auto it = sessions_.find(session->robot_id);
+            if (it != sessions_.end() && it->second == session) sessions_.erase(it);
+        }
+        try {
+            (void)events_.robot_seen(session->robot_id, session->battery, session->pose, false,
+                                     session->current_task);
+        } catch (...) {
+            // The database may be the reason the stream ended; the lease covers the rest.
+        }
+        spdlog::info("robot {} disconnected", session->robot_id);
+    }
+    session->close();
+    streams_.fetch_sub(1);
+    return result;
+}
+
+void RobotLinkService::handle(Session& s, const v1::RobotMessage& msg) {
+    switch (msg.body_case()) {
+        case v1::RobotMessage::kHello: on_hello(s, msg.hello()); break;
+        case v1::RobotMessage::kTaskRequest: on_task_request(s, msg.task_request()); break;
+        case v1::RobotMessage::kFeedback: on_feedback(s, msg.seq(), msg.feedback()); return;
+        case v1::RobotMessage::kResult: on_result(s, msg.result()); break;
+        case v1::RobotMessage::kState: on_state(s, msg.state()); break;
+        default: break;
+    }
+    v1::ServerMessage ack;
+    ack.mutable_ack()->set_seq(msg.seq());
+    ack.mutable_ack()->set_ok(true);
+    s.write(ack);
+}
+
+void RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
+    s.robot_id = hello.robot_id();
+    if (valid_battery(hello.battery())) s.battery = hello.battery();
+    if (valid_pose(hello.pose())) s.pose = from_proto_pose(hello.pose());
+    {
+        std::lock_guard lock(mu_);
+        // A robot that reconnects replaces its older stream.
+        sessions_[s.robot_id] = s.self.lock();
+    }
+
+    // The server's word on what this robot holds: its Running tasks. Tasks the robot no longer
+    // holds (it restarted) go back to the queue; tasks it holds that the server gave to someone
+    // else are not listed, so the robot drops them.
+    std::set<domain::TaskId> robot_holds(hello.held_task_ids().begin(), hello.held_task_ids().end());
+    db::TaskFilter f;
+    f.status = domain::TaskStatus::kRunning;
+    f.robot_id = s.robot_id;
+    v1::ServerMessage m;
+    auto* w = m.mutable_welcome();
+    w->set_robot_id(s.robot_id);
+    std::string token;
+    do {
+        auto page = tasks_.list(f, db::TaskRepository::kMaxPageSize, token);
+        if (!page.ok()) break;
+        for (const auto& t : page->tasks) {
+            if (robot_holds.contains(t.id)) {
+                w->add_held_task_ids(t.id);
+            } else {
+                (void)tasks_.record_result(t.id, t.attempt_token, db::TaskOutcome::kFailed,
+                                           "robot reconnected without the task", clock_.now());
+            }
+        }
+        token = page->next_page_token;
+    } while (!token.empty());
+    *w->mutable_clock() = clock_info_();
+    w->set_lease_seconds(options_.lease_seconds);
+    s.write(m);
+    renew(s);
+    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);
+    spdlog::info("robot {} connected (battery {:.1f}%, holds {} task(s))", s.robot_id, s.battery,
+                 w->held_task_ids_size());
+}
+
+void RobotLinkService::on_task_request(Session& s, const v1::TaskRequest& req) {
+    v1::ServerMessage m;
+    if (!valid_battery(req.battery()) || !valid_pose(req.pose())) {
+        auto* n = m.mutable_no_task();
+        n->set_reason(absl::StrCat("invalid task request: battery must be 0..100 and the pose finite (battery ",
+                                   req.battery(), ")"));
+        n->set_retry_after_seconds(5);
+        s.write(m);
+        return;
+    }
+    s.battery = req.battery();
+    s.pose = from_proto_pose(req.pose());
+    domain::TaskRequest r{s.robot_id, req.battery(), s.pose};
+    absl::StatusOr<services::Assignment> a;
+    try {
+        a = dispatcher_.request_task(r);
+    } catch (...) {
+        a = db::status_from_current_exception();
+    }
+    if (!a.ok()) {
+        auto* n = m.mutable_no_task();
+        n->set_reason(std::string(a.status().message()));
+        n->set_retry_after_seconds(absl::IsUnavailable(a.status()) ? 2 : 5);
+        spdlog::warn("task request of robot {}: {}", s.robot_id, std::string(a.status().message()));
+    } else if (a->kind == allocator::DecisionKind::kIdle) {
+        auto* n = m.mutable_no_task();
+        n->set_reason(a->explanation);
+        n->set_retry_after_seconds(static_cast<double>(a->retry_after.count()));
+    } else {
+        fill_goal(*a, m.mutable_goal());
+        s.current_task = a->tasks.empty() ? std::nullopt : std::optional(a->tasks.front().id);
+        spdlog::info("robot {} <- {} task(s) {} ({})", s.robot_id, a->tasks.size(),
+                     a->tasks.empty() ? 0 : a->tasks.front().id, a->explanation);
+    }
+    s.write(m);
+}
+
+void RobotLinkService::on_feedback(Session& s, std::uint64_t seq, const v1::TaskFeedback& fb) {
+    std::vector<services::DoorObservation> batch;
+    v1::ServerMessage m;
+    auto* ack = m.mutable_ack();
+    ack->set_seq(seq);
+    for (const auto& meas : fb.measurements()) {
+        services::DoorObservation o;
+        o.robot_id = s.robot_id;  // the stream's identity, not what the message claims
+        o.door_id = meas.door_id();
+        o.measured_at = from_proto(meas.measured_at());
+        o.open = meas.open();
+        o.measurement_id = meas.measurement_id();
+        batch.push_back(o);
+    }
+    if (valid_battery(fb.battery())) s.battery = fb.battery();
+    if (fb.has_pose() && valid_pose(fb.pose())) s.pose = from_proto_pose(fb.pose());
+    if (!batch.empty()) {
+        auto stored = events_.ingest(batch);
+        if (!stored.ok()) {
+            ack->set_ok(false);
+            ack->set_error(std::string(stored.status().message()));
+            s.write(m);
+            return;
+        }
+    }
+    for (const auto& o : batch) ack->add_measurement_ids(o.measurement_id);
+    ack->set_ok(true);
+    renew(s);
+    s.write(m);
+}
+
+void RobotLinkService::on_result(Session& s, const v1::TaskResult& result) {
+    if (valid_battery(result.battery())) s.battery = result.battery();
+    if (result.has_pose() && valid_pose(result.pose())) s.pose = from_proto_pose(result.pose());
+    const auto now = clock_.now();
+    const int reached = result.goals_reached();
+    for (int i = 0; i < result.task_ids_size(); ++i) {
+        const auto id = result.task_ids(i);
+        db::TaskOutcome outcome = db::TaskOutcome::kSucceeded;
+        std::string reason = result.description();
+        if (!result.succeeded()) {
+            if (i < reached) {
+                outcome = db::TaskOutcome::kSucceeded;  // reached before the chain failed
+            } else if (reason == "canceled") {
+                outcome = db::TaskOutcome::kCanceled;
+            } else {
+                outcome = db::TaskOutcome::kFailed;
+                if (i > reached) reason = absl::StrCat("not attempted: an earlier goal failed (", reason, ")");
+            }
+        }
+        auto r = tasks_.record_result(id, result.attempt_token(), outcome, reason, now);
+        if (!r.ok()) {
+            spdlog::info("robot {}: result for task {} not applied: {}", s.robot_id, id,
+                         std::string(r.status().message()));
+        }
+    }
+    s.current_task.reset();
+    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);
+}
+
+void RobotLinkService::on_state(Session& s, const v1::RobotState& state) {
+    if (valid_battery(state.battery())) s.battery = state.battery();
+    if (valid_pose(state.pose())) s.pose = from_proto_pose(state.pose());
+    renew(s);
+    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true,
+                             state.current_task_id() ? std::optional(state.current_task_id())
+                                                     : std::nullopt);
+}
+
+void RobotLinkService::renew(Session& s) {
+    const auto until = clock_.now() + std::chrono::duration_cast<domain::Duration>(
+                                          std::chrono::duration<double>(options_.lease_seconds));
+    (void)tasks_.renew_lease(s.robot_id, until);
+}
+
+}  // namespace roomwise::api

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "db/task_repository.hpp"
+#include "domain/clock.hpp"
+#include "roomwise/v1/robot_link.grpc.pb.h"
+#include "services/dispatcher.hpp"
+#include "services/fleet_events.hpp"
+
+namespace roomwise::api {
+
+/// roomwise.v1.RobotLink: one bidirectional stream per robot (thesis Figure 4.1). Reads run on
+/// the stream's handler thread; writes (replies, and cancels from the user API) are serialised
+/// per session.
+class RobotLinkService final : public v1::RobotLink::Service {
+public:
+    struct Options {
+        double lease_seconds = 120.0;  ///< simulated seconds
+        std::size_t max_streams = 1000;
+    };
+
+    RobotLinkService(services::Dispatcher& dispatcher, db::TaskRepository& tasks,
+                     services::FleetEvents& events, const domain::Clock& clock,
+                     std::function<v1::ClockInfo()> clock_info, Options options);
+
+    grpc::Status Connect(grpc::ServerContext* ctx,
+                         grpc::ServerReaderWriter<v1::ServerMessage, v1::RobotMessage>* stream) override;
+
+    /// Sends CancelTask to `robot` if it is connected; false otherwise.
+    bool notify_cancel(const domain::RobotId& robot, const std::vector<domain::TaskId>& task_ids,
+                       const std::string& reason);
+
+    [[nodiscard]] std::size_t connected() const;
+
+private:
+    struct Session;
+    void handle(Session& s, const v1::RobotMessage& msg);
+    void on_hello(Session& s, const v1::Hello& hello);
+    void on_task_request(Session& s, const v1::TaskRequest& req);
+    void on_feedback(Session& s, std::uint64_t seq, const v1::TaskFeedback& fb);
+    void on_result(Session& s, const v1::TaskResult& result);
+    void on_state(Session& s, const v1::RobotState& state);
+    void renew(Session& s);
+
+    services::Dispatcher& dispatcher_;
+    db::TaskRepository& tasks_;
+    services::FleetEvents& events_;
+    const domain::Clock& clock_;
+    std::function<v1::ClockInfo()> clock_info_;
+    Options options_;
+
+    mutable std::mutex mu_;
+    std::map<domain::RobotId, std::shared_ptr<Session>> sessions_;
+    std::atomic<std::size_t> streams_{0};
+};
+
+}  // namespace roomwise::api

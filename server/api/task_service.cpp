@@ -1,0 +1,125 @@
+#include "api/task_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "absl/strings/str_cat.h"
+#include "api/convert.hpp"
+#include "db/errors.hpp"
+
+namespace roomwise::api {
+
+grpc::Status guarded(const char* method, const std::function<grpc::Status()>& body) {
+    try {
+        return body();
+    } catch (...) {
+        const auto st = db::status_from_current_exception();
+        if (absl::IsUnavailable(st)) {
+            spdlog::warn("{}: {}", method, std::string(st.message()));
+        } else {
+            spdlog::error("{}: {}", method, std::string(st.message()));
+        }
+        return to_grpc(st);
+    }
+}
+
+TaskServiceImpl::TaskServiceImpl(services::TaskSubmission& submission, db::TaskRepository& tasks,
+                                 const domain::Clock& clock, CancelNotifier notify)
+    : submission_(submission), tasks_(tasks), clock_(clock), notify_(std::move(notify)) {}
+
+grpc::Status TaskServiceImpl::SubmitTask(grpc::ServerContext*, const v1::SubmitTaskRequest* req,
+                                         v1::Task* out) {
+    return guarded("SubmitTask", [&] {
+        if (!req->has_target()) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "target is required");
+        }
+        if (req->dependency() < 0) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                absl::StrCat("dependency must be a task id, got ", req->dependency()));
+        }
+        services::ExecuteRequest r;
+        r.target = {req->target().x(), req->target().y()};
+        r.priority = req->priority();
+        if (req->has_earliest_start()) r.earliest_start = from_proto(req->earliest_start());
+        if (req->dependency() != 0) r.dependency = req->dependency();
+        r.description = req->description();
+        auto task = submission_.submit(r);
+        if (!task.ok()) return to_grpc(task.status());
+        to_proto(*task, out);
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status TaskServiceImpl::SubmitChain(grpc::ServerContext*, const v1::SubmitChainRequest* req,
+                                          v1::SubmitChainResponse* out) {
+    return guarded("SubmitChain", [&] {
+        std::vector<domain::Point2> points;
+        for (const auto& p : req->points()) points.push_back({p.x(), p.y()});
+        std::optional<domain::Timestamp> earliest;
+        if (req->has_earliest_start()) earliest = from_proto(req->earliest_start());
+        auto tasks = submission_.submit_chain(points, req->priority(), earliest, req->description());
+        if (!tasks.ok()) return to_grpc(tasks.status());
+        for (const auto& t : *tasks) to_proto(t, out->add_tasks());
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status TaskServiceImpl::GetTask(grpc::ServerContext*, const v1::GetTaskRequest* req,
+                                      v1::Task* out) {
+    return guarded("GetTask", [&] {
+        auto task = tasks_.get(req->id());
+        if (!task.ok()) return to_grpc(task.status());
+        to_proto(*task, out);
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status TaskServiceImpl::ListTasks(grpc::ServerContext*, const v1::ListTasksRequest* req,
+                                        v1::ListTasksResponse* out) {
+    return guarded("ListTasks", [&] {
+        if (req->page_size() < 0) {
+            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                absl::StrCat("page_size must not be negative, got ", req->page_size()));
+        }
+        db::TaskFilter f;
+        if (req->status() != v1::TASK_STATUS_UNSPECIFIED) {
+            auto s = from_proto(req->status());
+            if (!s) {
+                return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                    absl::StrCat("unknown status ", req->status()));
+            }
+            f.status = s;
+        }
+        if (req->type() != v1::TASK_TYPE_UNSPECIFIED) {
+            auto t = from_proto(req->type());
+            if (!t) {
+                return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                                    absl::StrCat("unknown type ", req->type()));
+            }
+            f.type = t;
+        }
+        if (!req->robot_id().empty()) f.robot_id = req->robot_id();
+        if (req->has_created_after()) f.created_after = from_proto(req->created_after());
+        if (req->has_created_before()) f.created_before = from_proto(req->created_before());
+        auto page = tasks_.list(f, req->page_size(), req->page_token());
+        if (!page.ok()) return to_grpc(page.status());
+        for (const auto& t : page->tasks) to_proto(t, out->add_tasks());
+        out->set_next_page_token(page->next_page_token);
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status TaskServiceImpl::CancelTask(grpc::ServerContext*, const v1::CancelTaskRequest* req,
+                                         v1::Task* out) {
+    return guarded("CancelTask", [&] {
+        auto r = tasks_.cancel(req->id(), clock_.now());
+        if (!r.ok()) return to_grpc(r.status());
+        if (r->notify_robot && notify_) {
+            notify_(*r->notify_robot, {r->task.id},
+                    req->reason().empty() ? "canceled by a user" : req->reason());
+        }
+        to_proto(r->task, out);
+        return grpc::Status::OK;
+    });
+}
+
+}  // namespace roomwise::api

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <functional>
+
+#include "db/task_repository.hpp"
+#include "roomwise/v1/tasks.grpc.pb.h"
+#include "services/task_submission.hpp"
+
+namespace roomwise::api {
+
+/// Tells a connected robot to stop tasks (used when a user cancels a running task).
+using CancelNotifier = std::function<void(const domain::RobotId&, std::vector<domain::TaskId>,
+                                          const std::string& reason)>;
+
+/// roomwise.v1.TaskService over the task repository: proto <-> domain and status mapping only.
+class TaskServiceImpl final : public v1::TaskService::Service {
+public:
+    TaskServiceImpl(services::TaskSubmission& submission, db::TaskRepository& tasks,
+                    const domain::Clock& clock, CancelNotifier notify);
+
+    grpc::Status SubmitTask(grpc::ServerContext*, const v1::SubmitTaskRequest*, v1::Task*) override;
+    grpc::Status SubmitChain(grpc::ServerContext*, const v1::SubmitChainRequest*,
+                             v1::SubmitChainResponse*) override;
+    grpc::Status GetTask(grpc::ServerContext*, const v1::GetTaskRequest*, v1::Task*) override;
+    grpc::Status ListTasks(grpc::ServerContext*, const v1::ListTasksRequest*,
+                           v1::ListTasksResponse*) override;
+    grpc::Status CancelTask(grpc::ServerContext*, const v1::CancelTaskRequest*, v1::Task*) override;
+
+private:
+    services::TaskSubmission& submission_;
+    db::TaskRepository& tasks_;
+    const domain::Clock& clock_;
+    CancelNotifier notify_;
+};
+
+/// Runs `body`, turning infrastructure exceptions into statuses: database loss -> UNAVAILABLE,
+/// anything else -> INTERNAL (logged). Nothing escapes a handler.
+grpc::Status guarded(const char* method, const std::function<grpc::Status()>& body);
+
+}  // namespace roomwise::api

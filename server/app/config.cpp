@@ -1,0 +1,245 @@
+#include "app/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "absl/time/time.h"
+
+namespace roomwise::app {
+namespace {
+
+using Setter = std::function<absl::Status(Config&, const std::string&)>;
+
+struct Setting {
+    std::string name;  ///< flag name without "--"; env ROOMWISE_<NAME upper, '-' -> '_'>; YAML key
+    std::string help;
+    Setter set;
+};
+
+absl::Status bad(const std::string& name, const std::string& value, const std::string& why) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("setting '", name, "': invalid value '", value, "': ", why));
+}
+
+Setter string_setter(std::string Config::*field) {
+    return [field](Config& c, const std::string& v) {
+        c.*field = v;
+        return absl::OkStatus();
+    };
+}
+
+Setter double_setter(const std::string& name, double Config::*field, double min, double max) {
+    return [=](Config& c, const std::string& v) {
+        double d = 0;
+        const auto* end = v.data() + v.size();
+        auto [ptr, ec] = std::from_chars(v.data(), end, d);
+        if (ec != std::errc() || ptr != end || !std::isfinite(d)) return bad(name, v, "not a number");
+        if (d < min || d > max) {
+            return bad(name, v, absl::StrCat("must be between ", min, " and ", max));
+        }
+        c.*field = d;
+        return absl::OkStatus();
+    };
+}
+
+template <typename Int>
+Setter int_setter(const std::string& name, Int Config::*field, long min, long max) {
+    return [=](Config& c, const std::string& v) {
+        long d = 0;
+        const auto* end = v.data() + v.size();
+        auto [ptr, ec] = std::from_chars(v.data(), end, d);
+        if (ec != std::errc() || ptr != end) return bad(name, v, "not an integer");
+        if (d < min || d > max) {
+            return bad(name, v, absl::StrCat("must be between ", min, " and ", max));
+        }
+        c.*field = static_cast<Int>(d);
+        return absl::OkStatus();
+    };
+}
+
+std::vector<Setting> settings() {
+    std::vector<Setting> s;
+    s.push_back({"grpc-listen", "gRPC address host:port", string_setter(&Config::grpc_listen)});
+    s.push_back({"http-listen", "REST/dashboard address host:port; empty disables",
+                 string_setter(&Config::http_listen)});
+    s.push_back({"database-url",
+                 "PostgreSQL URL (postgresql://...); empty runs the embedded cluster",
+                 string_setter(&Config::database_url)});
+    s.push_back({"data-dir", "folder of the embedded cluster and other state",
+                 string_setter(&Config::data_dir)});
+    s.push_back({"embedded-pg-port", "port number of the embedded cluster's Unix socket",
+                 int_setter("embedded-pg-port", &Config::embedded_pg_port, 1024, 65535)});
+    s.push_back({"building", "building YAML (default: the shipped office)",
+                 string_setter(&Config::building_path)});
+    s.push_back({"migrations-dir", "folder of numbered SQL migrations",
+                 string_setter(&Config::migrations_dir)});
+    s.push_back({"static-dir", "folder of the dashboard's built files",
+                 string_setter(&Config::static_dir)});
+    s.push_back({"log-level", "trace|debug|info|warn|error", [](Config& c, const std::string& v) {
+                     static const char* kLevels[] = {"trace", "debug", "info", "warn", "error"};
+                     for (const char* l : kLevels) {
+                         if (v == l) {
+                             c.log_level = v;
+                             return absl::OkStatus();
+                         }
+                     }
+                     return bad("log-level", v, "expected trace, debug, info, warn or error");
+                 }});
+    s.push_back({"log-format", "text|json", [](Config& c, const std::string& v) {
+                     if (v != "text" && v != "json") return bad("log-format", v, "expected text or json");
+                     c.log_format = v;
+                     return absl::OkStatus();
+                 }});
+    s.push_back({"sim-epoch", "simulated start time, RFC 3339 (e.g. 2026-12-14T08:00:00Z)",
+                 [](Config& c, const std::string& v) {
+                     absl::Time t;
+                     std::string err;
+                     if (!absl::ParseTime(absl::RFC3339_full, v, &t, &err)) {
+                         return bad("sim-epoch", v, err);
+                     }
+                     c.sim_epoch = absl::ToChronoTime(t);
+                     return absl::OkStatus();
+                 }});
+    s.push_back({"speed", "simulated seconds per wall second (1 = real time)",
+                 double_setter("speed", &Config::speed, 0.001, 100000)});
+    s.push_back({"slot-minutes", "open-possibility slot length in minutes (divides 1440)",
+                 [](Config& c, const std::string& v) {
+                     auto st = int_setter("slot-minutes", &Config::slot_minutes, 1, 1440)(c, v);
+                     if (st.ok() && 1440 % c.slot_minutes != 0) {
+                         return bad("slot-minutes", v, "must divide a day (1440 minutes)");
+                     }
+                     return st;
+                 }});
+    s.push_back({"prior-strength", "pseudo-count k of the open-possibility prior",
+                 double_setter("prior-strength", &Config::prior_strength, 0, 1e6)});
+    s.push_back({"lease-seconds", "simulated seconds a held task survives without progress",
+                 double_setter("lease-seconds", &Config::lease_seconds, 1, 1e7)});
+    s.push_back({"db-pool-size", "database connections",
+                 int_setter("db-pool-size", &Config::db_pool_size, 1, 256)});
+    s.push_back({"robot-radius", "robot radius, metres",
+                 double_setter("robot-radius", &Config::robot_radius_m, 0.01, 5)});
+    s.push_back({"robot-speed", "robot speed, m/s",
+                 double_setter("robot-speed", &Config::robot_speed_mps, 0.01, 10)});
+    s.push_back({"robot-turn-rate", "robot turn rate, rad/s",
+                 double_setter("robot-turn-rate", &Config::robot_turn_rate_radps, 0.01, 20)});
+    s.push_back({"battery-w-position", "battery percent per metre (eq. 3.1)",
+                 double_setter("battery-w-position", &Config::battery_w_position, 0, 100)});
+    s.push_back({"battery-w-angle", "battery percent per radian (eq. 3.1)",
+                 double_setter("battery-w-angle", &Config::battery_w_angle, 0, 100)});
+    s.push_back({"planner-seed", "seed of the planner's random sampling",
+                 int_setter("planner-seed", &Config::planner_seed, 0, 4294967295L)});
+    return s;
+}
+
+std::string env_name(const std::string& flag) {
+    std::string out = "ROOMWISE_";
+    for (char ch : flag) out += ch == '-' ? '_' : static_cast<char>(std::toupper(ch));
+    return out;
+}
+
+}  // namespace
+
+std::string usage() {
+    std::ostringstream out;
+    out << "usage: roomwise-server [--config FILE] [--SETTING VALUE ...]\n"
+           "Each setting may also come from the environment (ROOMWISE_<SETTING>) or the YAML\n"
+           "file (key SETTING); flags win over the environment, which wins over the file.\n\n";
+    for (const auto& s : settings()) {
+        out << "  --" << s.name << "  " << s.help << "  [" << env_name(s.name) << "]\n";
+    }
+    return out.str();
+}
+
+absl::StatusOr<Config> parse_config(int argc, const char* const* argv,
+                                    const std::vector<std::string>& environment) {
+    const auto table = settings();
+    std::map<std::string, const Setting*> by_name;
+    for (const auto& s : table) by_name[s.name] = &s;
+
+    std::map<std::string, std::string> from_flags;
+    std::string config_file;
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg == "--help" || arg == "-h") return absl::NotFoundError(usage());
+        if (arg.rfind("--", 0) != 0) {
+            return absl::InvalidArgumentError(absl::StrCat("unexpected argument '", arg, "'"));
+        }
+        std::string name = arg.substr(2);
+        std::string value;
+        if (auto eq = name.find('='); eq != std::string::npos) {
+            value = name.substr(eq + 1);
+            name = name.substr(0, eq);
+        } else {
+            if (i + 1 >= argc) {
+                return absl::InvalidArgumentError(absl::StrCat("flag --", name, " needs a value"));
+            }
+            value = argv[++i];
+        }
+        if (name == "config") {
+            config_file = value;
+            continue;
+        }
+        if (!by_name.contains(name)) {
+            return absl::InvalidArgumentError(
+                absl::StrCat("unknown flag --", name, " (see --help)"));
+        }
+        from_flags[name] = value;
+    }
+
+    std::map<std::string, std::string> from_env;
+    for (const auto& kv : environment) {
+        auto eq = kv.find('=');
+        if (eq == std::string::npos) continue;
+        std::string key = kv.substr(0, eq);
+        std::string value = kv.substr(eq + 1);
+        if (key == "ROOMWISE_CONFIG" && config_file.empty()) config_file = value;
+        for (const auto& s : table) {
+            if (env_name(s.name) == key) from_env[s.name] = value;
+        }
+    }
+
+    std::map<std::string, std::string> from_file;
+    if (!config_file.empty()) {
+        YAML::Node root;
+        try {
+            root = YAML::LoadFile(config_file);
+        } catch (const YAML::Exception& e) {
+            return absl::InvalidArgumentError(
+                absl::StrCat("config file '", config_file, "': ", e.what()));
+        }
+        if (root && !root.IsNull()) {
+            if (!root.IsMap()) {
+                return absl::InvalidArgumentError(
+                    absl::StrCat("config file '", config_file, "': expected a mapping of settings"));
+            }
+            for (const auto& kv : root) {
+                const auto key = kv.first.as<std::string>();
+                if (!by_name.contains(key)) {
+                    return absl::InvalidArgumentError(absl::StrCat(
+                        "config file '", config_file, "': unknown setting '", key, "'"));
+                }
+                if (!kv.second.IsScalar()) {
+                    return absl::InvalidArgumentError(absl::StrCat(
+                        "config file '", config_file, "': setting '", key, "' must be a scalar"));
+                }
+                from_file[key] = kv.second.Scalar();
+            }
+        }
+    }
+
+    Config config;
+    for (const auto* source : {&from_file, &from_env, &from_flags}) {
+        for (const auto& [name, value] : *source) {
+            if (auto st = by_name.at(name)->set(config, value); !st.ok()) return st;
+        }
+    }
+    return config;
+}
+
+}  // namespace roomwise::app

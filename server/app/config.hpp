@@ -1,0 +1,54 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "domain/time.hpp"
+
+namespace roomwise::app {
+
+/// The server's configuration, parsed and validated once at start (flags > environment > file).
+struct Config {
+    std::string grpc_listen = "127.0.0.1:50051";
+    std::string http_listen = "127.0.0.1:8080";
+    /// Empty: run the embedded PostgreSQL cluster under `data_dir`.
+    std::string database_url;
+    std::string data_dir = "var";
+    int embedded_pg_port = 54329;
+    std::string building_path;  ///< building YAML; default: the shipped office
+    std::string migrations_dir;  ///< default: the source tree's migrations/
+    std::string static_dir;      ///< dashboard files; default: the build's web/ output
+    std::string log_level = "info";
+    std::string log_format = "text";  ///< "text" or "json"
+
+    /// Simulated clock: when `speed` != 1 or `sim_epoch` is set, time runs from `sim_epoch` at
+    /// `speed` simulated seconds per wall second.
+    std::optional<domain::Timestamp> sim_epoch;
+    double speed = 1.0;
+
+    int slot_minutes = 60;          ///< open-possibility slot length
+    double prior_strength = 4.0;    ///< pseudo-count k of the learning formula
+    double lease_seconds = 120.0;   ///< simulated seconds a held task survives without progress
+    int db_pool_size = 8;
+
+    // The server's model of a robot (its estimate, which may differ from the robots' truth).
+    double robot_radius_m = 0.25;
+    double robot_speed_mps = 0.5;
+    double robot_turn_rate_radps = 1.0;
+    double battery_w_position = 0.05;  ///< percent per metre
+    double battery_w_angle = 0.02;     ///< percent per radian
+    unsigned planner_seed = 42;
+};
+
+/// Parses argv, then the environment (ROOMWISE_<NAME>), then the YAML file given by --config or
+/// ROOMWISE_CONFIG. Errors name the setting and the value. `--help` yields a NotFound status
+/// whose message is the usage text.
+absl::StatusOr<Config> parse_config(int argc, const char* const* argv,
+                                    const std::vector<std::string>& environment);
+
+/// The usage text listing every setting.
+std::string usage();
+
+}  // namespace roomwise::app

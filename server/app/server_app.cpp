@@ -1,0 +1,355 @@
+#include "app/server_app.hpp"
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <grpcpp/server.h>
+#include <grpcpp/server_builder.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "absl/strings/str_cat.h"
+#include "allocator/allocator.hpp"
+#include "allocator/open_possibility_table.hpp"
+#include "api/convert.hpp"
+#include "api/environment_service.hpp"
+#include "api/robot_link_service.hpp"
+#include "api/task_service.hpp"
+#include "api/weights_service.hpp"
+#include "app/metrics.hpp"
+#include "db/building_repository.hpp"
+#include "db/connection_pool.hpp"
+#include "db/embedded_postgres.hpp"
+#include "db/environment_repository.hpp"
+#include "db/errors.hpp"
+#include "db/measurement_repository.hpp"
+#include "db/migrator.hpp"
+#include "db/task_repository.hpp"
+#include "db/weights_repository.hpp"
+#include "gateway/gateway.hpp"
+#include "gateway/http_server.hpp"
+#include "planner/planner.hpp"
+#include "services/dispatcher.hpp"
+#include "services/fleet_recorder.hpp"
+#include "services/task_submission.hpp"
+#include "world/world.hpp"
+
+#ifndef ROOMWISE_SOURCE_DIR
+#define ROOMWISE_SOURCE_DIR "."
+#endif
+#ifndef ROOMWISE_WEB_DIR
+#define ROOMWISE_WEB_DIR ""
+#endif
+
+namespace roomwise::app {
+namespace {
+
+/// The next Monday 08:00 UTC after `t`: a simulation starts on a working-day morning.
+domain::Timestamp next_monday_morning(domain::Timestamp t) {
+    using namespace std::chrono;
+    auto day = floor<days>(t);
+    weekday wd{sys_days{day}};
+    auto ahead = (weekday(1) - wd).count();  // days until Monday, 0..6
+    if (ahead == 0) ahead = 7;
+    return sys_days{day} + days(ahead) + hours(8);
+}
+
+std::pair<std::string, int> split_host_port(const std::string& addr) {
+    auto colon = addr.rfind(':');
+    if (colon == std::string::npos) return {addr, 0};
+    return {addr.substr(0, colon), std::atoi(addr.c_str() + colon + 1)};
+}
+
+}  // namespace
+
+struct ServerApp::Parts {
+    Config config;
+    std::unique_ptr<domain::Clock> clock;
+    v1::ClockInfo clock_info;
+
+    std::unique_ptr<db::EmbeddedPostgres> embedded;
+    std::unique_ptr<db::ConnectionPool> pool;
+    std::unique_ptr<db::TaskRepository> tasks;
+    std::unique_ptr<db::EnvironmentRepository> env;
+    std::unique_ptr<db::MeasurementRepository> measurements;
+    std::unique_ptr<db::WeightsRepository> weights;
+
+    world::World world;
+    std::unique_ptr<planner::Planner> planner;
+    std::unique_ptr<allocator::OpenPossibilityTable> table;
+    std::unique_ptr<allocator::Allocator> allocator;
+
+    std::mutex model_mu;
+    domain::CostModel model;
+
+    std::unique_ptr<services::Dispatcher> dispatcher;
+    std::unique_ptr<services::TaskSubmission> submission;
+    std::unique_ptr<services::FleetRecorder> recorder;
+
+    std::unique_ptr<api::RobotLinkService> robot_link;
+    std::unique_ptr<api::TaskServiceImpl> task_service;
+    std::unique_ptr<api::EnvironmentServiceImpl> environment_service;
+    std::unique_ptr<api::WeightsServiceImpl> weights_service;
+    std::unique_ptr<grpc::Server> grpc_server;
+    int grpc_port = 0;
+
+    std::unique_ptr<gateway::Gateway> gateway;
+    std::unique_ptr<gateway::HttpServer> http;
+    Metrics metrics;
+
+    std::atomic<bool> ready{false};
+    std::atomic<bool> stopping{false};
+    std::mutex stop_mu;
+    std::condition_variable stop_cv;
+    std::thread housekeeping;
+};
+
+absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config) {
+    auto p = std::make_unique<Parts>();
+    p->config = config;
+
+    spdlog::set_level(spdlog::level::from_str(config.log_level));
+    if (config.log_format == "json") {
+        spdlog::set_pattern(
+            R"({"time":"%Y-%m-%dT%H:%M:%S.%eZ","level":"%l","thread":%t,"msg":"%v"})",
+            spdlog::pattern_time_type::utc);
+    }
+
+    // Clock: wall time for real robots; a scaled simulation clock when asked for.
+    if (config.sim_epoch || config.speed != 1.0) {
+        const auto wall = domain::wall_now();
+        const auto epoch = config.sim_epoch.value_or(next_monday_morning(wall));
+        auto scaled = std::make_unique<domain::ScaledClock>(epoch, config.speed, wall);
+        api::to_proto(scaled->epoch(), p->clock_info.mutable_epoch());
+        api::to_proto(scaled->wall_anchor(), p->clock_info.mutable_wall_anchor());
+        p->clock_info.set_speed(config.speed);
+        p->clock = std::move(scaled);
+        spdlog::info("simulated clock: epoch {}, speed {}x",
+                     p->clock_info.epoch().seconds(), config.speed);
+    } else {
+        p->clock = std::make_unique<domain::SystemClock>();
+        p->clock_info.set_speed(1.0);
+    }
+
+    // Database.
+    std::string url = config.database_url;
+    if (url.empty()) {
+        db::EmbeddedPostgresConfig pg;
+        pg.data_dir = std::filesystem::absolute(std::filesystem::path(config.data_dir) / "pgdata");
+        pg.port = config.embedded_pg_port;
+        spdlog::info("starting the embedded PostgreSQL cluster in {}", pg.data_dir.string());
+        auto embedded = db::EmbeddedPostgres::start(pg);
+        if (!embedded.ok()) {
+            return absl::Status(embedded.status().code(),
+                                absl::StrCat("embedded PostgreSQL: ", embedded.status().message()));
+        }
+        p->embedded = std::move(*embedded);
+        url = p->embedded->connection_url();
+        spdlog::info("embedded PostgreSQL ready: psql '{}'", url);
+    }
+    db::ConnectionPoolConfig pool_config;
+    pool_config.url = url;
+    pool_config.size = static_cast<std::size_t>(config.db_pool_size);
+    try {
+        p->pool = std::make_unique<db::ConnectionPool>(pool_config);
+    } catch (...) {
+        return db::status_from_current_exception();
+    }
+    const std::string migrations =
+        config.migrations_dir.empty() ? db::kDefaultMigrationsDir : config.migrations_dir;
+    {
+        db::Migrator migrator(*p->pool, migrations);
+        auto applied = migrator.apply();
+        if (!applied.ok()) {
+            return absl::Status(applied.status().code(),
+                                absl::StrCat("migrations: ", applied.status().message()));
+        }
+        for (const auto& m : *applied) spdlog::info("applied migration {:04d} {}", m.version, m.name);
+    }
+    p->tasks = std::make_unique<db::TaskRepository>(*p->pool);
+    p->env = std::make_unique<db::EnvironmentRepository>(*p->pool);
+    db::MeasurementRepositoryConfig mconfig;
+    mconfig.prior_pseudo_count = config.prior_strength;
+    p->measurements = std::make_unique<db::MeasurementRepository>(*p->pool, mconfig);
+    p->weights = std::make_unique<db::WeightsRepository>(*p->pool);
+
+    // Building: validated as a whole, then loaded in one transaction (idempotent).
+    const std::string building_path =
+        config.building_path.empty()
+            ? std::string(ROOMWISE_SOURCE_DIR) + "/simulator/worlds/office/building.yaml"
+            : config.building_path;
+    auto world = world::load_world(building_path);
+    if (!world.ok()) return world.status();
+    p->world = std::move(*world);
+    {
+        db::BuildingRepository buildings(*p->pool);
+        auto report = buildings.load_building(p->world.building, config.slot_minutes);
+        if (!report.ok()) return report.status();
+        spdlog::info("building '{}': {} rooms, {} doors, {} stations", p->world.building.name,
+                     p->world.building.rooms.size(), p->world.building.doors.size(),
+                     p->world.building.stations.size());
+    }
+
+    planner::PlannerConfig pc;
+    pc.robot_radius_m = p->world.robot.radius_m.value_or(config.robot_radius_m);
+    pc.speed_mps = config.robot_speed_mps;
+    pc.turn_rate_radps = config.robot_turn_rate_radps;
+    pc.battery = {config.battery_w_position, config.battery_w_angle};
+    pc.seed = config.planner_seed;
+    p->planner = std::make_unique<planner::Planner>(p->world, pc);
+    spdlog::info("roadmap built: {} vertices", p->planner->roadmap_stats().vertices);
+
+    allocator::OpenPossibilityTableConfig tc;
+    tc.slot_length = std::chrono::minutes(config.slot_minutes);
+    tc.pseudo_count = config.prior_strength;
+    p->table = std::make_unique<allocator::OpenPossibilityTable>(tc);
+    p->table->set_priors(p->world.building);
+    for (const auto& row : p->env->list_open_possibilities()) {
+        if (auto st = p->table->load(row); !st.ok()) {
+            spdlog::warn("open possibility row skipped: {}", std::string(st.message()));
+        }
+    }
+    p->model = p->weights->get();
+    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, *p->table);
+
+    auto* parts = p.get();
+    services::Dispatcher::Options dopt;
+    dopt.lease = std::chrono::seconds(static_cast<long>(config.lease_seconds));
+    p->dispatcher = std::make_unique<services::Dispatcher>(
+        *p->tasks, *p->allocator, *p->planner, p->world.building, *p->clock,
+        [parts] {
+            std::lock_guard lock(parts->model_mu);
+            return parts->model;
+        },
+        dopt);
+    p->submission =
+        std::make_unique<services::TaskSubmission>(*p->tasks, p->world, *p->planner, *p->clock);
+    p->recorder = std::make_unique<services::FleetRecorder>(*p->measurements, *p->env, *p->table,
+                                                            *p->clock);
+
+    auto clock_info = [parts] { return parts->clock_info; };
+    api::RobotLinkService::Options ropt;
+    ropt.lease_seconds = config.lease_seconds;
+    p->robot_link = std::make_unique<api::RobotLinkService>(*p->dispatcher, *p->tasks, *p->recorder,
+                                                            *p->clock, clock_info, ropt);
+    p->task_service = std::make_unique<api::TaskServiceImpl>(
+        *p->submission, *p->tasks, *p->clock,
+        [parts](const domain::RobotId& robot, std::vector<domain::TaskId> ids,
+                const std::string& reason) { parts->robot_link->notify_cancel(robot, ids, reason); });
+    p->environment_service = std::make_unique<api::EnvironmentServiceImpl>(
+        *p->env, *p->measurements, p->world, *p->clock, clock_info);
+    p->weights_service = std::make_unique<api::WeightsServiceImpl>(
+        *p->weights, *p->clock, [parts](const domain::CostModel& m) {
+            std::lock_guard lock(parts->model_mu);
+            parts->model = m;
+        });
+
+    grpc::EnableDefaultHealthCheckService(true);
+    grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+    grpc::ServerBuilder builder;
+    builder.AddListeningPort(config.grpc_listen, grpc::InsecureServerCredentials(), &p->grpc_port);
+    builder.RegisterService(p->robot_link.get());
+    builder.RegisterService(p->task_service.get());
+    builder.RegisterService(p->environment_service.get());
+    builder.RegisterService(p->weights_service.get());
+    builder.SetMaxReceiveMessageSize(4 << 20);
+    // Robots ping every 20 s (timeout 10 s) even without calls; accept pings every 10 s.
+    builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
+    builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+    builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS, 30000);
+    builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 10000);
+    p->grpc_server = builder.BuildAndStart();
+    if (!p->grpc_server || p->grpc_port == 0) {
+        return absl::UnavailableError(
+            absl::StrCat("cannot listen for gRPC on '", config.grpc_listen, "'"));
+    }
+    spdlog::info("gRPC listening on {} (port {})", config.grpc_listen, p->grpc_port);
+
+    if (!config.http_listen.empty()) {
+        p->gateway = std::make_unique<gateway::Gateway>(
+            p->grpc_server->InProcessChannel(grpc::ChannelArguments()), gateway::Gateway::Options{});
+        std::string static_dir = config.static_dir.empty() ? ROOMWISE_WEB_DIR : config.static_dir;
+        if (!static_dir.empty() && !std::filesystem::exists(static_dir)) static_dir.clear();
+        p->http = std::make_unique<gateway::HttpServer>(*p->gateway, static_dir);
+        p->http->add_get("/livez", [](const gateway::HttpRequest&) {
+            return gateway::HttpResponse{200, "application/json", R"({"status":"ok"})", {}};
+        });
+        p->http->add_get("/readyz", [parts](const gateway::HttpRequest&) {
+            if (parts->ready.load()) {
+                return gateway::HttpResponse{200, "application/json", R"({"status":"ready"})", {}};
+            }
+            return gateway::error_response(14, "database unreachable");
+        });
+        p->http->add_get("/metrics", [parts](const gateway::HttpRequest&) {
+            gateway::HttpResponse r;
+            r.content_type = "text/plain; version=0.0.4";
+            r.body = parts->metrics.render(parts->robot_link->connected(), parts->recorder->ingested());
+            return r;
+        });
+        auto [host, port] = split_host_port(config.http_listen);
+        if (!p->http->start(host, port)) {
+            return absl::UnavailableError(
+                absl::StrCat("cannot listen for HTTP on '", config.http_listen, "'"));
+        }
+        spdlog::info("HTTP (REST, dashboard) listening on http://{}:{}/", host, p->http->port());
+    }
+    if (config.http_listen.rfind("127.", 0) != 0 && config.http_listen.rfind("localhost", 0) != 0) {
+        spdlog::warn("authentication is not configured: anyone who reaches {} can use the API",
+                     config.http_listen);
+    } else {
+        spdlog::info("authentication is off (listening on loopback only)");
+    }
+
+    // Housekeeping: readiness (database reachable) and expired leases.
+    p->housekeeping = std::thread([parts] {
+        auto* health = parts->grpc_server->GetHealthCheckService();
+        while (!parts->stopping.load()) {
+            bool ok = false;
+            try {
+                auto n = parts->tasks->requeue_expired_leases(parts->clock->now());
+                ok = n.ok();
+                if (n.ok() && *n > 0) spdlog::info("{} task(s) whose lease expired were released", *n);
+            } catch (...) {
+                ok = false;
+            }
+            if (ok != parts->ready.exchange(ok)) {
+                spdlog::info("readiness: {}", ok ? "serving" : "database unreachable");
+            }
+            if (health != nullptr) health->SetServingStatus(ok);
+            std::unique_lock lock(parts->stop_mu);
+            parts->stop_cv.wait_for(lock, std::chrono::seconds(1),
+                                    [parts] { return parts->stopping.load(); });
+        }
+    });
+    return std::unique_ptr<ServerApp>(new ServerApp(std::move(p)));
+}
+
+ServerApp::ServerApp(std::unique_ptr<Parts> parts) : parts_(std::move(parts)) {}
+
+ServerApp::~ServerApp() { stop(); }
+
+void ServerApp::stop() {
+    if (!parts_ || parts_->stopping.exchange(true)) return;
+    parts_->stop_cv.notify_all();
+    if (parts_->housekeeping.joinable()) parts_->housekeeping.join();
+    if (parts_->http) parts_->http->stop();
+    if (parts_->grpc_server) {
+        parts_->grpc_server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
+    }
+    parts_->pool.reset();
+    if (parts_->embedded) {
+        if (auto st = parts_->embedded->stop(); !st.ok()) {
+            spdlog::warn("stopping PostgreSQL: {}", std::string(st.message()));
+        }
+    }
+}
+
+int ServerApp::grpc_port() const { return parts_->grpc_port; }
+int ServerApp::http_port() const { return parts_->http ? parts_->http->port() : 0; }
+
+}  // namespace roomwise::app

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <libpq-fe.h>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "db/pg_text.hpp"
+#include "db/result.hpp"
+#include "db/statement.hpp"
+
+namespace roomwise::db {
+
+struct PgConnDeleter {
+    void operator()(PGconn* c) const { PQfinish(c); }
+};
+/// Owning handle of a libpq connection.
+using PgConnPtr = std::unique_ptr<PGconn, PgConnDeleter>;
+
+/// One libpq connection. Not thread-safe: one thread at a time (the pool hands it out).
+/// The session runs with TimeZone=UTC and DateStyle=ISO so timestamps read back as UTC.
+class Connection {
+public:
+    /// Connects to a libpq URL or keyword string ("postgresql:///roomwise?host=/run/x&port=5432").
+    /// Throws DatabaseUnavailable when the server cannot be reached.
+    static std::unique_ptr<Connection> connect(const std::string& url);
+
+    /// Runs `stmt` with text parameters $1..$n (PQexecParams). Throws DatabaseUnavailable if the
+    /// connection is lost, DatabaseError if PostgreSQL rejects the statement.
+    template <class... Args>
+    Result exec(const Statement& stmt, const Args&... args) {
+        std::array<std::optional<std::string>, sizeof...(Args)> params{to_param(args)...};
+        return exec_params(stmt, std::span<const std::optional<std::string>>(params));
+    }
+    Result exec_params(const Statement& stmt, std::span<const std::optional<std::string>> params);
+
+    /// Runs a multi-statement script without parameters (migration files only).
+    void exec_script(std::string_view name, const std::string& sql);
+
+    /// False once libpq has seen the connection break.
+    [[nodiscard]] bool is_ok() const;
+    /// Reconnects a broken connection; throws DatabaseUnavailable on failure.
+    void reset();
+    /// True while a transaction block is open (or failed and awaiting ROLLBACK).
+    [[nodiscard]] bool in_transaction() const;
+
+    [[nodiscard]] PGconn* raw() const { return conn_.get(); }
+
+private:
+    explicit Connection(PgConnPtr c) : conn_(std::move(c)) {}
+    void set_session();
+    [[noreturn]] void throw_error(std::string_view name, PGresult* r);
+
+    PgConnPtr conn_;
+};
+
+}  // namespace roomwise::db

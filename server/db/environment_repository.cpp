@@ -1,0 +1,130 @@
+#include "db/environment_repository.hpp"
+
+#include "db/row_mapping.hpp"
+#include "db/run_transaction.hpp"
+
+namespace roomwise::db {
+namespace {
+
+inline constexpr Statement kSelectRooms{
+    "select_rooms",
+    "SELECT id, name, kind, x_min_m, x_max_m, y_min_m, y_max_m FROM rooms ORDER BY id"};
+inline constexpr Statement kSelectDoors{
+    "select_door_states", "SELECT " ROOMWISE_DOOR_STATE_COLUMNS " FROM doors ORDER BY id"};
+inline constexpr Statement kSelectStations{"select_station_states",
+                                           "SELECT " ROOMWISE_STATION_STATE_COLUMNS
+                                           " FROM charging_stations ORDER BY id"};
+inline constexpr Statement kSelectRobots{
+    "select_robots",
+    "SELECT id, last_battery_pct, x_m, y_m, yaw_rad, connected, last_seen FROM robots ORDER BY id"};
+inline constexpr Statement kSelectPossibilities{
+    "select_open_possibilities",
+    "SELECT door_id, weekday, slot_start, slot_end, init_possibility, possibility, opened, total"
+    " FROM open_possibilities"
+    " WHERE ($1::int IS NULL OR door_id = $1) AND ($2::int IS NULL OR weekday = $2)"
+    " ORDER BY door_id, weekday, slot_start"};
+inline constexpr Statement kUpdateStation{
+    "update_station_state",
+    "UPDATE charging_stations SET status = $2, robot_id = $3, battery_level_pct = $4,"
+    " remaining_s = $5, updated_at = $6 WHERE id = $1"};
+inline constexpr Statement kUpsertRobot{
+    "upsert_robot",
+    "INSERT INTO robots (id, last_battery_pct, x_m, y_m, yaw_rad, connected, last_seen)"
+    " VALUES ($1, $2, $3, $4, $5, $6, $7)"
+    " ON CONFLICT (id) DO UPDATE SET last_battery_pct = EXCLUDED.last_battery_pct,"
+    "  x_m = EXCLUDED.x_m, y_m = EXCLUDED.y_m, yaw_rad = EXCLUDED.yaw_rad,"
+    "  connected = EXCLUDED.connected, last_seen = EXCLUDED.last_seen"};
+inline constexpr Statement kSetRobotConnected{
+    "set_robot_connected", "UPDATE robots SET connected = $2, last_seen = $3 WHERE id = $1"};
+
+}  // namespace
+
+std::vector<domain::Room> EnvironmentRepository::list_rooms() {
+    auto conn = pool_.acquire();
+    std::vector<domain::Room> out;
+    for (auto row : conn->exec(kSelectRooms)) {
+        out.push_back({row.get<int>(0), row.get<std::string>(1), row.get<std::string>(2),
+                       row.get<double>(3), row.get<double>(4), row.get<double>(5),
+                       row.get<double>(6)});
+    }
+    return out;
+}
+
+std::vector<domain::DoorState> EnvironmentRepository::list_doors() {
+    auto conn = pool_.acquire();
+    std::vector<domain::DoorState> out;
+    for (auto row : conn->exec(kSelectDoors)) out.push_back(detail::door_state_from_row(row));
+    return out;
+}
+
+std::vector<domain::StationState> EnvironmentRepository::list_stations() {
+    auto conn = pool_.acquire();
+    std::vector<domain::StationState> out;
+    for (auto row : conn->exec(kSelectStations)) out.push_back(detail::station_state_from_row(row));
+    return out;
+}
+
+std::vector<RobotRecord> EnvironmentRepository::list_robots() {
+    auto conn = pool_.acquire();
+    std::vector<RobotRecord> out;
+    for (auto row : conn->exec(kSelectRobots)) {
+        RobotRecord r;
+        r.id = row.get<std::string>(0);
+        r.battery_pct = row.get<std::optional<double>>(1);
+        if (!row.is_null(2) && !row.is_null(3)) {
+            r.pose = domain::Pose2{row.get<double>(2), row.get<double>(3),
+                                   row.get<std::optional<double>>(4).value_or(0.0)};
+        }
+        r.connected = row.get<bool>(5);
+        r.last_seen = row.get<std::optional<domain::Timestamp>>(6);
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+std::vector<domain::OpenPossibility> EnvironmentRepository::list_open_possibilities(
+    const OpenPossibilityFilter& filter) {
+    auto conn = pool_.acquire();
+    std::vector<domain::OpenPossibility> out;
+    for (auto row : conn->exec(kSelectPossibilities, filter.door_id, filter.iso_weekday)) {
+        out.push_back({row.get<int>(0), row.get<int>(1), row.get<std::chrono::seconds>(2),
+                       row.get<std::chrono::seconds>(3), row.get<double>(4), row.get<double>(5),
+                       static_cast<long>(row.get<std::int64_t>(6)),
+                       static_cast<long>(row.get<std::int64_t>(7))});
+    }
+    return out;
+}
+
+absl::Status EnvironmentRepository::update_station_state(
+    domain::StationId id, domain::StationStatus status, const std::optional<domain::RobotId>& robot,
+    double battery_level_pct, domain::Seconds remaining, domain::Timestamp now) {
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::Status {
+        if (tx.exec(kUpdateStation, id, domain::to_string(status), robot, battery_level_pct,
+                    remaining.count(), now)
+                .affected() == 0) {
+            return absl::NotFoundError("charging station " + std::to_string(id) + " not found");
+        }
+        return absl::OkStatus();
+    });
+}
+
+absl::Status EnvironmentRepository::upsert_robot(const domain::RobotId& id, double battery_pct,
+                                                 const domain::Pose2& pose, bool connected,
+                                                 domain::Timestamp now) {
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::Status {
+        tx.exec(kUpsertRobot, id, battery_pct, pose.x_m, pose.y_m, pose.yaw_rad, connected, now);
+        return absl::OkStatus();
+    });
+}
+
+absl::Status EnvironmentRepository::set_robot_connected(const domain::RobotId& id, bool connected,
+                                                        domain::Timestamp now) {
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::Status {
+        if (tx.exec(kSetRobotConnected, id, connected, now).affected() == 0) {
+            return absl::NotFoundError("robot '" + id + "' not found");
+        }
+        return absl::OkStatus();
+    });
+}
+
+}  // namespace roomwise::db

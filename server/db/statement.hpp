@@ -1,0 +1,15 @@
+#pragma once
+
+#include <string_view>
+
+namespace roomwise::db {
+
+/// A named SQL statement with `$1..$n` placeholders. Every query is one of these, defined as an
+/// `inline constexpr` constant next to the code that runs it (userver's `Query kSelectValue{...}`);
+/// values travel as parameters, never spliced into the text.
+struct Statement {
+    std::string_view name;  ///< shows in logs and error messages
+    std::string_view sql;
+};
+
+}  // namespace roomwise::db

@@ -1,0 +1,439 @@
+#include "db/task_repository.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "absl/strings/escaping.h"
+#include "db/row_mapping.hpp"
+#include "db/run_transaction.hpp"
+
+namespace roomwise::db {
+namespace {
+
+using domain::Task;
+using domain::TaskStatus;
+using domain::TaskType;
+using domain::Timestamp;
+
+inline constexpr Statement kSelectTask{"select_task",
+                                       "SELECT " ROOMWISE_TASK_COLUMNS " FROM tasks WHERE id = $1"};
+inline constexpr Statement kSelectTaskForUpdate{"select_task_for_update",
+                                                "SELECT " ROOMWISE_TASK_COLUMNS
+                                                " FROM tasks WHERE id = $1 FOR UPDATE"};
+inline constexpr Statement kLockDependency{"lock_dependency",
+                                           "SELECT type FROM tasks WHERE id = $1 FOR SHARE"};
+
+// $1 x, $2 y, $3 room, $4 priority, $5 dependency, $6 description, $7 earliest_start, $8 now.
+inline constexpr Statement kInsertExecuteTask{
+    "insert_execute_task",
+    "WITH pos AS (INSERT INTO positions (x_m, y_m, room_id) VALUES ($1, $2, $3) RETURNING id),"
+    " cp AS (INSERT INTO custom_points (position_id) SELECT id FROM pos RETURNING id)"
+    " INSERT INTO tasks (type, status, priority, custom_point_id, target_x_m, target_y_m,"
+    "  target_room_id, dependency, description, earliest_start, created_at, updated_at)"
+    " SELECT 'Execute', 'Pending', $4, cp.id, $1, $2, $3, $5, $6, $7, $8, $8 FROM cp"
+    " RETURNING " ROOMWISE_TASK_COLUMNS};
+
+// $1 status, $2 type, $3 robot, $4 created_after, $5 created_before, $6/$7 cursor, $8 limit.
+inline constexpr Statement kListTasks{
+    "list_tasks", "SELECT " ROOMWISE_TASK_COLUMNS
+                  " FROM tasks"
+                  " WHERE ($1::text IS NULL OR status = $1)"
+                  "  AND ($2::text IS NULL OR type = $2)"
+                  "  AND ($3::text IS NULL OR robot_id = $3)"
+                  "  AND ($4::timestamptz IS NULL OR created_at >= $4)"
+                  "  AND ($5::timestamptz IS NULL OR created_at < $5)"
+                  "  AND ($6::timestamptz IS NULL OR (created_at, id) > ($6, $7::bigint))"
+                  " ORDER BY created_at, id LIMIT $8"};
+
+// A canceled running task gets a new attempt token so the robot's late result is stale.
+inline constexpr Statement kCancelTask{
+    "cancel_task",
+    "UPDATE tasks SET status = 'Canceled', finish_time = $2, updated_at = $2,"
+    " lease_expires_at = NULL,"
+    " attempt_token = CASE WHEN status = 'Running' THEN nextval('task_attempt_tokens')"
+    "  ELSE attempt_token END"
+    " WHERE id = $1 RETURNING " ROOMWISE_TASK_COLUMNS};
+
+inline constexpr Statement kSelectPendingExecute{
+    "select_pending_execute", "SELECT " ROOMWISE_TASK_COLUMNS
+                              " FROM tasks WHERE type = 'Execute' AND status = 'Pending'"
+                              " ORDER BY created_at, id"};
+// Only the prerequisites pending tasks name matter to the allocator.
+inline constexpr Statement kSelectUnfinishedPrerequisites{
+    "select_unfinished_prerequisites",
+    "SELECT id FROM tasks WHERE status <> 'RanToCompletion' AND id IN"
+    " (SELECT dependency FROM tasks WHERE type = 'Execute' AND status = 'Pending'"
+    "  AND dependency IS NOT NULL) ORDER BY id"};
+inline constexpr Statement kSelectDoorStates{
+    "select_door_states", "SELECT " ROOMWISE_DOOR_STATE_COLUMNS " FROM doors ORDER BY id"};
+inline constexpr Statement kSelectStationStates{"select_station_states",
+                                                "SELECT " ROOMWISE_STATION_STATE_COLUMNS
+                                                " FROM charging_stations ORDER BY id"};
+
+inline constexpr Statement kLockPendingExecute{
+    "lock_pending_execute",
+    "SELECT id FROM tasks WHERE id = ANY($1::bigint[]) AND type = 'Execute'"
+    " AND status = 'Pending' FOR UPDATE SKIP LOCKED"};
+inline constexpr Statement kStartExecute{
+    "start_execute",
+    "UPDATE tasks SET status = 'Running', robot_id = $2, start_time = $3, updated_at = $3,"
+    " lease_expires_at = $4, attempt_token = nextval('task_attempt_tokens')"
+    " WHERE id = ANY($1::bigint[]) RETURNING " ROOMWISE_TASK_COLUMNS};
+
+inline constexpr Statement kUseDoor{
+    "use_door", "UPDATE doors SET is_used = true WHERE id = $1 AND NOT is_used RETURNING x_m, y_m"};
+inline constexpr Statement kDoorExists{"door_exists", "SELECT 1 FROM doors WHERE id = $1"};
+// The robot stands in front of the door, in the corridor: no target room.
+inline constexpr Statement kInsertRunningGather{
+    "insert_running_gather",
+    "INSERT INTO tasks (type, status, priority, door_id, target_x_m, target_y_m, robot_id,"
+    " created_at, updated_at, start_time, lease_expires_at, attempt_token)"
+    " VALUES ('GatherEnvironmentInfo', 'Running', 1, $1, $2, $3, $4, $5, $5, $5, $6,"
+    " nextval('task_attempt_tokens')) RETURNING " ROOMWISE_TASK_COLUMNS};
+
+inline constexpr Statement kReserveStation{
+    "reserve_station",
+    "UPDATE charging_stations SET status = 'Reserved', robot_id = $2, updated_at = $3"
+    " WHERE id = $1 AND status = 'Free' RETURNING x_m, y_m"};
+inline constexpr Statement kStationExists{"station_exists",
+                                          "SELECT 1 FROM charging_stations WHERE id = $1"};
+inline constexpr Statement kInsertRunningCharging{
+    "insert_running_charging",
+    "INSERT INTO tasks (type, status, priority, station_id, target_x_m, target_y_m, robot_id,"
+    " created_at, updated_at, start_time, lease_expires_at, attempt_token)"
+    " VALUES ('Charging', 'Running', 5, $1, $2, $3, $4, $5, $5, $5, $6,"
+    " nextval('task_attempt_tokens')) RETURNING " ROOMWISE_TASK_COLUMNS};
+
+inline constexpr Statement kCompleteTask{
+    "complete_task",
+    "UPDATE tasks SET status = 'RanToCompletion', finish_time = $2, updated_at = $2,"
+    " lease_expires_at = NULL WHERE id = $1 RETURNING " ROOMWISE_TASK_COLUMNS};
+inline constexpr Statement kRequeueTask{
+    "requeue_task",
+    "UPDATE tasks SET status = 'Pending', attempts = attempts + 1, last_error = $3,"
+    " robot_id = NULL, start_time = NULL, lease_expires_at = NULL, updated_at = $2"
+    " WHERE id = $1 RETURNING " ROOMWISE_TASK_COLUMNS};
+// $4: 'Error' or 'Canceled'.
+inline constexpr Statement kEndTask{
+    "end_task",
+    "UPDATE tasks SET status = $4, attempts = attempts + 1, last_error = $3, finish_time = $2,"
+    " updated_at = $2, lease_expires_at = NULL WHERE id = $1 RETURNING " ROOMWISE_TASK_COLUMNS};
+inline constexpr Statement kReleaseDoor{"release_door",
+                                        "UPDATE doors SET is_used = false WHERE id = $1"};
+// A station the robot only reserved goes back to Free; once charging, the station reports.
+inline constexpr Statement kReleaseStation{
+    "release_station",
+    "UPDATE charging_stations SET status = 'Free', robot_id = NULL, remaining_s = 0,"
+    " updated_at = $3 WHERE id = $1 AND robot_id = $2 AND status = 'Reserved'"};
+
+inline constexpr Statement kSelectExpired{
+    "select_expired_leases", "SELECT " ROOMWISE_TASK_COLUMNS
+                             " FROM tasks WHERE status = 'Running'"
+                             " AND lease_expires_at < $1 ORDER BY id FOR UPDATE SKIP LOCKED"};
+inline constexpr Statement kRenewLease{
+    "renew_lease",
+    "UPDATE tasks SET lease_expires_at = $2 WHERE robot_id = $1 AND status = 'Running'"};
+
+constexpr std::string_view kTokenPrefix = "t1:";
+
+std::int64_t to_micros(Timestamp t) {
+    return std::chrono::duration_cast<std::chrono::microseconds>(t.time_since_epoch()).count();
+}
+
+std::string encode_page_token(const Task& last) {
+    return absl::WebSafeBase64Escape(std::string(kTokenPrefix) +
+                                     std::to_string(to_micros(last.created_at)) + ":" +
+                                     std::to_string(last.id));
+}
+
+bool decode_page_token(const std::string& token, Timestamp& created_at, std::int64_t& id) {
+    std::string raw;
+    if (!absl::WebSafeBase64Unescape(token, &raw) || !raw.starts_with(kTokenPrefix)) return false;
+    const std::string_view rest = std::string_view(raw).substr(kTokenPrefix.size());
+    const auto colon = rest.find(':');
+    if (colon == std::string_view::npos) return false;
+    std::int64_t us = 0;
+    auto [p1, e1] = std::from_chars(rest.data(), rest.data() + colon, us);
+    auto [p2, e2] = std::from_chars(rest.data() + colon + 1, rest.data() + rest.size(), id);
+    if (e1 != std::errc{} || e2 != std::errc{} || p1 != rest.data() + colon ||
+        p2 != rest.data() + rest.size()) {
+        return false;
+    }
+    created_at =
+        Timestamp(std::chrono::duration_cast<domain::Duration>(std::chrono::microseconds{us}));
+    return true;
+}
+
+absl::Status validate(const NewExecuteTask& t) {
+    if (!domain::is_finite(t.target)) {
+        return absl::InvalidArgumentError("execute task target must be finite, got (" +
+                                          std::to_string(t.target.x_m) + ", " +
+                                          std::to_string(t.target.y_m) + ")");
+    }
+    if (t.priority < domain::kMinExecutePriority || t.priority > domain::kMaxExecutePriority) {
+        return absl::InvalidArgumentError("execute task priority must be 2..4, got " +
+                                          std::to_string(t.priority));
+    }
+    return absl::OkStatus();
+}
+
+/// Checks the prerequisite exists and is an execute task; locks it against deletion.
+absl::Status check_dependency(Transaction& tx, domain::TaskId dependency) {
+    const auto r = tx.exec(kLockDependency, dependency);
+    if (r.empty()) {
+        return absl::NotFoundError("dependency task " + std::to_string(dependency) + " not found");
+    }
+    if (r[0].text(0) != domain::to_string(TaskType::kExecute)) {
+        return absl::InvalidArgumentError("dependency task " + std::to_string(dependency) +
+                                          " is a " + std::string(r[0].text(0)) +
+                                          " task; only execute tasks can be prerequisites");
+    }
+    return absl::OkStatus();
+}
+
+absl::StatusOr<Task> insert_execute(Transaction& tx, const NewExecuteTask& t,
+                                    std::optional<domain::TaskId> dependency, Timestamp now) {
+    if (auto s = validate(t); !s.ok()) return s;
+    if (dependency) {
+        if (auto s = check_dependency(tx, *dependency); !s.ok()) return s;
+    }
+    const auto r = tx.exec(kInsertExecuteTask, t.target.x_m, t.target.y_m, t.target_room,
+                           t.priority, dependency, t.description, t.earliest_start, now);
+    return detail::task_from_row(r[0]);
+}
+
+/// Frees what a gather/charging task held.
+void release_target(Transaction& tx, const Task& t, Timestamp now) {
+    if (t.type == TaskType::kGatherEnvironmentInfo) {
+        tx.exec(kReleaseDoor, static_cast<int>(t.target_id));
+    } else if (t.type == TaskType::kCharging && t.robot_id) {
+        tx.exec(kReleaseStation, static_cast<int>(t.target_id), *t.robot_id, now);
+    }
+}
+
+}  // namespace
+
+absl::StatusOr<Task> TaskRepository::create_execute_task(const NewExecuteTask& task,
+                                                         Timestamp now) {
+    return run_transaction(
+        pool_, [&](Transaction& tx) { return insert_execute(tx, task, task.dependency, now); });
+}
+
+absl::StatusOr<std::vector<Task>> TaskRepository::create_chain(
+    std::span<const NewExecuteTask> tasks, Timestamp now) {
+    if (tasks.empty()) return absl::InvalidArgumentError("a task chain needs at least one task");
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<std::vector<Task>> {
+        std::vector<Task> out;
+        std::optional<domain::TaskId> previous = tasks.front().dependency;
+        for (const auto& t : tasks) {
+            auto stored = insert_execute(tx, t, previous, now);
+            if (!stored.ok()) return stored.status();
+            previous = stored->id;
+            out.push_back(*std::move(stored));
+        }
+        return out;
+    });
+}
+
+absl::StatusOr<Task> TaskRepository::get(domain::TaskId id) {
+    auto conn = pool_.acquire();
+    const auto r = conn->exec(kSelectTask, id);
+    if (r.empty()) return absl::NotFoundError("task " + std::to_string(id) + " not found");
+    return detail::task_from_row(r[0]);
+}
+
+absl::StatusOr<TaskPage> TaskRepository::list(const TaskFilter& filter, int page_size,
+                                              const std::string& page_token) {
+    if (page_size < 0) {
+        return absl::InvalidArgumentError("page_size must be >= 0, got " +
+                                          std::to_string(page_size));
+    }
+    const int size = page_size == 0 ? kDefaultPageSize : std::min(page_size, kMaxPageSize);
+    std::optional<Timestamp> after_time;
+    std::optional<std::int64_t> after_id;
+    if (!page_token.empty()) {
+        Timestamp t{};
+        std::int64_t id = 0;
+        if (!decode_page_token(page_token, t, id)) {
+            return absl::InvalidArgumentError("invalid page_token '" + page_token + "'");
+        }
+        after_time = t;
+        after_id = id;
+    }
+    std::optional<std::string> status, type;
+    if (filter.status) status = std::string(domain::to_string(*filter.status));
+    if (filter.type) type = std::string(domain::to_string(*filter.type));
+    auto conn = pool_.acquire();
+    // One row more than the page tells whether another page follows.
+    const auto r = conn->exec(kListTasks, status, type, filter.robot_id, filter.created_after,
+                              filter.created_before, after_time, after_id, size + 1);
+    TaskPage page;
+    for (int i = 0; i < std::min(r.size(), size); ++i) {
+        page.tasks.push_back(detail::task_from_row(r[i]));
+    }
+    if (r.size() > size) page.next_page_token = encode_page_token(page.tasks.back());
+    return page;
+}
+
+absl::StatusOr<CancelResult> TaskRepository::cancel(domain::TaskId id, Timestamp now) {
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<CancelResult> {
+        const auto r = tx.exec(kSelectTaskForUpdate, id);
+        if (r.empty()) return absl::NotFoundError("task " + std::to_string(id) + " not found");
+        const Task before = detail::task_from_row(r[0]);
+        if (domain::is_final(before.status)) {
+            return absl::FailedPreconditionError("task " + std::to_string(id) + " is already " +
+                                                 std::string(domain::to_string(before.status)) +
+                                                 " and cannot be canceled");
+        }
+        CancelResult out{detail::task_from_row(tx.exec(kCancelTask, id, now)[0]), std::nullopt};
+        if (before.status == TaskStatus::kRunning) {
+            out.notify_robot = before.robot_id;
+            release_target(tx, before, now);
+        }
+        return out;
+    });
+}
+
+domain::AllocationSnapshot TaskRepository::load_snapshot() {
+    auto conn = pool_.acquire();
+    Transaction tx(*conn, Isolation::kRepeatableRead, /*read_only=*/true);
+    domain::AllocationSnapshot s;
+    for (auto row : tx.exec(kSelectPendingExecute))
+        s.pending_execute.push_back(detail::task_from_row(row));
+    for (auto row : tx.exec(kSelectUnfinishedPrerequisites)) {
+        s.unfinished_ids.push_back(row.get<std::int64_t>(0));
+    }
+    for (auto row : tx.exec(kSelectDoorStates)) s.doors.push_back(detail::door_state_from_row(row));
+    for (auto row : tx.exec(kSelectStationStates)) {
+        s.stations.push_back(detail::station_state_from_row(row));
+    }
+    tx.commit();
+    return s;
+}
+
+absl::StatusOr<std::vector<Task>> TaskRepository::claim_execute(
+    const domain::RobotId& robot, std::span<const domain::TaskId> chain, Timestamp now,
+    std::chrono::seconds lease) {
+    if (chain.empty()) return absl::InvalidArgumentError("claim_execute needs at least one task");
+    if (robot.empty()) return absl::InvalidArgumentError("claim_execute needs a robot id");
+    const std::set<domain::TaskId> distinct(chain.begin(), chain.end());
+    if (distinct.size() != chain.size()) {
+        return absl::InvalidArgumentError("claim_execute: a task appears twice in the chain");
+    }
+    const std::vector<domain::TaskId> ids(chain.begin(), chain.end());
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<std::vector<Task>> {
+        const auto locked = tx.exec(kLockPendingExecute, ids);
+        if (static_cast<std::size_t>(locked.size()) != ids.size()) {
+            return absl::AbortedError("lost race: " + std::to_string(ids.size() - locked.size()) +
+                                      " of " + std::to_string(ids.size()) +
+                                      " tasks are no longer pending or are being claimed");
+        }
+        std::map<domain::TaskId, Task> by_id;
+        for (auto row : tx.exec(kStartExecute, ids, robot, now, now + lease)) {
+            Task t = detail::task_from_row(row);
+            by_id.emplace(t.id, std::move(t));
+        }
+        std::vector<Task> out;
+        for (auto id : ids) out.push_back(std::move(by_id.at(id)));
+        return out;
+    });
+}
+
+absl::StatusOr<Task> TaskRepository::create_and_claim_gather(const domain::RobotId& robot,
+                                                             domain::DoorId door, Timestamp now,
+                                                             std::chrono::seconds lease) {
+    if (robot.empty()) return absl::InvalidArgumentError("gather task needs a robot id");
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<Task> {
+        const auto used = tx.exec(kUseDoor, door);
+        if (used.empty()) {
+            if (tx.exec(kDoorExists, door).empty()) {
+                return absl::NotFoundError("door " + std::to_string(door) + " not found");
+            }
+            return absl::AbortedError("lost race: door " + std::to_string(door) +
+                                      " is already used by another robot");
+        }
+        const auto r = tx.exec(kInsertRunningGather, door, used[0].get<double>(0),
+                               used[0].get<double>(1), robot, now, now + lease);
+        return detail::task_from_row(r[0]);
+    });
+}
+
+absl::StatusOr<Task> TaskRepository::create_and_claim_charging(const domain::RobotId& robot,
+                                                               domain::StationId station,
+                                                               Timestamp now,
+                                                               std::chrono::seconds lease) {
+    if (robot.empty()) return absl::InvalidArgumentError("charging task needs a robot id");
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<Task> {
+        const auto reserved = tx.exec(kReserveStation, station, robot, now);
+        if (reserved.empty()) {
+            if (tx.exec(kStationExists, station).empty()) {
+                return absl::NotFoundError("charging station " + std::to_string(station) +
+                                           " not found");
+            }
+            return absl::AbortedError("lost race: charging station " + std::to_string(station) +
+                                      " is not free");
+        }
+        const auto r = tx.exec(kInsertRunningCharging, station, reserved[0].get<double>(0),
+                               reserved[0].get<double>(1), robot, now, now + lease);
+        return detail::task_from_row(r[0]);
+    });
+}
+
+absl::StatusOr<Task> TaskRepository::record_result(domain::TaskId id, std::int64_t attempt_token,
+                                                   TaskOutcome outcome, const std::string& reason,
+                                                   Timestamp now) {
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<Task> {
+        const auto r = tx.exec(kSelectTaskForUpdate, id);
+        if (r.empty()) return absl::NotFoundError("task " + std::to_string(id) + " not found");
+        const Task before = detail::task_from_row(r[0]);
+        if (before.status != TaskStatus::kRunning || before.attempt_token != attempt_token) {
+            return absl::FailedPreconditionError(
+                "stale result for task " + std::to_string(id) + ": attempt token " +
+                std::to_string(attempt_token) + ", current " +
+                std::to_string(before.attempt_token) + ", status " +
+                std::string(domain::to_string(before.status)));
+        }
+        Task after;
+        if (outcome == TaskOutcome::kSucceeded) {
+            after = detail::task_from_row(tx.exec(kCompleteTask, id, now)[0]);
+        } else if (outcome == TaskOutcome::kFailed && before.type == TaskType::kExecute) {
+            after = detail::task_from_row(tx.exec(kRequeueTask, id, now, reason)[0]);
+        } else {
+            const std::string_view status = outcome == TaskOutcome::kCanceled
+                                                ? domain::to_string(TaskStatus::kCanceled)
+                                                : domain::to_string(TaskStatus::kError);
+            after = detail::task_from_row(tx.exec(kEndTask, id, now, reason, status)[0]);
+        }
+        release_target(tx, before, now);
+        return after;
+    });
+}
+
+absl::StatusOr<long> TaskRepository::requeue_expired_leases(Timestamp now) {
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<long> {
+        long changed = 0;
+        for (auto row : tx.exec(kSelectExpired, now)) {
+            const Task t = detail::task_from_row(row);
+            const std::string reason = "lease expired (robot " + t.robot_id.value_or("?") + ")";
+            if (t.type == TaskType::kExecute) {
+                tx.exec(kRequeueTask, t.id, now, reason);
+            } else {
+                tx.exec(kEndTask, t.id, now, reason, domain::to_string(TaskStatus::kError));
+                release_target(tx, t, now);
+            }
+            ++changed;
+        }
+        return changed;
+    });
+}
+
+absl::StatusOr<long> TaskRepository::renew_lease(const domain::RobotId& robot, Timestamp until) {
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<long> {
+        return tx.exec(kRenewLease, robot, until).affected();
+    });
+}
+
+}  // namespace roomwise::db

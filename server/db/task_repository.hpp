@@ -1,0 +1,126 @@
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "db/connection_pool.hpp"
+#include "domain/fleet_state.hpp"
+#include "domain/task.hpp"
+
+namespace roomwise::db {
+
+/// A user's execute task before it is stored (thesis table 3.1: target any point, priority 2..4).
+struct NewExecuteTask {
+    domain::Point2 target;
+    std::optional<domain::RoomId> target_room;  ///< nullopt: corridor
+    int priority = domain::kMinExecutePriority;
+    std::optional<domain::Timestamp> earliest_start;
+    std::optional<domain::TaskId> dependency;  ///< an existing execute task
+    std::string description;
+};
+
+/// Filter of `list`; unset fields match everything. Time bounds: created_after inclusive,
+/// created_before exclusive.
+struct TaskFilter {
+    std::optional<domain::TaskStatus> status;
+    std::optional<domain::TaskType> type;
+    std::optional<domain::RobotId> robot_id;
+    std::optional<domain::Timestamp> created_after;
+    std::optional<domain::Timestamp> created_before;
+};
+
+/// One page of `list` (AIP-158): `next_page_token` empty on the last page.
+struct TaskPage {
+    std::vector<domain::Task> tasks;
+    std::string next_page_token;
+};
+
+/// Result of `cancel`: the task after the change, and the robot to tell when it was running.
+struct CancelResult {
+    domain::Task task;
+    std::optional<domain::RobotId> notify_robot;
+};
+
+/// How a robot reports a task ended (thesis table 4.5).
+enum class TaskOutcome { kSucceeded, kFailed, kCanceled };
+
+/// Tasks in PostgreSQL. Every status change is one transaction; claims lock the task rows
+/// (`FOR UPDATE SKIP LOCKED`) so no two servers or threads hand out one task twice.
+/// Expected failures are statuses: NOT_FOUND (no such task/door/station), FAILED_PRECONDITION
+/// (wrong state, stale attempt token), INVALID_ARGUMENT (bad input or a CHECK constraint),
+/// ABORTED (lost race: re-read and decide again; `is_lost_race`). Connection loss throws
+/// DatabaseUnavailable.
+class TaskRepository {
+public:
+    explicit TaskRepository(ConnectionPool& pool) : pool_(pool) {}
+
+    static constexpr int kDefaultPageSize = 50;
+    static constexpr int kMaxPageSize = 1000;
+
+    /// Stores a custom point (position + room) and a Pending execute task on it.
+    absl::StatusOr<domain::Task> create_execute_task(const NewExecuteTask& task,
+                                                     domain::Timestamp now);
+    /// Stores the tasks in one transaction, each depending on the previous one (the first on
+    /// its own `dependency`, if set; later `dependency` fields are ignored).
+    absl::StatusOr<std::vector<domain::Task>> create_chain(std::span<const NewExecuteTask> tasks,
+                                                           domain::Timestamp now);
+
+    absl::StatusOr<domain::Task> get(domain::TaskId id);
+
+    /// Tasks ordered by (created_at, id), keyset-paginated: a walk sees every row that existed
+    /// when it started exactly once, whatever is inserted meanwhile. `page_size` 0 means
+    /// kDefaultPageSize, larger than kMaxPageSize is capped; the token is opaque.
+    absl::StatusOr<TaskPage> list(const TaskFilter& filter, int page_size,
+                                  const std::string& page_token);
+
+    /// Pending -> Canceled. Running -> Canceled with `notify_robot` set (its result will be
+    /// stale); a gather/charging task frees its door/station. Finished -> FAILED_PRECONDITION.
+    absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now);
+
+    /// What the allocator decides on, read in one consistent (repeatable-read) snapshot.
+    domain::AllocationSnapshot load_snapshot();
+
+    /// Hands the execute tasks `chain` (in order) to `robot`: all Pending -> Running with a
+    /// fresh attempt token and `lease_expires_at = now + lease`. If any is no longer Pending or
+    /// is being claimed by someone else, nothing changes and ABORTED (lost race) is returned.
+    absl::StatusOr<std::vector<domain::Task>> claim_execute(const domain::RobotId& robot,
+                                                            std::span<const domain::TaskId> chain,
+                                                            domain::Timestamp now,
+                                                            std::chrono::seconds lease);
+    /// Creates a Running gather task for `door` and marks the door is_used. ABORTED when the door
+    /// is already used, NOT_FOUND for an unknown door.
+    absl::StatusOr<domain::Task> create_and_claim_gather(const domain::RobotId& robot,
+                                                         domain::DoorId door, domain::Timestamp now,
+                                                         std::chrono::seconds lease);
+    /// Creates a Running charging task and reserves the station (Free -> Reserved). ABORTED when
+    /// the station is not free, NOT_FOUND for an unknown station.
+    absl::StatusOr<domain::Task> create_and_claim_charging(const domain::RobotId& robot,
+                                                           domain::StationId station,
+                                                           domain::Timestamp now,
+                                                           std::chrono::seconds lease);
+
+    /// A robot's result. Succeeded -> RanToCompletion. Failed execute -> Pending again with
+    /// attempts + 1 and `reason` in last_error. Failed gather/charging -> Error; Canceled ->
+    /// Canceled; both free the door/station. FAILED_PRECONDITION when `attempt_token` is not the
+    /// task's current one or the task is not Running (a stale or duplicate result).
+    absl::StatusOr<domain::Task> record_result(domain::TaskId id, std::int64_t attempt_token,
+                                               TaskOutcome outcome, const std::string& reason,
+                                               domain::Timestamp now);
+
+    /// Running tasks whose lease ended before `now`: execute tasks go back to Pending
+    /// (attempts + 1), gather/charging tasks become Error and free their door/station.
+    /// Returns how many tasks changed.
+    absl::StatusOr<long> requeue_expired_leases(domain::Timestamp now);
+    /// Extends the lease of every task `robot` runs to `until`; returns how many.
+    absl::StatusOr<long> renew_lease(const domain::RobotId& robot, domain::Timestamp until);
+
+private:
+    ConnectionPool& pool_;
+};
+
+}  // namespace roomwise::db

@@ -1,0 +1,19 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(nlohmann_json REQUIRED)
+
+# Pure route matching (no HTTP or protobuf types), unit-tested on its own.
+add_library(roomwise_gateway_route route.cpp)
+target_include_directories(roomwise_gateway_route PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(roomwise_gateway_route PRIVATE roomwise::warnings)
+add_library(roomwise::gateway_route ALIAS roomwise_gateway_route)
+
+add_library(roomwise_gateway
+  gateway.cpp
+  openapi.cpp
+  http_server.cpp
+)
+target_link_libraries(roomwise_gateway
+  PUBLIC roomwise::gateway_route roomwise::proto PkgConfig::HTTPLIB
+  PRIVATE nlohmann_json::nlohmann_json roomwise::warnings)
+add_library(roomwise::gateway ALIAS roomwise_gateway)

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <grpcpp/channel.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gateway/route.hpp"
+
+namespace google::protobuf {
+class MethodDescriptor;
+}
+
+namespace roomwise::gateway {
+
+/// An HTTP request as the gateway sees it (independent of the HTTP library).
+struct HttpRequest {
+    std::string method;
+    std::string path;
+    std::multimap<std::string, std::string> query;
+    std::string body;
+    std::map<std::string, std::string> headers;  ///< lower-case names
+};
+
+struct HttpResponse {
+    int status = 200;
+    std::string content_type = "application/json";
+    std::string body;
+    std::map<std::string, std::string> headers;
+};
+
+/// The REST face of the gRPC API. Routes come from the google.api.http annotations of the
+/// compiled descriptors; JSON <-> protobuf by protobuf's proto3 JSON mapping; every call goes
+/// through `channel` (an in-process channel to the same gRPC server), so validation, auth and
+/// errors are those of the gRPC services.
+class Gateway {
+public:
+    struct Options {
+        std::size_t max_body_bytes = 1 << 20;
+        std::chrono::milliseconds deadline{10'000};
+        /// Fully-qualified services to expose.
+        std::vector<std::string> services = {"roomwise.v1.TaskService",
+                                             "roomwise.v1.EnvironmentService",
+                                             "roomwise.v1.WeightsService"};
+    };
+
+    Gateway(std::shared_ptr<grpc::Channel> channel, Options options);
+
+    /// Handles a request under the API's routes; nullopt when no route's path matches (the
+    /// caller may then serve static files or 404).
+    [[nodiscard]] std::optional<HttpResponse> handle(const HttpRequest& request) const;
+
+    /// The OpenAPI 3 document describing every route.
+    [[nodiscard]] const std::string& openapi_json() const { return openapi_; }
+
+    struct Binding {
+        Route route;
+        const google::protobuf::MethodDescriptor* method = nullptr;
+        std::string body;  ///< "" (no body), "*" or a field name
+    };
+    [[nodiscard]] const std::vector<Binding>& bindings() const { return bindings_; }
+
+private:
+    HttpResponse call(const Binding& b, const HttpRequest& req,
+                      const std::map<std::string, std::string>& vars) const;
+
+    std::shared_ptr<grpc::Channel> channel_;
+    Options options_;
+    std::vector<Binding> bindings_;
+    std::string openapi_;
+};
+
+/// AIP-193 error body for a gRPC status code (numbering of google/rpc/code.proto).
+[[nodiscard]] HttpResponse error_response(int grpc_code, const std::string& message);
+
+/// HTTP status for a gRPC status code, per google/rpc/code.proto.
+[[nodiscard]] int http_status_for(int grpc_code);
+
+/// The canonical name of a gRPC status code, e.g. "INVALID_ARGUMENT".
+[[nodiscard]] const char* status_name(int grpc_code);
+
+}  // namespace roomwise::gateway

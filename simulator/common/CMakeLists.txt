@@ -1,0 +1,15 @@
+# Helpers shared by the robot agent and the simulator (never by the server): clock from
+# ClockInfo, building and occupancy grid, proto conversion, backoff, flags, shutdown.
+add_library(roomwise_sim_common
+  building.cpp
+  clock.cpp
+  flags.cpp
+  occupancy_grid.cpp
+  proto_convert.cpp
+  shutdown.cpp
+)
+target_include_directories(roomwise_sim_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(roomwise_sim_common
+  PUBLIC roomwise::proto absl::status absl::statusor absl::strings
+  PRIVATE roomwise::warnings Threads::Threads)
+add_library(roomwise::sim_common ALIAS roomwise_sim_common)

@@ -1,0 +1,28 @@
+#pragma once
+
+// Translation between the roomwise.v1 contract and the plain types of agent and simulator.
+
+#include "absl/status/statusor.h"
+#include "common/building.hpp"
+#include "common/clock.hpp"
+#include "google/protobuf/timestamp.pb.h"
+#include "roomwise/v1/common.pb.h"
+#include "roomwise/v1/environment.pb.h"
+#include "roomwise/v1/robot_link.pb.h"
+
+namespace roomwise::common {
+
+[[nodiscard]] Timestamp from_proto(const google::protobuf::Timestamp& t);
+[[nodiscard]] google::protobuf::Timestamp to_proto(Timestamp t);
+[[nodiscard]] Pose from_proto(const roomwise::v1::Pose& p);
+[[nodiscard]] roomwise::v1::Pose to_proto(const Pose& p);
+[[nodiscard]] Point from_proto(const roomwise::v1::Point& p);
+[[nodiscard]] roomwise::v1::Point to_proto(Point p);
+
+/// The building of GetBuilding; fails on an undecodable occupancy grid.
+[[nodiscard]] absl::StatusOr<Building> from_proto(const roomwise::v1::Building& b);
+
+/// Apply ClockInfo to `clock`; a zero or negative speed is taken as 1.
+void apply_clock_info(const roomwise::v1::ClockInfo& info, ScaledClock& clock);
+
+}  // namespace roomwise::common

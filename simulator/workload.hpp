@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "common/building.hpp"
+#include "common/time.hpp"
+
+namespace roomwise::sim {
+
+/// Uniform random free points of the building, `clearance_m` away from walls, in rooms (a room
+/// chosen uniformly, then a point in it) or in the corridor (outside every room).
+class FreePointSampler {
+public:
+    FreePointSampler(const common::Building& building, double clearance_m);
+
+    /// A point in a room with probability `room_fraction`, else in the corridor (falls back to
+    /// the other when one has no free cell). nullopt when the building has no free cell at all.
+    [[nodiscard]] std::optional<common::Point> sample(std::mt19937_64& rng, double room_fraction) const;
+    [[nodiscard]] std::size_t room_cell_count() const;
+    [[nodiscard]] std::size_t corridor_cell_count() const { return corridor_.size(); }
+
+private:
+    [[nodiscard]] common::Point jitter(common::Cell c, std::mt19937_64& rng) const;
+    const common::Building& building_;
+    double clearance_m_;
+    std::vector<std::vector<common::Cell>> rooms_;  // non-empty rooms only
+    std::vector<common::Cell> corridor_;
+};
+
+struct WorkloadConfig {
+    double tasks_per_hour = 0.0;   ///< execute-task submissions per simulated hour (Poisson)
+    double chain_fraction = 0.2;   ///< share of submissions that are chains (large tasks)
+    int chain_min = 2;
+    int chain_max = 4;
+    double room_fraction = 0.7;
+    double clearance_m = 0.5;
+    uint64_t seed = 1;
+};
+
+/// One submission: SubmitTask (one point) or SubmitChain (several), priority 2..4.
+struct Submission {
+    std::vector<common::Point> points;
+    int priority = 2;
+};
+
+/// Poisson arrivals of execute tasks in simulated time.
+class WorkloadGenerator {
+public:
+    WorkloadGenerator(WorkloadConfig config, const common::Building& building);
+    /// The submissions that arrived up to `now`; the first call only starts the process.
+    [[nodiscard]] std::vector<Submission> due(common::Timestamp now);
+
+private:
+    [[nodiscard]] Submission make();
+    WorkloadConfig config_;
+    FreePointSampler sampler_;
+    std::mt19937_64 rng_;
+    std::optional<common::Timestamp> next_;
+};
+
+}  // namespace roomwise::sim

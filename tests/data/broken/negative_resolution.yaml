@@ -1,0 +1,4 @@
+# Deliberately broken: resolution is negative.
+map: negative_resolution_map.yaml
+rooms: []
+doors: []

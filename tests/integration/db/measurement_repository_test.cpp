@@ -1,0 +1,78 @@
+#include "db/measurement_repository.hpp"
+
+#include "db/building_repository.hpp"
+#include "db/environment_repository.hpp"
+#include "domain/open_possibility_learning.hpp"
+#include "pg_fixture.hpp"
+
+namespace roomwise::db::testing {
+namespace {
+
+class MeasurementRepositoryTest : public PgTest {
+protected:
+    void SetUp() override {
+        PgTest::SetUp();
+        ASSERT_TRUE(BuildingRepository(pool()).load_building(small_building()).ok());
+    }
+    static domain::Measurement m(domain::DoorId door, double t, bool open) {
+        return {0, door, "r1", at(t), open, std::nullopt};
+    }
+};
+
+TEST_F(MeasurementRepositoryTest, IngestUpdatesPossibilitiesPerFormula) {
+    MeasurementRepository repo(pool());
+    // Monday 09:00-10:00 UTC: door 1 seen open 3 of 4 times; one at 10:00 belongs to the next slot.
+    const std::vector<domain::Measurement> batch = {m(1, 10, true),    m(1, 20, true),
+                                                    m(1, 30, false),   m(1, 40, true),
+                                                    m(1, 3600, false), m(42, 50, true)};
+    auto r = repo.ingest(batch, at(100));
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_EQ(r->stored, 5);
+    EXPECT_EQ(r->unknown_door, 1);
+    EXPECT_EQ(r->slots_updated, 2);
+
+    EnvironmentRepository env(pool());
+    auto slots = env.list_open_possibilities({1, 1});
+    EXPECT_EQ(slots[9].opened, 3);
+    EXPECT_EQ(slots[9].total, 4);
+    EXPECT_DOUBLE_EQ(slots[9].possibility, domain::learned_possibility(0.8, 3, 4, 4.0));
+    EXPECT_DOUBLE_EQ(slots[10].possibility, domain::learned_possibility(0.8, 0, 1, 4.0));
+    EXPECT_DOUBLE_EQ(slots[8].possibility, 0.8);
+
+    // A second batch accumulates; a custom k is honoured.
+    MeasurementRepository k2(pool(), {2.0});
+    ASSERT_TRUE(k2.ingest_one(m(1, 50, false), at(101)).ok());
+    slots = env.list_open_possibilities({1, 1});
+    EXPECT_EQ(slots[9].total, 5);
+    EXPECT_DOUBLE_EQ(slots[9].possibility, domain::learned_possibility(0.8, 3, 5, 2.0));
+
+    // Door status follows the newest measurement, not the latest to arrive.
+    const auto doors = env.list_doors();
+    EXPECT_EQ(doors[0].open, false);
+    EXPECT_EQ(doors[0].last_update, at(3600));
+    EXPECT_FALSE(doors[1].open);
+    EXPECT_FALSE(doors[1].last_update);
+}
+
+TEST_F(MeasurementRepositoryTest, ListIsPaged) {
+    MeasurementRepository repo(pool());
+    std::vector<domain::Measurement> batch;
+    for (int i = 0; i < 7; ++i) batch.push_back(m(1 + i % 2, i, i % 3 == 0));
+    ASSERT_TRUE(repo.ingest(batch, at(10)).ok());
+    std::string token;
+    std::vector<domain::Measurement> all;
+    do {
+        auto page = repo.list_measurements({}, 3, token);
+        ASSERT_TRUE(page.ok()) << page.status();
+        all.insert(all.end(), page->measurements.begin(), page->measurements.end());
+        token = page->next_page_token;
+    } while (!token.empty());
+    ASSERT_EQ(all.size(), 7u);
+    EXPECT_EQ(all[3].measured_at, at(3));
+    EXPECT_EQ(all[3].received_at, at(10));
+    EXPECT_EQ(all[3].robot_id, "r1");
+    EXPECT_EQ(repo.list_measurements({2}, 0, "")->measurements.size(), 3u);
+}
+
+}  // namespace
+}  // namespace roomwise::db::testing

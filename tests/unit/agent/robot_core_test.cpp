@@ -1,0 +1,273 @@
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "robot_agent/robot_core.hpp"
+
+namespace roomwise::agent {
+namespace {
+
+using common::Seconds;
+using common::Timestamp;
+constexpr double kPi = std::numbers::pi;
+
+// 2020-06-01 09:00:00 UTC, a Monday, as in the thesis's tables.
+const Timestamp kT0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1} + std::chrono::hours{9};
+
+RobotConfig config() {
+    RobotConfig c;
+    c.motion = {0.5, 1.0};
+    c.battery = {0.05, 0.02};
+    return c;
+}
+
+TaskAssignment execute(std::vector<TaskGoalPoint> goals, std::vector<common::Point> path = {}) {
+    TaskAssignment t;
+    t.kind = TaskKind::kExecute;
+    for (const auto& g : goals) t.task_ids.push_back(g.task_id);
+    t.goals = std::move(goals);
+    t.path = std::move(path);
+    t.attempt_token = 77;
+    return t;
+}
+
+// Run the core in 50 ms steps for up to `seconds`, stopping at an outcome.
+std::optional<TaskOutcome> run(RobotCore& core, Timestamp& now, double seconds) {
+    for (int i = 0; i < static_cast<int>(seconds * 20); ++i) {
+        now = common::add(now, Seconds{0.05});
+        core.step(Seconds{0.05}, now);
+        if (auto o = core.take_outcome()) return o;
+    }
+    return std::nullopt;
+}
+
+TEST(RobotCore, SmallTaskSucceedsInTheExpectedTimeAndDrainsPerEquation31) {
+    RobotCore core(config(), {0, 0, 0}, 100.0, 1);
+    Timestamp now = kT0;
+    // 4 m east then 3 m north: 14 s of driving, pi/2 s of turning.
+    ASSERT_TRUE(core.assign(execute({{1, {4, 3}, {}, 0}}, {{0, 0}, {4, 0}, {4, 3}}), now).ok());
+    auto early = run(core, now, 14.0 + kPi / 2 - 0.2);
+    EXPECT_FALSE(early.has_value()) << "not there yet";
+    auto o = run(core, now, 0.5);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_TRUE(o->succeeded);
+    EXPECT_EQ(o->goals_reached, 1);
+    EXPECT_EQ(o->attempt_token, 77);
+    EXPECT_NEAR(core.pose().x_m, 4.0, 1e-9);
+    EXPECT_NEAR(core.pose().y_m, 3.0, 1e-9);
+    EXPECT_NEAR(core.battery_pct(), 100.0 - (0.05 * 7.0 + 0.02 * kPi / 2), 1e-9);
+    EXPECT_FALSE(core.busy());
+}
+
+TEST(RobotCore, LargeTaskVisitsGoalsInOrder) {
+    RobotCore core(config(), {0, 0, 0}, 100.0, 1);
+    Timestamp now = kT0;
+    // Without a path: straight lines goal to goal.
+    ASSERT_TRUE(core.assign(execute({{1, {2, 0}, {}, 0}, {2, {2, 2}, {}, 0}, {3, {0, 2}, {}, 0}}), now).ok());
+    EXPECT_EQ(core.current_task_id(), 1);
+    run(core, now, 5.0);
+    EXPECT_EQ(core.current_task_id(), 2) << "first goal reached after 4 s";
+    auto o = run(core, now, 30.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_TRUE(o->succeeded);
+    EXPECT_EQ(o->goals_reached, 3);
+    EXPECT_EQ(o->task_ids, (std::vector<int64_t>{1, 2, 3}));
+    EXPECT_NEAR(core.pose().x_m, 0.0, 1e-9);
+    EXPECT_NEAR(core.pose().y_m, 2.0, 1e-9);
+}
+
+TEST(RobotCore, StuckRobotFails) {
+    RobotCore core(config(), {0, 0, 0}, 100.0, 1);
+    Timestamp now = kT0;
+    ASSERT_TRUE(core.assign(execute({{1, {10, 0}, {}, 0}}), now).ok());
+    run(core, now, 2.0);
+    core.set_blocked(true);
+    auto o = run(core, now, 30.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_FALSE(o->succeeded);
+    EXPECT_EQ(o->description.rfind("stuck", 0), 0U) << o->description;
+}
+
+TEST(RobotCore, EmptyBatteryFails) {
+    RobotCore core(config(), {0, 0, 0}, 0.1, 1);  // 0.1 % lasts 2 m
+    Timestamp now = kT0;
+    ASSERT_TRUE(core.assign(execute({{1, {10, 0}, {}, 0}}), now).ok());
+    auto o = run(core, now, 30.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_FALSE(o->succeeded);
+    EXPECT_EQ(o->description, "battery empty");
+    EXPECT_NEAR(core.pose().x_m, 2.0, 1e-3);
+    EXPECT_EQ(core.battery_pct(), 0.0);
+}
+
+TEST(NavigationTimer, TimesOutAfterThreeTimesTheExpectedDuration) {
+    NavigationTimerConfig c;
+    c.min_timeout = Seconds{10};
+    NavigationTimer timer(c, kT0, Seconds{20});  // timeout 60 s
+    EXPECT_EQ(timer.timeout().count(), 60.0);
+    double progress = 0;
+    for (int s = 1; s <= 60; ++s) {
+        progress += 0.5;  // moving, never stuck
+        EXPECT_FALSE(timer.check(common::add(kT0, Seconds{s}), progress, 50.0).has_value()) << s;
+    }
+    auto f = timer.check(common::add(kT0, Seconds{61}), progress + 0.5, 50.0);
+    ASSERT_TRUE(f.has_value());
+    EXPECT_EQ(f->rfind("timed out", 0), 0U) << *f;
+}
+
+TEST(NavigationTimer, ChecksOnlyOncePerPeriod) {
+    NavigationTimer timer({}, kT0, Seconds{5});
+    EXPECT_FALSE(timer.check(common::add(kT0, Seconds{0.5}), 0, 0.0).has_value()) << "before the first check";
+    EXPECT_EQ(timer.check(common::add(kT0, Seconds{1.0}), 0, 0.0).value_or(""), "battery empty");
+}
+
+// A room below y = 0 behind door 5, whose sensing point is at (5, 1) in the corridor.
+struct DoorWorld : ::testing::Test {
+    DoorWorld() : core(config(), {0, 1, 0}, 100.0, 1) {}
+    void set_door(bool open) { core.set_doors({{5, {5, 1}, open, now}}); }
+    RobotCore core;
+    Timestamp now = kT0;
+};
+
+TEST_F(DoorWorld, ClosedDoorFailsAtTheDoor) {
+    set_door(false);
+    ASSERT_TRUE(core.assign(execute({{1, {5, -2}, {}, 5}}, {{0, 1}, {3, 1}, {5, 1}, {5, -2}}), now).ok());
+    auto o = run(core, now, 60.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_FALSE(o->succeeded);
+    EXPECT_EQ(o->description, "door closed");
+    EXPECT_EQ(o->goals_reached, 0);
+    EXPECT_NEAR(core.pose().x_m, 5.0, 1e-9);
+    EXPECT_NEAR(core.pose().y_m, 1.0, 1e-9) << "reached the door, did not enter";
+}
+
+TEST_F(DoorWorld, ClosedDoorWithoutWaypointAtTheDoorStopsWhereThePathPassesIt) {
+    set_door(false);
+    // The path cuts the corner 0.3 m from the sensing point.
+    ASSERT_TRUE(core.assign(execute({{1, {5, -2}, {}, 5}}, {{0, 1}, {4.7, 0.7}, {5, -2}}), now).ok());
+    auto o = run(core, now, 60.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_EQ(o->description, "door closed");
+    EXPECT_GT(core.pose().y_m, 0.0);
+}
+
+TEST_F(DoorWorld, OpenDoorLetsTheRobotIn) {
+    set_door(true);
+    ASSERT_TRUE(core.assign(execute({{1, {5, -2}, {}, 5}}, {{0, 1}, {5, 1}, {5, -2}}), now).ok());
+    auto o = run(core, now, 60.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_TRUE(o->succeeded) << o->description;
+}
+
+TEST_F(DoorWorld, WithoutAPathTheRobotGoesViaTheDoor) {
+    set_door(false);
+    ASSERT_TRUE(core.assign(execute({{1, {8, -2}, {}, 5}}), now).ok());
+    auto o = run(core, now, 60.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_EQ(o->description, "door closed");
+    EXPECT_NEAR(core.pose().x_m, 5.0, 1e-9);
+}
+
+TEST_F(DoorWorld, PassingADoorMeasuresItOncePerPass) {
+    set_door(true);
+    ASSERT_TRUE(core.assign(execute({{1, {10, 1}, {}, 0}}), now).ok());
+    auto o = run(core, now, 60.0);
+    ASSERT_TRUE(o.has_value());
+    auto due = core.outbox().take_due({});
+    ASSERT_EQ(due.size(), 1U);
+    EXPECT_EQ(due[0].observation.door_id, 5);
+    EXPECT_TRUE(due[0].observation.open);
+    // Driving back is another pass.
+    ASSERT_TRUE(core.assign(execute({{2, {0, 1}, {}, 0}}), now).ok());
+    run(core, now, 60.0);
+    EXPECT_EQ(core.outbox().size(), 2U);
+}
+
+TEST_F(DoorWorld, GatherTaskMeasuresTheDoorEvenWhenClosed) {
+    set_door(false);
+    TaskAssignment t;
+    t.task_ids = {9};
+    t.kind = TaskKind::kGather;
+    t.door_id = 5;
+    t.goals = {{9, {5, 1}, {}, 5}};
+    ASSERT_TRUE(core.assign(t, now).ok());
+    auto o = run(core, now, 60.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_TRUE(o->succeeded) << o->description;
+    const auto due = core.outbox().take_due({});
+    ASSERT_GE(due.size(), 1U);
+    EXPECT_EQ(due.back().observation.door_id, 5);
+    EXPECT_FALSE(due.back().observation.open);
+}
+
+TEST_F(DoorWorld, GatherWithoutSensorReadingFails) {
+    core.clear_doors();
+    TaskAssignment t;
+    t.task_ids = {9};
+    t.kind = TaskKind::kGather;
+    t.door_id = 5;
+    t.goals = {{9, {5, 1}, {}, 0}};
+    ASSERT_TRUE(core.assign(t, now).ok());
+    auto o = run(core, now, 60.0);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_FALSE(o->succeeded);
+    EXPECT_EQ(o->description, "no sensor reading for door 5");
+}
+
+TEST(DoorSensing, RemeasuresWhileStayingAndOnChange) {
+    DoorSensing s({1.5, Seconds{60}});
+    std::map<int, DoorReading> doors{{1, {1, {0, 0}, true, kT0}}};
+    EXPECT_EQ(s.observe({1, 0}, kT0, doors).size(), 1U);
+    EXPECT_TRUE(s.observe({1, 0}, common::add(kT0, Seconds{30}), doors).empty());
+    EXPECT_EQ(s.observe({1, 0}, common::add(kT0, Seconds{60}), doors).size(), 1U);
+    doors[1].open = false;
+    const auto changed = s.observe({1, 0}, common::add(kT0, Seconds{61}), doors);
+    ASSERT_EQ(changed.size(), 1U);
+    EXPECT_FALSE(changed[0].open);
+    EXPECT_TRUE(s.observe({5, 0}, common::add(kT0, Seconds{62}), doors).empty()) << "out of range";
+}
+
+TEST(RobotCore, ChargingTaskTakesTheStationsBattery) {
+    RobotCore core(config(), {0, 0, 0}, 8.0, 1);
+    Timestamp now = kT0;
+    TaskAssignment t;
+    t.task_ids = {4};
+    t.kind = TaskKind::kCharging;
+    t.station_id = 2;
+    t.charge_to_pct = 90;
+    t.goals = {{4, {1, 0}, {}, 0}};
+    ASSERT_TRUE(core.assign(t, now).ok());
+    EXPECT_FALSE(run(core, now, 5.0).has_value());
+    auto call = core.take_charge_call();
+    ASSERT_TRUE(call.has_value());
+    EXPECT_EQ(call->station_id, 2);
+    EXPECT_EQ(call->charge_to_pct, 90);
+    EXPECT_TRUE(core.charging());
+    core.charging_progress(50);
+    EXPECT_EQ(core.battery_pct(), 50);
+    EXPECT_FALSE(run(core, now, 100.0).has_value()) << "no timeout while on the station";
+    core.charging_progress(90);
+    core.charging_finished(true, "");
+    auto o = core.take_outcome();
+    ASSERT_TRUE(o.has_value());
+    EXPECT_TRUE(o->succeeded);
+    EXPECT_EQ(core.battery_pct(), 90);
+}
+
+TEST(RobotCore, CancelFailsTheTaskWithCanceled) {
+    RobotCore core(config(), {0, 0, 0}, 100.0, 1);
+    Timestamp now = kT0;
+    ASSERT_TRUE(core.assign(execute({{1, {10, 0}, {}, 0}, {2, {10, 5}, {}, 0}}), now).ok());
+    EXPECT_FALSE(core.assign(execute({{3, {1, 1}, {}, 0}}), now).ok()) << "one task at a time";
+    run(core, now, 1.0);
+    EXPECT_FALSE(core.cancel({99}, "other"));
+    EXPECT_TRUE(core.cancel({2}, "user"));
+    auto o = core.take_outcome();
+    ASSERT_TRUE(o.has_value());
+    EXPECT_FALSE(o->succeeded);
+    EXPECT_EQ(o->description, "canceled");
+    EXPECT_FALSE(core.busy());
+}
+
+}  // namespace
+}  // namespace roomwise::agent

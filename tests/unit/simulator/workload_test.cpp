@@ -1,0 +1,97 @@
+#include <gtest/gtest.h>
+
+#include "simulator/workload.hpp"
+
+namespace roomwise::sim {
+namespace {
+
+// A 10 m x 6 m building at 0.1 m: outer walls, a wall at y = 3 with a 1 m door gap, the room
+// below it and a corridor above, and a pillar in the room.
+common::Building small_building() {
+    const int w = 100;
+    const int h = 60;
+    std::vector<int8_t> v(static_cast<std::size_t>(w * h), 0);
+    auto set = [&](int c, int r, int8_t value) { v[static_cast<std::size_t>(r * w + c)] = value; };
+    for (int c = 0; c < w; ++c) {
+        set(c, 0, 100);
+        set(c, h - 1, 100);
+        if (c < 45 || c >= 55) set(c, 30, 100);  // row 30 is y = 2.95 .. 3.05
+    }
+    for (int r = 0; r < h; ++r) {
+        set(0, r, 100);
+        set(w - 1, r, 100);
+    }
+    for (int r = 40; r < 45; ++r) {
+        for (int c = 20; c < 25; ++c) set(c, r, 100);  // pillar at x 2..2.5, y 1.5..2
+    }
+    set(70, 10, -1);  // an unknown cell in the corridor
+    common::Building b{"small", common::OccupancyGrid(0, 0, 0.1, w, h, v), {}, {}, {}};
+    b.rooms.push_back({1, "Room", "office", 0.0, 10.0, 0.0, 2.95});
+    return b;
+}
+
+TEST(OccupancyGrid, DecodesRunLengthsWithRowZeroAtTheTop) {
+    // 3 x 2: top row free, bottom row occupied except its last cell.
+    auto g = common::OccupancyGrid::from_rle(0, 0, 1.0, 3, 2, {0, 3, 100, 2, 0, 1});
+    ASSERT_TRUE(g.ok()) << g.status().message();
+    EXPECT_EQ(g->value(*g->cell_of({0.5, 1.5})), 0);
+    EXPECT_EQ(g->value(*g->cell_of({0.5, 0.5})), 100);
+    EXPECT_EQ(g->value(*g->cell_of({2.5, 0.5})), 0);
+    EXPECT_FALSE(g->cell_of({3.5, 0.5}).has_value());
+    EXPECT_FALSE(common::OccupancyGrid::from_rle(0, 0, 1.0, 3, 2, {0, 5}).ok());
+    EXPECT_FALSE(common::OccupancyGrid::from_rle(0, 0, 1.0, 3, 2, {0, 7}).ok());
+}
+
+TEST(FreePointSampler, PointsStayInFreeCellsAwayFromWalls) {
+    const auto b = small_building();
+    FreePointSampler sampler(b, 0.5);
+    EXPECT_GT(sampler.room_cell_count(), 0U);
+    EXPECT_GT(sampler.corridor_cell_count(), 0U);
+    std::mt19937_64 rng(3);
+    int in_room = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const auto p = sampler.sample(rng, 0.7);
+        ASSERT_TRUE(p.has_value());
+        const auto cell = b.grid.cell_of(*p);
+        ASSERT_TRUE(cell.has_value());
+        // Every cell within 0.45 m is free (0.5 m less half a cell of rounding).
+        for (int dr = -4; dr <= 4; ++dr) {
+            for (int dc = -4; dc <= 4; ++dc) {
+                if (dr * dr + dc * dc > 20) continue;
+                ASSERT_EQ(b.grid.value({cell->col + dc, cell->row + dr}), 0)
+                    << "(" << p->x_m << ", " << p->y_m << ") is near a wall";
+            }
+        }
+        in_room += b.rooms[0].contains(*p) ? 1 : 0;
+    }
+    EXPECT_NEAR(in_room / 2000.0, 0.7, 0.05);
+}
+
+TEST(WorkloadGenerator, PoissonRateChainsAndPriorities) {
+    const auto b = small_building();
+    WorkloadConfig c;
+    c.tasks_per_hour = 60;
+    c.seed = 5;
+    WorkloadGenerator gen(c, b);
+    const common::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
+    EXPECT_TRUE(gen.due(t0).empty());
+    std::size_t n = 0;
+    std::size_t chains = 0;
+    for (int minute = 1; minute <= 600; ++minute) {
+        for (const auto& s : gen.due(t0 + std::chrono::minutes{minute})) {
+            ++n;
+            EXPECT_GE(s.priority, 2);
+            EXPECT_LE(s.priority, 4);
+            if (s.points.size() > 1) {
+                ++chains;
+                EXPECT_LE(s.points.size(), 4U);
+            }
+            for (const auto& p : s.points) EXPECT_TRUE(b.grid.is_free(p, 0.45));
+        }
+    }
+    EXPECT_NEAR(static_cast<double>(n), 600.0, 90.0);  // 10 h at 60 / h
+    EXPECT_NEAR(static_cast<double>(chains) / static_cast<double>(n), 0.2, 0.06);
+}
+
+}  // namespace
+}  // namespace roomwise::sim
