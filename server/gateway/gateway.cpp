@@ -168,14 +168,15 @@ int http_status_for(int code) {
     }
 }
 
-HttpResponse error_response(int grpc_code, const std::string& message) {
+HttpResponse error_response(int grpc_code, const std::string& message, int http_status) {
+    if (http_status == 0) http_status = http_status_for(grpc_code);
     nlohmann::json j;
-    j["error"] = {{"code", http_status_for(grpc_code)},
+    j["error"] = {{"code", http_status},
                   {"message", message},
                   {"status", status_name(grpc_code)},
                   {"details", nlohmann::json::array()}};
     HttpResponse r;
-    r.status = http_status_for(grpc_code);
+    r.status = http_status;
     r.body = j.dump();
     return r;
 }
@@ -210,18 +211,15 @@ std::optional<HttpResponse> Gateway::handle(const HttpRequest& req) const {
         allowed.push_back(b.route.verb());
         if (b.route.verb() != req.method) continue;
         if (req.body.size() > options_.max_body_bytes) {
-            auto r = error_response(kInvalidArgument, "request body of " +
-                                                          std::to_string(req.body.size()) +
-                                                          " bytes exceeds the limit of " +
-                                                          std::to_string(options_.max_body_bytes));
-            r.status = 413;
-            return r;
+            return error_response(8, "request body of " + std::to_string(req.body.size()) +
+                                         " bytes exceeds the limit of " +
+                                         std::to_string(options_.max_body_bytes),
+                                  413);
         }
         return call(b, req, *vars);
     }
     if (!path_known) return std::nullopt;
-    auto r = error_response(12, "method " + req.method + " is not allowed on " + req.path);
-    r.status = 405;
+    auto r = error_response(12, "method " + req.method + " is not allowed on " + req.path, 405);
     std::string allow;
     for (const auto& a : allowed) allow += (allow.empty() ? "" : ", ") + a;
     r.headers["Allow"] = allow;

@@ -74,8 +74,10 @@ private:
     std::string openapi_;
 };
 
-/// AIP-193 error body for a gRPC status code (numbering of google/rpc/code.proto).
-[[nodiscard]] HttpResponse error_response(int grpc_code, const std::string& message);
+/// AIP-193 error body for a gRPC status code (numbering of google/rpc/code.proto). The HTTP
+/// status is the code's mapping unless `http_status` overrides it (405, 413).
+[[nodiscard]] HttpResponse error_response(int grpc_code, const std::string& message,
+                                          int http_status = 0);
 
 /// HTTP status for a gRPC status code, per google/rpc/code.proto.
 [[nodiscard]] int http_status_for(int grpc_code);

@@ -11,7 +11,13 @@ HttpRequest from_httplib(const httplib::Request& r) {
     HttpRequest out;
     out.method = r.method;
     out.path = r.path;
-    for (const auto& [k, v] : r.params) out.query.emplace(k, v);
+    // Query parameters come from the URL only: httplib also folds a form-encoded body into
+    // `params`, and a JSON body sent with curl's default content type must not become one.
+    if (auto q = r.target.find('?'); q != std::string::npos) {
+        httplib::Params params;
+        httplib::detail::parse_query_text(r.target.substr(q + 1), params);
+        for (const auto& [k, v] : params) out.query.emplace(k, v);
+    }
     out.body = r.body;
     for (const auto& [k, v] : r.headers) {
         std::string lower = k;
@@ -34,13 +40,19 @@ HttpServer::HttpServer(const Gateway& gateway, std::string static_dir)
       server_(std::make_unique<httplib::Server>()) {
     // Bodies above the gateway's own limit get its JSON 413; far larger ones are cut here.
     server_->set_payload_max_length(8u << 20);
-    server_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-        if (req.path.rfind("/v1/", 0) != 0) return httplib::Server::HandlerResponse::Unhandled;
+    // Every verb under /v1/ goes to the gateway (which answers 404/405 itself). Registered as
+    // routes rather than a pre-routing hook so httplib has read the body first.
+    auto api = [this](const httplib::Request& req, httplib::Response& res) {
         auto r = gateway_.handle(from_httplib(req));
         if (!r) r = error_response(5, "no route for " + req.method + " " + req.path);
         to_httplib(*r, res);
-        return httplib::Server::HandlerResponse::Handled;
-    });
+    };
+    const std::string pattern = R"(/v1/.*)";
+    server_->Get(pattern, api);
+    server_->Post(pattern, api);
+    server_->Put(pattern, api);
+    server_->Patch(pattern, api);
+    server_->Delete(pattern, api);
     server_->Get("/openapi.json", [this](const httplib::Request&, httplib::Response& res) {
         res.set_content(gateway_.openapi_json(), "application/json");
     });
@@ -48,8 +60,8 @@ HttpServer::HttpServer(const Gateway& gateway, std::string static_dir)
     server_->set_error_handler([](const httplib::Request& req, httplib::Response& res) {
         if (!res.body.empty()) return;
         const int code = res.status == 404 ? 5 : res.status == 413 ? 8 : 3;
-        auto r = error_response(code, "HTTP " + std::to_string(res.status) + " for " + req.path);
-        r.status = res.status;
+        auto r = error_response(code, "HTTP " + std::to_string(res.status) + " for " + req.path,
+                                res.status);
         to_httplib(r, res);
     });
 }

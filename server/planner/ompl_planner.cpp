@@ -659,8 +659,6 @@ const world::CollisionGrid& Planner::collision_grid() const { return impl_->grid
 const PlannerConfig& Planner::config() const { return impl_->config_; }
 RoadmapStats Planner::roadmap_stats() const { return impl_->stats_; }
 domain::TravelCost Planner::cost_of(const domain::Trajectory& t) const {
-    std::vector<Point2> pts;
-    for (const auto& w : t) pts.push_back(w.position);
     TravelCost c;
     c.length_m = path_length_m(t);
     c.rotation_rad = rotation_rad(t);

@@ -95,3 +95,20 @@ TEST(WorkloadGenerator, PoissonRateChainsAndPriorities) {
 
 }  // namespace
 }  // namespace roomwise::sim
+
+namespace roomwise::sim {
+namespace {
+
+TEST(CorridorPoints, DefaultStartPointsAreFreeCorridorPointsApart) {
+    const auto b = small_building();
+    const auto points = common::corridor_points(b, 4, 0.5, 1.5);
+    ASSERT_EQ(points.size(), 4U);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        EXPECT_EQ(b.room_at(points[i]), nullptr);
+        EXPECT_TRUE(b.grid.is_free(points[i], 0.5));
+        for (std::size_t j = 0; j < i; ++j) EXPECT_GE(common::distance_m(points[i], points[j]), 1.5);
+    }
+}
+
+}  // namespace
+}  // namespace roomwise::sim

@@ -45,3 +45,39 @@ TEST(CollisionGrid, SegmentCheckSeesThinObstacles) {
 
 }  // namespace
 }  // namespace roomwise::world
+
+namespace roomwise::world {
+namespace {
+
+// The strided exact check agrees with dense sampling: never "free" when a 2 mm sample is blocked.
+TEST(CollisionGrid, SegmentCheckIsConservativeAgainstDenseSampling) {
+    std::vector<CellState> cells(80 * 60, CellState::kFree);
+    for (int y = 0; y < 60; ++y) {
+        for (int x = 0; x < 80; ++x) {
+            if ((x * 7 + y * 13) % 23 == 0 || x == 40) cells[static_cast<std::size_t>(y * 80 + x)] = CellState::kOccupied;
+        }
+    }
+    const auto g = CollisionGrid::inflate(OccupancyGrid(80, 60, 0.1, {-1.0, 2.0}, cells), 0.05);
+    unsigned seed = 12345;
+    const auto next = [&seed] {
+        seed = seed * 1103515245u + 12345u;
+        return static_cast<double>((seed >> 8) & 0xffff) / 65536.0;
+    };
+    int free_count = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const domain::Point2 a{-1.0 + 8.0 * next(), 2.0 + 6.0 * next()};
+        const domain::Point2 b{a.x_m + (next() - 0.5) * 3.0, a.y_m + (next() - 0.5) * 3.0};
+        if (!g.segment_free(a, b)) continue;
+        ++free_count;
+        const int n = static_cast<int>(domain::distance_m(a, b) / 0.002) + 1;
+        for (int k = 0; k <= n; ++k) {
+            const double s = static_cast<double>(k) / n;
+            ASSERT_TRUE(g.is_free(domain::Point2{a.x_m + s * (b.x_m - a.x_m), a.y_m + s * (b.y_m - a.y_m)}))
+                << "segment " << i;
+        }
+    }
+    EXPECT_GT(free_count, 100);
+}
+
+}  // namespace
+}  // namespace roomwise::world
