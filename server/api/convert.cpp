@@ -145,7 +145,7 @@ void to_proto(const domain::StationState& s, v1::ChargingStation* out) {
 namespace {
 std::string hms(std::chrono::seconds s) {
     const long v = s.count();
-    char buf[16];
+    char buf[64];
     std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", v / 3600, (v / 60) % 60, v % 60);
     return buf;
 }

@@ -1,0 +1,18 @@
+# gRPC API integration tests: one real ServerApp (embedded PostgreSQL) per executable, real
+# stubs over TCP (label pg).
+add_library(roomwise_api_test_server STATIC server_env.cpp)
+target_include_directories(roomwise_api_test_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(roomwise_api_test_server
+  PUBLIC roomwise::server_app GTest::gtest GTest::gmock gRPC::grpc++ Threads::Threads
+  PRIVATE roomwise::warnings)
+
+add_executable(roomwise_api_tests
+  task_service_test.cpp
+  environment_service_test.cpp
+  weights_service_test.cpp
+  robot_link_test.cpp
+  restart_test.cpp
+)
+target_link_libraries(roomwise_api_tests PRIVATE roomwise_api_test_server roomwise::warnings)
+add_test(NAME api_pg COMMAND roomwise_api_tests)
+set_tests_properties(api_pg PROPERTIES LABELS pg TIMEOUT 120)

@@ -1,0 +1,200 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "roomwise/v1/environment.grpc.pb.h"
+#include "server_env.hpp"
+
+namespace roomwise::api::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+// The default office: 16 rooms with a door each, 3 charging stations.
+constexpr int kRooms = 16;
+constexpr int kDoors = 16;
+constexpr int kStations = 3;
+constexpr int kSlotsPerDay = 24;  // slot_minutes = 60
+
+class EnvironmentServiceTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        stub_ = v1::EnvironmentService::NewStub(ServerEnvironment::get().channel());
+    }
+    std::unique_ptr<v1::EnvironmentService::Stub> stub_;
+};
+
+TEST_F(EnvironmentServiceTest, ListRoomsListsTheSixteenOfficeRooms) {
+    v1::ListRoomsResponse resp;
+    auto st = stub_->ListRooms(context().get(), {}, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    ASSERT_EQ(resp.rooms_size(), kRooms);
+    std::set<int> ids;
+    for (const auto& r : resp.rooms()) {
+        ids.insert(r.id());
+        EXPECT_FALSE(r.name().empty());
+        EXPECT_LT(r.x_min(), r.x_max());
+        EXPECT_LT(r.y_min(), r.y_max());
+    }
+    EXPECT_EQ(ids.size(), static_cast<std::size_t>(kRooms));
+    const auto& first = *std::find_if(resp.rooms().begin(), resp.rooms().end(),
+                                      [](const v1::Room& r) { return r.id() == 1; });
+    EXPECT_EQ(first.name(), "Office 1");
+    EXPECT_EQ(first.kind(), "office");
+}
+
+TEST_F(EnvironmentServiceTest, ListDoorsGivesEachDoorItsRoom) {
+    v1::ListDoorsResponse resp;
+    auto st = stub_->ListDoors(context().get(), {}, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    ASSERT_EQ(resp.doors_size(), kDoors);
+    std::set<int> rooms;
+    for (const auto& d : resp.doors()) {
+        rooms.insert(d.room_id());
+        EXPECT_GT(d.position().x(), 0.0);
+    }
+    EXPECT_EQ(rooms.size(), static_cast<std::size_t>(kDoors));
+}
+
+TEST_F(EnvironmentServiceTest, ListOpenPossibilitiesCoversEveryDoorDayAndSlot) {
+    v1::ListOpenPossibilitiesResponse all;
+    auto st = stub_->ListOpenPossibilities(context().get(), {}, &all);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(all.possibilities_size(), kDoors * 7 * kSlotsPerDay);
+    for (const auto& p : all.possibilities()) {
+        EXPECT_GE(p.weekday(), 1);
+        EXPECT_LE(p.weekday(), 7);
+        EXPECT_GE(p.possibility(), 0.0);
+        EXPECT_LE(p.possibility(), 1.0);
+    }
+
+    v1::ListOpenPossibilitiesRequest req;
+    req.set_weekday(3);
+    v1::ListOpenPossibilitiesResponse wednesday;
+    st = stub_->ListOpenPossibilities(context().get(), req, &wednesday);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(wednesday.possibilities_size(), kDoors * kSlotsPerDay);
+    for (const auto& p : wednesday.possibilities()) EXPECT_EQ(p.weekday(), 3);
+
+    req.set_door_id(5);
+    v1::ListOpenPossibilitiesResponse one_door;
+    st = stub_->ListOpenPossibilities(context().get(), req, &one_door);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    ASSERT_EQ(one_door.possibilities_size(), kSlotsPerDay);
+    EXPECT_EQ(one_door.possibilities(0).door_id(), 5);
+    EXPECT_EQ(one_door.possibilities(0).start_time(), "00:00:00");
+    EXPECT_EQ(one_door.possibilities(0).end_time(), "00:59:59");
+}
+
+TEST_F(EnvironmentServiceTest, ListOpenPossibilitiesRejectsWeekdayNine) {
+    v1::ListOpenPossibilitiesRequest req;
+    req.set_weekday(9);
+    v1::ListOpenPossibilitiesResponse resp;
+    auto st = stub_->ListOpenPossibilities(context().get(), req, &resp);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("got 9"));
+}
+
+TEST_F(EnvironmentServiceTest, ListMeasurementsAnswersAndRejectsANegativePageSize) {
+    v1::ListMeasurementsRequest req;
+    req.set_page_size(10);
+    v1::ListMeasurementsResponse resp;
+    auto st = stub_->ListMeasurements(context().get(), req, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_LE(resp.measurements_size(), 10);
+
+    req.set_page_size(-3);
+    st = stub_->ListMeasurements(context().get(), req, &resp);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("-3"));
+}
+
+TEST_F(EnvironmentServiceTest, ListChargingStationsListsThree) {
+    v1::ListChargingStationsResponse resp;
+    auto st = stub_->ListChargingStations(context().get(), {}, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    ASSERT_EQ(resp.stations_size(), kStations);
+    std::set<int> ids;
+    for (const auto& s : resp.stations()) ids.insert(s.id());
+    EXPECT_EQ(ids, (std::set<int>{1, 2, 3}));
+}
+
+TEST_F(EnvironmentServiceTest, UpdateChargingStationStoresAValidStateAndRejectsABadStatus) {
+    v1::UpdateChargingStationRequest req;
+    req.set_id(3);
+    req.set_status(v1::STATION_STATUS_CHARGING);
+    req.set_robot_id("station-test-robot");
+    req.set_battery_level(42.0);
+    req.set_remaining_seconds(600.0);
+    v1::ChargingStation out;
+    auto st = stub_->UpdateChargingStation(context().get(), req, &out);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(out.id(), 3);
+    EXPECT_EQ(out.status(), v1::STATION_STATUS_CHARGING);
+    EXPECT_EQ(out.robot_id(), "station-test-robot");
+    EXPECT_DOUBLE_EQ(out.battery_level(), 42.0);
+    EXPECT_DOUBLE_EQ(out.remaining_seconds(), 600.0);
+
+    v1::UpdateChargingStationRequest bad = req;
+    bad.set_status(v1::STATION_STATUS_UNSPECIFIED);
+    st = stub_->UpdateChargingStation(context().get(), bad, &out);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("status"));
+
+    bad = req;
+    bad.set_battery_level(140.0);
+    st = stub_->UpdateChargingStation(context().get(), bad, &out);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("140"));
+
+    // Back to free so that charging tests elsewhere see all three stations.
+    v1::UpdateChargingStationRequest free;
+    free.set_id(3);
+    free.set_status(v1::STATION_STATUS_FREE);
+    st = stub_->UpdateChargingStation(context().get(), free, &out);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(out.status(), v1::STATION_STATUS_FREE);
+    EXPECT_EQ(out.robot_id(), "");
+}
+
+TEST_F(EnvironmentServiceTest, ListRobotsAnswers) {
+    v1::ListRobotsResponse resp;
+    auto st = stub_->ListRobots(context().get(), {}, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    for (const auto& r : resp.robots()) EXPECT_FALSE(r.id().empty());
+}
+
+TEST_F(EnvironmentServiceTest, GetClockRunsAtSpeedOne) {
+    v1::ClockInfo clock;
+    auto st = stub_->GetClock(context().get(), {}, &clock);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_DOUBLE_EQ(clock.speed(), 1.0);
+}
+
+TEST_F(EnvironmentServiceTest, GetBuildingRunLengthsCoverTheGrid) {
+    v1::Building b;
+    auto st = stub_->GetBuilding(context().get(), {}, &b);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(b.name(), "Default office");
+    EXPECT_GT(b.width(), 0);
+    EXPECT_GT(b.height(), 0);
+    EXPECT_DOUBLE_EQ(b.resolution(), 0.05);
+    ASSERT_EQ(b.occupancy_rle_size() % 2, 0);
+    std::int64_t cells = 0;
+    std::set<int> values;
+    for (int i = 0; i < b.occupancy_rle_size(); i += 2) {
+        values.insert(b.occupancy_rle(i));
+        EXPECT_GT(b.occupancy_rle(i + 1), 0);
+        cells += b.occupancy_rle(i + 1);
+    }
+    EXPECT_EQ(cells, static_cast<std::int64_t>(b.width()) * b.height());
+    EXPECT_TRUE(values.contains(0));
+    EXPECT_TRUE(values.contains(100));
+    EXPECT_EQ(b.rooms_size(), kRooms);
+    EXPECT_EQ(b.doors_size(), kDoors);
+    EXPECT_EQ(b.stations_size(), kStations);
+}
+
+}  // namespace
+}  // namespace roomwise::api::testing

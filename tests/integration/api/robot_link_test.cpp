@@ -1,0 +1,295 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <google/protobuf/util/time_util.h>
+
+#include <algorithm>
+
+#include "roomwise/v1/environment.grpc.pb.h"
+#include "roomwise/v1/robot_link.grpc.pb.h"
+#include "roomwise/v1/tasks.grpc.pb.h"
+#include "roomwise/v1/weights.grpc.pb.h"
+#include "server_env.hpp"
+
+namespace roomwise::api::testing {
+namespace {
+
+using Stream = grpc::ClientReaderWriter<v1::RobotMessage, v1::ServerMessage>;
+
+/// A fake robot: one Connect stream, messages numbered by `seq`.
+class FakeRobot {
+public:
+    FakeRobot(v1::RobotLink::Stub& stub, std::string id)
+        : id_(std::move(id)), ctx_(context(30)), stream_(stub.Connect(ctx_.get())) {}
+
+    const std::string& id() const { return id_; }
+
+    std::uint64_t send(v1::RobotMessage m) {
+        m.set_seq(++seq_);
+        EXPECT_TRUE(stream_->Write(m));
+        return seq_;
+    }
+
+    /// Reads until a message that is not a plain Ack (or an Ack of `ack_seq` when given).
+    std::optional<v1::ServerMessage> next(std::optional<std::uint64_t> ack_seq = std::nullopt) {
+        v1::ServerMessage m;
+        while (stream_->Read(&m)) {
+            if (m.has_ack()) {
+                if (ack_seq && m.ack().seq() == *ack_seq) return m;
+                continue;
+            }
+            if (!ack_seq) return m;
+        }
+        return std::nullopt;
+    }
+
+    grpc::Status finish() {
+        stream_->WritesDone();
+        v1::ServerMessage m;
+        while (stream_->Read(&m)) {
+        }
+        return stream_->Finish();
+    }
+
+private:
+    std::string id_;
+    std::unique_ptr<grpc::ClientContext> ctx_;
+    std::unique_ptr<Stream> stream_;
+    std::uint64_t seq_ = 0;
+};
+
+v1::RobotMessage hello(const std::string& id, double battery) {
+    v1::RobotMessage m;
+    m.mutable_hello()->set_robot_id(id);
+    m.mutable_hello()->set_battery(battery);
+    m.mutable_hello()->mutable_pose()->set_x(10.0);
+    m.mutable_hello()->mutable_pose()->set_y(10.0);
+    m.mutable_hello()->set_agent_version("api-test");
+    return m;
+}
+
+v1::RobotMessage task_request(const std::string& id, double battery) {
+    v1::RobotMessage m;
+    m.mutable_task_request()->set_robot_id(id);
+    m.mutable_task_request()->set_battery(battery);
+    m.mutable_task_request()->mutable_pose()->set_x(10.0);  // the corridor in front of door 2
+    m.mutable_task_request()->mutable_pose()->set_y(10.0);
+    return m;
+}
+
+v1::RobotMessage result(const v1::TaskGoal& goal, std::int64_t token, bool succeeded) {
+    v1::RobotMessage m;
+    auto* r = m.mutable_result();
+    for (auto id : goal.task_ids()) r->add_task_ids(id);
+    r->set_type(goal.type());
+    r->set_succeeded(succeeded);
+    r->set_description(succeeded ? "" : "stuck");
+    r->set_attempt_token(token);
+    r->set_goals_reached(succeeded ? goal.goals_size() : 0);
+    r->set_battery(45.0);
+    return m;
+}
+
+class RobotLinkTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        auto channel = ServerEnvironment::get().channel();
+        link_ = v1::RobotLink::NewStub(channel);
+        tasks_ = v1::TaskService::NewStub(channel);
+        env_ = v1::EnvironmentService::NewStub(channel);
+        weights_ = v1::WeightsService::NewStub(channel);
+        // Only the task under test is to be handed out: no gather tasks, no other pending work.
+        ASSERT_TRUE(weights_->GetWeights(context().get(), {}, &original_weights_).ok());
+        v1::UpdateWeightsRequest w;
+        *w.mutable_weights() = original_weights_;
+        w.mutable_weights()->mutable_thresholds()->set_gather_enabled(false);
+        v1::Weights out;
+        auto st = weights_->UpdateWeights(context().get(), w, &out);
+        ASSERT_TRUE(st.ok()) << st.error_message();
+        cancel_all_pending();
+    }
+
+    void TearDown() override {
+        v1::UpdateWeightsRequest w;
+        *w.mutable_weights() = original_weights_;
+        v1::Weights out;
+        EXPECT_TRUE(weights_->UpdateWeights(context().get(), w, &out).ok());
+    }
+
+    void cancel_all_pending() {
+        std::vector<std::int64_t> ids;
+        std::string token;
+        do {
+            v1::ListTasksRequest req;
+            req.set_status(v1::TASK_STATUS_PENDING);
+            req.set_page_size(1000);
+            req.set_page_token(token);
+            v1::ListTasksResponse resp;
+            auto st = tasks_->ListTasks(context().get(), req, &resp);
+            ASSERT_TRUE(st.ok()) << st.error_message();
+            for (const auto& t : resp.tasks()) ids.push_back(t.id());
+            token = resp.next_page_token();
+        } while (!token.empty());
+        for (auto id : ids) {
+            v1::CancelTaskRequest req;
+            req.set_id(id);
+            v1::Task out;
+            (void)tasks_->CancelTask(context().get(), req, &out);
+        }
+    }
+
+    v1::Task submit(double x, double y) {
+        v1::SubmitTaskRequest req;
+        req.mutable_target()->set_x(x);
+        req.mutable_target()->set_y(y);
+        req.set_priority(4);
+        v1::Task t;
+        auto st = tasks_->SubmitTask(context().get(), req, &t);
+        EXPECT_TRUE(st.ok()) << st.error_message();
+        return t;
+    }
+
+    v1::Task get(std::int64_t id) {
+        v1::GetTaskRequest req;
+        req.set_id(id);
+        v1::Task t;
+        auto st = tasks_->GetTask(context().get(), req, &t);
+        EXPECT_TRUE(st.ok()) << st.error_message();
+        return t;
+    }
+
+    std::unique_ptr<v1::RobotLink::Stub> link_;
+    std::unique_ptr<v1::TaskService::Stub> tasks_;
+    std::unique_ptr<v1::EnvironmentService::Stub> env_;
+    std::unique_ptr<v1::WeightsService::Stub> weights_;
+    v1::Weights original_weights_;
+};
+
+TEST_F(RobotLinkTest, HelloTaskFeedbackResultAndCharging) {
+    const auto task = submit(9.0, 4.0);  // inside room 2
+    ASSERT_GT(task.id(), 0);
+
+    FakeRobot robot(*link_, "api-test-robot-1");
+    robot.send(hello(robot.id(), 60.0));
+    auto welcome = robot.next();
+    ASSERT_TRUE(welcome && welcome->has_welcome()) << (welcome ? welcome->DebugString() : "closed");
+    EXPECT_EQ(welcome->welcome().robot_id(), robot.id());
+    EXPECT_EQ(welcome->welcome().held_task_ids_size(), 0);
+    EXPECT_GT(welcome->welcome().lease_seconds(), 0.0);
+    EXPECT_DOUBLE_EQ(welcome->welcome().clock().speed(), 1.0);
+
+    // A task request at battery 50 in the corridor: the one pending task.
+    robot.send(task_request(robot.id(), 50.0));
+    auto msg = robot.next();
+    ASSERT_TRUE(msg && msg->has_goal()) << (msg ? msg->DebugString() : "closed");
+    const auto goal = msg->goal();
+    EXPECT_EQ(goal.type(), v1::TASK_TYPE_EXECUTE);
+    ASSERT_EQ(goal.task_ids_size(), 1);
+    EXPECT_EQ(goal.task_ids(0), task.id());
+    ASSERT_GE(goal.goals_size(), 1);
+    EXPECT_EQ(goal.goals(0).task_id(), task.id());
+    EXPECT_NEAR(goal.goals(0).point().x(), 9.0, 1e-9);
+    EXPECT_NEAR(goal.goals(0).point().y(), 4.0, 1e-9);
+    EXPECT_EQ(goal.goals(0).door_id(), 2);
+    EXPECT_GT(goal.path_size(), 0);
+    EXPECT_NE(goal.attempt_token(), 0);
+    EXPECT_FALSE(goal.explanation().empty());
+    EXPECT_EQ(get(task.id()).status(), v1::TASK_STATUS_RUNNING);
+    EXPECT_EQ(get(task.id()).robot_id(), robot.id());
+
+    // Feedback with a door measurement: acknowledged by its id and stored.
+    {
+        v1::RobotMessage m;
+        auto* fb = m.mutable_feedback();
+        fb->set_task_id(task.id());
+        fb->set_attempt_token(goal.attempt_token());
+        fb->set_battery(49.0);
+        auto* meas = fb->add_measurements();
+        meas->set_robot_id(robot.id());
+        meas->set_door_id(2);
+        *meas->mutable_measured_at() = google::protobuf::util::TimeUtil::GetCurrentTime();
+        meas->set_open(true);
+        meas->set_measurement_id(4242);
+        const auto seq = robot.send(m);
+        auto ack = robot.next(seq);
+        ASSERT_TRUE(ack && ack->has_ack());
+        EXPECT_TRUE(ack->ack().ok()) << ack->ack().error();
+        EXPECT_THAT(ack->ack().measurement_ids(), ::testing::ElementsAre(4242u));
+
+        v1::ListMeasurementsRequest req;
+        req.set_door_id(2);
+        req.set_page_size(100);
+        v1::ListMeasurementsResponse resp;
+        auto st = env_->ListMeasurements(context().get(), req, &resp);
+        ASSERT_TRUE(st.ok()) << st.error_message();
+        EXPECT_TRUE(std::any_of(resp.measurements().begin(), resp.measurements().end(),
+                                [&](const v1::Measurement& x) {
+                                    return x.robot_id() == robot.id() && x.door_id() == 2 && x.open();
+                                }))
+            << resp.DebugString();
+    }
+
+    // The robot is listed as connected.
+    {
+        v1::ListRobotsResponse resp;
+        ASSERT_TRUE(env_->ListRobots(context().get(), {}, &resp).ok());
+        auto it = std::find_if(resp.robots().begin(), resp.robots().end(),
+                               [&](const v1::Robot& r) { return r.id() == robot.id(); });
+        ASSERT_NE(it, resp.robots().end());
+        EXPECT_TRUE(it->connected());
+    }
+
+    // A result with a stale attempt token changes nothing.
+    {
+        const auto seq = robot.send(result(goal, goal.attempt_token() + 1000, false));
+        ASSERT_TRUE(robot.next(seq));
+        const auto t = get(task.id());
+        EXPECT_EQ(t.status(), v1::TASK_STATUS_RUNNING);
+        EXPECT_EQ(t.robot_id(), robot.id());
+    }
+
+    // The right token completes it.
+    {
+        const auto seq = robot.send(result(goal, goal.attempt_token(), true));
+        ASSERT_TRUE(robot.next(seq));
+        const auto t = get(task.id());
+        EXPECT_EQ(t.status(), v1::TASK_STATUS_RAN_TO_COMPLETION);
+        EXPECT_TRUE(t.has_finish_time());
+    }
+
+    // Battery 5: a charging goal with a station.
+    robot.send(task_request(robot.id(), 5.0));
+    msg = robot.next();
+    ASSERT_TRUE(msg && msg->has_goal()) << (msg ? msg->DebugString() : "closed");
+    EXPECT_EQ(msg->goal().type(), v1::TASK_TYPE_CHARGING);
+    EXPECT_GE(msg->goal().station_id(), 1);
+    EXPECT_LE(msg->goal().station_id(), 3);
+    EXPECT_GT(msg->goal().charge_to(), 5.0);
+    EXPECT_NE(msg->goal().attempt_token(), 0);
+
+    // Finish the charge so the station is free again for later tests.
+    {
+        const auto seq = robot.send(result(msg->goal(), msg->goal().attempt_token(), true));
+        ASSERT_TRUE(robot.next(seq));
+    }
+    EXPECT_TRUE(robot.finish().ok());
+}
+
+TEST_F(RobotLinkTest, FirstMessageNotHelloEndsTheStreamWithFailedPrecondition) {
+    FakeRobot robot(*link_, "api-test-robot-2");
+    robot.send(task_request(robot.id(), 50.0));
+    EXPECT_FALSE(robot.next());
+    const auto st = robot.finish();
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+    EXPECT_THAT(st.error_message(), ::testing::HasSubstr("Hello"));
+}
+
+TEST_F(RobotLinkTest, EmptyRobotIdIsInvalid) {
+    FakeRobot robot(*link_, "");
+    robot.send(hello("", 50.0));
+    EXPECT_FALSE(robot.next());
+    EXPECT_EQ(robot.finish().error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+}
+
+}  // namespace
+}  // namespace roomwise::api::testing

@@ -1,0 +1,133 @@
+// roomwise-status: one progress line about a running fleet, from the public gRPC API:
+// simulated time, tasks by status, robots charging, measurements, and (given the simulator's
+// ground-truth CSV) the mean absolute error of the learned open possibilities.
+#include <grpcpp/grpcpp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "roomwise/v1/environment.grpc.pb.h"
+#include "roomwise/v1/tasks.grpc.pb.h"
+
+namespace v1 = roomwise::v1;
+
+int main(int argc, char** argv) {
+    std::string server = "127.0.0.1:50051";
+    std::string truth_path;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        std::string a = argv[i];
+        if (a == "--server") server = argv[i + 1];
+        if (a == "--truth") truth_path = argv[i + 1];
+        if (a == "--http") {
+            // Accepted for symmetry with run-fleet; the gRPC port is used.
+        }
+    }
+    auto channel = grpc::CreateChannel(server, grpc::InsecureChannelCredentials());
+    auto tasks = v1::TaskService::NewStub(channel);
+    auto env = v1::EnvironmentService::NewStub(channel);
+    auto deadline = [] { return std::chrono::system_clock::now() + std::chrono::seconds(5); };
+
+    grpc::ClientContext cctx;
+    cctx.set_deadline(deadline());
+    v1::ClockInfo clock;
+    if (!env->GetClock(&cctx, v1::GetClockRequest{}, &clock).ok()) {
+        std::cout << "status: server not reachable at " << server << "\n";
+        return 1;
+    }
+    const double wall = std::chrono::duration<double>(
+                            std::chrono::system_clock::now().time_since_epoch()).count();
+    const double anchor = clock.wall_anchor().seconds() + clock.wall_anchor().nanos() * 1e-9;
+    const double epoch = clock.epoch().seconds() + clock.epoch().nanos() * 1e-9;
+    const double sim = clock.speed() == 1.0 && epoch == 0 ? wall : epoch + clock.speed() * (wall - anchor);
+    std::time_t st = static_cast<std::time_t>(sim);
+    char when[64];
+    std::strftime(when, sizeof when, "%a %Y-%m-%d %H:%M", std::gmtime(&st));
+
+    std::map<int, long> by_status;
+    long execute_done = 0, failed_attempts = 0, gather_done = 0, charging_done = 0;
+    std::string token;
+    do {
+        grpc::ClientContext ctx;
+        ctx.set_deadline(deadline());
+        v1::ListTasksRequest req;
+        req.set_page_size(1000);
+        req.set_page_token(token);
+        v1::ListTasksResponse resp;
+        if (!tasks->ListTasks(&ctx, req, &resp).ok()) break;
+        for (const auto& t : resp.tasks()) {
+            if (t.type() == v1::TASK_TYPE_EXECUTE) {
+                ++by_status[t.status()];
+                failed_attempts += t.attempts();
+                if (t.status() == v1::TASK_STATUS_RAN_TO_COMPLETION) ++execute_done;
+            } else if (t.status() == v1::TASK_STATUS_RAN_TO_COMPLETION) {
+                (t.type() == v1::TASK_TYPE_CHARGING ? charging_done : gather_done)++;
+            }
+        }
+        token = resp.next_page_token();
+    } while (!token.empty());
+
+    long charging = 0;
+    {
+        grpc::ClientContext ctx;
+        ctx.set_deadline(deadline());
+        v1::ListChargingStationsResponse resp;
+        if (env->ListChargingStations(&ctx, {}, &resp).ok()) {
+            for (const auto& s : resp.stations()) {
+                if (s.status() == v1::STATION_STATUS_CHARGING) ++charging;
+            }
+        }
+    }
+    long measurements = 0;
+    double mae_all = NAN, mae_measured = NAN;
+    {
+        grpc::ClientContext ctx;
+        ctx.set_deadline(deadline());
+        v1::ListOpenPossibilitiesResponse resp;
+        if (env->ListOpenPossibilities(&ctx, {}, &resp).ok()) {
+            std::map<std::tuple<int, int, int>, double> truth;
+            std::ifstream in(truth_path);
+            std::string line;
+            while (std::getline(in, line)) {
+                int door, room, weekday, hour;
+                char kind[64];
+                double p;
+                if (std::sscanf(line.c_str(), "%d,%d,%63[^,],%d,%d,%lf", &door, &room, kind, &weekday,
+                                &hour, &p) == 6) {
+                    truth[{door, weekday, hour}] = p;
+                }
+            }
+            double sum_all = 0, sum_meas = 0;
+            long n_all = 0, n_meas = 0;
+            for (const auto& row : resp.possibilities()) {
+                measurements += row.total();
+                const int hour = std::atoi(row.start_time().substr(0, 2).c_str());
+                auto it = truth.find({row.door_id(), row.weekday(), hour});
+                if (it == truth.end()) continue;
+                const double err = std::abs(row.possibility() - it->second);
+                sum_all += err;
+                ++n_all;
+                if (row.total() > 0) {
+                    sum_meas += err;
+                    ++n_meas;
+                }
+            }
+            if (n_all) mae_all = sum_all / n_all;
+            if (n_meas) mae_measured = sum_meas / n_meas;
+        }
+    }
+    std::printf(
+        "[%s] execute: %ld done, %ld pending, %ld running, %ld canceled, %ld failed attempts | "
+        "gather %ld, charging %ld done | %ld charging now | %ld measurements | "
+        "learned-vs-true MAE %.3f (measured slots %.3f)\n",
+        when, execute_done, by_status[v1::TASK_STATUS_PENDING], by_status[v1::TASK_STATUS_RUNNING],
+        by_status[v1::TASK_STATUS_CANCELED], failed_attempts, gather_done, charging_done, charging,
+        measurements, mae_all, mae_measured);
+    return 0;
+}
