@@ -151,6 +151,10 @@ absl::Status validate(const AllocatorConfig& c) {
             "allocator door_staleness_cap_s must be a positive number of seconds, got %g",
             c.door_staleness_cap_s));
     }
+    if (!(c.min_door_staleness_s >= 0.0) || !std::isfinite(c.min_door_staleness_s)) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator min_door_staleness_s must be >= 0 seconds, got %g", c.min_door_staleness_s));
+    }
     if (c.idle_retry_after.count() <= 0) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator idle_retry_after must be positive, got %d s", c.idle_retry_after.count()));
@@ -200,6 +204,13 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
             const auto& ds = snapshot.doors[i];
             if (options.excluded_doors.contains(ds.door.id) ||
                 (ds.is_used && config_.skip_used_doors)) {
+                ++d.stats.excluded;
+                continue;
+            }
+            // A door measured moments ago teaches nothing new: without this a robot standing
+            // at a door would be sent to it again and again.
+            if (ds.last_update &&
+                domain::Seconds(now - *ds.last_update).count() < config_.min_door_staleness_s) {
                 ++d.stats.excluded;
                 continue;
             }

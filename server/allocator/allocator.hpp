@@ -22,6 +22,9 @@ struct AllocatorConfig {
     double waiting_horizon_s = 600.0;
     /// Eq. 3.3: staleness cap; a never-measured door counts as this stale (seconds, > 0).
     double door_staleness_cap_s = 4.0 * 3600.0;
+    /// Eq. 3.3: doors measured less than this long ago are not offered for gathering
+    /// (seconds, >= 0; 0 offers every door).
+    double min_door_staleness_s = 600.0;
     /// Doors another robot is heading to are not offered at all (true), or only penalised
     /// by DoorWeights::is_used (false).
     bool skip_used_doors = true;

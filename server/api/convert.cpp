@@ -26,6 +26,12 @@ void to_proto(domain::Timestamp t, google::protobuf::Timestamp* out) {
 
 domain::Timestamp from_proto(const google::protobuf::Timestamp& t) {
     using namespace std::chrono;
+    // system_clock counts 64-bit nanoseconds (years 1677..2262) while a protobuf Timestamp spans
+    // years 1..9999: saturate instead of overflowing, which turned e.g. 2999 into 1829.
+    constexpr auto kMaxSeconds = duration_cast<seconds>(domain::Duration::max()).count() - 1;
+    constexpr auto kMinSeconds = duration_cast<seconds>(domain::Duration::min()).count() + 1;
+    if (t.seconds() >= kMaxSeconds) return domain::Timestamp::max();
+    if (t.seconds() <= kMinSeconds) return domain::Timestamp::min();
     return domain::Timestamp(duration_cast<domain::Duration>(seconds(t.seconds()) +
                                                              nanoseconds(t.nanos())));
 }

@@ -114,7 +114,11 @@ inline constexpr Statement kCompleteTask{
 inline constexpr Statement kRequeueTask{
     "requeue_task",
     "UPDATE tasks SET status = 'Pending', attempts = attempts + 1, last_error = $3,"
-    " robot_id = NULL, start_time = NULL, lease_expires_at = NULL, updated_at = $2"
+    " robot_id = NULL, start_time = NULL, lease_expires_at = NULL, updated_at = $2,"
+    // Retry back-off (docs/decisions.md): not offered again for 30 s x 2^attempts, at most 30
+    // min, so a robot is not sent straight back to a door it has just found closed.
+    " earliest_start = GREATEST(COALESCE(earliest_start, $2::timestamptz),"
+    "   $2::timestamptz + make_interval(secs => LEAST(1800, 30 * power(2, attempts))))"
     " WHERE id = $1 RETURNING " ROOMWISE_TASK_COLUMNS};
 // $4: 'Error' or 'Canceled'.
 inline constexpr Statement kEndTask{

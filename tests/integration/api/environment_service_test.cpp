@@ -158,6 +158,16 @@ TEST_F(EnvironmentServiceTest, UpdateChargingStationStoresAValidStateAndRejectsA
     EXPECT_EQ(out.robot_id(), "");
 }
 
+TEST_F(EnvironmentServiceTest, UpdateChargingStationOfAnUnknownIdIsNotFound) {
+    v1::UpdateChargingStationRequest req;
+    req.set_id(99);
+    req.set_status(v1::STATION_STATUS_FREE);
+    v1::ChargingStation out;
+    auto st = stub_->UpdateChargingStation(context().get(), req, &out);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::NOT_FOUND);
+    EXPECT_THAT(st.error_message(), HasSubstr("99"));
+}
+
 TEST_F(EnvironmentServiceTest, ListRobotsAnswers) {
     v1::ListRobotsResponse resp;
     auto st = stub_->ListRobots(context().get(), {}, &resp);

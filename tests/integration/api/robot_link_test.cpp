@@ -267,11 +267,152 @@ TEST_F(RobotLinkTest, HelloTaskFeedbackResultAndCharging) {
     EXPECT_GT(msg->goal().charge_to(), 5.0);
     EXPECT_NE(msg->goal().attempt_token(), 0);
 
+    // Only execute tasks can be prerequisites.
+    {
+        v1::SubmitTaskRequest req;
+        req.mutable_target()->set_x(3.0);
+        req.mutable_target()->set_y(4.0);
+        req.set_priority(3);
+        req.set_dependency(msg->goal().task_ids(0));
+        v1::Task out;
+        auto st = tasks_->SubmitTask(context().get(), req, &out);
+        EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << st.error_message();
+        EXPECT_THAT(st.error_message(), ::testing::HasSubstr(std::to_string(msg->goal().task_ids(0))));
+    }
+
+    // ListTasks by robot: the execute task and the charging task.
+    {
+        v1::ListTasksRequest req;
+        req.set_robot_id(robot.id());
+        v1::ListTasksResponse resp;
+        ASSERT_TRUE(tasks_->ListTasks(context().get(), req, &resp).ok());
+        ASSERT_EQ(resp.tasks_size(), 2) << resp.DebugString();
+        for (const auto& t : resp.tasks()) EXPECT_EQ(t.robot_id(), robot.id());
+    }
+
     // Finish the charge so the station is free again for later tests.
     {
         const auto seq = robot.send(result(msg->goal(), msg->goal().attempt_token(), true));
         ASSERT_TRUE(robot.next(seq));
     }
+    EXPECT_TRUE(robot.finish().ok());
+}
+
+v1::RobotMessage feedback(int door_id, std::uint64_t measurement_id) {
+    v1::RobotMessage m;
+    auto* meas = m.mutable_feedback()->add_measurements();
+    meas->set_door_id(door_id);
+    *meas->mutable_measured_at() = google::protobuf::util::TimeUtil::GetCurrentTime();
+    meas->set_open(false);
+    meas->set_measurement_id(measurement_id);
+    return m;
+}
+
+TEST_F(RobotLinkTest, ResentMeasurementIsStoredOnceAndAnUnknownDoorIsDropped) {
+    FakeRobot robot(*link_, "api-test-robot-3");
+    robot.send(hello(robot.id(), 80.0));
+    ASSERT_TRUE(robot.next());  // Welcome
+    auto count = [&] {
+        v1::ListMeasurementsRequest req;
+        req.set_door_id(7);
+        req.set_page_size(1000);
+        v1::ListMeasurementsResponse resp;
+        EXPECT_TRUE(env_->ListMeasurements(context().get(), req, &resp).ok());
+        return std::count_if(resp.measurements().begin(), resp.measurements().end(),
+                             [&](const v1::Measurement& x) { return x.robot_id() == robot.id(); });
+    };
+    for (int i = 0; i < 2; ++i) {
+        const auto seq = robot.send(feedback(7, 99));
+        auto ack = robot.next(seq);
+        ASSERT_TRUE(ack);
+        EXPECT_TRUE(ack->ack().ok()) << ack->ack().error();
+        EXPECT_THAT(ack->ack().measurement_ids(), ::testing::ElementsAre(99u));
+    }
+    EXPECT_EQ(count(), 1);
+
+    // A door the building does not have: dropped by the repository (counted, not stored), and
+    // acknowledged so that the robot does not resend it forever.
+    const auto seq = robot.send(feedback(999, 100));
+    auto ack = robot.next(seq);
+    ASSERT_TRUE(ack);
+    EXPECT_TRUE(ack->ack().ok()) << ack->ack().error();
+    EXPECT_THAT(ack->ack().measurement_ids(), ::testing::ElementsAre(100u));
+    v1::ListMeasurementsRequest req;
+    req.set_door_id(999);
+    v1::ListMeasurementsResponse resp;
+    ASSERT_TRUE(env_->ListMeasurements(context().get(), req, &resp).ok());
+    EXPECT_EQ(resp.measurements_size(), 0);
+    EXPECT_TRUE(robot.finish().ok());
+}
+
+TEST_F(RobotLinkTest, CancelingARunningTaskTellsTheRobotAndAReconnectKeepsHeldTasks) {
+    const auto task = submit(15.0, 15.0);  // room 11
+    std::int64_t token = 0;
+    {
+        FakeRobot robot(*link_, "api-test-robot-4");
+        robot.send(hello(robot.id(), 90.0));
+        ASSERT_TRUE(robot.next());
+        robot.send(task_request(robot.id(), 90.0));
+        auto goal = robot.next();
+        ASSERT_TRUE(goal && goal->has_goal()) << (goal ? goal->DebugString() : "closed");
+        ASSERT_EQ(goal->goal().task_ids(0), task.id());
+        token = goal->goal().attempt_token();
+        EXPECT_TRUE(robot.finish().ok());
+    }
+    // Reconnecting while holding the task: the server confirms it.
+    FakeRobot robot(*link_, "api-test-robot-4");
+    auto h = hello(robot.id(), 88.0);
+    h.mutable_hello()->add_held_task_ids(task.id());
+    robot.send(h);
+    auto welcome = robot.next();
+    ASSERT_TRUE(welcome && welcome->has_welcome());
+    EXPECT_THAT(welcome->welcome().held_task_ids(), ::testing::ElementsAre(task.id()));
+    EXPECT_EQ(get(task.id()).status(), v1::TASK_STATUS_RUNNING);
+
+    v1::CancelTaskRequest req;
+    req.set_id(task.id());
+    req.set_reason("changed my mind");
+    v1::Task out;
+    auto st = tasks_->CancelTask(context().get(), req, &out);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    auto cancel = robot.next();
+    ASSERT_TRUE(cancel && cancel->has_cancel()) << (cancel ? cancel->DebugString() : "closed");
+    EXPECT_THAT(cancel->cancel().task_ids(), ::testing::ElementsAre(task.id()));
+    EXPECT_EQ(cancel->cancel().reason(), "changed my mind");
+
+    // The robot confirms; whatever the status became, a later success does not resurrect it.
+    v1::RobotMessage done;
+    done.mutable_result()->add_task_ids(task.id());
+    done.mutable_result()->set_type(v1::TASK_TYPE_EXECUTE);
+    done.mutable_result()->set_succeeded(true);
+    done.mutable_result()->set_attempt_token(token);
+    const auto seq = robot.send(done);
+    ASSERT_TRUE(robot.next(seq));
+    EXPECT_EQ(get(task.id()).status(), v1::TASK_STATUS_CANCELED);
+    EXPECT_TRUE(robot.finish().ok());
+}
+
+TEST_F(RobotLinkTest, ATaskIsNotHandedOutBeforeItsEarliestStart) {
+    v1::SubmitTaskRequest req;
+    req.mutable_target()->set_x(9.0);
+    req.mutable_target()->set_y(15.0);
+    req.set_priority(4);
+    *req.mutable_earliest_start() = google::protobuf::util::TimeUtil::GetCurrentTime() +
+                                    google::protobuf::util::TimeUtil::SecondsToDuration(3600);
+    v1::Task task;
+    auto st = tasks_->SubmitTask(context().get(), req, &task);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_TRUE(task.has_earliest_start());
+
+    FakeRobot robot(*link_, "api-test-robot-5");
+    robot.send(hello(robot.id(), 90.0));
+    ASSERT_TRUE(robot.next());
+    robot.send(task_request(robot.id(), 90.0));
+    auto msg = robot.next();
+    ASSERT_TRUE(msg);
+    EXPECT_TRUE(msg->has_no_task()) << msg->DebugString();
+    EXPECT_GT(msg->no_task().retry_after_seconds(), 0.0);
+    EXPECT_EQ(get(task.id()).status(), v1::TASK_STATUS_PENDING);
     EXPECT_TRUE(robot.finish().ok());
 }
 

@@ -114,6 +114,22 @@ TEST_F(TaskServiceTest, DependencyOnAMissingTaskIsNotFound) {
     EXPECT_THAT(st.error_message(), HasSubstr("987654321"));
 }
 
+TEST_F(TaskServiceTest, NegativeDependencyAndOverlongDescriptionAreInvalid) {
+    v1::Task t;
+    auto st = submit(kRoom1X, kRoom1Y, 3, &t, -4);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("-4"));
+
+    v1::SubmitTaskRequest req;
+    req.mutable_target()->set_x(kRoom1X);
+    req.mutable_target()->set_y(kRoom1Y);
+    req.set_priority(3);
+    req.set_description(std::string(100000, 'd'));
+    st = stub_->SubmitTask(context().get(), req, &t);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("description"));
+}
+
 TEST_F(TaskServiceTest, DependencyOnAnExistingTaskIsStored) {
     const auto first = submit_ok();
     v1::Task second;
@@ -266,6 +282,41 @@ TEST_F(TaskServiceTest, ListTasksFiltersByStatusAndType) {
     for (const auto& t : list_all(v1::TASK_STATUS_UNSPECIFIED, v1::TASK_TYPE_CHARGING)) {
         EXPECT_EQ(t.type(), v1::TASK_TYPE_CHARGING);
     }
+}
+
+// Regression: a protobuf Timestamp beyond 2262 overflowed the 64-bit nanosecond clock and
+// wrapped into the past (1829), so "created after 2999" listed everything and an earliest
+// start in 2999 made a task eligible at once.
+TEST_F(TaskServiceTest, FarTimestampsSaturateInsteadOfWrappingIntoThePast) {
+    constexpr std::int64_t kYear2999 = 32472144000;  // 2999-01-01T00:00:00Z
+    constexpr std::int64_t kYear2262 = 9183110400;   // 2261-01-01T00:00:00Z
+    const auto existing = submit_ok();
+
+    v1::ListTasksRequest after;
+    after.mutable_created_after()->set_seconds(kYear2999);
+    v1::ListTasksResponse resp;
+    auto st = stub_->ListTasks(context().get(), after, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(resp.tasks_size(), 0);
+
+    v1::ListTasksRequest before;
+    before.mutable_created_before()->set_seconds(kYear2999);
+    before.set_page_size(1000);
+    before.set_status(v1::TASK_STATUS_PENDING);
+    st = stub_->ListTasks(context().get(), before, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_GT(resp.tasks_size(), 0);
+
+    v1::SubmitTaskRequest req;
+    req.mutable_target()->set_x(kRoom1X);
+    req.mutable_target()->set_y(kRoom1Y);
+    req.set_priority(3);
+    req.mutable_earliest_start()->set_seconds(kYear2999);
+    v1::Task t;
+    st = stub_->SubmitTask(context().get(), req, &t);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_GT(t.earliest_start().seconds(), kYear2262);
+    EXPECT_GT(existing.id(), 0);
 }
 
 TEST_F(TaskServiceTest, CancelPendingThenAgainThenUnknown) {

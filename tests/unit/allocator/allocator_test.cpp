@@ -139,6 +139,7 @@ TEST_F(AllocatorTest, NothingBelowThresholdGathers) {
 
 TEST_F(AllocatorTest, GatherPrefersStaleAndNeverMeasuredDoors) {
     model = zero_model();
+    config.min_door_staleness_s = 0.0;  // this test compares doors measured seconds ago
     model.door.time = 0.001;
     domain::AllocationSnapshot snap;
     snap.stations = {station(building, 0)};
@@ -156,6 +157,22 @@ TEST_F(AllocatorTest, GatherPrefersStaleAndNeverMeasuredDoors) {
     EXPECT_EQ(d.alternatives[1].goals[0].target_id, 3);
 }
 
+TEST_F(AllocatorTest, FreshlyMeasuredDoorsAreNotGathered) {
+    model = zero_model();
+    config.min_door_staleness_s = 600.0;
+    domain::AllocationSnapshot snap;
+    snap.stations = {station(building, 0)};
+    // The robot stands at door 1, measured 30 s ago; door 2 was measured 20 min ago.
+    snap.doors = {door_state(building, 0, now - 30s), door_state(building, 1, now - 20min)};
+    auto d = decide(request_at(building.doors[0].position), snap);
+    ASSERT_EQ(d.kind, DecisionKind::kGather);
+    EXPECT_EQ(d.offer->goals[0].target_id, 2);
+    EXPECT_TRUE(d.alternatives.empty()) << "door 1 must not be offered at all";
+    snap.doors[1].last_update = now - 5min;
+    d = decide(request_at(building.doors[0].position), snap);
+    EXPECT_EQ(d.kind, DecisionKind::kIdle) << "every door is fresh: nothing worth gathering";
+}
+
 TEST_F(AllocatorTest, GatherPrefersUncertainDoors) {
     model = zero_model();
     model.door.possibility = 1.0;
@@ -168,6 +185,7 @@ TEST_F(AllocatorTest, GatherPrefersUncertainDoors) {
 
 TEST_F(AllocatorTest, UsedDoorsAreSkippedOrPenalised) {
     model = zero_model();
+    config.min_door_staleness_s = 0.0;  // doors 2 and 3 were measured just now
     model.door.time = 0.001;
     model.door.is_used = 1000.0;
     domain::AllocationSnapshot snap;

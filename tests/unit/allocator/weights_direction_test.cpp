@@ -97,10 +97,11 @@ TEST_F(WeightDirection, RaisingThresholdAdmitsCostlierTasks) {
 }
 
 TEST_F(WeightDirection, DoorBatteryAgainstStaleness) {
-    snap.doors = {door_state(building, 0, now - 10s), door_state(building, 2, now - 2h)};
+    // Door 1 is older than the allocator's minimum staleness, so both can be gathered.
+    snap.doors = {door_state(building, 0, now - 15min), door_state(building, 2, now - 2h)};
     model.door.battery = 1.0;  // door 1: 0.25 %, door 3: 2.2 % from (0, 0)
     EXPECT_EQ(chosen_target({0, 0}), 1);
-    model.door.time = 0.01;  // door 3 is 7190 s staler: 71.9 lower
+    model.door.time = 0.01;  // door 3 is 6300 s staler: 63 lower
     EXPECT_EQ(chosen_target({0, 0}), 3);
     model.door.battery = 100.0;
     EXPECT_EQ(chosen_target({0, 0}), 1);
@@ -108,7 +109,7 @@ TEST_F(WeightDirection, DoorBatteryAgainstStaleness) {
 
 TEST_F(WeightDirection, RaisingDoorPossibilityWeightFavoursUncertainDoors) {
     lookup.fn = [](domain::DoorId id, Timestamp) { return id == 1 ? 1.0 : 0.5; };
-    snap.doors = {door_state(building, 0, now), door_state(building, 2, now)};
+    snap.doors = {door_state(building, 0, now - 1h), door_state(building, 2, now - 1h)};
     model.door.battery = 1.0;
     EXPECT_EQ(chosen_target({0, 0}), 1);
     model.door.possibility = 10.0;
