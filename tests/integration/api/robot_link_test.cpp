@@ -1,9 +1,9 @@
 #include <gmock/gmock.h>
+#include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
-#include <google/protobuf/util/time_util.h>
-
 #include <algorithm>
+#include <set>
 
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "roomwise/v1/robot_link.grpc.pb.h"
@@ -224,7 +224,8 @@ TEST_F(RobotLinkTest, HelloTaskFeedbackResultAndCharging) {
         ASSERT_TRUE(st.ok()) << st.error_message();
         EXPECT_TRUE(std::any_of(resp.measurements().begin(), resp.measurements().end(),
                                 [&](const v1::Measurement& x) {
-                                    return x.robot_id() == robot.id() && x.door_id() == 2 && x.open();
+                                    return x.robot_id() == robot.id() && x.door_id() == 2 &&
+                                           x.open();
                                 }))
             << resp.DebugString();
     }
@@ -277,7 +278,8 @@ TEST_F(RobotLinkTest, HelloTaskFeedbackResultAndCharging) {
         v1::Task out;
         auto st = tasks_->SubmitTask(context().get(), req, &out);
         EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << st.error_message();
-        EXPECT_THAT(st.error_message(), ::testing::HasSubstr(std::to_string(msg->goal().task_ids(0))));
+        EXPECT_THAT(st.error_message(),
+                    ::testing::HasSubstr(std::to_string(msg->goal().task_ids(0))));
     }
 
     // ListTasks by robot: the execute task and the charging task.
@@ -329,6 +331,56 @@ TEST_F(RobotLinkTest, ResentMeasurementIsStoredOnceAndAnUnknownDoorIsDropped) {
         EXPECT_THAT(ack->ack().measurement_ids(), ::testing::ElementsAre(99u));
     }
     EXPECT_EQ(count(), 1);
+
+    // Three more on door 8, walked one per page: each seen once, the last token empty.
+    for (std::uint64_t id : {201u, 202u, 203u}) {
+        const auto s = robot.send(feedback(8, id));
+        ASSERT_TRUE(robot.next(s));
+    }
+    {
+        std::set<std::int64_t> seen;
+        std::string token;
+        int pages = 0;
+        do {
+            v1::ListMeasurementsRequest req;
+            req.set_door_id(8);
+            req.set_page_size(1);
+            req.set_page_token(token);
+            v1::ListMeasurementsResponse resp;
+            auto st = env_->ListMeasurements(context().get(), req, &resp);
+            ASSERT_TRUE(st.ok()) << st.error_message();
+            ASSERT_LE(resp.measurements_size(), 1);
+            for (const auto& x : resp.measurements()) {
+                EXPECT_EQ(x.door_id(), 8);
+                EXPECT_TRUE(seen.insert(x.id()).second) << "measurement " << x.id() << " twice";
+            }
+            token = resp.next_page_token();
+            ASSERT_LT(++pages, 100);
+        } while (!token.empty());
+        EXPECT_EQ(seen.size(), 3u);
+
+        v1::ListMeasurementsRequest bad;
+        bad.set_page_token("garbage");
+        v1::ListMeasurementsResponse resp;
+        EXPECT_EQ(env_->ListMeasurements(context().get(), bad, &resp).error_code(),
+                  grpc::StatusCode::INVALID_ARGUMENT);
+    }
+
+    // A state update is acknowledged; an invalid task request gets NoTask, not a dropped stream.
+    {
+        v1::RobotMessage m;
+        m.mutable_state()->set_battery(77.0);
+        m.mutable_state()->mutable_pose()->set_x(12.0);
+        m.mutable_state()->mutable_pose()->set_y(10.0);
+        const auto s = robot.send(m);
+        auto ack = robot.next(s);
+        ASSERT_TRUE(ack);
+        EXPECT_TRUE(ack->ack().ok());
+        robot.send(task_request(robot.id(), 150.0));
+        auto no = robot.next();
+        ASSERT_TRUE(no && no->has_no_task()) << (no ? no->DebugString() : "closed");
+        EXPECT_THAT(no->no_task().reason(), ::testing::HasSubstr("150"));
+    }
 
     // A door the building does not have: dropped by the repository (counted, not stored), and
     // acknowledged so that the robot does not resend it forever.

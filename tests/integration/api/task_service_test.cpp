@@ -15,17 +15,16 @@ using ::testing::HasSubstr;
 
 // Points of the default office (simulator/worlds/office): rooms are 0.2..8.4 m (south row)
 // and 11.6..19.8 m (north row) in y; the corridor runs between them.
-constexpr double kRoom1X = 3.0, kRoom1Y = 4.0;      // inside room 1
+constexpr double kRoom1X = 3.0, kRoom1Y = 4.0;          // inside room 1
 constexpr double kCorridorX = 10.0, kCorridorY = 10.0;  // corridor: no room
-constexpr double kWallX = 6.25, kWallY = 4.0;        // the wall between rooms 1 and 2
+constexpr double kWallX = 6.25, kWallY = 4.0;           // the wall between rooms 1 and 2
 
 class TaskServiceTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        stub_ = v1::TaskService::NewStub(ServerEnvironment::get().channel());
-    }
+    void SetUp() override { stub_ = v1::TaskService::NewStub(ServerEnvironment::get().channel()); }
 
-    grpc::Status submit(double x, double y, int priority, v1::Task* out, std::int64_t dependency = 0) {
+    grpc::Status submit(double x, double y, int priority, v1::Task* out,
+                        std::int64_t dependency = 0) {
         v1::SubmitTaskRequest req;
         req.mutable_target()->set_x(x);
         req.mutable_target()->set_y(y);
@@ -277,8 +276,9 @@ TEST_F(TaskServiceTest, ListTasksFiltersByStatusAndType) {
     }
     EXPECT_TRUE(contains(canceleds, canceled.id()));
 
-    EXPECT_TRUE(list_all(v1::TASK_STATUS_UNSPECIFIED, v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO).size() <
-                list_all(v1::TASK_STATUS_UNSPECIFIED, v1::TASK_TYPE_UNSPECIFIED).size());
+    EXPECT_TRUE(
+        list_all(v1::TASK_STATUS_UNSPECIFIED, v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO).size() <
+        list_all(v1::TASK_STATUS_UNSPECIFIED, v1::TASK_TYPE_UNSPECIFIED).size());
     for (const auto& t : list_all(v1::TASK_STATUS_UNSPECIFIED, v1::TASK_TYPE_CHARGING)) {
         EXPECT_EQ(t.type(), v1::TASK_TYPE_CHARGING);
     }

@@ -25,7 +25,8 @@ struct Reply {
 class GatewayTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        client_ = std::make_unique<httplib::Client>("127.0.0.1", ServerEnvironment::get().http_port());
+        client_ =
+            std::make_unique<httplib::Client>("127.0.0.1", ServerEnvironment::get().http_port());
         client_->set_read_timeout(10, 0);
         client_->set_connection_timeout(5, 0);
     }
@@ -76,9 +77,9 @@ protected:
 };
 
 TEST_F(GatewayTest, TaskRoutesRoundTripAsJson) {
-    auto created = post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}},
-                                          {"priority", 4},
-                                          {"description", "via REST"}});
+    auto created = post(
+        "/v1/tasks",
+        json{{"target", {{"x", 3.0}, {"y", 4.0}}}, {"priority", 4}, {"description", "via REST"}});
     ASSERT_EQ(created.status, 200) << created.raw;
     const auto id = created.body["id"].get<std::string>();  // int64 is a JSON string
     EXPECT_EQ(created.body["status"], "TASK_STATUS_PENDING");
@@ -108,9 +109,10 @@ TEST_F(GatewayTest, TaskRoutesRoundTripAsJson) {
     ASSERT_EQ(filtered.status, 200) << filtered.raw;
     for (const auto& t : filtered.body["tasks"]) EXPECT_EQ(t["status"], "TASK_STATUS_PENDING");
 
-    auto chain = post("/v1/tasks:chain",
-                      json{{"points", json::array({{{"x", 3.0}, {"y", 4.0}}, {{"x", 9.0}, {"y", 4.0}}})},
-                           {"priority", 2}});
+    auto chain =
+        post("/v1/tasks:chain",
+             json{{"points", json::array({{{"x", 3.0}, {"y", 4.0}}, {{"x", 9.0}, {"y", 4.0}}})},
+                  {"priority", 2}});
     ASSERT_EQ(chain.status, 200) << chain.raw;
     ASSERT_EQ(chain.body["tasks"].size(), 2u);
     EXPECT_EQ(chain.body["tasks"][1]["dependency"], chain.body["tasks"][0]["id"]);
@@ -159,7 +161,8 @@ TEST_F(GatewayTest, EnvironmentRoutesRoundTripAsJson) {
     std::int64_t cells = 0;
     const auto& rle = building.body["occupancyRle"];
     for (std::size_t i = 1; i < rle.size(); i += 2) cells += rle[i].get<std::int64_t>();
-    EXPECT_EQ(cells, building.body["width"].get<std::int64_t>() * building.body["height"].get<std::int64_t>());
+    EXPECT_EQ(cells, building.body["width"].get<std::int64_t>() *
+                         building.body["height"].get<std::int64_t>());
 }
 
 TEST_F(GatewayTest, WeightsGetAndPutRoundTrip) {
@@ -182,8 +185,8 @@ TEST_F(GatewayTest, WeightsGetAndPutRoundTrip) {
 
 TEST_F(GatewayTest, ErrorTable) {
     // gRPC INVALID_ARGUMENT -> 400.
-    expect_error(post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}}, {"priority", 7}}), 400,
-                 "INVALID_ARGUMENT", "got 7");
+    expect_error(post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}}, {"priority", 7}}),
+                 400, "INVALID_ARGUMENT", "got 7");
     // NOT_FOUND -> 404, both from the service and for a path id that is no number.
     expect_error(get("/v1/tasks/99999999"), 404, "NOT_FOUND", "99999999");
     expect_error(get("/v1/tasks/abc"), 404, "NOT_FOUND");
@@ -192,12 +195,14 @@ TEST_F(GatewayTest, ErrorTable) {
     ASSERT_EQ(post("/v1/tasks/" + id + ":cancel", json::object()).status, 200);
     expect_error(post("/v1/tasks/" + id + ":cancel", json::object()), 400, "FAILED_PRECONDITION");
     // Unknown JSON field, named.
-    expect_error(post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}}, {"priority", 3},
-                                        {"bogusField", 1}}),
-                 400, "INVALID_ARGUMENT", "bogusField");
+    expect_error(
+        post("/v1/tasks",
+             json{{"target", {{"x", 3.0}, {"y", 4.0}}}, {"priority", 3}, {"bogusField", 1}}),
+        400, "INVALID_ARGUMENT", "bogusField");
     // Wrong JSON type.
-    expect_error(post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}}, {"priority", "high"}}),
-                 400, "INVALID_ARGUMENT");
+    expect_error(
+        post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}}, {"priority", "high"}}), 400,
+        "INVALID_ARGUMENT");
     // Not JSON at all.
     expect_error(post("/v1/tasks", std::string("{not json")), 400, "INVALID_ARGUMENT");
     // Unknown query parameter, named.
@@ -210,7 +215,8 @@ TEST_F(GatewayTest, ErrorTable) {
     const std::string huge(9u << 20, ' ');
     expect_error(post("/v1/tasks", huge), 413, "RESOURCE_EXHAUSTED");
     // An enum value that does not exist, and a timestamp that is none.
-    expect_error(get("/v1/tasks?status=TASK_STATUS_BOGUS"), 400, "INVALID_ARGUMENT", "TASK_STATUS_BOGUS");
+    expect_error(get("/v1/tasks?status=TASK_STATUS_BOGUS"), 400, "INVALID_ARGUMENT",
+                 "TASK_STATUS_BOGUS");
     expect_error(get("/v1/tasks?createdAfter=yesterday"), 400, "INVALID_ARGUMENT", "yesterday");
     // Weekday 9 from the service.
     expect_error(get("/v1/open-possibilities?weekday=9"), 400, "INVALID_ARGUMENT", "got 9");
