@@ -6,7 +6,7 @@ ROBOTS ?= 4
 SPEED ?= 60
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test test-unit test-pg test-e2e run bench test-containers clean
+.PHONY: all deps configure build test test-unit test-pg test-e2e run bench clean
 
 all: build
 
@@ -37,10 +37,7 @@ run: build
 	scripts/run-fleet --build-dir $(BUILD_DIR) --robots $(ROBOTS) --speed $(SPEED)
 
 bench: build
-	scripts/run-bench $(BUILD_DIR)
-
-test-containers: deps
-	docker/test.sh
+	cmake --build $(BUILD_DIR) --target bench
 
 clean:
 	rm -rf $(BUILD_DIR)
