@@ -16,6 +16,18 @@
 namespace roomwise::allocator {
 namespace {
 
+/// Adds an offer in rank order: the first becomes the decision's offer, later ones runner-ups.
+void add_offer(Decision& d, Offer o) {
+    if (!d.offer) {
+        d.offer = std::move(o);
+    } else {
+        d.alternatives.push_back(std::move(o));
+    }
+}
+
+/// Offers the decision holds so far (the chosen one and its runner-ups).
+std::size_t offer_count(const Decision& d) { return d.alternatives.size() + (d.offer ? 1 : 0); }
+
 using domain::Point2;
 using domain::Timestamp;
 using domain::TravelCost;
@@ -109,11 +121,7 @@ Decision decide_charging(Timestamp now, const domain::TaskRequest& request,
         o.cost = sc.cost;
         o.terms = sc.terms;
         o.inputs = sc.inputs;
-        if (k == 0) {
-            d.offer = std::move(o);
-        } else {
-            d.alternatives.push_back(std::move(o));
-        }
+        add_offer(d, std::move(o));
     }
     d.kind = DecisionKind::kCharging;
     d.reason = absl::StrFormat(
@@ -325,7 +333,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
     // Check the reserve lazily, best first, until the winner and the alternatives are found.
     const std::size_t wanted = 1 + options.max_alternatives;
     for (const auto& sc : scored) {
-        if (d.alternatives.size() + (d.offer ? 1 : 0) >= wanted) break;
+        if (offer_count(d) >= wanted) break;
         const auto chain = chains.chain(sc.index);
         const auto left = reserve_after(tasks[chain.back()].target, sc.inputs.battery_pct);
         if (!left || *left < th.reserve_battery_pct) {
@@ -355,11 +363,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
         o.terms = sc.terms;
         o.inputs = sc.inputs;
         o.inputs.reserve_after_pct = *left;
-        if (!d.offer) {
-            d.offer = std::move(o);
-        } else {
-            d.alternatives.push_back(std::move(o));
-        }
+        add_offer(d, std::move(o));
     }
     if (d.offer) {
         d.kind = DecisionKind::kExecute;
@@ -411,7 +415,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
         }
         rank(doors);
         for (const auto& sc : doors) {
-            if (d.alternatives.size() + (d.offer ? 1 : 0) >= wanted) break;
+            if (offer_count(d) >= wanted) break;
             const auto& ds = snapshot.doors[door_candidates[sc.index]];
             const auto left = reserve_after(ds.door.position, sc.inputs.battery_pct);
             if (!left || *left < th.reserve_battery_pct) {
@@ -426,11 +430,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
             o.terms = sc.terms;
             o.inputs = sc.inputs;
             o.inputs.reserve_after_pct = *left;
-            if (!d.offer) {
-                d.offer = std::move(o);
-            } else {
-                d.alternatives.push_back(std::move(o));
-            }
+            add_offer(d, std::move(o));
         }
         if (d.offer) {
             d.kind = DecisionKind::kGather;
