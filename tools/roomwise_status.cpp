@@ -25,9 +25,6 @@ int main(int argc, char** argv) {
         std::string a = argv[i];
         if (a == "--server") server = argv[i + 1];
         if (a == "--truth") truth_path = argv[i + 1];
-        if (a == "--http") {
-            // Accepted for symmetry with run-fleet; the gRPC port is used.
-        }
     }
     auto channel = grpc::CreateChannel(server, grpc::InsecureChannelCredentials());
     auto tasks = v1::TaskService::NewStub(channel);

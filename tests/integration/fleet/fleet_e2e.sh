@@ -82,9 +82,14 @@ for id in $ids; do
   prev=$fin
 done
 
-# No task is held by a robot that is not running it: every Running task's robot is connected.
-running=$(api "/v1/tasks?status=TASK_STATUS_RUNNING&pageSize=1000" | grep -o '"robotId":"[^"]*"' | sort -u)
-echo "running tasks held by: $(echo $running)"
+# Every Running task is held by one of the fleet's robots and that robot is connected (robot-2's
+# tasks from before its restart went back to the queue when it said Hello again).
+robots=$(api /v1/robots)
+for r in $(api "/v1/tasks?status=TASK_STATUS_RUNNING&pageSize=1000" | grep -o '"robotId":"[^"]*"' \
+           | sort -u | grep -o 'robot-[0-9]*'); do
+  echo "$robots" | sed 's/},{"id"/}\n{"id"/g' | grep "\"id\":\"$r\"" | grep -q '"connected":true' \
+    || fail "a Running task is held by $r, which is not connected: $robots"
+done
 
 cleanup
 trap - EXIT
