@@ -75,22 +75,6 @@ void HttpServer::add_get(const std::string& path, Handler handler) {
     });
 }
 
-void HttpServer::add_event_stream(const std::string& path,
-                                  std::function<std::optional<std::string>()> produce) {
-    server_->Get(path, [produce](const httplib::Request&, httplib::Response& res) {
-        res.set_header("Cache-Control", "no-cache");
-        res.set_chunked_content_provider(
-            "text/event-stream", [produce](size_t, httplib::DataSink& sink) {
-                auto event = produce();
-                if (!event) {
-                    sink.done();
-                    return false;
-                }
-                return sink.write(event->data(), event->size());
-            });
-    });
-}
-
 bool HttpServer::start(const std::string& host, int port) {
     if (port == 0) {
         port_ = server_->bind_to_any_port(host);

@@ -28,11 +28,6 @@ public:
     /// Registers a GET handler for an exact path.
     void add_get(const std::string& path, Handler handler);
 
-    /// Registers a streaming GET (Server-Sent Events): `produce` is called repeatedly and
-    /// returns the next event text (already formatted "data: ...\n\n"), or nullopt to end.
-    void add_event_stream(const std::string& path,
-                          std::function<std::optional<std::string>()> produce);
-
     /// Binds host:port and serves on a background thread. Returns false when binding fails.
     bool start(const std::string& host, int port);
     void stop();
