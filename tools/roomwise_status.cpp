@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
         }
     }
     long measurements = 0;
-    double mae_all = NAN, mae_measured = NAN;
+    double mae_all = NAN, mae_measured = NAN, mae_prior = NAN;
     {
         grpc::ClientContext ctx;
         ctx.set_deadline(deadline());
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
                     truth[{door, weekday, hour}] = p;
                 }
             }
-            double sum_all = 0, sum_meas = 0;
+            double sum_all = 0, sum_meas = 0, sum_prior = 0;
             long n_all = 0, n_meas = 0;
             for (const auto& row : resp.possibilities()) {
                 measurements += row.total();
@@ -112,19 +112,23 @@ int main(int argc, char** argv) {
                 ++n_all;
                 if (row.total() > 0) {
                     sum_meas += err;
+                    sum_prior += std::abs(row.init_possibility() - it->second);
                     ++n_meas;
                 }
             }
             if (n_all) mae_all = sum_all / n_all;
-            if (n_meas) mae_measured = sum_meas / n_meas;
+            if (n_meas) {
+                mae_measured = sum_meas / n_meas;
+                mae_prior = sum_prior / n_meas;
+            }
         }
     }
     std::printf(
         "[%s] execute: %ld done, %ld pending, %ld running, %ld canceled, %ld failed attempts | "
         "gather %ld, charging %ld done | %ld charging now | %ld measurements | "
-        "learned-vs-true MAE %.3f (measured slots %.3f)\n",
+        "learned-vs-true MAE %.3f (measured slots %.3f, their prior %.3f)\n",
         when, execute_done, by_status[v1::TASK_STATUS_PENDING], by_status[v1::TASK_STATUS_RUNNING],
         by_status[v1::TASK_STATUS_CANCELED], failed_attempts, gather_done, charging_done, charging,
-        measurements, mae_all, mae_measured);
+        measurements, mae_all, mae_measured, mae_prior);
     return 0;
 }

@@ -48,6 +48,10 @@ inline constexpr Statement kListTasks{
                   "  AND ($6::timestamptz IS NULL OR (created_at, id) > ($6, $7::bigint))"
                   " ORDER BY created_at, id LIMIT $8"};
 
+inline constexpr Statement kCountTasksByStatusAndType{
+    "count_tasks_by_status_and_type",
+    "SELECT status, type, count(*) FROM tasks GROUP BY status, type ORDER BY status, type"};
+
 // A canceled running task gets a new attempt token so the robot's late result is stale.
 inline constexpr Statement kCancelTask{
     "cancel_task",
@@ -280,6 +284,20 @@ absl::StatusOr<TaskPage> TaskRepository::list(const TaskFilter& filter, int page
     }
     if (r.size() > size) page.next_page_token = encode_page_token(page.tasks.back());
     return page;
+}
+
+std::vector<TaskCount> TaskRepository::count_by_status_and_type() {
+    auto conn = pool_.acquire();
+    const auto r = conn->exec(kCountTasksByStatusAndType);
+    std::vector<TaskCount> out;
+    for (auto row : r) {
+        auto status = domain::task_status_from_string(row.get<std::string>(0));
+        auto type = domain::task_type_from_string(row.get<std::string>(1));
+        // The CHECK constraints make other values impossible; skip rather than guess.
+        if (!status || !type) continue;
+        out.push_back({*status, *type, row.get<std::int64_t>(2)});
+    }
+    return out;
 }
 
 absl::StatusOr<CancelResult> TaskRepository::cancel(domain::TaskId id, Timestamp now) {

@@ -46,6 +46,13 @@ struct CancelResult {
     std::optional<domain::RobotId> notify_robot;
 };
 
+/// One group of `count_by_status_and_type`.
+struct TaskCount {
+    domain::TaskStatus status = domain::TaskStatus::kPending;
+    domain::TaskType type = domain::TaskType::kExecute;
+    std::int64_t count = 0;
+};
+
 /// How a robot reports a task ended (thesis table 4.5).
 enum class TaskOutcome { kSucceeded, kFailed, kCanceled };
 
@@ -77,6 +84,10 @@ public:
     /// kDefaultPageSize, larger than kMaxPageSize is capped; the token is opaque.
     absl::StatusOr<TaskPage> list(const TaskFilter& filter, int page_size,
                                   const std::string& page_token);
+
+    /// How many tasks there are per (status, type); groups without tasks are left out.
+    /// Serves /metrics and the dashboard's counters.
+    std::vector<TaskCount> count_by_status_and_type();
 
     /// Pending -> Canceled. Running -> Canceled with `notify_robot` set (its result will be
     /// stale); a gather/charging task frees its door/station. Finished -> FAILED_PRECONDITION.

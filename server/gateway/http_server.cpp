@@ -2,10 +2,16 @@
 
 #include <httplib.h>
 
+#include <algorithm>
 #include <cctype>
+#include <memory>
 
 namespace roomwise::gateway {
 namespace {
+
+/// Worker threads: ordinary requests plus up to kMaxStreamThreads long-lived event streams.
+constexpr std::size_t kMaxStreamThreads = 16;
+constexpr std::size_t kWorkerThreads = 8 + kMaxStreamThreads;
 
 HttpRequest from_httplib(const httplib::Request& r) {
     HttpRequest out;
@@ -38,6 +44,9 @@ void to_httplib(const HttpResponse& in, httplib::Response& out) {
 HttpServer::HttpServer(const Gateway& gateway, std::string static_dir)
     : gateway_(gateway), static_dir_(std::move(static_dir)),
       server_(std::make_unique<httplib::Server>()) {
+    // Every open event stream holds one worker thread for as long as it lasts, so the pool has
+    // room for the streams (bounded in add_event_stream) on top of the ordinary requests.
+    server_->new_task_queue = [] { return new httplib::ThreadPool(kWorkerThreads); };
     // Bodies above the gateway's own limit get its JSON 413; far larger ones are cut here.
     server_->set_payload_max_length(8u << 20);
     // Every verb under /v1/ goes to the gateway (which answers 404/405 itself). Registered as
@@ -75,6 +84,52 @@ void HttpServer::add_get(const std::string& path, Handler handler) {
     });
 }
 
+void HttpServer::add_event_stream(const std::string& path, std::function<std::string()> snapshot,
+                                  std::chrono::milliseconds period, std::size_t max_clients) {
+    // More streams than spare workers would starve every other request.
+    max_clients = std::min(max_clients, kMaxStreamThreads);
+    auto shared_snapshot = std::make_shared<std::function<std::string()>>(std::move(snapshot));
+    server_->Get(path, [this, shared_snapshot, period, max_clients](const httplib::Request& req,
+                                                                   httplib::Response& res) {
+        if (open_streams_.fetch_add(1) >= max_clients) {
+            open_streams_.fetch_sub(1);
+            to_httplib(error_response(8,
+                                      "too many event streams open (at most " +
+                                          std::to_string(max_clients) + ") for " + req.path,
+                                      429),
+                       res);
+            return;
+        }
+        res.set_header("Cache-Control", "no-cache");
+        res.set_header("X-Accel-Buffering", "no");
+        res.set_chunked_content_provider(
+            "text/event-stream",
+            [this, shared_snapshot, period, first = true](std::size_t,
+                                                          httplib::DataSink& sink) mutable {
+                if (!first) {
+                    std::unique_lock lock(stop_mu_);
+                    stop_cv_.wait_for(lock, period, [this] { return stopping_.load(); });
+                }
+                first = false;
+                if (stopping_.load()) {
+                    sink.done();
+                    return true;
+                }
+                std::string event;
+                try {
+                    event = "data: " + (*shared_snapshot)() + "\n\n";
+                } catch (...) {
+                    // A failed snapshot (database away) is reported and the stream goes on.
+                    event = std::string("event: error\ndata: ") + R"({"message":"snapshot failed"})" +
+                            "\n\n";
+                }
+                // false ends the stream: the client has gone.
+                return sink.write(event.data(), event.size());
+            },
+            [this](bool) { open_streams_.fetch_sub(1); });
+    });
+}
+
 bool HttpServer::start(const std::string& host, int port) {
     if (port == 0) {
         port_ = server_->bind_to_any_port(host);
@@ -89,6 +144,11 @@ bool HttpServer::start(const std::string& host, int port) {
 
 void HttpServer::stop() {
     if (thread_.joinable()) {
+        {
+            std::lock_guard lock(stop_mu_);
+            stopping_ = true;
+        }
+        stop_cv_.notify_all();
         server_->stop();
         thread_.join();
     }

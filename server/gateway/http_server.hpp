@@ -1,7 +1,12 @@
 #pragma once
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <string>
 #include <thread>
@@ -28,6 +33,17 @@ public:
     /// Registers a GET handler for an exact path.
     void add_get(const std::string& path, Handler handler);
 
+    /// Registers a Server-Sent Events stream (text/event-stream) at an exact GET path: every
+    /// `period` (wall time) each client gets one `data:` event with `snapshot()` (one line of
+    /// JSON, no newlines). At most `max_clients` streams are open at once (all streams of this
+    /// server together); a client beyond that gets a 429 AIP-193 error. Streams end when the
+    /// client goes away or the server stops. `snapshot` is called from the serving threads.
+    void add_event_stream(const std::string& path, std::function<std::string()> snapshot,
+                          std::chrono::milliseconds period, std::size_t max_clients);
+
+    /// Event streams open right now.
+    [[nodiscard]] std::size_t open_streams() const { return open_streams_.load(); }
+
     /// Binds host:port and serves on a background thread. Returns false when binding fails.
     bool start(const std::string& host, int port);
     void stop();
@@ -39,6 +55,11 @@ private:
     std::unique_ptr<httplib::Server> server_;
     std::thread thread_;
     int port_ = 0;
+
+    std::atomic<std::size_t> open_streams_{0};
+    std::atomic<bool> stopping_{false};
+    std::mutex stop_mu_;
+    std::condition_variable stop_cv_;  ///< wakes event streams waiting for their next tick
 };
 
 }  // namespace roomwise::gateway

@@ -33,6 +33,7 @@ api /readyz >/dev/null || fail "server not ready"
 
 "$BUILD/simulator/roomwise-sim" --server "$GRPC" --listen "$SIM" \
   --schedule simulator/worlds/office/door_schedule.yaml --workload-rate 20 --seed 7 \
+  --truth-out "$WORK/truth.csv" \
   > "$WORK/sim.log" 2>&1 &
 PIDS+=($!)
 # A chain of three points through rooms: it must run in order on one robot.
@@ -44,6 +45,9 @@ agent() {
     >> "$WORK/$1.log" 2>&1 &
   PIDS+=($!)
 }
+# Watch the charging stations' states as the simulator's station nodes report them.
+( while true; do api /v1/charging-stations >> "$WORK/stations.log"; echo >> "$WORK/stations.log"; sleep 0.3; done ) &
+PIDS+=($!)
 agent robot-1 --battery 12
 agent robot-2
 agent robot-3
@@ -66,6 +70,22 @@ echo "execute tasks completed: $done_exec; measurements: $measurements; robot-1 
 [[ $measurements -ge 10 ]] || fail "only $measurements measurements stored"
 [[ $charged -ge 1 ]] || fail "robot-1 (12 % battery) was never sent to charge"
 [[ $connects -ge 2 ]] || fail "robot-2 did not reconnect after its restart"
+
+# The station robot-1 charged at went through Free -> Charging -> (ChargingFinished ->) Free.
+states=$(grep -o '"status":"STATION_STATUS_[A-Z_]*","robotId":"robot-1"' "$WORK/stations.log" | sort -u)
+echo "station states with robot-1: $(echo $states)"
+echo "$states" | grep -q STATION_STATUS_RESERVED || fail "no station was reserved for robot-1"
+echo "$states" | grep -q STATION_STATUS_CHARGING || fail "no station reported charging robot-1"
+
+# Learning: on the slots the fleet measured, the learned possibilities are closer to the
+# simulator's ground truth than the prior they started from.
+status=$("$BUILD/tools/roomwise-status" --server "$GRPC" --truth "$WORK/truth.csv")
+echo "$status"
+learned=$(echo "$status" | sed -n 's/.*measured slots \([0-9.]*\), their prior \([0-9.]*\).*/\1/p')
+prior=$(echo "$status" | sed -n 's/.*measured slots \([0-9.]*\), their prior \([0-9.]*\).*/\2/p')
+[[ -n "$learned" && -n "$prior" ]] || fail "no learned-vs-truth figures: $status"
+awk -v l="$learned" -v p="$prior" 'BEGIN { exit !(l < p) }' \
+  || fail "learned MAE $learned is not below the prior's $prior"
 
 # The chain: its tasks finish in order (a robot that fails part-way hands the rest back, so the
 # remainder may be finished by another robot).
