@@ -81,6 +81,8 @@ std::vector<Setting> settings() {
                  string_setter(&Config::migrations_dir)});
     s.push_back({"static-dir", "folder of the dashboard's built files",
                  string_setter(&Config::static_dir)});
+    s.push_back({"truth-file", "simulator ground-truth CSV served at /truth.json (dashboard)",
+                 string_setter(&Config::truth_file)});
     s.push_back({"log-level", "trace|debug|info|warn|error", [](Config& c, const std::string& v) {
                      static const char* kLevels[] = {"trace", "debug", "info", "warn", "error"};
                      for (const char* l : kLevels) {

@@ -20,6 +20,9 @@ struct Config {
     std::string building_path;  ///< building YAML; default: the shipped office
     std::string migrations_dir;  ///< default: the source tree's migrations/
     std::string static_dir;      ///< dashboard files; default: the build's web/ output
+    /// The simulator's ground-truth CSV (roomwise-sim --truth-out), served as /truth.json for the
+    /// dashboard; empty: no ground truth (404).
+    std::string truth_file;
     std::string log_level = "info";
     std::string log_format = "text";  ///< "text" or "json"
 

@@ -2,14 +2,30 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace roomwise::app {
+
+/// One (status, type) group of tasks, with the names the database uses.
+struct TaskCountSample {
+    std::string status;  ///< e.g. "Pending", "RanToCompletion"
+    std::string type;    ///< e.g. "Execute", "GatherEnvironmentInfo", "Charging"
+    std::int64_t count = 0;
+};
+
+/// What one scrape reports.
+struct MetricsSample {
+    std::size_t connected_robots = 0;
+    std::uint64_t measurements_ingested = 0;
+    std::size_t event_streams = 0;  ///< open dashboard streams (GET /events)
+    bool tasks_known = false;       ///< false: the database could not be asked
+    std::vector<TaskCountSample> tasks;
+};
 
 /// Prometheus text exposition of the server's counters.
 class Metrics {
 public:
-    [[nodiscard]] std::string render(std::size_t connected_robots,
-                                     std::uint64_t measurements_ingested) const;
+    [[nodiscard]] std::string render(const MetricsSample& sample) const;
 };
 
 }  // namespace roomwise::app

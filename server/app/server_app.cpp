@@ -7,10 +7,18 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <google/protobuf/util/json_util.h>
+#include <google/protobuf/util/time_util.h>
+
 #include <atomic>
 #include <condition_variable>
+#include <deque>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "absl/strings/str_cat.h"
@@ -29,6 +37,7 @@
 #include "db/errors.hpp"
 #include "db/measurement_repository.hpp"
 #include "db/migrator.hpp"
+#include "db/sim_clock_repository.hpp"
 #include "db/task_repository.hpp"
 #include "db/weights_repository.hpp"
 #include "gateway/gateway.hpp"
@@ -65,7 +74,76 @@ std::pair<std::string, int> split_host_port(const std::string& addr) {
     return {addr.substr(0, colon), std::atoi(addr.c_str() + colon + 1)};
 }
 
+/// `{"a":1}` -> `"a":1`: the members of a printed message, to splice into a larger object.
+std::string members_of(const google::protobuf::Message& m) {
+    google::protobuf::util::JsonPrintOptions print;
+    print.always_print_primitive_fields = true;
+    std::string json;
+    if (!google::protobuf::util::MessageToJsonString(m, &json, print).ok() || json.size() < 2) {
+        return "";
+    }
+    return json.substr(1, json.size() - 2);
+}
+
+/// Escapes a CSV field for a JSON string (the truth file holds names without quotes, but a
+/// hand-edited file must not break the document).
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+    return out + "\"";
+}
+
+/// The simulator's ground-truth CSV (door_id,room_id,room_kind,weekday,hour,open_probability)
+/// as `{"rows":[{"doorId":..,"roomId":..,"roomKind":"..","weekday":..,"hour":..,
+/// "openProbability":..}]}`; nullopt when the file cannot be read. Malformed lines are skipped.
+std::optional<std::string> truth_json(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return std::nullopt;
+    std::string line;
+    std::getline(in, line);  // header
+    std::string out = R"({"rows":[)";
+    bool first = true;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+        if (f.size() != 6) continue;
+        int door = 0, room = 0, weekday = 0, hour = 0;
+        double p = 0;
+        try {
+            door = std::stoi(f[0]);
+            room = std::stoi(f[1]);
+            weekday = std::stoi(f[3]);
+            hour = std::stoi(f[4]);
+            p = std::stod(f[5]);
+        } catch (...) {
+            continue;
+        }
+        if (!first) out += ',';
+        first = false;
+        out += absl::StrCat(R"({"doorId":)", door, R"(,"roomId":)", room,
+                            R"(,"roomKind":)", json_string(f[2]), R"(,"weekday":)", weekday,
+                            R"(,"hour":)", hour, R"(,"openProbability":)", p, "}");
+    }
+    return out + "]}";
+}
+
+constexpr std::size_t kRecentTasks = 50;
+constexpr std::size_t kMaxEventStreams = 16;
+
 }  // namespace
+
+/// The dashboard's live snapshot, rebuilt by the housekeeping thread while streams are open and
+/// shared by every stream. The newest tasks are found from a watermark (the creation time of
+/// the oldest of the last kRecentTasks) so a rebuild reads only the tail of the tasks table.
+struct DashboardSnapshot {
+    std::mutex mu;
+    std::string json;
+    std::optional<domain::Timestamp> watermark;
+};
 
 struct ServerApp::Parts {
     Config config;
@@ -102,12 +180,103 @@ struct ServerApp::Parts {
     std::unique_ptr<gateway::HttpServer> http;
     Metrics metrics;
 
+    DashboardSnapshot snapshot;
+
     std::atomic<bool> ready{false};
     std::atomic<bool> stopping{false};
     std::mutex stop_mu;
     std::condition_variable stop_cv;
     std::thread housekeeping;
 };
+
+namespace {
+
+/// Builds the dashboard snapshot (see docs/dashboard.md) from the repositories.
+std::string build_snapshot(db::EnvironmentRepository& env, db::TaskRepository& tasks,
+                           const domain::Clock& clock, const v1::ClockInfo& clock_info,
+                           std::optional<domain::Timestamp>& watermark, std::size_t streams) {
+    google::protobuf::Timestamp now;
+    api::to_proto(clock.now(), &now);
+
+    v1::ListRobotsResponse robots;
+    for (const auto& r : env.list_robots()) {
+        auto* o = robots.add_robots();
+        o->set_id(r.id);
+        o->set_battery(r.battery_pct.value_or(0));
+        if (r.pose) {
+            o->mutable_pose()->set_x(r.pose->x_m);
+            o->mutable_pose()->set_y(r.pose->y_m);
+            o->mutable_pose()->set_yaw(r.pose->yaw_rad);
+        }
+        o->set_connected(r.connected);
+        if (r.last_seen) api::to_proto(*r.last_seen, o->mutable_last_seen());
+    }
+    v1::ListDoorsResponse doors;
+    for (const auto& d : env.list_doors()) api::to_proto(d, doors.add_doors());
+    v1::ListChargingStationsResponse stations;
+    for (const auto& st : env.list_stations()) api::to_proto(st, stations.add_stations());
+
+    // Running tasks give each robot its current goal.
+    v1::ListTasksResponse running;
+    db::TaskFilter running_filter;
+    running_filter.status = domain::TaskStatus::kRunning;
+    if (auto page = tasks.list(running_filter, db::TaskRepository::kMaxPageSize, ""); page.ok()) {
+        for (const auto& t : page->tasks) {
+            api::to_proto(t, running.add_tasks());
+            // A robot may hold a chain: any of its running tasks will do as its goal.
+            for (auto& r : *robots.mutable_robots()) {
+                if (t.robot_id && r.id() == *t.robot_id && r.current_task_id() == 0) {
+                    r.set_current_task_id(t.id);
+                }
+            }
+        }
+    }
+
+    // The last kRecentTasks by creation: walk from the watermark (everything the first time).
+    std::deque<domain::Task> recent;
+    db::TaskFilter recent_filter;
+    recent_filter.created_after = watermark;
+    std::string token;
+    do {
+        auto page = tasks.list(recent_filter, db::TaskRepository::kMaxPageSize, token);
+        if (!page.ok()) break;
+        for (auto& t : page->tasks) {
+            recent.push_back(std::move(t));
+            if (recent.size() > kRecentTasks) recent.pop_front();
+        }
+        token = page->next_page_token;
+    } while (!token.empty());
+    if (!recent.empty()) watermark = recent.front().created_at;
+    v1::ListTasksResponse recent_proto;
+    for (auto it = recent.rbegin(); it != recent.rend(); ++it) {
+        api::to_proto(*it, recent_proto.add_tasks());  // newest first
+    }
+
+    std::string counts;
+    std::map<std::string, std::int64_t> by_status;
+    for (const auto& c : tasks.count_by_status_and_type()) {
+        const auto status = v1::TaskStatus_Name(api::to_proto(c.status));
+        by_status[status] += c.count;
+        if (!counts.empty()) counts += ',';
+        counts += absl::StrCat(R"({"status":")", status, R"(","type":")",
+                               v1::TaskType_Name(api::to_proto(c.type)), R"(","count":)", c.count,
+                               "}");
+    }
+    std::string status_counts;
+    for (const auto& [status, n] : by_status) {
+        if (!status_counts.empty()) status_counts += ',';
+        status_counts += absl::StrCat("\"", status, "\":", n);
+    }
+
+    return absl::StrCat(
+        R"({"clock":")", google::protobuf::util::TimeUtil::ToString(now), R"(","speed":)",
+        clock_info.speed(), ",", members_of(robots), ",", members_of(doors), ",",
+        members_of(stations), R"(,"taskCounts":{)", status_counts, R"(},"taskCountsByType":[)",
+        counts, R"(],"recentTasks":{)", members_of(recent_proto), R"(},"runningTasks":{)",
+        members_of(running), R"(},"streams":)", streams, "}");
+}
+
+}  // namespace
 
 absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config) {
     auto p = std::make_unique<Parts>();
@@ -118,22 +287,6 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         spdlog::set_pattern(
             R"({"time":"%Y-%m-%dT%H:%M:%S.%eZ","level":"%l","thread":%t,"msg":"%v"})",
             spdlog::pattern_time_type::utc);
-    }
-
-    // Clock: wall time for real robots; a scaled simulation clock when asked for.
-    if (config.sim_epoch || config.speed != 1.0) {
-        const auto wall = domain::wall_now();
-        const auto epoch = config.sim_epoch.value_or(next_monday_morning(wall));
-        auto scaled = std::make_unique<domain::ScaledClock>(epoch, config.speed, wall);
-        api::to_proto(scaled->epoch(), p->clock_info.mutable_epoch());
-        api::to_proto(scaled->wall_anchor(), p->clock_info.mutable_wall_anchor());
-        p->clock_info.set_speed(config.speed);
-        p->clock = std::move(scaled);
-        spdlog::info("simulated clock: epoch {}, speed {}x",
-                     p->clock_info.epoch().seconds(), config.speed);
-    } else {
-        p->clock = std::make_unique<domain::SystemClock>();
-        p->clock_info.set_speed(1.0);
     }
 
     // Database.
@@ -171,6 +324,42 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         }
         for (const auto& m : *applied) spdlog::info("applied migration {:04d} {}", m.version, m.name);
     }
+    // Clock: wall time for real robots; a scaled simulation clock when asked for. A stored
+    // simulation clock is continued, so a restart does not move simulated time backwards.
+    if (config.sim_epoch || config.speed != 1.0) {
+        // Microseconds, as timestamptz stores them: the clock read back after a restart must
+        // be the very clock the agents hold.
+        const auto wall = std::chrono::floor<std::chrono::microseconds>(domain::wall_now());
+        db::SimClockRepository clocks(*p->pool);
+        std::optional<db::SimClockRecord> stored;
+        try {
+            stored = clocks.get();
+        } catch (...) {
+            return db::status_from_current_exception();
+        }
+        db::SimClockRecord clock{config.sim_epoch.value_or(next_monday_morning(wall)), wall,
+                                 config.speed};
+        if (stored && !config.sim_epoch) {
+            if (stored->speed == config.speed) {
+                clock = *stored;
+            } else {
+                // New speed: continue from the stored clock's current time.
+                clock.epoch = domain::ScaledClock(stored->epoch, stored->speed, stored->wall_anchor).now();
+            }
+        }
+        clocks.put(clock);
+        auto scaled = std::make_unique<domain::ScaledClock>(clock.epoch, clock.speed, clock.wall_anchor);
+        api::to_proto(scaled->epoch(), p->clock_info.mutable_epoch());
+        api::to_proto(scaled->wall_anchor(), p->clock_info.mutable_wall_anchor());
+        p->clock_info.set_speed(clock.speed);
+        p->clock = std::move(scaled);
+        spdlog::info("simulated clock at {}x (epoch {}{})", clock.speed, p->clock_info.epoch().seconds(),
+                     stored && !config.sim_epoch ? ", continued from the database" : "");
+    } else {
+        p->clock = std::make_unique<domain::SystemClock>();
+        p->clock_info.set_speed(1.0);
+    }
+
     p->tasks = std::make_unique<db::TaskRepository>(*p->pool);
     p->env = std::make_unique<db::EnvironmentRepository>(*p->pool);
     db::MeasurementRepositoryConfig mconfig;
@@ -288,8 +477,48 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         p->http->add_get("/metrics", [parts](const gateway::HttpRequest&) {
             gateway::HttpResponse r;
             r.content_type = "text/plain; version=0.0.4";
-            r.body = parts->metrics.render(parts->robot_link->connected(), parts->recorder->ingested());
+            MetricsSample sample;
+            sample.connected_robots = parts->robot_link->connected();
+            sample.measurements_ingested = parts->recorder->ingested();
+            sample.event_streams = parts->http->open_streams();
+            try {
+                for (const auto& c : parts->tasks->count_by_status_and_type()) {
+                    sample.tasks.push_back({std::string(domain::to_string(c.status)),
+                                            std::string(domain::to_string(c.type)), c.count});
+                }
+                sample.tasks_known = true;
+            } catch (...) {
+                sample.tasks_known = false;  // database away: the other metrics still count
+            }
+            r.body = parts->metrics.render(sample);
             return r;
+        });
+        // Live dashboard updates (Server-Sent Events), one shared snapshot per second.
+        p->http->add_event_stream(
+            "/events",
+            [parts] {
+                std::lock_guard lock(parts->snapshot.mu);
+                if (parts->snapshot.json.empty()) {
+                    parts->snapshot.json =
+                        build_snapshot(*parts->env, *parts->tasks, *parts->clock,
+                                       parts->clock_info, parts->snapshot.watermark,
+                                       parts->http->open_streams());
+                }
+                return parts->snapshot.json;
+            },
+            std::chrono::seconds(1), kMaxEventStreams);
+        // The simulator's ground truth, when the server was told where it is (--truth-file).
+        p->http->add_get("/truth.json", [parts](const gateway::HttpRequest& req) {
+            if (parts->config.truth_file.empty()) {
+                return gateway::error_response(5, "no ground truth configured (--truth-file) for " +
+                                                      req.path);
+            }
+            auto json = truth_json(parts->config.truth_file);
+            if (!json) {
+                return gateway::error_response(
+                    5, "ground truth file '" + parts->config.truth_file + "' cannot be read");
+            }
+            return gateway::HttpResponse{200, "application/json", std::move(*json), {}};
         });
         auto [host, port] = split_host_port(config.http_listen);
         if (!p->http->start(host, port)) {
@@ -298,9 +527,13 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         }
         spdlog::info("HTTP (REST, dashboard) listening on http://{}:{}/", host, p->http->port());
     }
-    if (config.http_listen.rfind("127.", 0) != 0 && config.http_listen.rfind("localhost", 0) != 0) {
-        spdlog::warn("authentication is not configured: anyone who reaches {} can use the API",
-                     config.http_listen);
+    const auto loopback = [](const std::string& addr) {
+        return addr.empty() || addr.rfind("127.", 0) == 0 || addr.rfind("localhost", 0) == 0 ||
+               addr.rfind("[::1]", 0) == 0;
+    };
+    if (!loopback(config.grpc_listen) || !loopback(config.http_listen)) {
+        spdlog::warn("authentication is not configured: anyone who reaches {} / {} can use the API",
+                     config.grpc_listen, config.http_listen);
     } else {
         spdlog::info("authentication is off (listening on loopback only)");
     }
@@ -321,6 +554,23 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
                 spdlog::info("readiness: {}", ok ? "serving" : "database unreachable");
             }
             if (health != nullptr) health->SetServingStatus(ok);
+            // Refresh the dashboard snapshot only while someone watches.
+            if (parts->http && parts->http->open_streams() > 0) {
+                try {
+                    auto watermark = [&] {
+                        std::lock_guard lock(parts->snapshot.mu);
+                        return parts->snapshot.watermark;
+                    }();
+                    auto json = build_snapshot(*parts->env, *parts->tasks, *parts->clock,
+                                               parts->clock_info, watermark,
+                                               parts->http->open_streams());
+                    std::lock_guard lock(parts->snapshot.mu);
+                    parts->snapshot.json = std::move(json);
+                    parts->snapshot.watermark = watermark;
+                } catch (...) {
+                    // database away: streams keep the last snapshot; readiness reports it
+                }
+            }
             std::unique_lock lock(parts->stop_mu);
             parts->stop_cv.wait_for(lock, std::chrono::seconds(1),
                                     [parts] { return parts->stopping.load(); });

@@ -12,6 +12,7 @@ add_library(roomwise_db
   measurement_repository.cpp
   environment_repository.cpp
   weights_repository.cpp
+  sim_clock_repository.cpp
 )
 target_include_directories(roomwise_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(roomwise_db PUBLIC

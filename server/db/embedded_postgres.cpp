@@ -13,6 +13,8 @@
 #include <sstream>
 #include <vector>
 
+#include <thread>
+
 #include "absl/status/status.h"
 #include "db/connection.hpp"
 #include "db/errors.hpp"
@@ -215,7 +217,17 @@ absl::Status EmbeddedPostgres::init_and_start() {
 
     const std::string pg_ctl = (bin_dir_ / "pg_ctl").string();
     // Already running (another process of ours, or we crashed and it survived)? Reuse it.
-    const auto status = run({pg_ctl, "status", "-D", data.string()});
+    auto status = run({pg_ctl, "status", "-D", data.string()});
+    // A postmaster that is shutting down (line 8 of postmaster.pid says "stopping", e.g. a
+    // server restarted right after a stop) cannot be reused: wait for it to exit, then start.
+    for (auto waited = std::chrono::milliseconds(0);
+         status.exit_code == 0 && waited < config_.start_timeout;
+         waited += std::chrono::milliseconds(100)) {
+        const auto lines = read_lines(data / "postmaster.pid");
+        if (lines.size() < 8 || lines[7].find("stopping") == std::string::npos) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        status = run({pg_ctl, "status", "-D", data.string()});
+    }
     if (status.exit_code == 0) {
         const auto lines = read_lines(data / "postmaster.pid");
         if (lines.size() >= 5) {

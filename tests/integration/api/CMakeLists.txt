@@ -12,6 +12,7 @@ add_executable(roomwise_api_tests
   weights_service_test.cpp
   robot_link_test.cpp
   restart_test.cpp
+  sim_clock_test.cpp
 )
 target_link_libraries(roomwise_api_tests PRIVATE roomwise_api_test_server roomwise::warnings)
 add_test(NAME api_pg COMMAND roomwise_api_tests)
