@@ -1,5 +1,6 @@
 add_library(roomwise_server_app
   config.cpp
+  ground_truth.cpp
   metrics.cpp
   server_app.cpp
 )

@@ -81,6 +81,12 @@ std::vector<Setting> settings() {
                  string_setter(&Config::migrations_dir)});
     s.push_back({"static-dir", "folder of the dashboard's built files",
                  string_setter(&Config::static_dir)});
+    s.push_back({"oracle", "true: allocate with the ground truth of --truth-file (evaluation only)",
+                 [](Config& c, const std::string& v) {
+                     if (v != "true" && v != "false") return bad("oracle", v, "expected true or false");
+                     c.oracle = v == "true";
+                     return absl::OkStatus();
+                 }});
     s.push_back({"truth-file", "simulator ground-truth CSV served at /truth.json (dashboard)",
                  string_setter(&Config::truth_file)});
     s.push_back({"log-level", "trace|debug|info|warn|error", [](Config& c, const std::string& v) {

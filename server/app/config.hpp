@@ -23,6 +23,9 @@ struct Config {
     /// The simulator's ground-truth CSV (roomwise-sim --truth-out), served as /truth.json for the
     /// dashboard; empty: no ground truth (404).
     std::string truth_file;
+    /// Evaluation upper bound: the allocator uses the ground truth of `truth_file` instead of the
+    /// learned open possibilities (which are still learned and stored).
+    bool oracle = false;
     std::string log_level = "info";
     std::string log_format = "text";  ///< "text" or "json"
 

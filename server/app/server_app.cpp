@@ -29,6 +29,7 @@
 #include "api/robot_link_service.hpp"
 #include "api/task_service.hpp"
 #include "api/weights_service.hpp"
+#include "app/ground_truth.hpp"
 #include "app/metrics.hpp"
 #include "db/building_repository.hpp"
 #include "db/connection_pool.hpp"
@@ -396,9 +397,30 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     allocator::OpenPossibilityTableConfig tc;
     tc.slot_length = std::chrono::minutes(config.slot_minutes);
     tc.pseudo_count = config.prior_strength;
+    if (config.oracle) {
+        // The truth as a prior that no number of measurements moves: the allocator sees the
+        // ground truth, while the database goes on learning as usual.
+        if (config.truth_file.empty()) {
+            return absl::InvalidArgumentError("setting 'oracle' needs 'truth-file'");
+        }
+        if (config.slot_minutes != 60) {
+            return absl::InvalidArgumentError("setting 'oracle' needs hourly slots (slot-minutes 60)");
+        }
+        tc.pseudo_count = 1e12;
+    }
     p->table = std::make_unique<allocator::OpenPossibilityTable>(tc);
     p->table->set_priors(p->world.building);
-    for (const auto& row : p->env->list_open_possibilities()) {
+    std::vector<domain::OpenPossibility> rows;
+    if (config.oracle) {
+        auto truth = read_ground_truth(config.truth_file);
+        if (!truth.ok()) return truth.status();
+        rows = std::move(*truth);
+        spdlog::info("oracle: allocating with the ground truth of {} ({} slots)", config.truth_file,
+                     rows.size());
+    } else {
+        rows = p->env->list_open_possibilities();
+    }
+    for (const auto& row : rows) {
         if (auto st = p->table->load(row); !st.ok()) {
             spdlog::warn("open possibility row skipped: {}", std::string(st.message()));
         }

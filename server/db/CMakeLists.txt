@@ -13,6 +13,7 @@ add_library(roomwise_db
   environment_repository.cpp
   weights_repository.cpp
   sim_clock_repository.cpp
+  experiment_repository.cpp
 )
 target_include_directories(roomwise_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(roomwise_db PUBLIC
