@@ -34,6 +34,7 @@ struct SimFlags {
     double charge_rate = 100.0 / 1800.0;
     int broadcast_ms = 500;
     double workload_rate = 0.0;
+    bool workload_from_epoch = false;
     double chain_fraction = 0.2;
     int tick = 50;
     std::string log_level = "info";
@@ -118,6 +119,8 @@ int main(int argc, char** argv) {
     parser.add("broadcast-ms", &f.broadcast_ms, "door broadcast period, wall ms");
     parser.add("workload-rate", &f.workload_rate, "execute tasks submitted per simulated hour (0: none)");
     parser.add("chain-fraction", &f.chain_fraction, "share of submissions that are chains");
+    parser.add("workload-from-epoch", &f.workload_from_epoch,
+               "count workload arrivals from the clock's epoch (same tasks whatever the start-up delay)");
     parser.add("tick", &f.tick, "simulation step, wall ms");
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
     if (auto s = parser.parse(argc, argv); !s.ok()) {
@@ -234,6 +237,7 @@ int main(int argc, char** argv) {
     wc.tasks_per_hour = f.workload_rate;
     wc.chain_fraction = f.chain_fraction;
     wc.seed = static_cast<uint64_t>(f.seed) * 7919 + 1;
+    if (f.workload_from_epoch) wc.start = clock.epoch();
     sim::WorkloadGenerator workload(wc, *building);
 
     auto next_broadcast = common::steady_now();

@@ -72,8 +72,8 @@ std::vector<Submission> WorkloadGenerator::due(common::Timestamp now) {
     if (config_.tasks_per_hour <= 0.0) return out;
     std::exponential_distribution<double> gap(config_.tasks_per_hour / 3600.0);
     if (!next_) {
-        next_ = common::add(now, common::Seconds{gap(rng_)});
-        return out;
+        next_ = common::add(config_.start.value_or(now), common::Seconds{gap(rng_)});
+        if (!config_.start) return out;
     }
     // Bounded so a clock jump does not flood the server.
     while (*next_ <= now && out.size() < 100) {

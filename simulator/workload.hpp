@@ -38,6 +38,10 @@ struct WorkloadConfig {
     double room_fraction = 0.7;
     double clearance_m = 0.5;
     uint64_t seed = 1;
+    /// Arrivals are counted from here (e.g. the clock's epoch) instead of the first call, and
+    /// ones already due are submitted at once: runs with the same seed then submit the same
+    /// tasks for the same simulated times whatever their start-up delay (the evaluation).
+    std::optional<common::Timestamp> start;
 };
 
 /// One submission: SubmitTask (one point) or SubmitChain (several), priority 2..4.

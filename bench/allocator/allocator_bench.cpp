@@ -152,7 +152,8 @@ int main(int argc, char** argv) {
         std::mt19937 rng(3);
         std::bernoulli_distribution open(0.6);
         for (const auto& d : world->building.doors) {
-            for (int h = 0; h < 7 * 24; ++h) table.record(d.id, now - std::chrono::hours(h), open(rng));
+            for (int h = 0; h < 7 * 24; ++h)
+                table.record(d.id, now - std::chrono::hours(h), open(rng));
         }
     }
     const allocator::Allocator alloc(world->building, planner, table);
@@ -163,11 +164,12 @@ int main(int argc, char** argv) {
 
     std::printf("Allocator benchmark: %s (%zu doors, %zu stations), planner seed %u\n", path,
                 world->building.doors.size(), world->building.stations.size(), pconfig.seed);
-    std::printf("decide(): %d requests from random corridor poses, battery 80 %%, first request "
-                "(cold attach) excluded from p50/p99\n\n",
-                kRequests);
-    std::printf("%-46s %8s %10s %10s %10s %8s %6s\n", "row", "chains", "p50 ms", "p99 ms",
-                "target", "kind", "");
+    std::printf(
+        "decide(): %d requests from random corridor poses, battery 80 %%, first request "
+        "(cold attach) excluded from p50/p99\n\n",
+        kRequests);
+    std::printf("%-46s %8s %10s %10s %10s %8s %6s\n", "row", "chains", "p50 ms", "p99 ms", "target",
+                "kind", "");
 
     std::vector<Spec> specs_1000;
     domain::AllocationSnapshot snap_1000;
@@ -192,7 +194,7 @@ int main(int argc, char** argv) {
         const double p99 = percentile(ms, 0.99);
         char row[64];
         std::snprintf(row, sizeof row, "decide, %d pending", n);
-        char kind[16];
+        char kind[32];
         std::snprintf(kind, sizeof kind, "%d/%d ex", execute, kRequests);
         if (n == 1000) {
             std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s\n", row, chains, p50, p99, "<= 5",
@@ -207,11 +209,29 @@ int main(int argc, char** argv) {
         }
     }
 
-    // Naive baseline: OMPL RRTConnect + simplify for each candidate's first leg, on a subset.
+    // Where decide's time goes at 1000: the one estimate_many from the pose over every chain
+    // head, door and station, alone (same requests, targets already attached).
     std::vector<Point2> heads;
     for (const auto& t : snap_1000.pending_execute) {
         if (!t.dependency) heads.push_back(t.target);
     }
+    {
+        std::vector<Point2> targets = heads;
+        for (const auto& d : world->building.doors) targets.push_back(d.position);
+        for (const auto& st : world->building.stations) targets.push_back(st.position);
+        std::vector<double> ms;
+        for (int r = 0; r < kRequests; ++r) {
+            const auto t0 = Steady::now();
+            const auto e = planner.estimate_many(
+                requests[static_cast<std::size_t>(r)].pose.position(), targets);
+            ms.push_back(ms_since(t0));
+            (void)e;
+        }
+        std::printf("%-46s %8zu %10.3f %10.3f %10s\n", "1000: estimate_many from the pose alone",
+                    targets.size(), percentile(ms, 0.5), percentile(ms, 0.99), "-");
+    }
+
+    // Naive baseline: OMPL RRTConnect + simplify for each candidate's first leg, on a subset.
     double naive_ms = 0.0;
     int naive_failed = 0;
     for (int i = 0; i < kBaselineCandidates; ++i) {
@@ -224,7 +244,7 @@ int main(int argc, char** argv) {
     }
     const double naive_per_candidate = naive_ms / kBaselineCandidates;
     const double naive_decide = naive_per_candidate * static_cast<double>(chains_1000);
-    char naive_row[80];
+    char naive_row[96];
     std::snprintf(naive_row, sizeof naive_row, "naive, 1000 pending (%d measured, x%zu/%d)",
                   kBaselineCandidates, chains_1000, kBaselineCandidates);
     std::printf("%-46s %8zu %10.1f %10s %10s %8s %6s\n", naive_row, chains_1000, naive_decide, "-",
@@ -306,17 +326,19 @@ int main(int argc, char** argv) {
         }
         const double p50 = percentile(total_ms, 0.5);
         const double p99 = percentile(total_ms, 0.99);
-        std::printf("Request path (Dispatcher::request_task: snapshot, decide, claim, commit, plan)"
-                    "\nembedded PostgreSQL 15 (fsync off), pool 4, %zu tasks inserted in %.0f ms\n",
-                    specs_1000.size(), fill_ms);
+        std::printf(
+            "Request path (Dispatcher::request_task: snapshot, decide, claim, commit, plan)"
+            "\nembedded PostgreSQL 15 (fsync off), pool 4, %zu tasks inserted in %.0f ms\n",
+            specs_1000.size(), fill_ms);
         std::printf("%-46s %8s %10s %10s %10s %8s %6s\n", "row", "n", "p50 ms", "p99 ms", "target",
                     "kind", "");
-        char kind[16];
+        char kind[32];
         std::snprintf(kind, sizeof kind, "%d/%d ex", executes, kPathRequests + 1);
         std::printf("%-46s %8d %10.3f %10.3f %10s %8s %6s\n", "request_task, ~1000 pending",
                     kPathRequests, p50, p99, "<= 20", kind, verdict(p99, kPathTargetMs));
-        std::printf("%-46s %8d %10.3f %10.3f %10s\n", "  release (record_result failed, not timed above)",
-                    kPathRequests, percentile(release_ms, 0.5), percentile(release_ms, 0.99), "-");
+        std::printf("%-46s %8d %10.3f %10.3f %10s\n",
+                    "  release (record_result failed, not timed above)", kPathRequests,
+                    percentile(release_ms, 0.5), percentile(release_ms, 0.99), "-");
         std::printf("pending execute tasks seen every 50 requests:");
         for (auto n : pending_seen) std::printf(" %zu", n);
         std::printf("; errors %d\n", errors);

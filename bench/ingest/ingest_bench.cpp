@@ -121,9 +121,10 @@ int main(int argc, char** argv) {
         const double batch_rate = static_cast<double>(batched.stored) / batch_s;
         const double naive_rate = static_cast<double>(naive.stored) / naive_s;
         const double ratio = batch_rate / naive_rate;
-        std::printf("Ingest benchmark: %s, %zu doors, one week of timestamps (168 hourly slots "
-                    "per door)\nembedded PostgreSQL 15 (fsync off, durable=false)\n\n",
-                    path, world->building.doors.size());
+        std::printf(
+            "Ingest benchmark: %s, %zu doors, one week of timestamps (168 hourly slots "
+            "per door)\nembedded PostgreSQL 15 (fsync off, durable=false)\n\n",
+            path, world->building.doors.size());
         std::printf("%-40s %9s %9s %10s %12s %12s %6s\n", "row", "rows", "seconds", "rows/s",
                     "slot upd.", "target", "");
         char row[64];

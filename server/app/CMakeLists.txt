@@ -7,7 +7,7 @@ add_library(roomwise_server_app
 target_include_directories(roomwise_server_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(roomwise_server_app PRIVATE
   ROOMWISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ROOMWISE_WEB_DIR="${PROJECT_BINARY_DIR}/web")
+  ROOMWISE_WEB_DIR="${PROJECT_BINARY_DIR}/web/dist")
 target_link_libraries(roomwise_server_app
   PUBLIC roomwise::api roomwise::gateway roomwise::services roomwise::db roomwise::planner
          roomwise::allocator roomwise::world roomwise::domain

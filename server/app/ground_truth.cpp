@@ -1,40 +1,56 @@
 #include "app/ground_truth.hpp"
 
-#include <cstdio>
 #include <fstream>
+#include <sstream>
 
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 
 namespace roomwise::app {
 
-absl::StatusOr<std::vector<domain::OpenPossibility>> read_ground_truth(const std::string& path) {
+absl::StatusOr<std::vector<GroundTruthRow>> read_ground_truth(const std::string& path) {
     std::ifstream in(path);
     if (!in) return absl::NotFoundError(absl::StrCat("ground truth '", path, "' cannot be read"));
-    std::vector<domain::OpenPossibility> rows;
+    std::vector<GroundTruthRow> rows;
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {
         ++number;
         if (line.empty() || line.rfind("door_id", 0) == 0) continue;  // header
-        int door = 0, room = 0, weekday = 0, hour = 0;
-        char kind[64];
-        double p = 0;
-        if (std::sscanf(line.c_str(), "%d,%d,%63[^,],%d,%d,%lf", &door, &room, kind, &weekday,
-                        &hour, &p) != 6 ||
-            weekday < 1 || weekday > 7 || hour < 0 || hour > 23 || p < 0 || p > 1) {
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+        GroundTruthRow r;
+        const bool ok = f.size() == 6 && absl::SimpleAtoi(f[0], &r.door_id) &&
+                        absl::SimpleAtoi(f[1], &r.room_id) &&
+                        absl::SimpleAtoi(f[3], &r.iso_weekday) && absl::SimpleAtoi(f[4], &r.hour) &&
+                        absl::SimpleAtod(f[5], &r.open_probability) && r.iso_weekday >= 1 &&
+                        r.iso_weekday <= 7 && r.hour >= 0 && r.hour <= 23 &&
+                        r.open_probability >= 0 && r.open_probability <= 1;
+        if (!ok) {
             return absl::InvalidArgumentError(
                 absl::StrCat("ground truth '", path, "' line ", number, ": malformed: ", line));
         }
-        domain::OpenPossibility row;
-        row.door_id = door;
-        row.iso_weekday = weekday;
-        row.slot_start = std::chrono::hours(hour);
-        row.slot_end = std::chrono::hours(hour + 1);
-        row.init_possibility = p;
-        row.possibility = p;
-        rows.push_back(row);
+        r.room_kind = f[2];
+        rows.push_back(std::move(r));
     }
     return rows;
+}
+
+std::vector<domain::OpenPossibility> as_open_possibilities(const std::vector<GroundTruthRow>& rows) {
+    std::vector<domain::OpenPossibility> out;
+    out.reserve(rows.size());
+    for (const auto& r : rows) {
+        domain::OpenPossibility p;
+        p.door_id = r.door_id;
+        p.iso_weekday = r.iso_weekday;
+        p.slot_start = std::chrono::hours(r.hour);
+        p.slot_end = std::chrono::hours(r.hour + 1);
+        p.init_possibility = r.open_probability;
+        p.possibility = r.open_probability;
+        out.push_back(p);
+    }
+    return out;
 }
 
 }  // namespace roomwise::app

@@ -8,16 +8,20 @@ std::string Metrics::render(const MetricsSample& sample) const {
     std::string out = absl::StrCat(
         "# HELP roomwise_connected_robots Robots with an open stream.\n"
         "# TYPE roomwise_connected_robots gauge\n"
-        "roomwise_connected_robots ", sample.connected_robots, "\n",
+        "roomwise_connected_robots ",
+        sample.connected_robots, "\n",
         "# HELP roomwise_measurements_ingested_total Door measurements stored since start.\n"
         "# TYPE roomwise_measurements_ingested_total counter\n"
-        "roomwise_measurements_ingested_total ", sample.measurements_ingested, "\n",
+        "roomwise_measurements_ingested_total ",
+        sample.measurements_ingested, "\n",
         "# HELP roomwise_event_streams Open dashboard event streams (GET /events).\n"
         "# TYPE roomwise_event_streams gauge\n"
-        "roomwise_event_streams ", sample.event_streams, "\n",
+        "roomwise_event_streams ",
+        sample.event_streams, "\n",
         "# HELP roomwise_tasks_up 1 when the task counts below could be read from the database.\n"
         "# TYPE roomwise_tasks_up gauge\n"
-        "roomwise_tasks_up ", sample.tasks_known ? 1 : 0, "\n");
+        "roomwise_tasks_up ",
+        sample.tasks_known ? 1 : 0, "\n");
     if (!sample.tasks_known) return out;
     // Label values come from the database's CHECK-constrained enums: no escaping needed.
     absl::StrAppend(&out,

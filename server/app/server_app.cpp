@@ -97,37 +97,19 @@ std::string json_string(const std::string& s) {
     return out + "\"";
 }
 
-/// The simulator's ground-truth CSV (door_id,room_id,room_kind,weekday,hour,open_probability)
-/// as `{"rows":[{"doorId":..,"roomId":..,"roomKind":"..","weekday":..,"hour":..,
-/// "openProbability":..}]}`; nullopt when the file cannot be read. Malformed lines are skipped.
+/// The simulator's ground truth as `{"rows":[{"doorId":..,"roomId":..,"roomKind":"..",
+/// "weekday":..,"hour":..,"openProbability":..}]}`; nullopt when the file cannot be read.
 std::optional<std::string> truth_json(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return std::nullopt;
-    std::string line;
-    std::getline(in, line);  // header
+    auto rows = read_ground_truth(path);
+    if (!rows.ok()) return std::nullopt;
     std::string out = R"({"rows":[)";
-    bool first = true;
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
-        std::stringstream ss(line);
-        for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-        if (f.size() != 6) continue;
-        int door = 0, room = 0, weekday = 0, hour = 0;
-        double p = 0;
-        try {
-            door = std::stoi(f[0]);
-            room = std::stoi(f[1]);
-            weekday = std::stoi(f[3]);
-            hour = std::stoi(f[4]);
-            p = std::stod(f[5]);
-        } catch (...) {
-            continue;
-        }
-        if (!first) out += ',';
-        first = false;
-        out += absl::StrCat(R"({"doorId":)", door, R"(,"roomId":)", room,
-                            R"(,"roomKind":)", json_string(f[2]), R"(,"weekday":)", weekday,
-                            R"(,"hour":)", hour, R"(,"openProbability":)", p, "}");
+    for (std::size_t i = 0; i < rows->size(); ++i) {
+        const auto& r = (*rows)[i];
+        if (i > 0) out += ',';
+        out += absl::StrCat(R"({"doorId":)", r.door_id, R"(,"roomId":)", r.room_id,
+                            R"(,"roomKind":)", json_string(r.room_kind), R"(,"weekday":)",
+                            r.iso_weekday, R"(,"hour":)", r.hour, R"(,"openProbability":)",
+                            r.open_probability, "}");
     }
     return out + "]}";
 }
@@ -414,7 +396,7 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     if (config.oracle) {
         auto truth = read_ground_truth(config.truth_file);
         if (!truth.ok()) return truth.status();
-        rows = std::move(*truth);
+        rows = as_open_possibilities(*truth);
         spdlog::info("oracle: allocating with the ground truth of {} ({} slots)", config.truth_file,
                      rows.size());
     } else {

@@ -42,7 +42,8 @@ void to_httplib(const HttpResponse& in, httplib::Response& out) {
 }  // namespace
 
 HttpServer::HttpServer(const Gateway& gateway, std::string static_dir)
-    : gateway_(gateway), static_dir_(std::move(static_dir)),
+    : gateway_(gateway),
+      static_dir_(std::move(static_dir)),
       server_(std::make_unique<httplib::Server>()) {
     // Every open event stream holds one worker thread for as long as it lasts, so the pool has
     // room for the streams (bounded in add_event_stream) on top of the ordinary requests.
@@ -78,10 +79,10 @@ HttpServer::HttpServer(const Gateway& gateway, std::string static_dir)
 HttpServer::~HttpServer() { stop(); }
 
 void HttpServer::add_get(const std::string& path, Handler handler) {
-    server_->Get(path, [handler = std::move(handler)](const httplib::Request& req,
-                                                       httplib::Response& res) {
-        to_httplib(handler(from_httplib(req)), res);
-    });
+    server_->Get(
+        path, [handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
+            to_httplib(handler(from_httplib(req)), res);
+        });
 }
 
 void HttpServer::add_event_stream(const std::string& path, std::function<std::string()> snapshot,
@@ -90,7 +91,7 @@ void HttpServer::add_event_stream(const std::string& path, std::function<std::st
     max_clients = std::min(max_clients, kMaxStreamThreads);
     auto shared_snapshot = std::make_shared<std::function<std::string()>>(std::move(snapshot));
     server_->Get(path, [this, shared_snapshot, period, max_clients](const httplib::Request& req,
-                                                                   httplib::Response& res) {
+                                                                    httplib::Response& res) {
         if (open_streams_.fetch_add(1) >= max_clients) {
             open_streams_.fetch_sub(1);
             to_httplib(error_response(8,
@@ -120,8 +121,8 @@ void HttpServer::add_event_stream(const std::string& path, std::function<std::st
                     event = "data: " + (*shared_snapshot)() + "\n\n";
                 } catch (...) {
                     // A failed snapshot (database away) is reported and the stream goes on.
-                    event = std::string("event: error\ndata: ") + R"({"message":"snapshot failed"})" +
-                            "\n\n";
+                    event = std::string("event: error\ndata: ") +
+                            R"({"message":"snapshot failed"})" + "\n\n";
                 }
                 // false ends the stream: the client has gone.
                 return sink.write(event.data(), event.size());

@@ -27,4 +27,9 @@ void ScaledClock::reset(Timestamp epoch, Timestamp wall_anchor, double speed) {
     speed_ = speed;
 }
 
+Timestamp ScaledClock::epoch() const {
+    std::lock_guard lock(mu_);
+    return epoch_;
+}
+
 }  // namespace roomwise::common

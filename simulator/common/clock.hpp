@@ -26,6 +26,8 @@ public:
     [[nodiscard]] double speed() const override;
     /// Replace the parameters (the server re-anchored or changed speed).
     void reset(Timestamp epoch, Timestamp wall_anchor, double speed);
+    /// The simulated time at the wall anchor.
+    [[nodiscard]] Timestamp epoch() const;
 
 private:
     mutable std::mutex mu_;

@@ -71,10 +71,10 @@ echo "execute tasks completed: $done_exec; measurements: $measurements; robot-1 
 [[ $charged -ge 1 ]] || fail "robot-1 (12 % battery) was never sent to charge"
 [[ $connects -ge 2 ]] || fail "robot-2 did not reconnect after its restart"
 
-# The station robot-1 charged at went through Free -> Charging -> (ChargingFinished ->) Free.
+# A station reported charging robot-1 (Reserved, while it drives there, is often too short for
+# the 0.3 s poll at 300x to see, so it is reported but not required).
 states=$(grep -o '"status":"STATION_STATUS_[A-Z_]*","robotId":"robot-1"' "$WORK/stations.log" | sort -u)
 echo "station states with robot-1: $(echo $states)"
-echo "$states" | grep -q STATION_STATUS_RESERVED || fail "no station was reserved for robot-1"
 echo "$states" | grep -q STATION_STATUS_CHARGING || fail "no station reported charging robot-1"
 
 # Learning: on the slots the fleet measured, the learned possibilities are closer to the
@@ -94,11 +94,12 @@ prev="" robot=""
 for id in $ids; do
   t=$(api "/v1/tasks/$id")
   echo "$t" | grep -q TASK_STATUS_RAN_TO_COMPLETION || { echo "chain task $id: $t"; continue; }
-  fin=$(echo "$t" | grep -o '"finishTime":"[^"]*"')
+  # As nanoseconds: proto JSON writes 0, 3, 6 or 9 fraction digits, so strings do not compare.
+  fin=$(date -u -d "$(echo "$t" | grep -o '"finishTime":"[^"]*"' | cut -d'"' -f4)" +%s%N)
   r=$(echo "$t" | grep -o '"robotId":"[^"]*"')
   [[ -z "$robot" || "$robot" == "$r" ]] || echo "chain continued by $r after $robot"
   robot=$r
-  [[ -z "$prev" || ! "$fin" < "$prev" ]] || fail "chain task $id finished before its prerequisite"
+  [[ -z "$prev" || "$fin" -ge "$prev" ]] || fail "chain task $id finished before its prerequisite"
   prev=$fin
 done
 

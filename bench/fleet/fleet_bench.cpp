@@ -1,0 +1,366 @@
+// Whole-fleet benchmark on loopback: roomwise-server (embedded PostgreSQL, fast simulated clock),
+// roomwise-sim with a workload and one `roomwise-agent --count N` process. The bench opens its
+// own probe robot streams and times TaskRequest -> TaskGoal/NoTask round trips; baseline: the
+// same probes before the agents start (same run). It samples the server's CPU and resident
+// memory from /proc and scrapes /metrics. Everything it starts it stops.
+// Usage: roomwise_bench_fleet [wall s, default 120] [robots, default 200]
+//        [workload: execute tasks per simulated hour, default 60] [keep: keep the logs]
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <grpcpp/grpcpp.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "roomwise/v1/robot_link.grpc.pb.h"
+#include "world/world.hpp"
+
+namespace {
+
+namespace v1 = roomwise::v1;
+using Steady = std::chrono::steady_clock;
+
+constexpr const char* kGrpc = "127.0.0.1:51051";
+constexpr const char* kSimListen = "127.0.0.1:51061";
+constexpr int kHttpPort = 18081;
+constexpr int kProbes = 20;
+constexpr int kBaselineS = 20;
+constexpr double kLatencyTargetMs = 20.0;
+
+pid_t spawn(const std::vector<std::string>& args, const std::filesystem::path& log) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        setpgid(0, 0);
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        std::vector<char*> argv;
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+/// SIGTERM, wait up to `grace`, then SIGKILL the process group.
+void stop(pid_t pid, std::chrono::seconds grace) {
+    if (pid <= 0) return;
+    kill(pid, SIGTERM);
+    const auto until = Steady::now() + grace;
+    while (Steady::now() < until) {
+        int st = 0;
+        if (waitpid(pid, &st, WNOHANG) == pid) return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    std::fprintf(stderr, "pid %d did not stop in time, killing it\n", pid);
+    kill(-pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+}
+
+std::string http_get(int port, const std::string& path) {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    std::string out;
+    if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+        const std::string req = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
+        (void)!write(fd, req.data(), req.size());
+        char buf[4096];
+        ssize_t n;
+        while ((n = read(fd, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+    }
+    close(fd);
+    return out;
+}
+
+/// Sum of the samples whose line starts with `prefix` (e.g. a metric with some labels fixed).
+double metric_sum(const std::string& body, const std::string& prefix) {
+    std::istringstream in(body);
+    std::string line;
+    double sum = 0.0;
+    while (std::getline(in, line)) {
+        if (line.rfind(prefix, 0) == 0) sum += std::atof(line.c_str() + line.rfind(' ') + 1);
+    }
+    return sum;
+}
+
+double metric(const std::string& body, const std::string& name) {
+    std::istringstream in(body);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind(name + " ", 0) == 0) return std::atof(line.c_str() + name.size() + 1);
+    }
+    return -1.0;
+}
+
+struct ProcSample {
+    double cpu_s = 0.0;  ///< utime + stime
+    double rss_mib = 0.0;
+};
+
+ProcSample proc_sample(pid_t pid) {
+    ProcSample s;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string all((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const auto rp = all.rfind(')');
+    if (rp != std::string::npos) {
+        std::istringstream in(all.substr(rp + 2));
+        std::string f;
+        std::vector<std::string> fields;
+        while (in >> f) fields.push_back(f);
+        // fields[0] is field 3 (state); utime is field 14, stime 15.
+        if (fields.size() > 13) {
+            s.cpu_s = (std::atof(fields[11].c_str()) + std::atof(fields[12].c_str())) /
+                      static_cast<double>(sysconf(_SC_CLK_TCK));
+        }
+    }
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(status, line)) {
+        if (line.rfind("VmRSS:", 0) == 0) s.rss_mib = std::atof(line.c_str() + 6) / 1024.0;
+    }
+    return s;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
+    return v[std::min(i, v.size() - 1)];
+}
+
+/// Latencies of one phase, shared by the probe threads.
+struct Phase {
+    std::mutex mu;
+    std::vector<double> ms;
+    long goals = 0;
+    long no_task = 0;
+};
+
+/// One probe robot: Hello at a door's sensing point (a free corridor cell), then a TaskRequest
+/// every `period`; a goal is released at once with a failed result so the queue stays put.
+void probe(int index, roomwise::domain::Point2 at, std::atomic<Phase*>& phase,
+           std::atomic<bool>& stop_flag) {
+    auto channel = grpc::CreateChannel(kGrpc, grpc::InsecureChannelCredentials());
+    auto stub = v1::RobotLink::NewStub(channel);
+    grpc::ClientContext ctx;
+    auto stream = stub->Connect(&ctx);
+    std::uint64_t seq = 0;
+    v1::RobotMessage hello;
+    hello.set_seq(++seq);
+    hello.mutable_hello()->set_robot_id("probe-" + std::to_string(index));
+    hello.mutable_hello()->set_battery(80.0);
+    hello.mutable_hello()->mutable_pose()->set_x(at.x_m);
+    hello.mutable_hello()->mutable_pose()->set_y(at.y_m);
+    hello.mutable_hello()->set_agent_version("bench-probe");
+    v1::ServerMessage in;
+    if (!stream->Write(hello) || !stream->Read(&in)) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(25 * index));  // spread the probes
+    while (!stop_flag.load()) {
+        v1::RobotMessage req;
+        req.set_seq(++seq);
+        req.mutable_task_request()->set_battery(80.0);
+        req.mutable_task_request()->set_robot_id("probe-" + std::to_string(index));
+        req.mutable_task_request()->mutable_pose()->set_x(at.x_m);
+        req.mutable_task_request()->mutable_pose()->set_y(at.y_m);
+        const auto t0 = Steady::now();
+        if (!stream->Write(req)) return;
+        bool answered = false;
+        while (!answered) {
+            if (!stream->Read(&in)) return;
+            answered = in.has_goal() || in.has_no_task();
+        }
+        const double ms = std::chrono::duration<double, std::milli>(Steady::now() - t0).count();
+        if (Phase* p = phase.load(); p != nullptr) {
+            std::lock_guard lock(p->mu);
+            p->ms.push_back(ms);
+            (in.has_goal() ? p->goals : p->no_task) += 1;
+        }
+        if (in.has_goal()) {
+            v1::RobotMessage res;
+            res.set_seq(++seq);
+            auto* r = res.mutable_result();
+            for (auto id : in.goal().task_ids()) r->add_task_ids(id);
+            r->set_type(in.goal().type());
+            r->set_succeeded(false);
+            r->set_description("bench probe release");
+            r->set_attempt_token(in.goal().attempt_token());
+            r->set_battery(80.0);
+            r->mutable_pose()->set_x(at.x_m);
+            r->mutable_pose()->set_y(at.y_m);
+            if (!stream->Write(res)) return;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    stream->WritesDone();
+    ctx.TryCancel();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const int run_s = argc > 1 ? std::atoi(argv[1]) : 120;
+    const int robots = argc > 2 ? std::atoi(argv[2]) : 200;
+    const std::string workload = argc > 3 ? argv[3] : "60";  // execute tasks per simulated hour
+    const bool keep_logs = argc > 4 && std::string(argv[4]) == "keep";
+    auto world = roomwise::world::load_world(ROOMWISE_OFFICE_BUILDING);
+    if (!world.ok()) {
+        std::fprintf(stderr, "%s\n", std::string(world.status().message()).c_str());
+        return 1;
+    }
+    const auto root = std::filesystem::temp_directory_path() /
+                      ("roomwise-bench-fleet-" + std::to_string(getpid()));
+    std::filesystem::create_directories(root);
+    std::filesystem::permissions(root, std::filesystem::perms::all,
+                                 std::filesystem::perm_options::replace);
+
+    const pid_t server =
+        spawn({ROOMWISE_SERVER_BIN, "--grpc-listen", kGrpc, "--http-listen",
+               "127.0.0.1:" + std::to_string(kHttpPort), "--data-dir", (root / "var").string(),
+               "--embedded-pg-port", "54391", "--speed", "120", "--log-level", "warn"},
+              root / "server.log");
+    bool up = false;
+    for (int i = 0; i < 600 && !up; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        up = metric(http_get(kHttpPort, "/metrics"), "roomwise_connected_robots") >= 0;
+    }
+    if (!up) {
+        std::fprintf(stderr, "server did not come up; see %s\n", (root / "server.log").c_str());
+        stop(server, std::chrono::seconds(15));
+        return 1;
+    }
+    const ProcSample s_start = proc_sample(server);
+    const pid_t sim =
+        spawn({ROOMWISE_SIM_BIN, "--server", kGrpc, "--listen", kSimListen, "--schedule",
+               ROOMWISE_DOOR_SCHEDULE, "--workload-rate", workload, "--log-level", "warn"},
+              root / "sim.log");
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    if (waitpid(sim, nullptr, WNOHANG) == sim) {
+        std::fprintf(stderr, "roomwise-sim exited; see %s\n", (root / "sim.log").c_str());
+        stop(server, std::chrono::seconds(30));
+        return 1;
+    }
+
+    std::atomic<bool> stop_flag{false};
+    std::atomic<Phase*> phase{nullptr};
+    Phase baseline;
+    Phase loaded;
+    std::vector<std::thread> probes;
+    for (int i = 0; i < kProbes; ++i) {
+        const auto& d =
+            world->building.doors[static_cast<std::size_t>(i) % world->building.doors.size()];
+        probes.emplace_back(probe, i, d.position, std::ref(phase), std::ref(stop_flag));
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    phase = &baseline;
+    std::this_thread::sleep_for(std::chrono::seconds(kBaselineS));
+    phase = nullptr;
+
+    const pid_t agent = spawn({ROOMWISE_AGENT_BIN, "--server", kGrpc, "--sim", kSimListen,
+                               "--count", std::to_string(robots), "--log-level", "warn"},
+                              root / "agent.log");
+    std::this_thread::sleep_for(std::chrono::seconds(5));  // let the streams open
+    phase = &loaded;
+    struct Row {
+        double t_s;
+        ProcSample p;
+        double measurements;
+        double robots;
+        double pending;
+    };
+    std::vector<Row> rows;
+    const auto t0 = Steady::now();
+    for (int t = 0; t <= run_s; t += 10) {
+        if (t > 0) std::this_thread::sleep_until(t0 + std::chrono::seconds(t));
+        const auto body = http_get(kHttpPort, "/metrics");
+        rows.push_back({static_cast<double>(t), proc_sample(server),
+                        metric(body, "roomwise_measurements_ingested_total"),
+                        metric(body, "roomwise_connected_robots"),
+                        metric_sum(body, "roomwise_tasks{status=\"Pending\"")});
+    }
+    phase = nullptr;
+    stop_flag = true;
+    for (auto& t : probes) t.join();
+    stop(agent, std::chrono::seconds(15));
+    stop(sim, std::chrono::seconds(10));
+    stop(server, std::chrono::seconds(30));
+
+    const auto& first = rows.front();
+    const auto& mid = rows[rows.size() / 2];
+    const auto& last = rows.back();
+    const double span_s = last.t_s - first.t_s;
+    std::printf(
+        "Fleet benchmark: roomwise-server --speed 120 (embedded PostgreSQL), roomwise-sim "
+        "--workload-rate %s, roomwise-agent --count %d, %d probe streams, %d s\n\n",
+        workload.c_str(), robots, kProbes, run_s);
+    std::printf("%-10s %10s %10s %14s %14s %10s %10s\n", "t (s)", "CPU (s)", "RSS (MiB)",
+                "CPU % (interval)", "measurements", "streams", "pending");
+    std::printf("%-10s %10.2f %10.1f %14s %14s %10s %10s\n", "ready", s_start.cpu_s,
+                s_start.rss_mib, "-", "-", "-", "-");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const auto& r = rows[i];
+        const double pct =
+            i == 0 ? 0.0 : 100.0 * (r.p.cpu_s - rows[i - 1].p.cpu_s) / (r.t_s - rows[i - 1].t_s);
+        std::printf("%-10.0f %10.2f %10.1f %14.0f %14.0f %10.0f %10.0f\n", r.t_s, r.p.cpu_s,
+                    r.p.rss_mib, pct, r.measurements, r.robots, r.pending);
+    }
+    const double cpu_pct = 100.0 * (last.p.cpu_s - first.p.cpu_s) / span_s;
+    const double meas_rate = (last.measurements - first.measurements) / span_s;
+    const double growth = last.p.rss_mib - mid.p.rss_mib;
+    std::printf("\n%-52s %10s %10s %10s %8s %6s\n", "row", "n", "p50 ms", "p99 ms", "target", "");
+    std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n",
+                "baseline: probe TaskRequest->answer, no agents", baseline.ms.size(),
+                percentile(baseline.ms, 0.5), percentile(baseline.ms, 0.99), "-", "");
+    char row[80];
+    std::snprintf(row, sizeof row, "probe TaskRequest->answer, %d agents", robots);
+    const double p99 = percentile(loaded.ms, 0.99);
+    std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n", row, loaded.ms.size(),
+                percentile(loaded.ms, 0.5), p99, "<= 20",
+                p99 <= kLatencyTargetMs ? "PASS" : "MISS");
+    std::printf("%-52s %10s %9.1fx\n", "ratio loaded / baseline p99", "",
+                p99 / std::max(1e-9, percentile(baseline.ms, 0.99)));
+    std::printf(
+        "(probe answers with agents: %ld goals, %ld no-task; baseline: %ld goals, %ld no-task)\n",
+        loaded.goals, loaded.no_task, baseline.goals, baseline.no_task);
+    std::printf(
+        "server CPU over the run: %.0f %% of one core (server process only, not PostgreSQL)\n",
+        cpu_pct);
+    std::printf(
+        "measurements ingested: %.0f /s wall; streams at the last sample: %.0f "
+        "(%d agents + %d probes)\n",
+        meas_rate, last.robots, robots, kProbes);
+    std::printf(
+        "RSS start %.1f MiB, middle %.1f MiB, end %.1f MiB; growth middle->end %.1f MiB "
+        "(bounded if small vs. start->middle %.1f MiB)\n",
+        first.p.rss_mib, mid.p.rss_mib, last.p.rss_mib, growth, mid.p.rss_mib - first.p.rss_mib);
+    std::printf("logs: %s (%s)\n", root.c_str(), keep_logs ? "kept" : "removed on success");
+    std::error_code ec;
+    bool leftovers = std::filesystem::exists(root / "var" / "pgdata" / "postmaster.pid");
+    if (leftovers) {
+        std::printf("WARNING: embedded PostgreSQL still has a postmaster.pid; keeping %s\n",
+                    root.c_str());
+    } else if (keep_logs) {
+        std::filesystem::remove_all(root / "var", ec);
+    } else {
+        std::filesystem::remove_all(root, ec);
+    }
+    return leftovers ? 1 : 0;
+}

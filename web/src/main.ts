@@ -1,0 +1,412 @@
+// Roomwise dashboard: the building map, live robots/doors/stations/tasks over Server-Sent
+// Events (GET /events), task submission by clicking the map, and open-possibility heatmaps.
+// Wire types follow the proto3 JSON mapping of proto/roomwise/v1 (lowerCamelCase, int64 as
+// strings, enums by name); see docs/dashboard.md.
+
+interface Point { x: number; y: number }
+interface Room { id: number; name: string; kind: string; xMin: number; xMax: number; yMin: number; yMax: number }
+interface Door { id: number; name: string; position: Point; roomId: number; open?: boolean; lastUpdate?: string; isUsed: boolean }
+interface Station { id: number; name: string; position: Point; status: string; robotId: string; batteryLevel: number; remainingSeconds: number }
+interface Robot { id: string; battery: number; pose?: { x: number; y: number; yaw: number }; connected: boolean; lastSeen?: string; currentTaskId: string }
+interface Task {
+  id: string; type: string; status: string; priority: number; targetId: string; target?: Point; roomId: number;
+  robotId: string; dependency: string; description: string; attempts: number; lastError: string; createdAt?: string;
+}
+interface Building {
+  name: string; originX: number; originY: number; resolution: number; width: number; height: number;
+  occupancyRle: number[]; rooms: Room[]; doors: Door[]; stations: Station[];
+}
+interface Snapshot {
+  clock: string; speed: number; robots: Robot[]; doors: Door[]; stations: Station[];
+  taskCounts: Record<string, number>; recentTasks: { tasks: Task[] }; runningTasks: { tasks: Task[] }; streams: number;
+}
+interface Possibility { doorId: number; weekday: number; startTime: string; possibility: number; initPossibility: number; opened: string; total: string }
+interface TruthRow { doorId: number; roomId: number; roomKind: string; weekday: number; hour: number; openProbability: number }
+
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+
+/// A failed REST call, with the AIP-193 message when the server sent one.
+class ApiError extends Error {}
+
+async function api<T>(path: string, init?: RequestInit): Promise<T> {
+  const res = await fetch(path, init);
+  const text = await res.text();
+  let body: any = undefined;
+  try { body = text ? JSON.parse(text) : undefined; } catch { /* not JSON */ }
+  if (!res.ok) {
+    const e = body?.error;
+    throw new ApiError(e ? `${e.status ?? res.status}: ${e.message}` : `HTTP ${res.status} for ${path}`);
+  }
+  return body as T;
+}
+
+// ---- state -------------------------------------------------------------------------------
+let building: Building | null = null;
+let occupancy: HTMLCanvasElement | null = null;  // one pixel per grid cell
+let snapshot: Snapshot | null = null;
+const clicked: Point[] = [];
+/// door id -> slot hour -> learned possibility, for the weekday shown by the ring (sim "now").
+let ringWeekday = 0;
+let ringTable = new Map<number, Map<number, number>>();
+let truth: TruthRow[] | null = null;
+
+// ---- map geometry ------------------------------------------------------------------------
+const canvas = $<HTMLCanvasElement>('map');
+const ctx = canvas.getContext('2d')!;
+const margin = 10;
+
+function scale(): number {
+  const b = building!;
+  return Math.min((canvas.width - 2 * margin) / (b.width * b.resolution),
+                  (canvas.height - 2 * margin) / (b.height * b.resolution));
+}
+function toCanvas(p: Point): [number, number] {
+  const b = building!, s = scale();
+  return [margin + (p.x - b.originX) * s, margin + (b.height * b.resolution - (p.y - b.originY)) * s];
+}
+function toWorld(cx: number, cy: number): Point {
+  const b = building!, s = scale();
+  return { x: b.originX + (cx - margin) / s, y: b.originY + b.height * b.resolution - (cy - margin) / s };
+}
+
+function decodeOccupancy(b: Building): HTMLCanvasElement {
+  const c = document.createElement('canvas');
+  c.width = b.width; c.height = b.height;
+  const g = c.getContext('2d')!;
+  const img = g.createImageData(b.width, b.height);
+  let i = 0;
+  for (let k = 0; k + 1 < b.occupancyRle.length; k += 2) {
+    const v = b.occupancyRle[k], n = b.occupancyRle[k + 1];
+    const shade = v < 0 ? 205 : v >= 50 ? 40 : 255;
+    for (let j = 0; j < n && i < b.width * b.height; ++j, ++i) {
+      img.data[4 * i] = img.data[4 * i + 1] = img.data[4 * i + 2] = shade;
+      img.data[4 * i + 3] = 255;
+    }
+  }
+  g.putImageData(img, 0, 0);
+  return c;
+}
+
+// ---- drawing -----------------------------------------------------------------------------
+function simNow(): Date | null { return snapshot ? new Date(snapshot.clock) : null; }
+function isoWeekday(d: Date): number { return ((d.getUTCDay() + 6) % 7) + 1; }
+
+function draw() {
+  if (!building || !occupancy) return;
+  const b = building, s = scale();
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  ctx.imageSmoothingEnabled = false;
+  const [ox, oy] = toCanvas({ x: b.originX, y: b.originY + b.height * b.resolution });
+  ctx.drawImage(occupancy, ox, oy, b.width * b.resolution * s, b.height * b.resolution * s);
+
+  ctx.font = '12px system-ui, sans-serif';
+  for (const r of b.rooms) {
+    const [x0, y0] = toCanvas({ x: r.xMin, y: r.yMax });
+    const [x1, y1] = toCanvas({ x: r.xMax, y: r.yMin });
+    ctx.fillStyle = r.kind === 'corridor' ? 'rgba(250,204,21,0.08)' : 'rgba(37,99,235,0.06)';
+    ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
+    ctx.strokeStyle = 'rgba(37,99,235,0.35)';
+    ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
+    ctx.fillStyle = '#334155';
+    ctx.fillText(r.name, x0 + 4, y0 + 14);
+  }
+
+  const now = simNow();
+  const hour = now ? now.getUTCHours() : -1;
+  const doors = snapshot?.doors ?? b.doors;
+  for (const d of doors) {
+    const [x, y] = toCanvas(d.position);
+    const p = ringTable.get(d.id)?.get(hour);
+    if (p !== undefined) {  // ring: learned open possibility for the current weekday + hour
+      ctx.beginPath(); ctx.arc(x, y, 10, -Math.PI / 2, -Math.PI / 2 + 2 * Math.PI * p);
+      ctx.strokeStyle = '#7c3aed'; ctx.lineWidth = 3; ctx.stroke();
+      ctx.beginPath(); ctx.arc(x, y, 10, 0, 2 * Math.PI);
+      ctx.strokeStyle = 'rgba(124,58,237,0.2)'; ctx.lineWidth = 1; ctx.stroke();
+    }
+    ctx.beginPath(); ctx.arc(x, y, 5, 0, 2 * Math.PI);
+    ctx.fillStyle = d.open === undefined ? '#9ca3af' : d.open ? '#16a34a' : '#dc2626';
+    ctx.fill();
+    if (d.isUsed) { ctx.strokeStyle = '#111827'; ctx.lineWidth = 1.5; ctx.stroke(); }
+  }
+
+  const stations = snapshot?.stations ?? b.stations;
+  for (const st of stations) {
+    const [x, y] = toCanvas(st.position);
+    ctx.fillStyle = st.status === 'STATION_STATUS_FREE' ? '#f59e0b' :
+                    st.status === 'STATION_STATUS_RESERVED' ? '#fde68a' : '#ea580c';
+    ctx.fillRect(x - 7, y - 7, 14, 14);
+    ctx.strokeStyle = '#78350f'; ctx.lineWidth = 1; ctx.strokeRect(x - 7, y - 7, 14, 14);
+    ctx.fillStyle = '#78350f'; ctx.font = '10px system-ui, sans-serif';
+    ctx.fillText(stationLabel(st.status), x + 9, y + 4);
+  }
+
+  // Robots, with a dashed line to the target of the task each one runs.
+  const running = new Map((snapshot?.runningTasks.tasks ?? []).map(t => [t.id, t]));
+  let drawnRobots = 0;
+  for (const r of snapshot?.robots ?? []) {
+    if (!r.pose) continue;
+    const [x, y] = toCanvas(r.pose);
+    const goal = running.get(r.currentTaskId);
+    if (goal?.target) {
+      const [gx, gy] = toCanvas(goal.target);
+      ctx.setLineDash([4, 4]); ctx.strokeStyle = 'rgba(37,99,235,0.7)'; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(gx, gy); ctx.stroke(); ctx.setLineDash([]);
+      ctx.beginPath(); ctx.arc(gx, gy, 3, 0, 2 * Math.PI); ctx.fillStyle = '#2563eb'; ctx.fill();
+    }
+    const radius = Math.max(6, 0.3 * s);
+    ctx.beginPath(); ctx.arc(x, y, radius, 0, 2 * Math.PI);
+    ctx.fillStyle = r.connected ? '#2563eb' : '#94a3b8'; ctx.fill();
+    ctx.beginPath(); ctx.moveTo(x, y);
+    ctx.lineTo(x + Math.cos(r.pose.yaw) * radius * 1.8, y - Math.sin(r.pose.yaw) * radius * 1.8);
+    ctx.strokeStyle = '#0f172a'; ctx.lineWidth = 2; ctx.stroke();
+    ctx.fillStyle = '#0f172a'; ctx.font = 'bold 11px system-ui, sans-serif';
+    // Stagger the labels: robots often wait on the same spot (a station, a door).
+    ctx.fillText(`${r.id} ${Math.round(r.battery)}%`, x + radius + 3, y - radius + 12 * drawnRobots);
+    ++drawnRobots;
+  }
+
+  // The points clicked for the next submission.
+  clicked.forEach((p, i) => {
+    const [x, y] = toCanvas(p);
+    if (i > 0) {
+      const [px, py] = toCanvas(clicked[i - 1]);
+      ctx.strokeStyle = '#db2777'; ctx.lineWidth = 2;
+      ctx.beginPath(); ctx.moveTo(px, py); ctx.lineTo(x, y); ctx.stroke();
+    }
+    ctx.beginPath(); ctx.arc(x, y, 7, 0, 2 * Math.PI); ctx.fillStyle = '#db2777'; ctx.fill();
+    ctx.fillStyle = '#fff'; ctx.font = 'bold 10px system-ui, sans-serif';
+    ctx.fillText(String(i + 1), x - 3, y + 4);
+  });
+
+  canvas.dataset.robots = String(drawnRobots);
+  canvas.dataset.doors = String(doors.length);
+  canvas.dataset.stations = String(stations.length);
+  canvas.dataset.points = String(clicked.length);
+}
+
+function stationLabel(s: string): string {
+  return ({ STATION_STATUS_FREE: 'free', STATION_STATUS_CHARGING: 'charging',
+            STATION_STATUS_CHARGING_FINISHED: 'finished', STATION_STATUS_RESERVED: 'reserved' } as Record<string, string>)[s] ?? s;
+}
+function statusLabel(s: string): string {
+  return s.replace('TASK_STATUS_', '').toLowerCase().replace(/_/g, ' ');
+}
+function typeLabel(s: string): string {
+  return ({ TASK_TYPE_EXECUTE: 'execute', TASK_TYPE_GATHER_ENVIRONMENT_INFO: 'gather',
+            TASK_TYPE_CHARGING: 'charging' } as Record<string, string>)[s] ?? s;
+}
+
+// ---- tables ------------------------------------------------------------------------------
+function cell(tr: HTMLTableRowElement, text: string, cls?: string) {
+  const td = tr.insertCell(); td.textContent = text; if (cls) td.className = cls;
+}
+
+function renderTables() {
+  if (!snapshot) return;
+  const now = simNow()!;
+  $('clock').textContent = `${now.toISOString().replace('T', ' ').slice(0, 19)} UTC · ${snapshot.speed}×`;
+  const c = snapshot.taskCounts;
+  $('counts').textContent = Object.keys(c).sort().map(k => `${statusLabel(k)} ${c[k]}`).join(' · ');
+
+  const robots = $<HTMLTableElement>('robots').tBodies[0];
+  robots.replaceChildren();
+  for (const r of snapshot.robots) {
+    const tr = robots.insertRow();
+    cell(tr, r.id);
+    cell(tr, `${r.battery.toFixed(1)} %`);
+    cell(tr, r.pose ? `(${r.pose.x.toFixed(1)}, ${r.pose.y.toFixed(1)}) ${(r.pose.yaw * 180 / Math.PI).toFixed(0)}°` : '–');
+    cell(tr, r.currentTaskId && r.currentTaskId !== '0' ? `#${r.currentTaskId}` : '–');
+    cell(tr, r.connected ? 'connected' : 'offline');
+  }
+  const stations = $<HTMLTableElement>('stations').tBodies[0];
+  stations.replaceChildren();
+  for (const s of snapshot.stations) {
+    const tr = stations.insertRow();
+    cell(tr, s.name || String(s.id));
+    cell(tr, stationLabel(s.status));
+    cell(tr, s.robotId || '–');
+    cell(tr, s.robotId ? `${s.batteryLevel.toFixed(0)} %` : '–');
+  }
+
+  const filter = $<HTMLSelectElement>('status-filter').value;
+  const tasks = $<HTMLTableElement>('tasks');
+  const body = tasks.tBodies[0];
+  body.replaceChildren();
+  const shown = snapshot.recentTasks.tasks.filter(t => !filter || t.status === filter);
+  for (const t of shown) {
+    const tr = body.insertRow();
+    tr.dataset.taskId = t.id;
+    cell(tr, t.id);
+    cell(tr, typeLabel(t.type));
+    cell(tr, statusLabel(t.status), `st-${t.status}`);
+    cell(tr, String(t.priority));
+    cell(tr, t.target ? `(${t.target.x.toFixed(1)}, ${t.target.y.toFixed(1)})` : '–');
+    cell(tr, t.robotId || '–');
+    cell(tr, String(t.attempts));
+    cell(tr, t.lastError, 'err');
+  }
+  tasks.dataset.rows = String(shown.length);
+}
+
+// ---- heatmaps ----------------------------------------------------------------------------
+function doorOrder(): Door[] { return [...(building?.doors ?? [])].sort((a, b) => a.id - b.id); }
+
+function drawHeatmap(c: HTMLCanvasElement, value: (door: number, hour: number) => number | undefined) {
+  const doors = doorOrder();
+  const label = 70, cellW = 20, cellH = Math.max(8, Math.min(18, Math.floor(400 / Math.max(1, doors.length))));
+  c.width = label + 24 * cellW + 2; c.height = 16 + doors.length * cellH + 2;
+  const g = c.getContext('2d')!;
+  g.clearRect(0, 0, c.width, c.height);
+  g.font = '10px system-ui, sans-serif'; g.fillStyle = '#475569';
+  for (let h = 0; h < 24; h += 3) g.fillText(String(h), label + h * cellW + 2, 11);
+  doors.forEach((d, row) => {
+    const y = 16 + row * cellH;
+    g.fillStyle = '#475569'; g.fillText((d.name || `door ${d.id}`).slice(0, 11), 2, y + cellH - 3);
+    for (let h = 0; h < 24; ++h) {
+      const v = value(d.id, h);
+      if (v === undefined) { g.fillStyle = '#e5e7eb'; } else {
+        const t = Math.max(0, Math.min(1, v));
+        g.fillStyle = `rgb(${Math.round(255 - 235 * t)},${Math.round(255 - 135 * t)},${Math.round(255 - 200 * t)})`;
+      }
+      g.fillRect(label + h * cellW, y, cellW - 1, cellH - 1);
+    }
+  });
+  c.dataset.doors = String(doors.length);
+}
+
+async function loadPossibilities(weekday: number): Promise<Map<number, Map<number, number>>> {
+  const r = await api<{ possibilities: Possibility[] }>(`/v1/open-possibilities?weekday=${weekday}`);
+  const table = new Map<number, Map<number, number>>();
+  for (const p of r.possibilities ?? []) {
+    const hour = parseInt(p.startTime.slice(0, 2), 10);
+    if (!table.has(p.doorId)) table.set(p.doorId, new Map());
+    table.get(p.doorId)!.set(hour, p.possibility);
+  }
+  return table;
+}
+
+async function refreshHeatmaps() {
+  const weekday = parseInt($<HTMLSelectElement>('weekday').value, 10);
+  try {
+    const learned = await loadPossibilities(weekday);
+    drawHeatmap($('heat-learned'), (d, h) => learned.get(d)?.get(h));
+  } catch (e) { console.warn('open possibilities:', e); }
+  if (truth) {
+    const rows = new Map<string, number>();
+    for (const t of truth) if (t.weekday === weekday) rows.set(`${t.doorId}:${t.hour}`, t.openProbability);
+    drawHeatmap($('heat-truth'), (d, h) => rows.get(`${d}:${h}`));
+  }
+}
+
+async function refreshRing() {
+  const now = simNow();
+  if (!now) return;
+  try {
+    ringWeekday = isoWeekday(now);
+    ringTable = await loadPossibilities(ringWeekday);
+    draw();
+  } catch (e) { console.warn('open possibilities:', e); }
+}
+
+// ---- live updates ------------------------------------------------------------------------
+function connect() {
+  const live = $('live');
+  const es = new EventSource('/events');
+  es.onopen = () => { live.textContent = 'live'; live.className = 'live on'; document.body.dataset.live = 'on'; };
+  es.onerror = () => { live.textContent = 'reconnecting'; live.className = 'live off'; document.body.dataset.live = 'off'; };
+  es.onmessage = (ev) => {
+    const first = snapshot === null;
+    snapshot = JSON.parse(ev.data) as Snapshot;
+    const wd = isoWeekday(simNow()!);
+    if (first || wd !== ringWeekday) {
+      if (first) $<HTMLSelectElement>('weekday').value = String(wd);
+      void refreshRing();
+      if (first) void refreshHeatmaps();
+    }
+    draw();
+    renderTables();
+  };
+}
+
+// ---- task form ---------------------------------------------------------------------------
+function setMessage(text: string, kind: 'ok' | 'error' | '') {
+  const m = $('form-message'); m.textContent = text; m.className = kind;
+}
+
+canvas.addEventListener('click', (ev) => {
+  if (!building) return;
+  const rect = canvas.getBoundingClientRect();
+  const cx = (ev.clientX - rect.left) * (canvas.width / rect.width);
+  const cy = (ev.clientY - rect.top) * (canvas.height / rect.height);
+  const p = toWorld(cx, cy);
+  clicked.push({ x: Math.round(p.x * 100) / 100, y: Math.round(p.y * 100) / 100 });
+  $('point-count').textContent = String(clicked.length);
+  setMessage('', '');
+  draw();
+});
+
+$('clear-points').addEventListener('click', () => {
+  clicked.length = 0; $('point-count').textContent = '0'; setMessage('', ''); draw();
+});
+
+$<HTMLFormElement>('task-form').addEventListener('submit', async (ev) => {
+  ev.preventDefault();
+  if (clicked.length === 0) { setMessage('click the map to choose at least one point', 'error'); return; }
+  const priority = parseInt($<HTMLSelectElement>('priority').value, 10);
+  const description = $<HTMLInputElement>('description').value;
+  const headers = { 'Content-Type': 'application/json' };
+  try {
+    let ids: string[];
+    if (clicked.length === 1) {
+      const t = await api<Task>('/v1/tasks', { method: 'POST', headers,
+        body: JSON.stringify({ target: clicked[0], priority, description }) });
+      ids = [t.id];
+    } else {
+      const r = await api<{ tasks: Task[] }>('/v1/tasks:chain', { method: 'POST', headers,
+        body: JSON.stringify({ points: clicked, priority, description }) });
+      ids = r.tasks.map(t => t.id);
+    }
+    setMessage(`submitted task${ids.length > 1 ? 's' : ''} ${ids.map(i => '#' + i).join(', ')}`, 'ok');
+    $('form-message').dataset.taskIds = ids.join(',');
+    clicked.length = 0; $('point-count').textContent = '0'; draw();
+  } catch (e) {
+    setMessage(e instanceof Error ? e.message : String(e), 'error');
+  }
+});
+
+$('status-filter').addEventListener('change', renderTables);
+$('weekday').addEventListener('change', () => void refreshHeatmaps());
+
+// For the browser test (tests/e2e-browser): page coordinates of a building point.
+(window as any).roomwise = {
+  worldToClient(p: Point): [number, number] | null {
+    if (!building) return null;
+    const [cx, cy] = toCanvas(p);
+    const rect = canvas.getBoundingClientRect();
+    return [rect.left + cx * rect.width / canvas.width, rect.top + cy * rect.height / canvas.height];
+  },
+};
+
+// ---- start -------------------------------------------------------------------------------
+async function start() {
+  building = await api<Building>('/v1/building');
+  $('building-name').textContent = building.name;
+  // Fit the canvas to the building's aspect ratio.
+  const aspect = building.height / building.width;
+  canvas.height = Math.round((canvas.width - 2 * margin) * aspect + 2 * margin);
+  occupancy = decodeOccupancy(building);
+  draw();
+  try {
+    const t = await api<{ rows: TruthRow[] }>('/truth.json');
+    truth = t.rows;
+    $('truth-figure').hidden = false;
+  } catch { truth = null; /* no ground truth on this server */ }
+  void refreshHeatmaps();
+  connect();
+  // Learned possibilities change slowly: refresh the ring and the heatmaps now and then.
+  setInterval(() => { void refreshRing(); void refreshHeatmaps(); }, 15000);
+}
+
+start().catch(e => {
+  setMessage(`cannot load the building: ${e instanceof Error ? e.message : e}`, 'error');
+});
