@@ -57,10 +57,12 @@ void rank(std::vector<Scored>& v) {
 std::optional<double> battery_to_nearest_station(const domain::TravelCostEstimator& est,
                                                  Point2 from, std::span<const Point2> stations,
                                                  DecisionStats& stats) {
-    ++stats.estimator_batch_calls;
-    const auto costs = est.estimate_many(from, stations);
+    // `from` is a task's goal or a door: a static point, so single-trip queries, which the real
+    // estimator caches per pair, make the reserve check free after a task's first decision.
     std::optional<double> best;
-    for (const auto& c : costs) {
+    for (const auto& station : stations) {
+        ++stats.estimator_single_calls;
+        const auto c = est.estimate(from, station);
         if (c && (!best || c->battery_pct < *best)) best = c->battery_pct;
     }
     return best;

@@ -65,8 +65,8 @@ public:
     /// 3. else (if thresholds.gather_enabled) the door with the lowest eq. 3.3 cost;
     /// 4. else charging if only the reserve blocked an offer (see AllocatorConfig), else idle.
     /// Calls estimator.estimate_many once from the robot's pose (first goals, doors, stations),
-    /// estimate() for chain-internal legs, and estimate_many from a goal to the stations only
-    /// for the few best candidates whose reserve is checked.
+    /// estimate() for chain-internal legs and, for the few best candidates whose reserve is
+    /// checked, from their last goal to each station (both cached per pair by the planner).
     [[nodiscard]] Decision decide(domain::Timestamp now, const domain::TaskRequest& request,
                                   const domain::AllocationSnapshot& snapshot,
                                   const domain::CostModel& model,

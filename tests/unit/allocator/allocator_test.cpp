@@ -333,9 +333,10 @@ TEST_F(AllocatorTest, OneBatchQueryFromTheRobot) {
     }
     const auto d = decide(request_at({0, 0}), snap);
     ASSERT_EQ(d.kind, DecisionKind::kExecute);
-    // One from the robot, then one per offer whose reserve is checked (winner + 3).
-    EXPECT_EQ(estimator.batch_calls, 1 + 4);
-    EXPECT_EQ(estimator.single_calls, 0);
+    // One batch from the robot; the reserve of each offer checked (winner + 3) asks single
+    // trips to the 2 stations, which the real planner caches per pair.
+    EXPECT_EQ(estimator.batch_calls, 1);
+    EXPECT_EQ(estimator.single_calls, 4 * 2);
 }
 
 TEST_F(AllocatorTest, ThousandTasksDecideQuickly) {
