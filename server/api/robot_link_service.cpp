@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <deque>
 #include <set>
 
 #include "absl/strings/str_cat.h"
@@ -20,6 +21,8 @@ struct RobotLinkService::Session {
     domain::Pose2 pose;
     std::optional<domain::TaskId> current_task;
     std::weak_ptr<Session> self;
+    /// Results the robot sent that could not be stored yet (read thread only), oldest first.
+    std::deque<v1::TaskResult> unrecorded_results;
     bool closed = false;  ///< guarded by write_mu; the stream is gone once Connect returns
 
     bool write(const v1::ServerMessage& m) {
@@ -33,6 +36,9 @@ struct RobotLinkService::Session {
 };
 
 namespace {
+
+/// Results kept per stream while the database is away (a robot sends one per task).
+constexpr std::size_t kMaxUnrecordedResults = 16;
 
 bool valid_battery(double b) { return std::isfinite(b) && b >= 0.0 && b <= 100.0; }
 bool valid_pose(const v1::Pose& p) {
@@ -187,30 +193,17 @@ void RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
     // holds (it restarted) go back to the queue; tasks it holds that the server gave to someone
     // else are not listed, so the robot drops them.
     std::set<domain::TaskId> robot_holds(hello.held_task_ids().begin(), hello.held_task_ids().end());
-    db::TaskFilter f;
-    f.status = domain::TaskStatus::kRunning;
-    f.robot_id = s.robot_id;
     v1::ServerMessage m;
     auto* w = m.mutable_welcome();
     w->set_robot_id(s.robot_id);
-    std::string token;
-    do {
-        auto page = tasks_.list(f, db::TaskRepository::kMaxPageSize, token);
-        if (!page.ok()) break;
-        for (const auto& t : page->tasks) {
-            if (robot_holds.contains(t.id)) {
-                w->add_held_task_ids(t.id);
-            } else {
-                (void)tasks_.record_result(t.id, t.attempt_token, db::TaskOutcome::kFailed,
-                                           "robot reconnected without the task", clock_.now());
-            }
-        }
-        token = page->next_page_token;
-    } while (!token.empty());
+    for (auto id : release_running(s.robot_id, robot_holds, "robot reconnected without the task")) {
+        w->add_held_task_ids(id);
+    }
     *w->mutable_clock() = clock_info_();
     w->set_lease_seconds(options_.lease_seconds);
     s.write(m);
     renew(s);
+    retry_unrecorded_results(s, true);
     (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);
     spdlog::info("robot {} connected (battery {:.1f}%, holds {} task(s))", s.robot_id, s.battery,
                  w->held_task_ids_size());
@@ -231,6 +224,7 @@ void RobotLinkService::on_task_request(Session& s, const v1::TaskRequest& req) {
     domain::TaskRequest r{s.robot_id, req.battery(), s.pose};
     absl::StatusOr<services::Assignment> a;
     try {
+        retry_unrecorded_results(s, true);  // before new work: the robot no longer holds those tasks
         a = dispatcher_.request_task(r);
     } catch (...) {
         a = db::status_from_current_exception();
@@ -287,6 +281,32 @@ void RobotLinkService::on_feedback(Session& s, std::uint64_t seq, const v1::Task
 void RobotLinkService::on_result(Session& s, const v1::TaskResult& result) {
     if (valid_battery(result.battery())) s.battery = result.battery();
     if (result.has_pose() && valid_pose(result.pose())) s.pose = from_proto_pose(result.pose());
+    // The robot forgets a result once the server acks it, even with ok = false, so a result
+    // that cannot be stored now (database away) is kept here and applied again later. Without
+    // this its task stayed Running for ever, the lease renewed by the robot's own state
+    // messages while the robot did other work (tests/integration/faults/db_outage.sh).
+    if (s.unrecorded_results.size() >= kMaxUnrecordedResults) {
+        s.unrecorded_results.pop_front();  // the lease releases that task in the end
+    }
+    s.unrecorded_results.push_back(result);
+    retry_unrecorded_results(s, false);
+    s.current_task.reset();
+    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);
+}
+
+void RobotLinkService::retry_unrecorded_results(Session& s, bool late) {
+    while (!s.unrecorded_results.empty()) {
+        const auto& r = s.unrecorded_results.front();
+        apply_result(s, r);  // throws while the database is away
+        if (late) {
+            spdlog::info("robot {}: result for task {} (token {}) stored on a retry", s.robot_id,
+                         r.task_ids_size() > 0 ? r.task_ids(0) : 0, r.attempt_token());
+        }
+        s.unrecorded_results.pop_front();
+    }
+}
+
+void RobotLinkService::apply_result(Session& s, const v1::TaskResult& result) {
     const auto now = clock_.now();
     const int reached = result.goals_reached();
     for (int i = 0; i < result.task_ids_size(); ++i) {
@@ -309,17 +329,46 @@ void RobotLinkService::on_result(Session& s, const v1::TaskResult& result) {
                          std::string(r.status().message()));
         }
     }
-    s.current_task.reset();
-    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);
 }
 
 void RobotLinkService::on_state(Session& s, const v1::RobotState& state) {
     if (valid_battery(state.battery())) s.battery = state.battery();
     if (valid_pose(state.pose())) s.pose = from_proto_pose(state.pose());
     renew(s);
+    retry_unrecorded_results(s, true);
     (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true,
                              state.current_task_id() ? std::optional(state.current_task_id())
                                                      : std::nullopt);
+}
+
+std::vector<domain::TaskId> RobotLinkService::release_running(const domain::RobotId& robot,
+                                                             const std::set<domain::TaskId>& keep,
+                                                             const std::string& reason) {
+    db::TaskFilter f;
+    f.status = domain::TaskStatus::kRunning;
+    f.robot_id = robot;
+    std::vector<domain::TaskId> kept;
+    std::vector<domain::Task> release;
+    std::string token;
+    do {
+        auto page = tasks_.list(f, db::TaskRepository::kMaxPageSize, token);
+        if (!page.ok()) break;
+        for (const auto& t : page->tasks) {
+            if (keep.contains(t.id)) {
+                kept.push_back(t.id);
+            } else {
+                release.push_back(t);
+            }
+        }
+        token = page->next_page_token;
+    } while (!token.empty());
+    // After the walk: releasing changes the rows the keyset pages over.
+    for (const auto& t : release) {
+        auto r = tasks_.record_result(t.id, t.attempt_token, db::TaskOutcome::kFailed, reason,
+                                      clock_.now());
+        if (r.ok()) spdlog::info("robot {}: task {} released ({})", robot, t.id, reason);
+    }
+    return kept;
 }
 
 void RobotLinkService::renew(Session& s) {

@@ -5,6 +5,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
+#include <vector>
 
 #include "db/task_repository.hpp"
 #include "domain/clock.hpp"
@@ -46,6 +48,16 @@ private:
     void on_result(Session& s, const v1::TaskResult& result);
     void on_state(Session& s, const v1::RobotState& state);
     void renew(Session& s);
+    /// Records a robot's result; throws db::DatabaseUnavailable while the database is away.
+    void apply_result(Session& s, const v1::TaskResult& result);
+    /// Applies the session's results that could not be stored before, oldest first (`late`:
+    /// log each, as they are retries).
+    void retry_unrecorded_results(Session& s, bool late);
+    /// Ends the robot's Running tasks that are not in `keep` as failed (execute tasks go back
+    /// to the queue, gather/charging tasks free their door/station) and returns the kept ids.
+    std::vector<domain::TaskId> release_running(const domain::RobotId& robot,
+                                                const std::set<domain::TaskId>& keep,
+                                                const std::string& reason);
 
     services::Dispatcher& dispatcher_;
     db::TaskRepository& tasks_;
