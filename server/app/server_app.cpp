@@ -412,7 +412,17 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
 
     auto* parts = p.get();
     services::Dispatcher::Options dopt;
-    dopt.lease = std::chrono::seconds(static_cast<long>(config.lease_seconds));
+    // The lease is in simulated seconds, but robots renew it on the wall clock (RobotState
+    // about once a second): in a sped-up simulation it lasts at least kMinLeaseWallS of wall
+    // time, or robots would lose tasks between two renewals.
+    constexpr double kMinLeaseWallS = 5.0;
+    const double speed = p->clock->speed();
+    const double lease_s =
+        speed > 1.0 ? std::max(config.lease_seconds, kMinLeaseWallS * speed) : config.lease_seconds;
+    if (lease_s > config.lease_seconds) {
+        spdlog::info("lease {:.0f} simulated s ({:.0f} s wall at {}x)", lease_s, kMinLeaseWallS, speed);
+    }
+    dopt.lease = std::chrono::seconds(static_cast<long>(lease_s));
     p->dispatcher = std::make_unique<services::Dispatcher>(
         *p->tasks, *p->allocator, *p->planner, p->world.building, *p->clock,
         [parts] {
@@ -427,7 +437,7 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
 
     auto clock_info = [parts] { return parts->clock_info; };
     api::RobotLinkService::Options ropt;
-    ropt.lease_seconds = config.lease_seconds;
+    ropt.lease_seconds = lease_s;
     p->robot_link = std::make_unique<api::RobotLinkService>(*p->dispatcher, *p->tasks, *p->recorder,
                                                             *p->clock, clock_info, ropt);
     p->task_service = std::make_unique<api::TaskServiceImpl>(
