@@ -203,7 +203,6 @@ void RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
     w->set_lease_seconds(options_.lease_seconds);
     s.write(m);
     renew(s);
-    retry_unrecorded_results(s, true);
     (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);
     spdlog::info("robot {} connected (battery {:.1f}%, holds {} task(s))", s.robot_id, s.battery,
                  w->held_task_ids_size());
@@ -224,7 +223,7 @@ void RobotLinkService::on_task_request(Session& s, const v1::TaskRequest& req) {
     domain::TaskRequest r{s.robot_id, req.battery(), s.pose};
     absl::StatusOr<services::Assignment> a;
     try {
-        retry_unrecorded_results(s, true);  // before new work: the robot no longer holds those tasks
+        retry_unrecorded_results(s, true);  // the robot no longer holds those tasks
         a = dispatcher_.request_task(r);
     } catch (...) {
         a = db::status_from_current_exception();
