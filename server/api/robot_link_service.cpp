@@ -24,6 +24,7 @@ struct RobotLinkService::Session {
     /// Results the robot sent that could not be stored yet (read thread only), oldest first.
     std::deque<v1::TaskResult> unrecorded_results;
     bool closed = false;  ///< guarded by write_mu; the stream is gone once Connect returns
+    std::atomic<bool> idle{false};  ///< the last answer to a task request was NoTask
 
     bool write(const v1::ServerMessage& m) {
         std::lock_guard lock(write_mu);
@@ -220,7 +221,9 @@ void RobotLinkService::on_task_request(Session& s, const v1::TaskRequest& req) {
     }
     s.battery = req.battery();
     s.pose = from_proto_pose(req.pose());
+    s.idle = false;
     domain::TaskRequest r{s.robot_id, req.battery(), s.pose};
+    const auto started = domain::steady_now();
     absl::StatusOr<services::Assignment> a;
     try {
         retry_unrecorded_results(s, true);  // the robot no longer holds those tasks
@@ -236,14 +239,37 @@ void RobotLinkService::on_task_request(Session& s, const v1::TaskRequest& req) {
     } else if (a->kind == allocator::DecisionKind::kIdle) {
         auto* n = m.mutable_no_task();
         n->set_reason(a->explanation);
-        n->set_retry_after_seconds(static_cast<double>(a->retry_after.count()));
+        n->set_retry_after_seconds(std::max(static_cast<double>(a->retry_after.count()),
+                                            options_.idle_retry_floor_wall_s * clock_.speed()));
+        s.idle = true;
     } else {
         fill_goal(*a, m.mutable_goal());
         s.current_task = a->tasks.empty() ? std::nullopt : std::optional(a->tasks.front().id);
         spdlog::info("robot {} <- {} task(s) {} ({})", s.robot_id, a->tasks.size(),
                      a->tasks.empty() ? 0 : a->tasks.front().id, a->explanation);
     }
+    latency_.record(domain::steady_now() - started);
     s.write(m);
+}
+
+std::size_t RobotLinkService::nudge_idle(std::size_t n) {
+    std::vector<std::shared_ptr<Session>> idle;
+    {
+        std::lock_guard lock(mu_);
+        for (const auto& [id, s] : sessions_) {
+            if (idle.size() >= n) break;
+            if (s->idle.load()) idle.push_back(s);
+        }
+    }
+    v1::ServerMessage m;
+    m.mutable_no_task()->set_reason("new work: ask again");
+    m.mutable_no_task()->set_retry_after_seconds(0);
+    std::size_t told = 0;
+    for (const auto& s : idle) {
+        // Only robots still idle: one that asked meanwhile gets its answer instead.
+        if (s->idle.exchange(false) && s->write(m)) ++told;
+    }
+    return told;
 }
 
 void RobotLinkService::on_feedback(Session& s, std::uint64_t seq, const v1::TaskFeedback& fb) {

@@ -13,6 +13,7 @@
 #include "roomwise/v1/robot_link.grpc.pb.h"
 #include "services/dispatcher.hpp"
 #include "services/fleet_events.hpp"
+#include "services/latency_histogram.hpp"
 
 namespace roomwise::api {
 
@@ -24,6 +25,10 @@ public:
     struct Options {
         double lease_seconds = 120.0;  ///< simulated seconds
         std::size_t max_streams = 1000;
+        /// An idle robot asks again after at least this much wall time (its NoTask's retry is
+        /// raised to it); new work wakes idle robots at once (nudge_idle), so a fleet of idle
+        /// robots at a high speed factor does not poll the allocator hundreds of times a second.
+        double idle_retry_floor_wall_s = 2.0;
     };
 
     RobotLinkService(services::Dispatcher& dispatcher, db::TaskRepository& tasks,
@@ -38,6 +43,15 @@ public:
                        const std::string& reason);
 
     [[nodiscard]] std::size_t connected() const;
+    /// Open streams, including ones that have not said Hello yet.
+    [[nodiscard]] std::size_t streams() const { return streams_.load(); }
+
+    /// Tells up to `n` idle robots (their last answer was NoTask) to ask again now, e.g. after
+    /// new tasks were submitted. Returns how many were told.
+    std::size_t nudge_idle(std::size_t n);
+
+    /// Latency of answering task requests (decision, claim, planning), for /metrics.
+    [[nodiscard]] const services::LatencyHistogram& request_latency() const { return latency_; }
 
 private:
     struct Session;
@@ -69,6 +83,7 @@ private:
     mutable std::mutex mu_;
     std::map<domain::RobotId, std::shared_ptr<Session>> sessions_;
     std::atomic<std::size_t> streams_{0};
+    services::LatencyHistogram latency_;
 };
 
 }  // namespace roomwise::api

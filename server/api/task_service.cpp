@@ -23,8 +23,10 @@ grpc::Status guarded(const char* method, const std::function<grpc::Status()>& bo
 }
 
 TaskServiceImpl::TaskServiceImpl(services::TaskSubmission& submission, db::TaskRepository& tasks,
-                                 const domain::Clock& clock, CancelNotifier notify)
-    : submission_(submission), tasks_(tasks), clock_(clock), notify_(std::move(notify)) {}
+                                 const domain::Clock& clock, CancelNotifier notify,
+                                 std::function<void(std::size_t)> on_new_work)
+    : submission_(submission), tasks_(tasks), clock_(clock), notify_(std::move(notify)),
+      on_new_work_(std::move(on_new_work)) {}
 
 grpc::Status TaskServiceImpl::SubmitTask(grpc::ServerContext*, const v1::SubmitTaskRequest* req,
                                          v1::Task* out) {
@@ -45,6 +47,7 @@ grpc::Status TaskServiceImpl::SubmitTask(grpc::ServerContext*, const v1::SubmitT
         auto task = submission_.submit(r);
         if (!task.ok()) return to_grpc(task.status());
         to_proto(*task, out);
+        if (on_new_work_) on_new_work_(1);
         return grpc::Status::OK;
     });
 }
@@ -59,6 +62,7 @@ grpc::Status TaskServiceImpl::SubmitChain(grpc::ServerContext*, const v1::Submit
         auto tasks = submission_.submit_chain(points, req->priority(), earliest, req->description());
         if (!tasks.ok()) return to_grpc(tasks.status());
         for (const auto& t : *tasks) to_proto(t, out->add_tasks());
+        if (on_new_work_) on_new_work_(1);  // a chain goes to one robot
         return grpc::Status::OK;
     });
 }

@@ -15,8 +15,10 @@ using CancelNotifier = std::function<void(const domain::RobotId&, std::vector<do
 /// roomwise.v1.TaskService over the task repository: proto <-> domain and status mapping only.
 class TaskServiceImpl final : public v1::TaskService::Service {
 public:
+    /// `on_new_work(n)` is told when n tasks were submitted (to wake idle robots).
     TaskServiceImpl(services::TaskSubmission& submission, db::TaskRepository& tasks,
-                    const domain::Clock& clock, CancelNotifier notify);
+                    const domain::Clock& clock, CancelNotifier notify,
+                    std::function<void(std::size_t)> on_new_work = {});
 
     grpc::Status SubmitTask(grpc::ServerContext*, const v1::SubmitTaskRequest*, v1::Task*) override;
     grpc::Status SubmitChain(grpc::ServerContext*, const v1::SubmitChainRequest*,
@@ -31,6 +33,7 @@ private:
     db::TaskRepository& tasks_;
     const domain::Clock& clock_;
     CancelNotifier notify_;
+    std::function<void(std::size_t)> on_new_work_;
 };
 
 /// Runs `body`, turning infrastructure exceptions into statuses: database loss -> UNAVAILABLE,

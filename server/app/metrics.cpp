@@ -21,7 +21,28 @@ std::string Metrics::render(const MetricsSample& sample) const {
         "# HELP roomwise_tasks_up 1 when the task counts below could be read from the database.\n"
         "# TYPE roomwise_tasks_up gauge\n"
         "roomwise_tasks_up ",
-        sample.tasks_known ? 1 : 0, "\n");
+        sample.tasks_known ? 1 : 0, "\n",
+        "# HELP roomwise_robot_streams Open RobotLink streams.\n"
+        "# TYPE roomwise_robot_streams gauge\n"
+        "roomwise_robot_streams ",
+        sample.robot_streams, "\n",
+        "# HELP roomwise_database_errors_total Database failures (unreachable, lost, rejected).\n"
+        "# TYPE roomwise_database_errors_total counter\n"
+        "roomwise_database_errors_total ",
+        sample.database_errors, "\n");
+    if (const auto* h = sample.task_request_latency) {
+        absl::StrAppend(&out,
+                        "# HELP roomwise_task_request_seconds Time to answer a robot's task request "
+                        "(snapshot, decision, claim, trajectory).\n"
+                        "# TYPE roomwise_task_request_seconds histogram\n");
+        for (std::size_t i = 0; i < services::LatencyHistogram::kBounds.size(); ++i) {
+            absl::StrAppend(&out, "roomwise_task_request_seconds_bucket{le=\"",
+                            services::LatencyHistogram::kBounds[i], "\"} ", h->cumulative(i), "\n");
+        }
+        absl::StrAppend(&out, "roomwise_task_request_seconds_bucket{le=\"+Inf\"} ", h->count(),
+                        "\nroomwise_task_request_seconds_sum ", h->sum_seconds(),
+                        "\nroomwise_task_request_seconds_count ", h->count(), "\n");
+    }
     if (!sample.tasks_known) return out;
     // Label values come from the database's CHECK-constrained enums: no escaping needed.
     absl::StrAppend(&out,

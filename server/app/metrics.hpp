@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "services/latency_histogram.hpp"
+
 namespace roomwise::app {
 
 /// One (status, type) group of tasks, with the names the database uses.
@@ -20,6 +22,9 @@ struct MetricsSample {
     std::size_t event_streams = 0;  ///< open dashboard streams (GET /events)
     bool tasks_known = false;       ///< false: the database could not be asked
     std::vector<TaskCountSample> tasks;
+    std::size_t robot_streams = 0;             ///< open RobotLink streams
+    std::uint64_t database_errors = 0;         ///< db::infrastructure_errors_total()
+    const services::LatencyHistogram* task_request_latency = nullptr;
 };
 
 /// Prometheus text exposition of the server's counters.

@@ -443,7 +443,8 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     p->task_service = std::make_unique<api::TaskServiceImpl>(
         *p->submission, *p->tasks, *p->clock,
         [parts](const domain::RobotId& robot, std::vector<domain::TaskId> ids,
-                const std::string& reason) { parts->robot_link->notify_cancel(robot, ids, reason); });
+                const std::string& reason) { parts->robot_link->notify_cancel(robot, ids, reason); },
+        [parts](std::size_t n) { parts->robot_link->nudge_idle(n); });
     p->environment_service = std::make_unique<api::EnvironmentServiceImpl>(
         *p->env, *p->measurements, p->world, *p->clock, clock_info);
     p->weights_service = std::make_unique<api::WeightsServiceImpl>(
@@ -495,6 +496,9 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             sample.connected_robots = parts->robot_link->connected();
             sample.measurements_ingested = parts->recorder->ingested();
             sample.event_streams = parts->http->open_streams();
+            sample.robot_streams = parts->robot_link->streams();
+            sample.database_errors = db::infrastructure_errors_total();
+            sample.task_request_latency = &parts->robot_link->request_latency();
             try {
                 for (const auto& c : parts->tasks->count_by_status_and_type()) {
                     sample.tasks.push_back({std::string(domain::to_string(c.status)),

@@ -1,8 +1,14 @@
 #include "db/errors.hpp"
 
+#include <atomic>
 #include <exception>
 
 namespace roomwise::db {
+namespace {
+std::atomic<std::uint64_t> g_infrastructure_errors{0};
+}  // namespace
+
+std::uint64_t infrastructure_errors_total() { return g_infrastructure_errors.load(); }
 
 bool DatabaseError::is_data_error() const {
     return sqlstate_.starts_with("23") || sqlstate_.starts_with("22");
@@ -23,8 +29,10 @@ absl::Status status_from_current_exception() {
     try {
         throw;
     } catch (const DatabaseUnavailable& e) {
+        g_infrastructure_errors.fetch_add(1);
         return absl::UnavailableError(e.what());
     } catch (const DatabaseError& e) {
+        if (!e.is_data_error()) g_infrastructure_errors.fetch_add(1);
         return status_from(e);
     } catch (const std::exception& e) {
         return absl::InternalError(e.what());

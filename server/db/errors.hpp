@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+
 #include <stdexcept>
 #include <string>
 
@@ -41,6 +43,11 @@ private:
 /// For the API edge, inside a `catch (...)`: DatabaseUnavailable -> UNAVAILABLE, DatabaseError ->
 /// `status_from`, any other exception -> INTERNAL.
 [[nodiscard]] absl::Status status_from_current_exception();
+
+/// Database failures that were not the caller's fault (unreachable, lost connection, rejected
+/// statements other than constraint violations) mapped by status_from_current_exception since
+/// the process started; for /metrics.
+[[nodiscard]] std::uint64_t infrastructure_errors_total();
 
 /// True for the status a claim returns when another server or thread took the task first
 /// (ABORTED); the caller re-reads the snapshot and decides again.

@@ -4,6 +4,8 @@ namespace roomwise::domain {
 
 Timestamp wall_now() { return std::chrono::system_clock::now(); }
 
+std::chrono::steady_clock::time_point steady_now() { return std::chrono::steady_clock::now(); }
+
 Timestamp SystemClock::now() const { return wall_now(); }
 
 ScaledClock::ScaledClock(Timestamp epoch, double speed, Timestamp wall_anchor)

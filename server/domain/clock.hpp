@@ -69,4 +69,7 @@ private:
 /// Wall time read for anchoring; the one other place allowed to call ::now().
 [[nodiscard]] Timestamp wall_now();
 
+/// Monotonic time for measuring durations (latencies, timeouts); never stored.
+[[nodiscard]] std::chrono::steady_clock::time_point steady_now();
+
 }  // namespace roomwise::domain
