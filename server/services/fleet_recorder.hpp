@@ -19,7 +19,7 @@ namespace roomwise::services {
 /// while this process remembers it (the last kRememberPerRobot ids per robot).
 class FleetRecorder final : public FleetEvents {
 public:
-    static constexpr std::size_t kRememberPerRobot = 4096;
+    static constexpr std::size_t kRememberPerRobot = 1024;
 
     FleetRecorder(db::MeasurementRepository& measurements, db::EnvironmentRepository& env,
                   allocator::OpenPossibilityTable& table, const domain::Clock& clock);
