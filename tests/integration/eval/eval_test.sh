@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A short evaluation (3 robots, one 3-hour day at 600x, 4 strategies) on a schedule where many
-# rooms are mostly closed. Asserts only what holds whatever the noise: every strategy completes,
+# A short evaluation (3 robots, one 3-hour day at 600x, more work than they can do, 4 strategies)
+# on a schedule where many rooms are mostly closed. Asserts only what holds whatever the noise: every strategy completes,
 # results and exe_rs rows are written, the report has a row per strategy, and the oracle is not
 # worse than blind on first-attempt success.
 set -uo pipefail
@@ -11,7 +11,7 @@ chmod 755 "$OUT"
 trap 'rm -rf "$OUT"' EXIT
 cd "$SRC"
 scripts/roomwise-eval --build-dir "$BUILD" --days 1 --robots 3 --speed 600 --day-hours 3 \
-  --rate 30 --schedule tests/data/often_closed_schedule.yaml --out "$OUT" --base-port 52700 \
+  --rate 120 --schedule tests/data/often_closed_schedule.yaml --out "$OUT" --base-port 52700 \
   > "$OUT/eval.log" 2>&1 || { tail -30 "$OUT/eval.log"; echo "FAIL: roomwise-eval failed"; exit 1; }
 tail -8 "$OUT/eval.log"
 for s in aware blind nearest oracle; do
