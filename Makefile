@@ -33,6 +33,10 @@ test-pg: build
 test-e2e: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L e2e
 
+.PHONY: test-containers
+test-containers:
+	docker/test.sh
+
 run: build
 	scripts/run-fleet --build-dir $(BUILD_DIR) --robots $(ROBOTS) --speed $(SPEED)
 
