@@ -568,6 +568,16 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             } catch (...) {
                 ok = false;
             }
+            try {
+                // Streams renew `last_seen` at least every few wall seconds; a robot silent for
+                // 30 s of wall time has no stream (its server may have crashed).
+                const auto stale = parts->clock->now() -
+                                   std::chrono::duration_cast<domain::Duration>(
+                                       std::chrono::duration<double>(30.0 * parts->clock->speed()));
+                if (ok) (void)parts->env->mark_stale_robots_disconnected(stale);
+            } catch (...) {
+                ok = false;
+            }
             if (ok != parts->ready.exchange(ok)) {
                 spdlog::info("readiness: {}", ok ? "serving" : "database unreachable");
             }

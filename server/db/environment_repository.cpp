@@ -34,6 +34,10 @@ inline constexpr Statement kUpsertRobot{
     " ON CONFLICT (id) DO UPDATE SET last_battery_pct = EXCLUDED.last_battery_pct,"
     "  x_m = EXCLUDED.x_m, y_m = EXCLUDED.y_m, yaw_rad = EXCLUDED.yaw_rad,"
     "  connected = EXCLUDED.connected, last_seen = EXCLUDED.last_seen"};
+// Only robots not heard of since `$1`: a second server's robots keep their flag.
+inline constexpr Statement kMarkStaleRobotsDisconnected{
+    "mark_stale_robots_disconnected",
+    "UPDATE robots SET connected = false WHERE connected AND last_seen < $1"};
 inline constexpr Statement kSetRobotConnected{
     "set_robot_connected", "UPDATE robots SET connected = $2, last_seen = $3 WHERE id = $1"};
 
@@ -125,6 +129,11 @@ absl::Status EnvironmentRepository::set_robot_connected(const domain::RobotId& i
         }
         return absl::OkStatus();
     });
+}
+
+long EnvironmentRepository::mark_stale_robots_disconnected(domain::Timestamp seen_before) {
+    auto conn = pool_.acquire();
+    return static_cast<long>(conn->exec(kMarkStaleRobotsDisconnected, seen_before).affected());
 }
 
 }  // namespace roomwise::db

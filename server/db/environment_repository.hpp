@@ -53,6 +53,9 @@ public:
     /// Marks a robot disconnected (stream closed); NOT_FOUND if unknown.
     absl::Status set_robot_connected(const domain::RobotId& id, bool connected,
                                      domain::Timestamp now);
+    /// Robots still marked connected but not heard of since `seen_before` (e.g. their server
+    /// crashed) become disconnected; returns how many.
+    long mark_stale_robots_disconnected(domain::Timestamp seen_before);
 
 private:
     ConnectionPool& pool_;

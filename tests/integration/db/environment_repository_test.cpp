@@ -41,6 +41,17 @@ TEST_F(EnvironmentRepositoryTest, StationsAndRobots) {
     EXPECT_EQ(env.list_rooms().size(), 2u);
 }
 
+TEST_F(EnvironmentRepositoryTest, SilentRobotsAreMarkedDisconnected) {
+    EnvironmentRepository env(pool());
+    ASSERT_TRUE(env.upsert_robot("quiet", 50.0, {1, 1, 0}, true, at()).ok());
+    ASSERT_TRUE(env.upsert_robot("talking", 50.0, {2, 2, 0}, true, at(10)).ok());
+    EXPECT_EQ(env.mark_stale_robots_disconnected(at(5)), 1);
+    for (const auto& r : env.list_robots()) {
+        EXPECT_EQ(r.connected, r.id == "talking") << r.id;
+    }
+    EXPECT_EQ(env.mark_stale_robots_disconnected(at(5)), 0) << "already disconnected";
+}
+
 TEST_F(EnvironmentRepositoryTest, WeightsRoundTrip) {
     WeightsRepository repo(pool());
     const domain::CostModel defaults;
