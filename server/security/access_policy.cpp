@@ -1,0 +1,85 @@
+#include "security/access_policy.hpp"
+
+#include <algorithm>
+
+namespace roomwise::security {
+namespace {
+
+// The role table (docs/security.md shows the same). viewer: read-only methods; operator:
+// everything in the user API; robot: its stream plus the map and the clock it needs to drive.
+// clang-format off
+// columns:                                                     viewer operator robot  limited
+const std::vector<AccessRule> kRules = {
+    {"/roomwise.v1.RobotLink/Connect",                          false, false,   true,  false},
+    {"/roomwise.v1.TaskService/SubmitTask",                     false, true,    false, true},
+    {"/roomwise.v1.TaskService/SubmitChain",                    false, true,    false, true},
+    {"/roomwise.v1.TaskService/GetTask",                        true,  true,    false, true},
+    {"/roomwise.v1.TaskService/ListTasks",                      true,  true,    false, true},
+    {"/roomwise.v1.TaskService/CancelTask",                     false, true,    false, true},
+    {"/roomwise.v1.EnvironmentService/ListRooms",               true,  true,    false, true},
+    {"/roomwise.v1.EnvironmentService/ListDoors",               true,  true,    false, true},
+    {"/roomwise.v1.EnvironmentService/ListOpenPossibilities",   true,  true,    false, true},
+    {"/roomwise.v1.EnvironmentService/ListMeasurements",        true,  true,    false, true},
+    {"/roomwise.v1.EnvironmentService/ListChargingStations",    true,  true,    false, true},
+    {"/roomwise.v1.EnvironmentService/UpdateChargingStation",   false, true,    false, true},
+    {"/roomwise.v1.EnvironmentService/ListRobots",              true,  true,    false, true},
+    {"/roomwise.v1.EnvironmentService/GetClock",                true,  true,    true,  true},
+    {"/roomwise.v1.EnvironmentService/GetBuilding",             true,  true,    true,  true},
+    {"/roomwise.v1.WeightsService/GetWeights",                  true,  true,    false, true},
+    {"/roomwise.v1.WeightsService/UpdateWeights",               false, true,    false, true},
+    {"GET /events",                                             true,  true,    false, false},
+    {"GET /truth.json",                                         true,  true,    false, true},
+};
+// clang-format on
+
+}  // namespace
+
+std::string_view to_string(Role role) {
+    switch (role) {
+        case Role::kViewer: return "viewer";
+        case Role::kOperator: return "operator";
+        case Role::kRobot: return "robot";
+    }
+    return "unknown";
+}
+
+std::optional<Role> parse_role(std::string_view text) {
+    if (text == "viewer") return Role::kViewer;
+    if (text == "operator") return Role::kOperator;
+    if (text == "robot") return Role::kRobot;
+    return std::nullopt;
+}
+
+const std::vector<AccessRule>& access_rules() { return kRules; }
+
+std::optional<AccessRule> find_rule(std::string_view resource) {
+    auto it = std::find_if(kRules.begin(), kRules.end(),
+                           [&](const AccessRule& r) { return r.resource == resource; });
+    if (it == kRules.end()) return std::nullopt;
+    return *it;
+}
+
+bool allows(Role role, std::string_view resource) {
+    const auto rule = find_rule(resource);
+    if (!rule) return false;
+    switch (role) {
+        case Role::kViewer: return rule->viewer;
+        case Role::kOperator: return rule->operator_;
+        case Role::kRobot: return rule->robot;
+    }
+    return false;
+}
+
+bool may_act_as_robot(const Principal& principal, std::string_view robot_id) {
+    if (principal.role != Role::kRobot || robot_id.empty()) return false;
+    return std::any_of(principal.robot_ids.begin(), principal.robot_ids.end(),
+                       [&](const std::string& allowed) {
+                           if (!allowed.empty() && allowed.back() == '*') {
+                               const std::string_view prefix(allowed.data(), allowed.size() - 1);
+                               return robot_id.substr(0, prefix.size()) == prefix;
+                           }
+                           return robot_id == allowed;
+                       });
+}
+
+}  // namespace roomwise::security
