@@ -177,57 +177,17 @@ HttpResponse error_response(int grpc_code, const std::string& message, int http_
                   {"details", nlohmann::json::array()}};
     HttpResponse r;
     r.status = http_status;
-    r.body = j.dump();
+    // Messages echo the client's input, which need not be UTF-8: replace, never throw.
+    r.body = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     return r;
 }
 
-Gateway::Gateway(std::shared_ptr<grpc::Channel> channel, Options options)
-    : channel_(std::move(channel)), options_(std::move(options)) {
-    const auto* pool = pb::DescriptorPool::generated_pool();
-    for (const auto& name : options_.services) {
-        const auto* service = pool->FindServiceByName(name);
-        if (service == nullptr) continue;
-        for (int i = 0; i < service->method_count(); ++i) {
-            const auto* m = service->method(i);
-            if (!m->options().HasExtension(google::api::http)) continue;
-            const auto& rule = m->options().GetExtension(google::api::http);
-            auto vp = verb_and_path(rule);
-            if (!vp) continue;
-            auto route = Route::parse(vp->first, vp->second);
-            if (!route) continue;
-            bindings_.push_back({*route, m, rule.body()});
-        }
-    }
-    openapi_ = build_openapi(bindings_);
-}
+namespace {
 
-std::optional<HttpResponse> Gateway::handle(const HttpRequest& req) const {
-    bool path_known = false;
-    std::vector<std::string> allowed;
-    for (const auto& b : bindings_) {
-        auto vars = b.route.match(req.path);
-        if (!vars) continue;
-        path_known = true;
-        allowed.push_back(b.route.verb());
-        if (b.route.verb() != req.method) continue;
-        if (req.body.size() > options_.max_body_bytes) {
-            return error_response(8, "request body of " + std::to_string(req.body.size()) +
-                                         " bytes exceeds the limit of " +
-                                         std::to_string(options_.max_body_bytes),
-                                  413);
-        }
-        return call(b, req, *vars);
-    }
-    if (!path_known) return std::nullopt;
-    auto r = error_response(12, "method " + req.method + " is not allowed on " + req.path, 405);
-    std::string allow;
-    for (const auto& a : allowed) allow += (allow.empty() ? "" : ", ") + a;
-    r.headers["Allow"] = allow;
-    return r;
-}
-
-HttpResponse Gateway::call(const Binding& b, const HttpRequest& req,
-                           const std::map<std::string, std::string>& vars) const {
+/// The route's input message from path variables, query parameters and body.
+std::variant<Gateway::Call, HttpResponse> build_call(
+    const Gateway::Binding& b, const HttpRequest& req,
+    const std::map<std::string, std::string>& vars) {
     const auto* input = b.method->input_type();
     std::unique_ptr<pb::Message> msg(
         pb::MessageFactory::generated_factory()->GetPrototype(input)->New());
@@ -270,8 +230,68 @@ HttpResponse Gateway::call(const Binding& b, const HttpRequest& req,
         }
     }
 
+    return Gateway::Call{&b, std::move(msg)};
+}
+
+}  // namespace
+
+Gateway::Gateway(std::shared_ptr<grpc::Channel> channel, Options options)
+    : channel_(std::move(channel)), options_(std::move(options)) {
+    const auto* pool = pb::DescriptorPool::generated_pool();
+    for (const auto& name : options_.services) {
+        const auto* service = pool->FindServiceByName(name);
+        if (service == nullptr) continue;
+        for (int i = 0; i < service->method_count(); ++i) {
+            const auto* m = service->method(i);
+            if (!m->options().HasExtension(google::api::http)) continue;
+            const auto& rule = m->options().GetExtension(google::api::http);
+            auto vp = verb_and_path(rule);
+            if (!vp) continue;
+            auto route = Route::parse(vp->first, vp->second);
+            if (!route) continue;
+            bindings_.push_back({*route, m, rule.body()});
+        }
+    }
+    openapi_ = build_openapi(bindings_);
+}
+
+std::optional<HttpResponse> Gateway::handle(const HttpRequest& req) const {
+    auto t = translate(req);
+    if (!t) return std::nullopt;
+    if (auto* error = std::get_if<HttpResponse>(&*t)) return std::move(*error);
+    return invoke(std::get<Call>(*t), req);
+}
+
+std::optional<std::variant<Gateway::Call, HttpResponse>> Gateway::translate(
+    const HttpRequest& req) const {
+    bool path_known = false;
+    std::vector<std::string> allowed;
+    for (const auto& b : bindings_) {
+        auto vars = b.route.match(req.path);
+        if (!vars) continue;
+        path_known = true;
+        allowed.push_back(b.route.verb());
+        if (b.route.verb() != req.method) continue;
+        if (req.body.size() > options_.max_body_bytes) {
+            return error_response(8, "request body of " + std::to_string(req.body.size()) +
+                                         " bytes exceeds the limit of " +
+                                         std::to_string(options_.max_body_bytes),
+                                  413);
+        }
+        return build_call(b, req, *vars);
+    }
+    if (!path_known) return std::nullopt;
+    auto r = error_response(12, "method " + req.method + " is not allowed on " + req.path, 405);
+    std::string allow;
+    for (const auto& a : allowed) allow += (allow.empty() ? "" : ", ") + a;
+    r.headers["Allow"] = allow;
+    return r;
+}
+
+HttpResponse Gateway::invoke(const Call& call, const HttpRequest& req) const {
+    const Binding& b = *call.binding;
     std::string wire;
-    msg->SerializeToString(&wire);
+    call.request->SerializeToString(&wire);
     grpc::Slice slice(wire);
     grpc::ByteBuffer request_buf(&slice, 1);
     grpc::ByteBuffer response_buf;

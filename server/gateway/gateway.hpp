@@ -7,13 +7,15 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "gateway/route.hpp"
 
 namespace google::protobuf {
+class Message;
 class MethodDescriptor;
-}
+}  // namespace google::protobuf
 
 namespace roomwise::gateway {
 
@@ -64,9 +66,20 @@ public:
     };
     [[nodiscard]] const std::vector<Binding>& bindings() const { return bindings_; }
 
+    /// A request mapped to its gRPC call: the route's binding and the method's input message.
+    struct Call {
+        const Binding* binding = nullptr;
+        std::unique_ptr<google::protobuf::Message> request;
+    };
+    /// Maps a request to its gRPC method and input message (path variables, query parameters,
+    /// proto3 JSON body) without calling anything: what `handle` sends. The error response
+    /// (400, 404, 405, 413) when the request does not map; nullopt when no route's path matches.
+    /// Needs no channel, so tests and fuzzers may construct the gateway with a null one.
+    [[nodiscard]] std::optional<std::variant<Call, HttpResponse>> translate(
+        const HttpRequest& request) const;
+
 private:
-    HttpResponse call(const Binding& b, const HttpRequest& req,
-                      const std::map<std::string, std::string>& vars) const;
+    HttpResponse invoke(const Call& call, const HttpRequest& req) const;
 
     std::shared_ptr<grpc::Channel> channel_;
     Options options_;
