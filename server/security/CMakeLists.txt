@@ -7,6 +7,7 @@ add_library(roomwise_security
   token_store.cpp
   token_bucket.cpp
   rate_limiter.cpp
+  request_authorizer.cpp
 )
 target_include_directories(roomwise_security PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_security
