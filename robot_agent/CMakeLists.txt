@@ -5,6 +5,7 @@ add_library(roomwise_agent_core
   measurement_outbox.cpp
   motion.cpp
   navigation_timer.cpp
+  odometry.cpp
   robot_core.cpp
 )
 target_include_directories(roomwise_agent_core PUBLIC ${PROJECT_SOURCE_DIR})

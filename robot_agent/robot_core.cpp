@@ -139,6 +139,8 @@ absl::Status RobotCore::assign(TaskAssignment task, common::Timestamp now) {
     route_done_ = 0;
     goals_reached_ = 0;
     progress_ = 0.0;
+    trip_ = {};
+    at_goal_.clear();
     phase_ = Phase::kMoving;
     charge_call_.reset();
     return absl::OkStatus();
@@ -202,6 +204,7 @@ void RobotCore::substep(common::Seconds dt, common::Timestamp now) {
         const auto moved = follower_.step(std::min(left, affordable));
         left -= moved.used;
         const double drain = config_.battery.drain_pct(moved.distance_m, moved.rotation_rad);
+        add_odometry(moved, std::min(drain, battery_pct_));
         battery_pct_ = battery_pct_ - drain < 1e-9 ? 0.0 : battery_pct_ - drain;
         progress_ += moved.distance_m + moved.rotation_rad;
         for (auto i = before; i < follower_.next_index() && phase_ == Phase::kMoving; ++i) {
@@ -233,6 +236,7 @@ void RobotCore::on_waypoint_reached(std::size_t index, common::Timestamp now) {
     }
     if (point.goal_index < 0) return;
     goals_reached_ = point.goal_index + 1;
+    while (at_goal_.size() < static_cast<std::size_t>(goals_reached_)) at_goal_.push_back(trip_);
     if (goals_reached_ < static_cast<int>(task_->goals.size())) return;
     switch (task_->kind) {
         case TaskKind::kExecute:
@@ -257,6 +261,10 @@ void RobotCore::on_waypoint_reached(std::size_t index, common::Timestamp now) {
     }
 }
 
+void RobotCore::add_odometry(const MotionStep& moved, double drain_pct) {
+    trip_ += Odometry{moved.distance_m, moved.rotation_rad, drain_pct, moved.used.count()};
+}
+
 void RobotCore::sense(common::Timestamp now) {
     for (const auto& obs : sensing_.observe(follower_.pose().position(), now, doors_)) {
         outbox_.add(obs);
@@ -266,7 +274,8 @@ void RobotCore::sense(common::Timestamp now) {
 void RobotCore::finish(bool succeeded, std::string description) {
     if (!task_) return;
     outcome_ = TaskOutcome{task_->task_ids, task_->kind, succeeded, std::move(description),
-                           task_->attempt_token, goals_reached_};
+                           task_->attempt_token, goals_reached_,
+                           split_by_task(trip_, at_goal_, task_->task_ids.size())};
     drop_task();
 }
 

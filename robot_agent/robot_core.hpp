@@ -104,6 +104,7 @@ private:
     void on_waypoint_reached(std::size_t index, common::Timestamp now);
     void finish(bool succeeded, std::string description);
     void sense(common::Timestamp now);
+    void add_odometry(const MotionStep& moved, double drain_pct);
 
     RobotConfig config_;
     TrajectoryFollower follower_;
@@ -122,6 +123,8 @@ private:
     std::optional<NavigationTimer> timer_;
     std::optional<ChargeCall> charge_call_;
     std::optional<TaskOutcome> outcome_;
+    Odometry trip_;                   ///< driving since the current task was assigned
+    std::vector<Odometry> at_goal_;   ///< trip_ when each goal was reached
 };
 
 }  // namespace roomwise::agent

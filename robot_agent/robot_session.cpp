@@ -376,6 +376,7 @@ private:
         r.set_description(o.description);
         r.set_attempt_token(o.attempt_token);
         r.set_goals_reached(o.goals_reached);
+        add_task_odometry(o, r);
         {
             std::lock_guard lock(core_mu_);
             r.set_battery(core_.battery_pct());
@@ -387,6 +388,17 @@ private:
         // A newer result replaces an unacknowledged older one only after that one went out.
         pending_result_ = r;
         result_sent_ = false;
+    }
+
+    // The attempt's driving per task id, for the server's energy and distance accounting.
+    static void add_task_odometry(const TaskOutcome& o, v1::TaskResult& r) {
+        for (const auto& leg : o.task_odometry) {
+            auto* out = r.add_task_odometry();
+            out->set_distance_m(leg.distance_m);
+            out->set_rotation_rad(leg.rotation_rad);
+            out->set_energy_pct(leg.energy_pct);
+            out->set_drive_seconds(leg.drive_s);
+        }
     }
 
     void send_feedback() {

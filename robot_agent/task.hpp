@@ -7,6 +7,7 @@
 
 #include "common/geometry.hpp"
 #include "common/time.hpp"
+#include "robot_agent/odometry.hpp"
 
 namespace roomwise::agent {
 
@@ -43,6 +44,8 @@ struct TaskOutcome {
     std::string description;
     int64_t attempt_token = 0;
     int goals_reached = 0;
+    /// What the attempt cost, one entry per task id (split_by_task).
+    std::vector<Odometry> task_odometry;
 };
 
 [[nodiscard]] inline const char* to_string(TaskKind k) {
