@@ -1,12 +1,15 @@
+find_package(OpenSSL REQUIRED)  # constant-time comparison in the request guard
 add_library(roomwise_api
   convert.cpp
   task_service.cpp
   environment_service.cpp
   weights_service.cpp
   robot_link_service.cpp
+  request_guard.cpp
+  guarded_services.cpp
 )
 target_include_directories(roomwise_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_api
-  PUBLIC roomwise::proto roomwise::services roomwise::db roomwise::world roomwise::domain
-  PRIVATE spdlog::spdlog absl::strings roomwise::warnings)
+  PUBLIC roomwise::proto roomwise::security roomwise::services roomwise::db roomwise::world roomwise::domain
+  PRIVATE spdlog::spdlog absl::strings OpenSSL::Crypto roomwise::warnings)
 add_library(roomwise::api ALIAS roomwise_api)

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <set>
@@ -133,6 +134,14 @@ grpc::Status RobotLinkService::Connect(
                       absl::StrCat("hello.robot_id must be 1..128 characters, got '",
                                    msg.hello().robot_id().substr(0, 140), "'")};
             break;
+        }
+        if (msg.has_hello() && options_.check_robot_id) {
+            // The identity comes from the credentials (certificate or token), not the message.
+            if (auto st = options_.check_robot_id(*ctx, msg.hello().robot_id()); !st.ok()) {
+                spdlog::warn("robot stream refused: {}", st.error_message());
+                result = st;
+                break;
+            }
         }
         try {
             handle(*session, msg);
@@ -310,10 +319,14 @@ void RobotLinkService::on_result(Session& s, const v1::TaskResult& result) {
     // that cannot be stored now (database away) is kept here and applied again later. Without
     // this its task stayed Running for ever, the lease renewed by the robot's own state
     // messages while the robot did other work (tests/integration/faults/db_outage.sh).
-    if (s.unrecorded_results.size() >= kMaxUnrecordedResults) {
+    // A robot resends a result the server could not store (ack ok = false); keep it once.
+    const bool kept = std::any_of(
+        s.unrecorded_results.begin(), s.unrecorded_results.end(),
+        [&](const v1::TaskResult& r) { return r.attempt_token() == result.attempt_token(); });
+    if (!kept && s.unrecorded_results.size() >= kMaxUnrecordedResults) {
         s.unrecorded_results.pop_front();  // the lease releases that task in the end
     }
-    s.unrecorded_results.push_back(result);
+    if (!kept) s.unrecorded_results.push_back(result);
     retry_unrecorded_results(s, false);
     s.current_task.reset();
     (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);

@@ -29,6 +29,10 @@ public:
         /// raised to it); new work wakes idle robots at once (nudge_idle), so a fleet of idle
         /// robots at a high speed factor does not poll the allocator hundreds of times a second.
         double idle_retry_floor_wall_s = 2.0;
+        /// Whether the stream's caller may say it is this robot (Hello.robot_id): OK, or the
+        /// status the stream ends with (PERMISSION_DENIED). Empty: every id is accepted.
+        std::function<grpc::Status(const grpc::ServerContext&, const std::string& robot_id)>
+            check_robot_id;
     };
 
     RobotLinkService(services::Dispatcher& dispatcher, db::TaskRepository& tasks,

@@ -34,6 +34,14 @@ Setter string_setter(std::string Config::*field) {
     };
 }
 
+Setter bool_setter(const std::string& name, bool Config::*field) {
+    return [=](Config& c, const std::string& v) {
+        if (v != "true" && v != "false") return bad(name, v, "expected true or false");
+        c.*field = v == "true";
+        return absl::OkStatus();
+    };
+}
+
 Setter double_setter(const std::string& name, double Config::*field, double min, double max) {
     return [=](Config& c, const std::string& v) {
         double d = 0;
@@ -142,6 +150,21 @@ std::vector<Setting> settings() {
                  double_setter("battery-w-angle", &Config::battery_w_angle, 0, 100)});
     s.push_back({"planner-seed", "seed of the planner's random sampling",
                  int_setter("planner-seed", &Config::planner_seed, 0, 4294967295L)});
+    s.push_back({"tls-cert", "PEM certificate (chain) of the server: TLS on gRPC and HTTP",
+                 string_setter(&Config::tls_cert)});
+    s.push_back({"tls-key", "PEM private key of --tls-cert", string_setter(&Config::tls_key)});
+    s.push_back({"tls-client-ca",
+                 "PEM CA of robot client certificates: RobotLink needs one (mutual TLS)",
+                 string_setter(&Config::tls_client_ca)});
+    s.push_back({"tokens-file", "YAML file of bearer tokens (name, role, sha256); see docs/security.md",
+                 string_setter(&Config::tokens_file)});
+    s.push_back({"insecure-allow-remote",
+                 "true: listen on non-loopback addresses although auth is off",
+                 bool_setter("insecure-allow-remote", &Config::insecure_allow_remote)});
+    s.push_back({"rate-limit", "user API requests per second per client (0: no limit)",
+                 double_setter("rate-limit", &Config::rate_limit_per_s, 0, 1e6)});
+    s.push_back({"rate-burst", "user API requests a client may make at once",
+                 double_setter("rate-burst", &Config::rate_limit_burst, 1, 1e6)});
     return s;
 }
 
@@ -246,6 +269,15 @@ absl::StatusOr<Config> parse_config(int argc, const char* const* argv,
         for (const auto& [name, value] : *source) {
             if (auto st = by_name.at(name)->set(config, value); !st.ok()) return st;
         }
+    }
+    if (config.tls_cert.empty() != config.tls_key.empty()) {
+        return absl::InvalidArgumentError(
+            "settings 'tls-cert' and 'tls-key' go together: give both or neither");
+    }
+    if (!config.tls_client_ca.empty() && config.tls_cert.empty()) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "setting 'tls-client-ca' ('", config.tls_client_ca,
+            "') needs TLS: give 'tls-cert' and 'tls-key' too"));
     }
     return config;
 }

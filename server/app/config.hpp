@@ -46,6 +46,17 @@ struct Config {
     double battery_w_position = 0.05;  ///< percent per metre
     double battery_w_angle = 0.02;     ///< percent per radian
     unsigned planner_seed = 42;
+
+    // Security (docs/security.md). Files are PEM; all empty: no TLS.
+    std::string tls_cert;       ///< server certificate (chain) for gRPC and HTTP
+    std::string tls_key;        ///< its private key
+    std::string tls_client_ca;  ///< CA of robot client certificates: mutual TLS for RobotLink
+    std::string tokens_file;    ///< bearer tokens (YAML); empty: no tokens
+    /// Without tokens and client CA (auth off) the server refuses non-loopback addresses
+    /// unless this is set.
+    bool insecure_allow_remote = false;
+    double rate_limit_per_s = 50.0;  ///< user API requests per second per client; 0: none
+    double rate_limit_burst = 100.0;
 };
 
 /// Parses argv, then the environment (ROOMWISE_<NAME>), then the YAML file given by --config or

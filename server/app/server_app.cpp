@@ -2,6 +2,7 @@
 
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
+#include <grpcpp/security/server_credentials.h>
 #include <grpcpp/server.h>
 #include <grpcpp/server_builder.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -18,6 +19,7 @@
 #include <map>
 #include <optional>
 #include <mutex>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -26,6 +28,8 @@
 #include "allocator/open_possibility_table.hpp"
 #include "api/convert.hpp"
 #include "api/environment_service.hpp"
+#include "api/guarded_services.hpp"
+#include "api/request_guard.hpp"
 #include "api/robot_link_service.hpp"
 #include "api/task_service.hpp"
 #include "api/weights_service.hpp"
@@ -42,10 +46,14 @@
 #include "db/task_repository.hpp"
 #include "db/weights_repository.hpp"
 #include "gateway/gateway.hpp"
+#include "gateway/http_guard.hpp"
 #include "gateway/http_server.hpp"
 #include "planner/planner.hpp"
 #include "services/dispatcher.hpp"
 #include "services/fleet_recorder.hpp"
+#include "security/rate_limiter.hpp"
+#include "security/request_authorizer.hpp"
+#include "security/token_store.hpp"
 #include "services/task_submission.hpp"
 #include "world/world.hpp"
 
@@ -114,6 +122,49 @@ std::optional<std::string> truth_json(const std::string& path) {
     return out + "]}";
 }
 
+/// Addresses only this machine can reach (an empty HTTP address disables HTTP).
+bool is_loopback(const std::string& addr) {
+    return addr.empty() || addr.rfind("127.", 0) == 0 || addr.rfind("localhost:", 0) == 0 ||
+           addr.rfind("[::1]:", 0) == 0;
+}
+
+absl::StatusOr<std::string> read_text_file(const std::string& setting, const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return absl::InvalidArgumentError(absl::StrCat("setting '", setting, "': cannot read '", path, "'"));
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// 128 random bits as hex: the secret marking the in-process gateway's calls.
+std::string random_secret() {
+    std::random_device rd;
+    std::string out;
+    for (int i = 0; i < 4; ++i) out += absl::StrCat(absl::Hex(rd(), absl::kZeroPad8));
+    return out;
+}
+
+/// TLS (and, with a client CA, mutual TLS) for the gRPC port; insecure without a certificate.
+/// With a client CA a certificate is requested and verified when sent, not required: users
+/// come with tokens, and RobotLink itself insists on a certificate (RequestAuthorizer).
+absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> grpc_credentials(const Config& c) {
+    if (c.tls_cert.empty()) return grpc::InsecureServerCredentials();
+    auto cert = read_text_file("tls-cert", c.tls_cert);
+    if (!cert.ok()) return cert.status();
+    auto key = read_text_file("tls-key", c.tls_key);
+    if (!key.ok()) return key.status();
+    grpc::SslServerCredentialsOptions opts(c.tls_client_ca.empty()
+                                               ? GRPC_SSL_DONT_REQUEST_CLIENT_CERTIFICATE
+                                               : GRPC_SSL_REQUEST_CLIENT_CERTIFICATE_AND_VERIFY);
+    if (!c.tls_client_ca.empty()) {
+        auto ca = read_text_file("tls-client-ca", c.tls_client_ca);
+        if (!ca.ok()) return ca.status();
+        opts.pem_root_certs = *ca;
+    }
+    opts.pem_key_cert_pairs.push_back({*key, *cert});
+    return grpc::SslServerCredentials(opts);
+}
+
 constexpr std::size_t kRecentTasks = 50;
 constexpr std::size_t kMaxEventStreams = 16;
 
@@ -152,10 +203,20 @@ struct ServerApp::Parts {
     std::unique_ptr<services::TaskSubmission> submission;
     std::unique_ptr<services::FleetRecorder> recorder;
 
+    // Security (docs/security.md), before the services that use it.
+    std::optional<security::TokenStore> token_store;
+    std::unique_ptr<security::RateLimiter> limiter;
+    std::unique_ptr<security::RequestAuthorizer> authorizer;
+    std::unique_ptr<api::RequestGuard> guard;
+
     std::unique_ptr<api::RobotLinkService> robot_link;
     std::unique_ptr<api::TaskServiceImpl> task_service;
     std::unique_ptr<api::EnvironmentServiceImpl> environment_service;
     std::unique_ptr<api::WeightsServiceImpl> weights_service;
+    std::unique_ptr<api::GuardedRobotLink> guarded_robot_link;
+    std::unique_ptr<api::GuardedTaskService> guarded_tasks;
+    std::unique_ptr<api::GuardedEnvironmentService> guarded_environment;
+    std::unique_ptr<api::GuardedWeightsService> guarded_weights;
     std::unique_ptr<grpc::Server> grpc_server;
     int grpc_port = 0;
 
@@ -271,6 +332,32 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             R"({"time":"%Y-%m-%dT%H:%M:%S.%eZ","level":"%l","thread":%t,"msg":"%v"})",
             spdlog::pattern_time_type::utc);
     }
+
+    // Security first: a server that would listen unprotected where others can reach it does
+    // not start at all.
+    if (!config.tokens_file.empty()) {
+        auto text = read_text_file("tokens-file", config.tokens_file);
+        if (!text.ok()) return text.status();
+        auto store = security::TokenStore::parse(*text, config.tokens_file);
+        if (!store.ok()) return store.status();
+        p->token_store = std::move(*store);
+        spdlog::info("{} bearer token(s) from {}", p->token_store->size(), config.tokens_file);
+    }
+    p->limiter = std::make_unique<security::RateLimiter>(
+        security::RateLimiter::Options{config.rate_limit_per_s, config.rate_limit_burst, 10000});
+    p->authorizer = std::make_unique<security::RequestAuthorizer>(security::RequestAuthorizer::Options{
+        p->token_store ? &*p->token_store : nullptr, !config.tls_client_ca.empty(), p->limiter.get()});
+    const std::string gateway_secret = random_secret();
+    p->guard = std::make_unique<api::RequestGuard>(*p->authorizer, gateway_secret);
+    const bool remote = !is_loopback(config.grpc_listen) || !is_loopback(config.http_listen);
+    if (!p->authorizer->enabled() && remote && !config.insecure_allow_remote) {
+        return absl::FailedPreconditionError(absl::StrCat(
+            "auth is off (no tokens-file, no tls-client-ca), so the server listens on loopback "
+            "only, but gRPC '", config.grpc_listen, "' / HTTP '", config.http_listen,
+            "' is not a loopback address: configure credentials or set insecure-allow-remote"));
+    }
+    auto grpc_creds = grpc_credentials(config);
+    if (!grpc_creds.ok()) return grpc_creds.status();
 
     // Database.
     std::string url = config.database_url;
@@ -438,6 +525,9 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     auto clock_info = [parts] { return parts->clock_info; };
     api::RobotLinkService::Options ropt;
     ropt.lease_seconds = lease_s;
+    ropt.check_robot_id = [parts](const grpc::ServerContext& ctx, const std::string& robot_id) {
+        return parts->guard->check_robot_id(ctx, robot_id);
+    };
     p->robot_link = std::make_unique<api::RobotLinkService>(*p->dispatcher, *p->tasks, *p->recorder,
                                                             *p->clock, clock_info, ropt);
     p->task_service = std::make_unique<api::TaskServiceImpl>(
@@ -456,12 +546,18 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     grpc::EnableDefaultHealthCheckService(true);
     grpc::reflection::InitProtoReflectionServerBuilderPlugin();
     grpc::ServerBuilder builder;
-    builder.AddListeningPort(config.grpc_listen, grpc::InsecureServerCredentials(), &p->grpc_port);
-    builder.RegisterService(p->robot_link.get());
-    builder.RegisterService(p->task_service.get());
-    builder.RegisterService(p->environment_service.get());
-    builder.RegisterService(p->weights_service.get());
-    builder.SetMaxReceiveMessageSize(4 << 20);
+    builder.AddListeningPort(config.grpc_listen, *grpc_creds, &p->grpc_port);
+    // Only the guarded wrappers are registered: every call passes the access policy.
+    p->guarded_robot_link = std::make_unique<api::GuardedRobotLink>(*p->robot_link, *p->guard);
+    p->guarded_tasks = std::make_unique<api::GuardedTaskService>(*p->task_service, *p->guard);
+    p->guarded_environment =
+        std::make_unique<api::GuardedEnvironmentService>(*p->environment_service, *p->guard);
+    p->guarded_weights = std::make_unique<api::GuardedWeightsService>(*p->weights_service, *p->guard);
+    builder.RegisterService(p->guarded_robot_link.get());
+    builder.RegisterService(p->guarded_tasks.get());
+    builder.RegisterService(p->guarded_environment.get());
+    builder.RegisterService(p->guarded_weights.get());
+    builder.SetMaxReceiveMessageSize(4 << 20);  // a larger message is refused (RESOURCE_EXHAUSTED)
     // Robots ping every 20 s (timeout 10 s) even without calls; accept pings every 10 s.
     builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
     builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
@@ -469,17 +565,29 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 10000);
     p->grpc_server = builder.BuildAndStart();
     if (!p->grpc_server || p->grpc_port == 0) {
-        return absl::UnavailableError(
-            absl::StrCat("cannot listen for gRPC on '", config.grpc_listen, "'"));
+        return absl::UnavailableError(absl::StrCat(
+            "cannot listen for gRPC on '", config.grpc_listen, "'",
+            config.tls_cert.empty() ? "" : " (or the TLS certificate/key/CA cannot be used)"));
     }
-    spdlog::info("gRPC listening on {} (port {})", config.grpc_listen, p->grpc_port);
+    spdlog::info("gRPC listening on {} (port {}, {})", config.grpc_listen, p->grpc_port,
+                 config.tls_cert.empty()          ? "plaintext"
+                 : config.tls_client_ca.empty() ? "TLS"
+                                                : "TLS, robot client certificates required");
 
     if (!config.http_listen.empty()) {
+        gateway::Gateway::Options gopt;
+        gopt.forward_secret = gateway_secret;
         p->gateway = std::make_unique<gateway::Gateway>(
-            p->grpc_server->InProcessChannel(grpc::ChannelArguments()), gateway::Gateway::Options{});
+            p->grpc_server->InProcessChannel(grpc::ChannelArguments()), gopt);
         std::string static_dir = config.static_dir.empty() ? ROOMWISE_WEB_DIR : config.static_dir;
         if (!static_dir.empty() && !std::filesystem::exists(static_dir)) static_dir.clear();
-        p->http = std::make_unique<gateway::HttpServer>(*p->gateway, static_dir);
+        std::optional<gateway::HttpServer::Tls> http_tls;
+        if (!config.tls_cert.empty()) http_tls = gateway::HttpServer::Tls{config.tls_cert, config.tls_key};
+        p->http = std::make_unique<gateway::HttpServer>(*p->gateway, static_dir, http_tls);
+        if (!p->http->valid()) {
+            return absl::InvalidArgumentError(absl::StrCat(
+                "HTTPS: cannot load the certificate '", config.tls_cert, "' or key '", config.tls_key, "'"));
+        }
         p->http->add_get("/livez", [](const gateway::HttpRequest&) {
             return gateway::HttpResponse{200, "application/json", R"({"status":"ok"})", {}};
         });
@@ -524,9 +632,16 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
                 }
                 return parts->snapshot.json;
             },
-            std::chrono::seconds(1), kMaxEventStreams);
+            std::chrono::seconds(1), kMaxEventStreams,
+            [parts](const gateway::HttpRequest& req) {
+                return gateway::admit_http(*parts->authorizer, req, security::http_resource::kEvents);
+            });
         // The simulator's ground truth, when the server was told where it is (--truth-file).
         p->http->add_get("/truth.json", [parts](const gateway::HttpRequest& req) {
+            if (auto refused =
+                    gateway::admit_http(*parts->authorizer, req, security::http_resource::kTruth)) {
+                return *refused;
+            }
             if (parts->config.truth_file.empty()) {
                 return gateway::error_response(5, "no ground truth configured (--truth-file) for " +
                                                       req.path);
@@ -543,17 +658,19 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             return absl::UnavailableError(
                 absl::StrCat("cannot listen for HTTP on '", config.http_listen, "'"));
         }
-        spdlog::info("HTTP (REST, dashboard) listening on http://{}:{}/", host, p->http->port());
+        spdlog::info("HTTP (REST, dashboard) listening on {}://{}:{}/",
+                     config.tls_cert.empty() ? "http" : "https", host, p->http->port());
     }
-    const auto loopback = [](const std::string& addr) {
-        return addr.empty() || addr.rfind("127.", 0) == 0 || addr.rfind("localhost", 0) == 0 ||
-               addr.rfind("[::1]", 0) == 0;
-    };
-    if (!loopback(config.grpc_listen) || !loopback(config.http_listen)) {
-        spdlog::warn("authentication is not configured: anyone who reaches {} / {} can use the API",
-                     config.grpc_listen, config.http_listen);
+    if (p->authorizer->enabled()) {
+        spdlog::info("auth is on: {} token(s){}; rate limit {} requests/s per client (burst {})",
+                     p->token_store ? p->token_store->size() : 0,
+                     config.tls_client_ca.empty() ? "" : ", robots by client certificate",
+                     config.rate_limit_per_s, config.rate_limit_burst);
+    } else if (remote) {
+        spdlog::warn("auth is off and insecure-allow-remote is set: anyone who reaches {} / {} "
+                     "can use the whole API", config.grpc_listen, config.http_listen);
     } else {
-        spdlog::info("authentication is off (listening on loopback only)");
+        spdlog::warn("auth is off (no tokens-file, no tls-client-ca): listening on loopback only");
     }
 
     // Housekeeping: readiness (database reachable) and expired leases.

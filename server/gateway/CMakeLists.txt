@@ -1,6 +1,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(nlohmann_json REQUIRED)
+find_package(OpenSSL REQUIRED)  # httplib's SSLServer (Debian builds cpp-httplib with OpenSSL)
 
 # Pure route matching (no HTTP or protobuf types), unit-tested on its own.
 add_library(roomwise_gateway_route route.cpp)
@@ -12,8 +13,10 @@ add_library(roomwise_gateway
   gateway.cpp
   openapi.cpp
   http_server.cpp
+  http_guard.cpp
 )
 target_link_libraries(roomwise_gateway
-  PUBLIC roomwise::gateway_route roomwise::proto PkgConfig::HTTPLIB
-  PRIVATE nlohmann_json::nlohmann_json roomwise::warnings)
+  PUBLIC roomwise::gateway_route roomwise::proto roomwise::security PkgConfig::HTTPLIB
+  PRIVATE roomwise::domain
+  PRIVATE nlohmann_json::nlohmann_json OpenSSL::SSL OpenSSL::Crypto roomwise::warnings)
 add_library(roomwise::gateway ALIAS roomwise_gateway)

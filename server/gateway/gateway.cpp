@@ -49,6 +49,40 @@ const pb::FieldDescriptor* find_field(const pb::Descriptor* d, const std::string
     return nullptr;
 }
 
+/// Whether `s` is well-formed UTF-8 (no overlongs, no surrogates, at most U+10FFFF).
+bool is_utf8(std::string_view s) {
+    std::size_t i = 0;
+    while (i < s.size()) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        std::size_t n = 0;
+        std::uint32_t cp = 0;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        } else if (c >= 0xc2 && c <= 0xdf) {
+            n = 1, cp = c & 0x1f;
+        } else if (c >= 0xe0 && c <= 0xef) {
+            n = 2, cp = c & 0x0f;
+        } else if (c >= 0xf0 && c <= 0xf4) {
+            n = 3, cp = c & 0x07;
+        } else {
+            return false;
+        }
+        if (i + n >= s.size()) return false;  // truncated sequence
+        for (std::size_t k = 1; k <= n; ++k) {
+            const auto cc = static_cast<unsigned char>(s[i + k]);
+            if ((cc & 0xc0) != 0x80) return false;
+            cp = (cp << 6) | (cc & 0x3f);
+        }
+        if ((n == 2 && cp < 0x800) || (n == 3 && (cp < 0x10000 || cp > 0x10ffff)) ||
+            (cp >= 0xd800 && cp <= 0xdfff)) {
+            return false;
+        }
+        i += n + 1;
+    }
+    return true;
+}
+
 /// Sets a scalar field (or a Timestamp) from its text form; returns an error message on failure.
 std::optional<std::string> set_from_text(pb::Message* msg, const pb::FieldDescriptor* f,
                                          const std::string& text) {
@@ -108,7 +142,13 @@ std::optional<std::string> set_from_text(pb::Message* msg, const pb::FieldDescri
                 return wrong("true or false");
             }
             return std::nullopt;
-        case pb::FieldDescriptor::CPPTYPE_STRING: refl->SetString(msg, f, text); return std::nullopt;
+        case pb::FieldDescriptor::CPPTYPE_STRING:
+            // proto3 strings are UTF-8; the gRPC server would refuse the whole message.
+            if (f->type() == pb::FieldDescriptor::TYPE_STRING && !is_utf8(text)) {
+                return "invalid value for field '" + f->name() + "': not valid UTF-8";
+            }
+            refl->SetString(msg, f, text);
+            return std::nullopt;
         case pb::FieldDescriptor::CPPTYPE_ENUM: {
             const auto* e = f->enum_type()->FindValueByName(text);
             if (e == nullptr) {
@@ -235,6 +275,19 @@ std::variant<Gateway::Call, HttpResponse> build_call(
 
 }  // namespace
 
+HttpResponse call_error_response(int grpc_code, const std::string& message,
+                                 const std::string& retry_after) {
+    auto r = error_response(grpc_code, message);
+    if (grpc_code == grpc::StatusCode::UNAUTHENTICATED) {
+        r.headers["WWW-Authenticate"] = R"(Bearer realm="roomwise")";
+    } else if (grpc_code == grpc::StatusCode::RESOURCE_EXHAUSTED) {
+        const bool digits = !retry_after.empty() && retry_after.size() < 8 &&
+                            retry_after.find_first_not_of("0123456789") == std::string::npos;
+        r.headers["Retry-After"] = digits ? retry_after : "1";
+    }
+    return r;
+}
+
 Gateway::Gateway(std::shared_ptr<grpc::Channel> channel, Options options)
     : channel_(std::move(channel)), options_(std::move(options)) {
     const auto* pool = pb::DescriptorPool::generated_pool();
@@ -297,10 +350,15 @@ HttpResponse Gateway::invoke(const Call& call, const HttpRequest& req) const {
     grpc::ByteBuffer response_buf;
     grpc::ClientContext ctx;
     ctx.set_deadline(std::chrono::system_clock::now() + options_.deadline);
+    // The caller's credentials go on as gRPC metadata: one check on the gRPC side serves REST
+    // and gRPC alike.
     if (auto it = req.headers.find("authorization"); it != req.headers.end()) {
         ctx.AddMetadata("authorization", it->second);
     }
-    ctx.AddMetadata("x-roomwise-gateway", "1");
+    if (!options_.forward_secret.empty()) {
+        ctx.AddMetadata("x-roomwise-gateway", options_.forward_secret);
+        ctx.AddMetadata("x-roomwise-client-address", req.remote_address);
+    }
     grpc::GenericStub stub(channel_);
     std::promise<grpc::Status> done;
     const std::string method_path =
@@ -309,11 +367,12 @@ HttpResponse Gateway::invoke(const Call& call, const HttpRequest& req) const {
                    [&done](grpc::Status s) { done.set_value(std::move(s)); });
     grpc::Status status = done.get_future().get();
     if (!status.ok()) {
-        auto r = error_response(status.error_code(), status.error_message());
-        if (status.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED) {
-            r.headers["Retry-After"] = "1";
+        std::string retry_after;
+        const auto& trailers = ctx.GetServerTrailingMetadata();
+        if (auto it = trailers.find("retry-after"); it != trailers.end()) {
+            retry_after.assign(it->second.data(), it->second.size());
         }
-        return r;
+        return call_error_response(status.error_code(), status.error_message(), retry_after);
     }
     std::vector<grpc::Slice> slices;
     response_buf.Dump(&slices);

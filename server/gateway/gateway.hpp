@@ -26,6 +26,7 @@ struct HttpRequest {
     std::multimap<std::string, std::string> query;
     std::string body;
     std::map<std::string, std::string> headers;  ///< lower-case names
+    std::string remote_address;                  ///< the client's IP address
 };
 
 struct HttpResponse {
@@ -48,6 +49,10 @@ public:
         std::vector<std::string> services = {"roomwise.v1.TaskService",
                                              "roomwise.v1.EnvironmentService",
                                              "roomwise.v1.WeightsService"};
+        /// Sent as `x-roomwise-gateway` with the client's address (`x-roomwise-client-address`),
+        /// so the server's rate limit counts HTTP clients apart; the server trusts the address
+        /// only with this secret. Empty: neither is sent.
+        std::string forward_secret;
     };
 
     Gateway(std::shared_ptr<grpc::Channel> channel, Options options);
@@ -86,6 +91,12 @@ private:
     std::vector<Binding> bindings_;
     std::string openapi_;
 };
+
+/// The error response of a failed call: error_response plus `WWW-Authenticate: Bearer` for
+/// UNAUTHENTICATED (401) and `Retry-After` (seconds, from the `retry-after` trailing metadata,
+/// else 1) for RESOURCE_EXHAUSTED (429).
+[[nodiscard]] HttpResponse call_error_response(int grpc_code, const std::string& message,
+                                               const std::string& retry_after = "");
 
 /// AIP-193 error body for a gRPC status code (numbering of google/rpc/code.proto). The HTTP
 /// status is the code's mapping unless `http_status` overrides it (405, 413).

@@ -25,6 +25,7 @@ HttpRequest from_httplib(const httplib::Request& r) {
         for (const auto& [k, v] : params) out.query.emplace(k, v);
     }
     out.body = r.body;
+    out.remote_address = r.remote_addr;
     for (const auto& [k, v] : r.headers) {
         std::string lower = k;
         for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -41,10 +42,12 @@ void to_httplib(const HttpResponse& in, httplib::Response& out) {
 
 }  // namespace
 
-HttpServer::HttpServer(const Gateway& gateway, std::string static_dir)
+HttpServer::HttpServer(const Gateway& gateway, std::string static_dir, std::optional<Tls> tls)
     : gateway_(gateway),
       static_dir_(std::move(static_dir)),
-      server_(std::make_unique<httplib::Server>()) {
+      server_(tls ? std::make_unique<httplib::SSLServer>(tls->cert_path.c_str(),
+                                                         tls->key_path.c_str())
+                  : std::make_unique<httplib::Server>()) {
     // Every open event stream holds one worker thread for as long as it lasts, so the pool has
     // room for the streams (bounded in add_event_stream) on top of the ordinary requests.
     server_->new_task_queue = [] { return new httplib::ThreadPool(kWorkerThreads); };
@@ -78,6 +81,8 @@ HttpServer::HttpServer(const Gateway& gateway, std::string static_dir)
 
 HttpServer::~HttpServer() { stop(); }
 
+bool HttpServer::valid() const { return server_->is_valid(); }
+
 void HttpServer::add_get(const std::string& path, Handler handler) {
     server_->Get(
         path, [handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
@@ -86,12 +91,19 @@ void HttpServer::add_get(const std::string& path, Handler handler) {
 }
 
 void HttpServer::add_event_stream(const std::string& path, std::function<std::string()> snapshot,
-                                  std::chrono::milliseconds period, std::size_t max_clients) {
+                                  std::chrono::milliseconds period, std::size_t max_clients,
+                                  Admit admit) {
     // More streams than spare workers would starve every other request.
     max_clients = std::min(max_clients, kMaxStreamThreads);
     auto shared_snapshot = std::make_shared<std::function<std::string()>>(std::move(snapshot));
-    server_->Get(path, [this, shared_snapshot, period, max_clients](const httplib::Request& req,
-                                                                    httplib::Response& res) {
+    server_->Get(path, [this, shared_snapshot, period, max_clients, admit = std::move(admit)](
+                           const httplib::Request& req, httplib::Response& res) {
+        if (admit) {
+            if (auto refused = admit(from_httplib(req))) {
+                to_httplib(*refused, res);
+                return;
+            }
+        }
         if (open_streams_.fetch_add(1) >= max_clients) {
             open_streams_.fetch_sub(1);
             to_httplib(error_response(8,

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -24,8 +25,20 @@ namespace roomwise::gateway {
 class HttpServer {
 public:
     using Handler = std::function<HttpResponse(const HttpRequest&)>;
+    /// Decides whether a request may go on: nullopt, or the response refusing it.
+    using Admit = std::function<std::optional<HttpResponse>(const HttpRequest&)>;
 
-    HttpServer(const Gateway& gateway, std::string static_dir);
+    /// PEM files of the server's certificate and key: the listener speaks HTTPS.
+    struct Tls {
+        std::string cert_path;
+        std::string key_path;
+    };
+
+    /// `tls`: serve HTTPS (httplib's SSLServer over OpenSSL); check valid() before start().
+    HttpServer(const Gateway& gateway, std::string static_dir, std::optional<Tls> tls = std::nullopt);
+
+    /// False when the TLS certificate or key could not be loaded.
+    [[nodiscard]] bool valid() const;
     ~HttpServer();
     HttpServer(const HttpServer&) = delete;
     HttpServer& operator=(const HttpServer&) = delete;
@@ -38,8 +51,10 @@ public:
     /// JSON, no newlines). At most `max_clients` streams are open at once (all streams of this
     /// server together); a client beyond that gets a 429 AIP-193 error. Streams end when the
     /// client goes away or the server stops. `snapshot` is called from the serving threads.
+    /// `admit` (if set) may refuse a client before its stream opens (authentication).
     void add_event_stream(const std::string& path, std::function<std::string()> snapshot,
-                          std::chrono::milliseconds period, std::size_t max_clients);
+                          std::chrono::milliseconds period, std::size_t max_clients,
+                          Admit admit = {});
 
     /// Event streams open right now.
     [[nodiscard]] std::size_t open_streams() const { return open_streams_.load(); }

@@ -36,9 +36,12 @@ const std::vector<AccessRule> kRules = {
 
 std::string_view to_string(Role role) {
     switch (role) {
-        case Role::kViewer: return "viewer";
-        case Role::kOperator: return "operator";
-        case Role::kRobot: return "robot";
+        case Role::kViewer:
+            return "viewer";
+        case Role::kOperator:
+            return "operator";
+        case Role::kRobot:
+            return "robot";
     }
     return "unknown";
 }
@@ -63,9 +66,12 @@ bool allows(Role role, std::string_view resource) {
     const auto rule = find_rule(resource);
     if (!rule) return false;
     switch (role) {
-        case Role::kViewer: return rule->viewer;
-        case Role::kOperator: return rule->operator_;
-        case Role::kRobot: return rule->robot;
+        case Role::kViewer:
+            return rule->viewer;
+        case Role::kOperator:
+            return rule->operator_;
+        case Role::kRobot:
+            return rule->robot;
     }
     return false;
 }

@@ -17,8 +17,7 @@ absl::StatusOr<std::optional<Principal>> RequestAuthorizer::authenticate(const R
     if (r.authorization) {
         const auto token = bearer_token(*r.authorization);
         if (!token) {
-            return absl::UnauthenticatedError(
-                "the authorization value must be 'Bearer <token>'");
+            return absl::UnauthenticatedError("the authorization value must be 'Bearer <token>'");
         }
         auto principal = options_.tokens != nullptr ? options_.tokens->find(*token) : std::nullopt;
         if (!principal) return absl::UnauthenticatedError("the bearer token is not valid");
@@ -44,17 +43,17 @@ RequestAuthorizer::Verdict RequestAuthorizer::decide(const Request& r) const {
     auto who = authenticate(r);
     // Rate first, so that guessing tokens is limited like any other request (per address).
     if (rule->rate_limited && options_.limiter != nullptr) {
-        const std::string key = who.ok() && who->has_value()
-                                    ? absl::StrCat((*who)->from_certificate ? "cert:" : "token:",
-                                                   (*who)->name)
-                                    : absl::StrCat("address:", r.client_address);
+        const std::string key =
+            who.ok() && who->has_value()
+                ? absl::StrCat((*who)->from_certificate ? "cert:" : "token:", (*who)->name)
+                : absl::StrCat("address:", r.client_address);
         const auto d = options_.limiter->check(key, r.now);
         if (!d.allowed) {
             const auto& o = options_.limiter->options();
             v.retry_after = d.retry_after;
             v.status = absl::ResourceExhaustedError(absl::StrCat(
-                "rate limit exceeded for ", key, " (", o.rate_per_s, " requests/s, burst ",
-                o.burst, "); retry after ", std::ceil(d.retry_after.count() * 1000) / 1000, " s"));
+                "rate limit exceeded for ", key, " (", o.rate_per_s, " requests/s, burst ", o.burst,
+                "); retry after ", std::ceil(d.retry_after.count() * 1000) / 1000, " s"));
             return v;
         }
     }
@@ -69,13 +68,14 @@ RequestAuthorizer::Verdict RequestAuthorizer::decide(const Request& r) const {
         !p.from_certificate) {
         v.status = absl::UnauthenticatedError(absl::StrCat(
             "robot streams need a client certificate signed by the server's client CA (got the "
-            "token of '", p.name, "')"));
+            "token of '",
+            p.name, "')"));
         return v;
     }
     if (!allows(p.role, r.resource)) {
         v.status = absl::PermissionDeniedError(
-            absl::StrCat("'", p.name, "' (role ", std::string(to_string(p.role)),
-                         ") may not call ", std::string(r.resource)));
+            absl::StrCat("'", p.name, "' (role ", std::string(to_string(p.role)), ") may not call ",
+                         std::string(r.resource)));
     }
     return v;
 }
@@ -86,9 +86,9 @@ absl::Status RequestAuthorizer::check_robot_id(const Request& r, std::string_vie
     if (!who->has_value()) return absl::OkStatus();  // auth off
     const auto& p = **who;
     if (may_act_as_robot(p, robot_id)) return absl::OkStatus();
-    return absl::PermissionDeniedError(absl::StrCat(
-        "robot id '", std::string(robot_id), "' does not match the stream's ",
-        p.from_certificate ? "client certificate" : "token", " ('", p.name, "')"));
+    return absl::PermissionDeniedError(
+        absl::StrCat("robot id '", std::string(robot_id), "' does not match the stream's ",
+                     p.from_certificate ? "client certificate" : "token", " ('", p.name, "')"));
 }
 
 }  // namespace roomwise::security

@@ -67,7 +67,8 @@ absl::StatusOr<TokenStore> TokenStore::parse(std::string_view yaml_text, std::st
     for (const auto& node : root["tokens"]) {
         ++index;
         const auto entry = absl::StrCat(where, ": entry ", index);
-        if (!node.IsMap()) return absl::InvalidArgumentError(absl::StrCat(entry, ": expected a mapping"));
+        if (!node.IsMap())
+            return absl::InvalidArgumentError(absl::StrCat(entry, ": expected a mapping"));
         for (const auto& kv : node) {
             const auto key = kv.first.as<std::string>();
             if (key != "name" && key != "role" && key != "sha256" && key != "token" &&
@@ -88,9 +89,9 @@ absl::StatusOr<TokenStore> TokenStore::parse(std::string_view yaml_text, std::st
             const auto role_text = node["role"] ? node["role"].as<std::string>() : "";
             const auto role = parse_role(role_text);
             if (!role) {
-                return absl::InvalidArgumentError(absl::StrCat(
-                    entry, " (", e.principal.name, "): invalid role '", role_text,
-                    "': expected viewer, operator or robot"));
+                return absl::InvalidArgumentError(
+                    absl::StrCat(entry, " (", e.principal.name, "): invalid role '", role_text,
+                                 "': expected viewer, operator or robot"));
             }
             e.principal.role = *role;
             if (node["sha256"] && node["token"]) {
@@ -110,13 +111,13 @@ absl::StatusOr<TokenStore> TokenStore::parse(std::string_view yaml_text, std::st
                 const auto token = node["token"].as<std::string>();
                 if (token.size() < 16) {
                     return absl::InvalidArgumentError(absl::StrCat(
-                        entry, " (", e.principal.name, "): a token needs at least 16 characters, got ",
-                        token.size()));
+                        entry, " (", e.principal.name,
+                        "): a token needs at least 16 characters, got ", token.size()));
                 }
                 e.digest = sha256(token);
             } else {
-                return absl::InvalidArgumentError(
-                    absl::StrCat(entry, " (", e.principal.name, "): 'sha256' or 'token' is missing"));
+                return absl::InvalidArgumentError(absl::StrCat(
+                    entry, " (", e.principal.name, "): 'sha256' or 'token' is missing"));
             }
             if (node["robot_ids"]) {
                 if (e.principal.role != Role::kRobot) {
@@ -124,8 +125,8 @@ absl::StatusOr<TokenStore> TokenStore::parse(std::string_view yaml_text, std::st
                         entry, " (", e.principal.name, "): 'robot_ids' is for robot tokens only"));
                 }
                 if (!node["robot_ids"].IsSequence()) {
-                    return absl::InvalidArgumentError(
-                        absl::StrCat(entry, " (", e.principal.name, "): 'robot_ids' must be a list"));
+                    return absl::InvalidArgumentError(absl::StrCat(
+                        entry, " (", e.principal.name, "): 'robot_ids' must be a list"));
                 }
                 for (const auto& id : node["robot_ids"]) {
                     e.principal.robot_ids.push_back(id.as<std::string>());

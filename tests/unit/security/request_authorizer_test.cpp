@@ -66,9 +66,11 @@ TEST(RequestAuthorizer, TokensAndRoles) {
     EXPECT_TRUE(a.decide(req(kSubmit, "Bearer operator-token-000000")).status.ok());
     EXPECT_EQ(a.decide(req(kList, "Bearer robot-token-00000000")).status.code(),
               absl::StatusCode::kPermissionDenied);
-    EXPECT_TRUE(a.decide(req(method::kRobotLinkConnect, "Bearer robot-token-00000000")).status.ok());
-    EXPECT_EQ(a.decide(req(method::kRobotLinkConnect, "Bearer operator-token-000000")).status.code(),
-              absl::StatusCode::kPermissionDenied);
+    EXPECT_TRUE(
+        a.decide(req(method::kRobotLinkConnect, "Bearer robot-token-00000000")).status.ok());
+    EXPECT_EQ(
+        a.decide(req(method::kRobotLinkConnect, "Bearer operator-token-000000")).status.code(),
+        absl::StatusCode::kPermissionDenied);
     EXPECT_EQ(a.decide(req("/roomwise.v1.TaskService/Unknown", "Bearer operator-token-000000"))
                   .status.code(),
               absl::StatusCode::kPermissionDenied);
