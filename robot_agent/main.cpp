@@ -59,8 +59,8 @@ std::size_t start_slot(const std::string& id) {
     return std::hash<std::string>{}(id) % 16;
 }
 
-std::optional<common::Building> fetch_building(const std::string& address) {
-    auto channel = grpc::CreateChannel(address, grpc::InsecureChannelCredentials());
+std::optional<common::Building> fetch_building(const std::string& address,
+                                               const std::shared_ptr<grpc::Channel>& channel) {
     auto stub = v1::EnvironmentService::NewStub(channel);
     common::Backoff backoff(std::chrono::milliseconds(200), std::chrono::milliseconds(5000), 7);
     bool warned = false;
@@ -105,6 +105,8 @@ int main(int argc, char** argv) {
     parser.add("count", &f.count, "robots in this process");
     parser.add("tick", &f.tick, "control step, wall ms");
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
+    common::ServerConnection connection;  // TLS files, client certificate, robot token
+    common::add_connection_flags(parser, &connection);
     if (auto s = parser.parse(argc, argv); !s.ok()) {
         std::cerr << "roomwise-agent: " << s.message() << "\n";
         return 2;
@@ -123,7 +125,12 @@ int main(int argc, char** argv) {
     spdlog::set_level(spdlog::level::from_str(f.log_level));
     common::Shutdown::install_signal_handlers();
 
-    const auto building = fetch_building(f.server);
+    auto building_channel = agent::make_robot_channel(f.server, false, connection);
+    if (!building_channel.ok()) {
+        std::cerr << "roomwise-agent: " << building_channel.status().message() << "\n";
+        return 2;
+    }
+    const auto building = fetch_building(f.server, *building_channel);
     if (!building) return common::Shutdown::requested() ? 0 : 1;
 
     std::vector<std::string> ids;
@@ -160,9 +167,16 @@ int main(int argc, char** argv) {
         agent::SessionConfig sc;
         sc.tick = std::chrono::milliseconds(f.tick);
         const bool own = ids.size() > 1;
-        sessions.push_back(std::make_unique<agent::RobotSession>(
-            sc, rc, start, f.battery, agent::make_robot_channel(f.server, own),
-            agent::make_robot_channel(f.sim, own)));
+        auto server_channel = agent::make_robot_channel(f.server, own, connection);
+        auto sim_channel = agent::make_robot_channel(f.sim, own);
+        if (!server_channel.ok() || !sim_channel.ok()) {
+            std::cerr << "roomwise-agent: "
+                      << (server_channel.ok() ? sim_channel.status() : server_channel.status()).message()
+                      << "\n";
+            return 2;
+        }
+        sessions.push_back(std::make_unique<agent::RobotSession>(sc, rc, start, f.battery,
+                                                                 *server_channel, *sim_channel));
     }
     std::vector<std::thread> threads;
     for (auto& s : sessions) threads.emplace_back([&s] { s->run(); });

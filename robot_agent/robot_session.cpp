@@ -25,6 +25,10 @@ namespace v1 = roomwise::v1;
 using Steady = std::chrono::steady_clock;
 
 constexpr std::size_t kMaxMeasurementsPerFeedback = 200;
+/// Wall time between two sends of a result the server could not store, and how often it is
+/// sent at most (10 minutes: longer, the task's lease has released it anyway).
+constexpr std::chrono::milliseconds kResultResendDelay{1000};
+constexpr int kMaxResultResends = 600;
 
 TaskKind kind_from_proto(v1::TaskType t) {
     switch (t) {
@@ -91,7 +95,8 @@ private:
 
 }  // namespace
 
-std::shared_ptr<grpc::Channel> make_robot_channel(const std::string& address, bool own_connection) {
+absl::StatusOr<std::shared_ptr<grpc::Channel>> make_robot_channel(
+    const std::string& address, bool own_connection, const common::ServerConnection& connection) {
     grpc::ChannelArguments args;
     args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, 20000);
     args.SetInt(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 10000);
@@ -101,7 +106,7 @@ std::shared_ptr<grpc::Channel> make_robot_channel(const std::string& address, bo
     args.SetInt(GRPC_ARG_MIN_RECONNECT_BACKOFF_MS, 200);
     args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, 5000);
     if (own_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
-    return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args);
+    return common::make_server_channel(address, connection, args);
 }
 
 class RobotSession::Impl {
@@ -253,7 +258,7 @@ private:
 
         if (!stream_ || !welcomed_) return;
         send_feedback();
-        if (pending_result_ && !result_sent_) {
+        if (pending_result_ && !result_sent_ && common::steady_now() >= result_resend_at_) {
             v1::RobotMessage m;
             *m.mutable_result() = *pending_result_;
             if (!send(std::move(m))) return;
@@ -298,10 +303,7 @@ private:
                     std::lock_guard lock(core_mu_);
                     core_.outbox().acknowledge(ids);
                 }
-                if (pending_result_ && result_sent_ && ack.seq() == pending_result_seq_) {
-                    pending_result_.reset();
-                    result_sent_ = false;
-                }
+                on_result_ack(ack);
                 break;
             }
             case v1::ServerMessage::kCancel: {
@@ -314,6 +316,25 @@ private:
             }
             case v1::ServerMessage::BODY_NOT_SET: break;
         }
+    }
+
+    /// The pending result is done with once the server stored it (ok). A refusal (ok = false:
+    /// the database is away) keeps it and sends it again a second later, until it is stored;
+    /// the server keeps one copy per attempt token meanwhile.
+    void on_result_ack(const v1::Ack& ack) {
+        if (!pending_result_ || !result_sent_ || ack.seq() != pending_result_seq_) return;
+        result_sent_ = false;
+        if (ack.ok() || ++result_refusals_ > kMaxResultResends) {
+            if (!ack.ok()) spdlog::warn("{}: giving up on a result the server keeps refusing", robot_id_);
+            pending_result_.reset();
+            result_refusals_ = 0;
+            return;
+        }
+        result_resend_at_ = common::steady_now() + kResultResendDelay;
+        spdlog::info("{}: result for task {} not stored by the server, resending in {} ms", robot_id_,
+                     ids_text(std::vector<int64_t>(pending_result_->task_ids().begin(),
+                                                   pending_result_->task_ids().end())),
+                     kResultResendDelay.count());
     }
 
     void on_welcome(const v1::Welcome& w) {
@@ -562,6 +583,8 @@ private:
     std::optional<v1::TaskResult> pending_result_;
     bool result_sent_ = false;
     uint64_t pending_result_seq_ = 0;
+    Steady::time_point result_resend_at_;  ///< after a refusal, the result goes out again then
+    int result_refusals_ = 0;
 
     CancelSlot doors_cancel_;
     CancelSlot charge_cancel_;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/geometry.hpp"
+#include "common/server_connection.hpp"
 #include "robot_agent/robot_core.hpp"
 
 namespace grpc {
@@ -44,8 +45,10 @@ private:
 
 /// A channel with the robot's keepalive (ping 20 s, timeout 10 s, without calls) and fast
 /// reconnects; `own_connection` keeps it off the shared subchannel pool (one TCP connection per
-/// simulated robot).
-[[nodiscard]] std::shared_ptr<grpc::Channel> make_robot_channel(const std::string& address,
-                                                                bool own_connection);
+/// simulated robot). `connection`: TLS files and token for the server (plaintext when empty);
+/// an error names the unreadable file.
+[[nodiscard]] absl::StatusOr<std::shared_ptr<grpc::Channel>> make_robot_channel(
+    const std::string& address, bool own_connection,
+    const common::ServerConnection& connection = {});
 
 }  // namespace roomwise::agent

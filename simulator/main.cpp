@@ -11,6 +11,7 @@
 #include "common/backoff.hpp"
 #include "common/flags.hpp"
 #include "common/proto_convert.hpp"
+#include "common/server_connection.hpp"
 #include "common/shutdown.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "roomwise/v1/tasks.grpc.pb.h"
@@ -123,6 +124,8 @@ int main(int argc, char** argv) {
                "count workload arrivals from the clock's epoch (same tasks whatever the start-up delay)");
     parser.add("tick", &f.tick, "simulation step, wall ms");
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
+    common::ServerConnection connection;  // the sim needs an operator token when auth is on
+    common::add_connection_flags(parser, &connection);
     if (auto s = parser.parse(argc, argv); !s.ok()) {
         std::cerr << "roomwise-sim: " << s.message() << "\n";
         return 2;
@@ -154,7 +157,12 @@ int main(int argc, char** argv) {
     }
     common::Shutdown::install_signal_handlers();
 
-    auto channel = grpc::CreateChannel(f.server, grpc::InsecureChannelCredentials());
+    auto server_channel = common::make_server_channel(f.server, connection);
+    if (!server_channel.ok()) {
+        std::cerr << "roomwise-sim: " << server_channel.status().message() << "\n";
+        return 2;
+    }
+    auto channel = *server_channel;
     auto env = v1::EnvironmentService::NewStub(channel);
     auto tasks = v1::TaskService::NewStub(channel);
 

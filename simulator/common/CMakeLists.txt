@@ -1,11 +1,13 @@
 # Helpers shared by the robot agent and the simulator (never by the server): clock from
-# ClockInfo, building and occupancy grid, proto conversion, backoff, flags, shutdown.
+# ClockInfo, building and occupancy grid, proto conversion, backoff, flags, shutdown, and the
+# connection to the server (TLS, bearer token).
 add_library(roomwise_sim_common
   building.cpp
   clock.cpp
   flags.cpp
   occupancy_grid.cpp
   proto_convert.cpp
+  server_connection.cpp
   shutdown.cpp
 )
 target_include_directories(roomwise_sim_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
