@@ -45,7 +45,7 @@ struct Scored {
     CostInputs inputs;
 };
 
-void rank(std::vector<Scored>& v) {
+void rank(std::span<Scored> v) {
     std::sort(v.begin(), v.end(), [](const Scored& a, const Scored& b) {
         if (a.cost != b.cost) return a.cost < b.cost;
         return a.tie < b.tie;
@@ -165,6 +165,9 @@ absl::Status validate(const AllocatorConfig& c) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator min_door_staleness_s must be >= 0 seconds, got %g", c.min_door_staleness_s));
     }
+    if (c.refine_best < 1) {
+        return absl::InvalidArgumentError("allocator refine_best must be at least 1, got 0");
+    }
     if (c.idle_retry_after.count() <= 0) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator idle_retry_after must be positive, got %d s", c.idle_retry_after.count()));
@@ -200,7 +203,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
             config_, std::move(d));
     }
 
-    // 2. Execute. One batch from the robot: first goals, then doors, then stations.
+    // 2. Execute. One batch from the robot: first goals, then doors.
     const ChainSet chains =
         form_chains(now, snapshot.pending_execute, snapshot.unfinished_ids, options.excluded_tasks);
     d.stats.chains = chains.size();
@@ -228,19 +231,18 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
         }
     }
     std::vector<Point2> targets;
-    targets.reserve(chains.size() + door_candidates.size() + station_pos.size());
+    targets.reserve(chains.size() + door_candidates.size());
     for (std::size_t c = 0; c < chains.size(); ++c) {
         targets.push_back(tasks[chains.chain(c).front()].target);
     }
     for (std::size_t i : door_candidates) targets.push_back(snapshot.doors[i].door.position);
-    targets.insert(targets.end(), station_pos.begin(), station_pos.end());
+    // Coarse costs rank everything; the best few are re-costed exactly below. Coarse costs are
+    // never below exact ones, so a reserve or threshold test passed on them holds exactly too.
     ++d.stats.estimator_batch_calls;
-    const auto from_here = estimator_.estimate_many(here, targets);
+    const auto from_here = estimator_.estimate_many_coarse(here, targets);
     const std::span<const std::optional<TravelCost>> first_legs(from_here.data(), chains.size());
     const std::span<const std::optional<TravelCost>> door_legs(from_here.data() + chains.size(),
                                                                door_candidates.size());
-    const std::span<const std::optional<TravelCost>> station_legs(
-        from_here.data() + chains.size() + door_candidates.size(), station_pos.size());
 
     // Door positions by id, to place each door along its leg.
     std::unordered_map<domain::DoorId, Point2> door_at;
@@ -273,11 +275,41 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
         return battery - trip_pct - *to_station;
     };
 
+    // A chain's eq. 3.2 inputs and cost with first leg `first`; nullopt when a later leg is
+    // unreachable. The reserve test of the whole trip comes later, lazily.
+    auto score_chain = [&](std::size_t c, const TravelCost& first) -> std::optional<Scored> {
+        const auto chain = chains.chain(c);
+        const domain::Task& head = tasks[chain.front()];
+        CostInputs in;
+        in.goals = static_cast<int>(chain.size());
+        in.battery_pct = first.battery_pct;
+        in.travel_s = first.duration_s;
+        in.possibility = leg_possibility(here, head.target, 0.0, first.duration_s);
+        in.priority = head.priority;
+        for (std::size_t k = 1; k < chain.size(); ++k) {
+            const domain::Task& prev = tasks[chain[k - 1]];
+            const domain::Task& cur = tasks[chain[k]];
+            ++d.stats.estimator_single_calls;
+            const auto leg = estimator_.estimate(prev.target, cur.target);
+            if (!leg) return std::nullopt;
+            in.possibility *=
+                leg_possibility(prev.target, cur.target, in.travel_s, leg->duration_s);
+            in.battery_pct += leg->battery_pct;
+            in.travel_s += leg->duration_s;
+            in.priority = std::max(in.priority, cur.priority);
+        }
+        Timestamp since = head.created_at;
+        if (head.earliest_start && *head.earliest_start > since) since = *head.earliest_start;
+        in.waiting_s = std::max(0.0, std::chrono::duration<double>(now - since).count());
+        Scored sc{c, 0.0, head.id, execute_cost(in, model.execute, config_.waiting_horizon_s), in};
+        sc.cost = sc.terms.sum();
+        return sc;
+    };
+
+    std::unordered_map<std::size_t, TravelCost> first_legs_exact;  // chain index -> exact leg
     std::vector<Scored> scored;
     scored.reserve(chains.size());
-    std::vector<double> leg_arrival_s;  // reused per chain
     for (std::size_t c = 0; c < chains.size(); ++c) {
-        const auto chain = chains.chain(c);
         const auto& first = first_legs[c];
         if (!first) {
             ++d.stats.unreachable;
@@ -288,50 +320,50 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
             ++d.stats.reserve_rejected;
             continue;
         }
-        const domain::Task& head = tasks[chain.front()];
-        CostInputs in;
-        in.goals = static_cast<int>(chain.size());
-        in.battery_pct = first->battery_pct;
-        in.travel_s = first->duration_s;
-        in.possibility = leg_possibility(here, head.target, 0.0, first->duration_s);
-        in.priority = head.priority;
-        bool reachable = true;
-        for (std::size_t k = 1; k < chain.size(); ++k) {
-            const domain::Task& prev = tasks[chain[k - 1]];
-            const domain::Task& cur = tasks[chain[k]];
-            ++d.stats.estimator_single_calls;
-            const auto leg = estimator_.estimate(prev.target, cur.target);
-            if (!leg) {
-                reachable = false;
-                break;
-            }
-            in.possibility *=
-                leg_possibility(prev.target, cur.target, in.travel_s, leg->duration_s);
-            in.battery_pct += leg->battery_pct;
-            in.travel_s += leg->duration_s;
-            in.priority = std::max(in.priority, cur.priority);
-        }
-        if (!reachable) {
+        auto sc = score_chain(c, *first);
+        if (!sc) {
             ++d.stats.unreachable;
             continue;
         }
-        if (battery - in.battery_pct < th.reserve_battery_pct) {
+        if (battery - sc->inputs.battery_pct < th.reserve_battery_pct) {
             ++d.stats.reserve_rejected;
             continue;
         }
-        Timestamp since = head.created_at;
-        if (head.earliest_start && *head.earliest_start > since) since = *head.earliest_start;
-        in.waiting_s = std::max(0.0, std::chrono::duration<double>(now - since).count());
-        Scored sc{c, 0.0, head.id, execute_cost(in, model.execute, config_.waiting_horizon_s), in};
-        sc.cost = sc.terms.sum();
-        ++d.candidates_considered;
-        if (!(sc.cost < model.execute.threshold)) {
-            ++d.stats.above_threshold;
-            continue;
-        }
-        scored.push_back(sc);
+        scored.push_back(*sc);
     }
     rank(scored);
+    // Re-cost the best few with exact first legs (one batch, sharing the coarse search) and
+    // rank them again; exact costs are not above coarse ones, so they stay ahead of the rest.
+    const std::size_t refined = std::min(scored.size(), config_.refine_best);
+    if (refined > 0) {
+        std::vector<Point2> heads;
+        heads.reserve(refined);
+        for (std::size_t k = 0; k < refined; ++k) {
+            heads.push_back(tasks[chains.chain(scored[k].index).front()].target);
+        }
+        ++d.stats.estimator_batch_calls;
+        const auto exact = estimator_.estimate_many(here, heads);
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < refined; ++k) {
+            std::optional<Scored> sc;
+            if (exact[k]) sc = score_chain(scored[k].index, *exact[k]);
+            if (!sc) {
+                ++d.stats.unreachable;
+                continue;
+            }
+            first_legs_exact.emplace(sc->index, *exact[k]);
+            scored[kept++] = *sc;
+        }
+        scored.erase(scored.begin() + static_cast<std::ptrdiff_t>(kept),
+                     scored.begin() + static_cast<std::ptrdiff_t>(refined));
+        rank(std::span(scored).first(kept));
+    }
+    d.candidates_considered += scored.size();
+    std::erase_if(scored, [&](const Scored& sc) {
+        if (sc.cost < model.execute.threshold) return false;
+        ++d.stats.above_threshold;
+        return true;
+    });
     // Check the reserve lazily, best first, until the winner and the alternatives are found.
     const std::size_t wanted = 1 + options.max_alternatives;
     for (const auto& sc : scored) {
@@ -347,7 +379,9 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
         o.task_ids.reserve(chain.size());
         o.goals.reserve(chain.size());
         // Arrival times: re-derive the cumulative durations (cheap: the estimator caches legs).
-        double t = first_legs[sc.index]->duration_s;
+        const auto exact_first = first_legs_exact.find(sc.index);
+        double t = exact_first != first_legs_exact.end() ? exact_first->second.duration_s
+                                                         : first_legs[sc.index]->duration_s;
         for (std::size_t k = 0; k < chain.size(); ++k) {
             const domain::Task& task = tasks[chain[k]];
             if (k > 0) {
@@ -385,10 +419,28 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
 
     // 3. Gather environment information.
     if (th.gather_enabled) {
+        // Door candidate j's eq. 3.3 inputs and cost with leg `leg`.
+        auto score_door = [&](std::size_t j, const TravelCost& leg) {
+            const auto& ds = snapshot.doors[door_candidates[j]];
+            CostInputs in;
+            in.goals = 1;
+            in.battery_pct = leg.battery_pct;
+            in.travel_s = leg.duration_s;
+            in.staleness_s =
+                ds.last_update
+                    ? std::min(config_.door_staleness_cap_s,
+                               std::max(0.0, domain::Seconds(now - *ds.last_update).count()))
+                    : config_.door_staleness_cap_s;
+            in.possibility = lookup_.possibility(ds.door.id, after(now, leg.duration_s));
+            in.is_used = ds.is_used;
+            Scored sc{j, 0.0, ds.door.id, door_cost(in, model.door, config_.door_staleness_cap_s),
+                      in};
+            sc.cost = sc.terms.sum();
+            return sc;
+        };
         std::vector<Scored> doors;
         doors.reserve(door_candidates.size());
         for (std::size_t j = 0; j < door_candidates.size(); ++j) {
-            const auto& ds = snapshot.doors[door_candidates[j]];
             const auto& leg = door_legs[j];
             if (!leg) {
                 ++d.stats.unreachable;
@@ -398,24 +450,30 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
                 ++d.stats.reserve_rejected;
                 continue;
             }
-            CostInputs in;
-            in.goals = 1;
-            in.battery_pct = leg->battery_pct;
-            in.travel_s = leg->duration_s;
-            in.staleness_s =
-                ds.last_update
-                    ? std::min(config_.door_staleness_cap_s,
-                               std::max(0.0, domain::Seconds(now - *ds.last_update).count()))
-                    : config_.door_staleness_cap_s;
-            in.possibility = lookup_.possibility(ds.door.id, after(now, leg->duration_s));
-            in.is_used = ds.is_used;
-            Scored sc{j, 0.0, ds.door.id, door_cost(in, model.door, config_.door_staleness_cap_s),
-                      in};
-            sc.cost = sc.terms.sum();
             ++d.candidates_considered;
-            doors.push_back(sc);
+            doors.push_back(score_door(j, *leg));
         }
         rank(doors);
+        // As for chains: re-cost the best few doors with exact legs.
+        const std::size_t refined_doors = std::min(doors.size(), config_.refine_best);
+        if (refined_doors > 0) {
+            std::vector<Point2> at;
+            at.reserve(refined_doors);
+            for (std::size_t k = 0; k < refined_doors; ++k) {
+                at.push_back(snapshot.doors[door_candidates[doors[k].index]].door.position);
+            }
+            ++d.stats.estimator_batch_calls;
+            const auto exact = estimator_.estimate_many(here, at);
+            std::size_t kept = 0;
+            for (std::size_t k = 0; k < refined_doors; ++k) {
+                if (!exact[k]) continue;
+                doors[kept] = score_door(doors[k].index, *exact[k]);
+                ++kept;
+            }
+            doors.erase(doors.begin() + static_cast<std::ptrdiff_t>(kept),
+                        doors.begin() + static_cast<std::ptrdiff_t>(refined_doors));
+            rank(std::span(doors).first(kept));
+        }
         for (const auto& sc : doors) {
             if (offer_count(d) >= wanted) break;
             const auto& ds = snapshot.doors[door_candidates[sc.index]];
@@ -447,8 +505,10 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
 
     // 4. Nothing to do. If the reserve was the only obstacle, charging is the useful move.
     if (config_.charge_when_reserve_blocks && d.stats.reserve_rejected > 0) {
+        ++d.stats.estimator_batch_calls;
+        const auto exact_station_legs = estimator_.estimate_many(here, station_pos);
         return decide_charging(
-            now, request, snapshot, model, options, station_legs,
+            now, request, snapshot, model, options, exact_station_legs,
             absl::StrFormat("%s; battery %.1f%% too low for any offer with a %.1f%% reserve",
                             no_execute, battery, th.reserve_battery_pct),
             config_, std::move(d));

@@ -32,6 +32,9 @@ struct AllocatorConfig {
     /// charge instead of idling (otherwise an idle robot above the charging threshold would
     /// never be offered anything again).
     bool charge_when_reserve_blocks = true;
+    /// Candidates are ranked by the estimator's coarse costs; this many of the best are then
+    /// re-costed exactly and ranked again (>= 1; docs/cost-model.md).
+    std::size_t refine_best = 16;
     /// Idle decisions: ask again after this long (sooner if a task becomes startable sooner).
     std::chrono::seconds idle_retry_after{30};
 };
@@ -64,9 +67,10 @@ public:
     ///    execute.threshold that keeps thresholds.reserve_battery_pct;
     /// 3. else (if thresholds.gather_enabled) the door with the lowest eq. 3.3 cost;
     /// 4. else charging if only the reserve blocked an offer (see AllocatorConfig), else idle.
-    /// Calls estimator.estimate_many once from the robot's pose (first goals, doors, stations),
-    /// estimate() for chain-internal legs and, for the few best candidates whose reserve is
-    /// checked, from their last goal to each station (both cached per pair by the planner).
+    /// Calls estimator.estimate_many_coarse once from the robot's pose (first goals, doors,
+    /// stations), estimate_many again for the refine_best best chains (or doors), estimate()
+    /// for chain-internal legs and, for the few best candidates whose reserve is checked, from
+    /// their last goal to each station (both cached per pair by the planner).
     [[nodiscard]] Decision decide(domain::Timestamp now, const domain::TaskRequest& request,
                                   const domain::AllocationSnapshot& snapshot,
                                   const domain::CostModel& model,

@@ -26,6 +26,14 @@ public:
     [[nodiscard]] virtual std::vector<std::optional<TravelCost>> estimate_many(
         Point2 from, std::span<const Point2> targets) const = 0;
 
+    /// Quicker costs for ranking many targets: the same reachability as estimate_many and, per
+    /// target, a cost that is (up to rounding) never below estimate_many's. The allocator ranks
+    /// with these and re-costs only its best candidates with estimate_many. Default: exact.
+    [[nodiscard]] virtual std::vector<std::optional<TravelCost>> estimate_many_coarse(
+        Point2 from, std::span<const Point2> targets) const {
+        return estimate_many(from, targets);
+    }
+
     /// Cost of one trip; nullopt when unreachable.
     [[nodiscard]] virtual std::optional<TravelCost> estimate(Point2 from, Point2 to) const {
         const Point2 t[1] = {to};

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <deque>
+#include <memory>
 #include <mutex>
 #include <unordered_map>
 
@@ -159,8 +161,10 @@ class Planner::Impl {
 public:
     Impl(const world::World& world, PlannerConfig config);
 
+    /// `taut`: tighten each route (exact) or cost the anchor route as it is (coarse, faster).
     std::vector<std::optional<TravelCost>> estimate_many(Point2 from,
-                                                         std::span<const Point2> targets) const;
+                                                         std::span<const Point2> targets,
+                                                         bool taut) const;
     std::optional<TravelCost> estimate(Point2 from, Point2 to) const;
     absl::StatusOr<domain::Trajectory> plan(Point2 from, Point2 to,
                                             std::optional<double> start_yaw) const;
@@ -190,6 +194,9 @@ private:
     std::vector<Attachment> compute_attachment(Point2 p) const;
     std::vector<Attachment> attachment(Point2 p, bool cache) const;
     Search search_from(Point2 start) const;
+    /// search_from, remembered for the last few starts: a coarse batch and the exact
+    /// re-costing of its best targets share one search.
+    std::shared_ptr<const Search> search_cached(Point2 start) const;
     std::optional<std::vector<Point2>> route(const Search& s, Point2 target,
                                              const std::vector<Attachment>& att) const;
     std::vector<Point2> string_pull(const std::vector<Point2>& pts) const;
@@ -205,6 +212,10 @@ private:
     mutable std::mutex mu_;  // guards the two caches below
     mutable std::unordered_map<PointKey, std::vector<Attachment>, PointKeyHash> attach_cache_;
     mutable std::unordered_map<PairKey, std::optional<TravelCost>, PairKeyHash> pair_cache_;
+
+    static constexpr std::size_t kCachedSearches = 8;
+    mutable std::mutex search_mu_;  // guards recent_searches_
+    mutable std::deque<std::pair<PointKey, std::shared_ptr<const Search>>> recent_searches_;
 };
 
 Planner::Impl::Impl(const world::World& world, PlannerConfig config)
@@ -370,18 +381,10 @@ Planner::Impl::Search Planner::Impl::search_from(Point2 start) const {
     std::vector<Roadmap::Source> sources;
     for (const auto& a : attachment(start, false)) sources.push_back({a.vertex, a.dist_m});
     s.tree = roadmap_.shortest_paths(sources);
-    // Anchors in order of distance so a parent's anchor is known before its children's.
+    // Anchors in settling order, so a parent's anchor is known before its children's.
     const std::size_t n = roadmap_.vertex_count();
-    std::vector<int> order;
-    order.reserve(n);
-    for (std::size_t v = 0; v < n; ++v) {
-        if (std::isfinite(s.tree.dist_m[v])) order.push_back(static_cast<int>(v));
-    }
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-        return s.tree.dist_m[static_cast<std::size_t>(a)] < s.tree.dist_m[static_cast<std::size_t>(b)];
-    });
     s.anchor.assign(n, -1);
-    for (int v : order) {
+    for (int v : s.tree.settled) {
         const int parent = s.tree.parent[static_cast<std::size_t>(v)];
         if (parent < 0) continue;  // a source: attached to the start in line of sight
         const int a = s.anchor[static_cast<std::size_t>(parent)];
@@ -390,6 +393,21 @@ Planner::Impl::Search Planner::Impl::search_from(Point2 start) const {
             grid_.segment_free(ap, roadmap_.point(v)) ? a : parent;
     }
     return s;
+}
+
+std::shared_ptr<const Planner::Impl::Search> Planner::Impl::search_cached(Point2 start) const {
+    const PointKey key = key_of(start);
+    {
+        std::lock_guard lock(search_mu_);
+        for (const auto& [k, search] : recent_searches_) {
+            if (k == key) return search;
+        }
+    }
+    auto search = std::make_shared<const Search>(search_from(start));  // outside the lock
+    std::lock_guard lock(search_mu_);
+    recent_searches_.emplace_front(key, search);
+    if (recent_searches_.size() > kCachedSearches) recent_searches_.pop_back();
+    return search;
 }
 
 std::vector<Point2> Planner::Impl::string_pull(const std::vector<Point2>& pts) const {
@@ -476,14 +494,22 @@ std::optional<std::vector<Point2>> Planner::Impl::route(const Search& s, Point2 
     }
     rev.push_back(s.from);
     std::reverse(rev.begin(), rev.end());
-    return tighten(std::move(rev));
+    return rev;
 }
 
 TravelCost Planner::Impl::cost_of(const std::vector<Point2>& pts) const {
-    const auto traj = make_trajectory(pts);
+    // The length and rotation_rad() of make_trajectory(pts), without building the trajectory:
+    // headings follow the segments, the first one's heading is the start's.
     TravelCost c;
-    c.length_m = path_length_m(traj);
-    c.rotation_rad = rotation_rad(traj);
+    std::optional<double> heading;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+        const double len = domain::distance_m(pts[i - 1], pts[i]);
+        if (len <= 1e-9) continue;
+        c.length_m += len;
+        const double h = std::atan2(pts[i].y_m - pts[i - 1].y_m, pts[i].x_m - pts[i - 1].x_m);
+        if (heading) c.rotation_rad += std::abs(std::remainder(h - *heading, 2.0 * M_PI));
+        heading = h;
+    }
     c.battery_pct = config_.battery.position_pct_per_m * c.length_m +
                     config_.battery.angle_pct_per_rad * c.rotation_rad;
     c.duration_s = c.length_m / config_.speed_mps + c.rotation_rad / config_.turn_rate_radps;
@@ -491,14 +517,16 @@ TravelCost Planner::Impl::cost_of(const std::vector<Point2>& pts) const {
 }
 
 std::vector<std::optional<TravelCost>> Planner::Impl::estimate_many(
-    Point2 from, std::span<const Point2> targets) const {
+    Point2 from, std::span<const Point2> targets, bool taut) const {
     std::vector<std::optional<TravelCost>> out(targets.size());
     const auto start = resolve_start(from);
     if (!start.ok()) return out;
-    const Search s = search_from(*start);
+    const auto s = search_cached(*start);
     for (std::size_t i = 0; i < targets.size(); ++i) {
         if (!grid_.is_free(targets[i])) continue;
-        if (auto pts = route(s, targets[i], attachment(targets[i], true))) out[i] = cost_of(*pts);
+        if (auto pts = route(*s, targets[i], attachment(targets[i], true))) {
+            out[i] = cost_of(taut ? tighten(std::move(*pts)) : *pts);
+        }
     }
     return out;
 }
@@ -510,7 +538,7 @@ std::optional<TravelCost> Planner::Impl::estimate(Point2 from, Point2 to) const 
         if (auto it = pair_cache_.find(k); it != pair_cache_.end()) return it->second;
     }
     const Point2 t[1] = {to};
-    auto c = estimate_many(from, t).front();
+    auto c = estimate_many(from, t, /*taut=*/true).front();
     std::lock_guard lock(mu_);
     if (pair_cache_.size() >= config_.roadmap.max_cached_pairs) pair_cache_.clear();
     pair_cache_.emplace(k, c);
@@ -575,9 +603,10 @@ absl::StatusOr<domain::Trajectory> Planner::Impl::plan(Point2 from, Point2 to,
     auto start = resolve_start(from);
     if (!start.ok()) return start.status();
     if (auto st = check_point(to, "goal"); !st.ok()) return st;
-    const Search s = search_from(*start);
-    auto pts = route(s, to, attachment(to, true));
+    const auto s = search_cached(*start);
+    auto pts = route(*s, to, attachment(to, true));
     if (pts) {
+        pts = tighten(std::move(*pts));
         if (auto shorter = simplify(*pts)) pts = std::move(shorter);
     } else {
         pts = rrt_connect(*start, to, config_.fallback_time_s);
@@ -625,7 +654,11 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 
 std::vector<std::optional<TravelCost>> Planner::estimate_many(
     Point2 from, std::span<const Point2> targets) const {
-    return impl_->estimate_many(from, targets);
+    return impl_->estimate_many(from, targets, /*taut=*/true);
+}
+std::vector<std::optional<TravelCost>> Planner::estimate_many_coarse(
+    Point2 from, std::span<const Point2> targets) const {
+    return impl_->estimate_many(from, targets, /*taut=*/false);
 }
 std::optional<TravelCost> Planner::estimate(Point2 from, Point2 to) const {
     return impl_->estimate(from, to);

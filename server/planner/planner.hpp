@@ -44,6 +44,13 @@ public:
     [[nodiscard]] std::vector<std::optional<domain::TravelCost>> estimate_many(
         domain::Point2 from, std::span<const domain::Point2> targets) const override;
 
+    /// As estimate_many, costing each target's string-pulled roadmap route without tightening
+    /// its corners: about 4x faster, never shorter than estimate_many's route (docs/planner.md
+    /// has the measured difference). Shares the search with a following estimate_many from the
+    /// same point.
+    [[nodiscard]] std::vector<std::optional<domain::TravelCost>> estimate_many_coarse(
+        domain::Point2 from, std::span<const domain::Point2> targets) const override;
+
     /// One trip's cost; cached per (from, to) pair since chains ask the same legs repeatedly.
     [[nodiscard]] std::optional<domain::TravelCost> estimate(domain::Point2 from,
                                                              domain::Point2 to) const override;

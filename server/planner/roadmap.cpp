@@ -48,6 +48,7 @@ Roadmap::Tree Roadmap::shortest_paths(std::span<const Source> sources) const {
     Tree t;
     t.dist_m.assign(points_.size(), std::numeric_limits<double>::infinity());
     t.parent.assign(points_.size(), -1);
+    t.settled.reserve(points_.size());
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     for (const auto& s : sources) {
@@ -60,6 +61,7 @@ Roadmap::Tree Roadmap::shortest_paths(std::span<const Source> sources) const {
         const auto [d, v] = open.top();
         open.pop();
         if (d > t.dist_m[static_cast<std::size_t>(v)]) continue;
+        t.settled.push_back(v);
         for (const auto& e : adj_[static_cast<std::size_t>(v)]) {
             const double nd = d + e.length_m;
             if (nd < t.dist_m[static_cast<std::size_t>(e.to)]) {

@@ -26,6 +26,7 @@ public:
     struct Tree {
         std::vector<double> dist_m;
         std::vector<int> parent;
+        std::vector<int> settled;  ///< reached vertices in the order Dijkstra settled them
     };
 
     int add_vertex(domain::Point2 p);

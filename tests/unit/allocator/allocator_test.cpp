@@ -333,10 +333,44 @@ TEST_F(AllocatorTest, OneBatchQueryFromTheRobot) {
     }
     const auto d = decide(request_at({0, 0}), snap);
     ASSERT_EQ(d.kind, DecisionKind::kExecute);
-    // One batch from the robot; the reserve of each offer checked (winner + 3) asks single
-    // trips to the 2 stations, which the real planner caches per pair.
+    // One coarse batch from the robot, one exact batch for the best 16; the reserve of each
+    // offer checked (winner + 3) asks single trips to the 2 stations, which the real planner
+    // caches per pair.
+    EXPECT_EQ(estimator.coarse_calls, 1);
     EXPECT_EQ(estimator.batch_calls, 1);
     EXPECT_EQ(estimator.single_calls, 4 * 2);
+}
+
+TEST_F(AllocatorTest, BestCoarseCandidatesAreReRankedWithExactCosts) {
+    model = zero_model();
+    model.execute.battery = 1.0;
+    auto snap = snapshot_with_stations_and_doors();
+    // Task 1 is nearer, but its coarse route looks 5 m longer than task 2's whole trip.
+    snap.pending_execute = {execute_task(1, {3, 0}, now), execute_task(2, {5, 0}, now),
+                            execute_task(3, {9, 0}, now)};
+    snap.unfinished_ids = {1, 2, 3};
+    estimator.coarse_extra_m = {{Point2{3, 0}, 5.0}};
+    auto d = decide(request_at({0, 0}), snap);
+    ASSERT_EQ(d.kind, DecisionKind::kExecute);
+    EXPECT_EQ(d.offer->task_ids, (std::vector<domain::TaskId>{1}));
+    // The offer carries the exact cost: 3 m at 0.1 %/m, one goal.
+    EXPECT_NEAR(d.offer->inputs.battery_pct, 0.3, 1e-9);
+    ASSERT_FALSE(d.alternatives.empty());
+    EXPECT_EQ(d.alternatives[0].task_ids, (std::vector<domain::TaskId>{2}));
+
+    // Refining only the single best coarse candidate cannot see task 1's exact cost.
+    AllocatorConfig narrow;
+    narrow.refine_best = 1;
+    const Allocator one(building, estimator, lookup, narrow);
+    d = one.decide(now, request_at({0, 0}), snap, model);
+    ASSERT_EQ(d.kind, DecisionKind::kExecute);
+    EXPECT_EQ(d.offer->task_ids, (std::vector<domain::TaskId>{2}));
+}
+
+TEST(AllocatorConfigTest, RefineBestMustBePositive) {
+    AllocatorConfig c;
+    c.refine_best = 0;
+    EXPECT_FALSE(validate(c).ok());
 }
 
 TEST_F(AllocatorTest, ThousandTasksDecideQuickly) {

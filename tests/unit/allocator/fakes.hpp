@@ -48,6 +48,28 @@ public:
         ++single_calls;
         return cost(from, to);
     }
+    /// Coarse costs: exact ones plus `coarse_extra_m` metres of detour to the listed targets
+    /// (never cheaper, as the interface requires).
+    std::vector<std::pair<Point2, double>> coarse_extra_m;
+    mutable int coarse_calls = 0;
+    std::vector<std::optional<domain::TravelCost>> estimate_many_coarse(
+        Point2 from, std::span<const Point2> targets) const override {
+        ++coarse_calls;
+        std::vector<std::optional<domain::TravelCost>> out;
+        out.reserve(targets.size());
+        for (const auto& t : targets) {
+            auto c = cost(from, t);
+            for (const auto& [p, extra] : coarse_extra_m) {
+                if (c && p == t) {
+                    c->length_m += extra;
+                    c->battery_pct += extra * pct_per_m;
+                    c->duration_s += extra / speed_mps;
+                }
+            }
+            out.push_back(c);
+        }
+        return out;
+    }
 
 private:
     bool blocked(Point2 p) const {

@@ -10,6 +10,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "world/world.hpp"
 
 namespace roomwise::planner {
@@ -138,6 +140,47 @@ TEST_F(OfficePlanner, EstimatesMatchPerCandidateOmplPaths) {
         EXPECT_NEAR(est[i]->battery_pct, 0.05 * est[i]->length_m + 0.02 * est[i]->rotation_rad, 1e-9);
         EXPECT_NEAR(est[i]->duration_s, est[i]->length_m / 0.5 + est[i]->rotation_rad / 1.0, 1e-9);
     }
+}
+
+TEST_F(OfficePlanner, CoarseEstimatesAreNeverCheaperAndReachTheSameTargets) {
+    // Seeded random free points as starts and targets, as the allocator benchmark uses.
+    std::mt19937 rng(7);
+    const auto lo = world_->grid.origin();
+    const auto hi = world_->grid.max_corner();
+    std::uniform_real_distribution<double> ux(lo.x_m, hi.x_m);
+    std::uniform_real_distribution<double> uy(lo.y_m, hi.y_m);
+    auto free_point = [&] {
+        Point2 p;
+        do {
+            p = {ux(rng), uy(rng)};
+        } while (!planner_->collision_grid().is_free(p));
+        return p;
+    };
+    std::vector<Point2> targets;
+    for (int i = 0; i < 200; ++i) targets.push_back(free_point());
+    double sum_rel = 0.0;
+    int n = 0;
+    for (int s = 0; s < 5; ++s) {
+        const Point2 from = free_point();
+        const auto coarse = planner_->estimate_many_coarse(from, targets);
+        const auto exact = planner_->estimate_many(from, targets);
+        ASSERT_EQ(coarse.size(), exact.size());
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+            ASSERT_EQ(coarse[i].has_value(), exact[i].has_value()) << i;
+            if (!exact[i]) continue;
+            EXPECT_GE(coarse[i]->length_m, exact[i]->length_m - 1e-9) << i;
+            // Rotation may differ by rounding where a corner is cut into two turns.
+            EXPECT_GE(coarse[i]->battery_pct, exact[i]->battery_pct - 1e-3) << i;
+            EXPECT_GE(coarse[i]->length_m, domain::distance_m(from, targets[i]) - 1e-9);
+            if (exact[i]->length_m > 1.0) {
+                sum_rel += coarse[i]->length_m / exact[i]->length_m - 1.0;
+                ++n;
+            }
+        }
+    }
+    ASSERT_GT(n, 500);
+    // docs/planner.md: the coarse route is a few percent longer on average.
+    EXPECT_LT(sum_rel / n, 0.06);
 }
 
 TEST_F(OfficePlanner, PlannedTrajectoryCostsAboutTheEstimate) {
