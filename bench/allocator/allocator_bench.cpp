@@ -2,6 +2,7 @@
 // pending execute tasks, against the naive baseline (one OMPL plan per candidate's first leg),
 // then the whole request path (Dispatcher::request_task) against an embedded PostgreSQL.
 // Everything is measured in one run. Usage: roomwise_bench_allocator [building.yaml]
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -31,7 +32,7 @@ using namespace roomwise;
 using domain::Point2;
 using Steady = std::chrono::steady_clock;
 
-constexpr int kRequests = 50;
+constexpr int kRequests = 200;
 constexpr int kBaselineCandidates = 50;
 constexpr double kBaselineBudgetS = 1.0;
 constexpr int kPathRequests = 200;
@@ -41,6 +42,14 @@ constexpr double kChainShare = 0.2;
 
 double ms_since(Steady::time_point t0) {
     return std::chrono::duration<double, std::milli>(Steady::now() - t0).count();
+}
+
+/// CPU time of the calling thread, ms: unlike wall time, not inflated when other processes
+/// take the core away (the machine is shared; see docs/benchmarks.md).
+double thread_cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -168,8 +177,8 @@ int main(int argc, char** argv) {
         "decide(): %d requests from random corridor poses, battery 80 %%, first request "
         "(cold attach) excluded from p50/p99\n\n",
         kRequests);
-    std::printf("%-46s %8s %10s %10s %10s %8s %6s\n", "row", "chains", "p50 ms", "p99 ms", "target",
-                "kind", "");
+    std::printf("%-46s %8s %10s %10s %10s %8s %6s %10s %10s\n", "row", "chains", "p50 ms", "p99 ms",
+                "target", "kind", "", "cpu p50", "cpu p99");
 
     std::vector<Spec> specs_1000;
     domain::AllocationSnapshot snap_1000;
@@ -180,13 +189,18 @@ int main(int argc, char** argv) {
         auto specs = make_specs(n, trng, planner, *world);
         auto snap = make_snapshot(specs, now, world->building);
         std::vector<double> ms;
+        std::vector<double> cpu;
         std::size_t chains = 0;
         int execute = 0;
         for (int r = 0; r < kRequests; ++r) {
+            const double c0 = thread_cpu_ms();
             const auto t0 = Steady::now();
             const auto d = alloc.decide(now, requests[static_cast<std::size_t>(r)], snap, model);
             const double dt = ms_since(t0);
-            if (r > 0) ms.push_back(dt);
+            if (r > 0) {
+                ms.push_back(dt);
+                cpu.push_back(thread_cpu_ms() - c0);
+            }
             chains = d.stats.chains;
             execute += d.kind == allocator::DecisionKind::kExecute ? 1 : 0;
         }
@@ -196,16 +210,18 @@ int main(int argc, char** argv) {
         std::snprintf(row, sizeof row, "decide, %d pending", n);
         char kind[32];
         std::snprintf(kind, sizeof kind, "%d/%d ex", execute, kRequests);
+        const double cpu50 = percentile(cpu, 0.5);
+        const double cpu99 = percentile(cpu, 0.99);
         if (n == 1000) {
-            std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s\n", row, chains, p50, p99, "<= 5",
-                        kind, verdict(p99, kDecideTargetMs));
+            std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s %10.3f %10.3f\n", row, chains, p50,
+                        p99, "<= 5", kind, verdict(p99, kDecideTargetMs), cpu50, cpu99);
             specs_1000 = specs;
             snap_1000 = snap;
             decide_p50_1000 = p50;
             chains_1000 = chains;
         } else {
-            std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s\n", row, chains, p50, p99, "-", kind,
-                        "");
+            std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s %10.3f %10.3f\n", row, chains, p50,
+                        p99, "-", kind, "", cpu50, cpu99);
         }
     }
 
@@ -219,16 +235,23 @@ int main(int argc, char** argv) {
         std::vector<Point2> targets = heads;
         for (const auto& d : world->building.doors) targets.push_back(d.position);
         for (const auto& st : world->building.stations) targets.push_back(st.position);
-        std::vector<double> ms;
-        for (int r = 0; r < kRequests; ++r) {
-            const auto t0 = Steady::now();
-            const auto e = planner.estimate_many(
-                requests[static_cast<std::size_t>(r)].pose.position(), targets);
-            ms.push_back(ms_since(t0));
-            (void)e;
+        // Each timing includes its own search: the planner remembers the searches of its last
+        // 8 starts, and the 200 poses run through in order, so none is reused.
+        for (const bool coarse : {false, true}) {
+            std::vector<double> ms;
+            for (int r = 0; r < kRequests; ++r) {
+                const auto from = requests[static_cast<std::size_t>(r)].pose.position();
+                const auto t0 = Steady::now();
+                const auto e = coarse ? planner.estimate_many_coarse(from, targets)
+                                      : planner.estimate_many(from, targets);
+                ms.push_back(ms_since(t0));
+                (void)e;
+            }
+            std::printf("%-46s %8zu %10.3f %10.3f %10s\n",
+                        coarse ? "1000: estimate_many_coarse from the pose alone"
+                               : "1000: estimate_many (exact) from the pose alone",
+                        targets.size(), percentile(ms, 0.5), percentile(ms, 0.99), "-");
         }
-        std::printf("%-46s %8zu %10.3f %10.3f %10s\n", "1000: estimate_many from the pose alone",
-                    targets.size(), percentile(ms, 0.5), percentile(ms, 0.99), "-");
     }
 
     // Naive baseline: OMPL RRTConnect + simplify for each candidate's first leg, on a subset.
