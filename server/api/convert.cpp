@@ -114,6 +114,11 @@ void to_proto(const domain::Task& t, v1::Task* out) {
     if (t.earliest_start) to_proto(*t.earliest_start, out->mutable_earliest_start());
     if (t.start_time) to_proto(*t.start_time, out->mutable_start_time());
     if (t.finish_time) to_proto(*t.finish_time, out->mutable_finish_time());
+    if (t.odometry) {
+        out->set_distance_m(t.odometry->distance_m);
+        out->set_energy_pct(t.odometry->energy_pct);
+        out->set_drive_seconds(t.odometry->drive_s);
+    }
 }
 
 void to_proto(const domain::Room& r, v1::Room* out) {

@@ -49,6 +49,15 @@ bool valid_pose(const v1::Pose& p) {
 }
 domain::Pose2 from_proto_pose(const v1::Pose& p) { return {p.x(), p.y(), p.yaw()}; }
 
+/// The result's odometry for its i-th task; nullopt when the robot sent none or nonsense.
+std::optional<domain::TaskOdometry> task_odometry(const v1::TaskResult& r, int i) {
+    if (i >= r.task_odometry_size()) return std::nullopt;
+    const auto& o = r.task_odometry(i);
+    const auto ok = [](double v) { return std::isfinite(v) && v >= 0.0; };
+    if (!ok(o.distance_m()) || !ok(o.energy_pct()) || !ok(o.drive_seconds())) return std::nullopt;
+    return domain::TaskOdometry{o.distance_m(), o.energy_pct(), o.drive_seconds()};
+}
+
 void fill_goal(const services::Assignment& a, v1::TaskGoal* g) {
     for (const auto& t : a.tasks) {
         g->add_task_ids(t.id);
@@ -361,7 +370,8 @@ void RobotLinkService::apply_result(Session& s, const v1::TaskResult& result) {
                 if (i > reached) reason = absl::StrCat("not attempted: an earlier goal failed (", reason, ")");
             }
         }
-        auto r = tasks_.record_result(id, result.attempt_token(), outcome, reason, now);
+        auto r = tasks_.record_result(id, result.attempt_token(), outcome, reason, now,
+                                      task_odometry(result, i));
         if (!r.ok()) {
             spdlog::info("robot {}: result for task {} not applied: {}", s.robot_id, id,
                          std::string(r.status().message()));

@@ -14,7 +14,7 @@ namespace roomwise::db::detail {
 #define ROOMWISE_TASK_COLUMNS                                                                  \
     "id, type, status, priority, target_id, target_x_m, target_y_m, target_room_id, robot_id," \
     " dependency, description, attempts, last_error, created_at, earliest_start, start_time,"  \
-    " finish_time, attempt_token"
+    " finish_time, attempt_token, distance_m, energy_pct, drive_seconds"
 #define ROOMWISE_DOOR_STATE_COLUMNS \
     "id, name, x_m, y_m, room_id, init_open_possibility, status, last_update, is_used"
 #define ROOMWISE_STATION_STATE_COLUMNS \
@@ -42,6 +42,10 @@ inline domain::Task task_from_row(const Row& row) {
     t.start_time = row.get<std::optional<domain::Timestamp>>(15);
     t.finish_time = row.get<std::optional<domain::Timestamp>>(16);
     t.attempt_token = row.get<std::int64_t>(17);
+    if (const auto distance = row.get<std::optional<double>>(18)) {
+        t.odometry = domain::TaskOdometry{*distance, row.get<std::optional<double>>(19).value_or(0.0),
+                                          row.get<std::optional<double>>(20).value_or(0.0)};
+    }
     return t;
 }
 

@@ -137,6 +137,13 @@ inline constexpr Statement kReleaseStation{
     "UPDATE charging_stations SET status = 'Free', robot_id = NULL, remaining_s = 0,"
     " updated_at = $3 WHERE id = $1 AND robot_id = $2 AND status = 'Reserved'"};
 
+// $2 distance, $3 energy, $4 drive seconds of one attempt, added to the task's sums.
+inline constexpr Statement kAddTaskOdometry{
+    "add_task_odometry",
+    "UPDATE tasks SET distance_m = COALESCE(distance_m, 0) + $2,"
+    " energy_pct = COALESCE(energy_pct, 0) + $3, drive_seconds = COALESCE(drive_seconds, 0) + $4"
+    " WHERE id = $1"};
+
 inline constexpr Statement kSelectExpired{
     "select_expired_leases", "SELECT " ROOMWISE_TASK_COLUMNS
                              " FROM tasks WHERE status = 'Running'"
@@ -406,7 +413,8 @@ absl::StatusOr<Task> TaskRepository::create_and_claim_charging(const domain::Rob
 
 absl::StatusOr<Task> TaskRepository::record_result(domain::TaskId id, std::int64_t attempt_token,
                                                    TaskOutcome outcome, const std::string& reason,
-                                                   Timestamp now) {
+                                                   Timestamp now,
+                                                   const std::optional<domain::TaskOdometry>& odometry) {
     return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<Task> {
         const auto r = tx.exec(kSelectTaskForUpdate, id);
         if (r.empty()) return absl::NotFoundError("task " + std::to_string(id) + " not found");
@@ -417,6 +425,10 @@ absl::StatusOr<Task> TaskRepository::record_result(domain::TaskId id, std::int64
                 std::to_string(attempt_token) + ", current " +
                 std::to_string(before.attempt_token) + ", status " +
                 std::string(domain::to_string(before.status)));
+        }
+        if (odometry) {
+            tx.exec(kAddTaskOdometry, id, odometry->distance_m, odometry->energy_pct,
+                    odometry->drive_s);
         }
         Task after;
         if (outcome == TaskOutcome::kSucceeded) {

@@ -119,9 +119,12 @@ public:
     /// attempts + 1 and `reason` in last_error. Failed gather/charging -> Error; Canceled ->
     /// Canceled; both free the door/station. FAILED_PRECONDITION when `attempt_token` is not the
     /// task's current one or the task is not Running (a stale or duplicate result).
-    absl::StatusOr<domain::Task> record_result(domain::TaskId id, std::int64_t attempt_token,
-                                               TaskOutcome outcome, const std::string& reason,
-                                               domain::Timestamp now);
+    /// `odometry`, what the robot reported driving for this task in this attempt, is added to the
+    /// task's sums in the same transaction (a stale result adds nothing).
+    absl::StatusOr<domain::Task> record_result(
+        domain::TaskId id, std::int64_t attempt_token, TaskOutcome outcome,
+        const std::string& reason, domain::Timestamp now,
+        const std::optional<domain::TaskOdometry>& odometry = std::nullopt);
 
     /// Running tasks whose lease ended before `now`: execute tasks go back to Pending
     /// (attempts + 1), gather/charging tasks become Error and free their door/station.

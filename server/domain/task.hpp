@@ -38,6 +38,13 @@ std::string_view to_string(TaskStatus s);
 std::optional<TaskType> task_type_from_string(std::string_view s);
 std::optional<TaskStatus> task_status_from_string(std::string_view s);
 
+/// What robots reported driving for a task, summed over its attempts (docs/evaluation.md).
+struct TaskOdometry {
+    double distance_m = 0.0;
+    double energy_pct = 0.0;  ///< percent of a full battery (thesis eq. 3.1, true weights)
+    double drive_s = 0.0;     ///< simulated seconds moving or turning
+};
+
 /// A row of the tasks table (thesis table 3.2 plus attempts and timestamps).
 struct Task {
     TaskId id = 0;
@@ -58,6 +65,7 @@ struct Task {
     std::optional<Timestamp> start_time;   ///< when the robot received it
     std::optional<Timestamp> finish_time;  ///< when the result arrived
     std::int64_t attempt_token = 0;        ///< changes at every hand-out; stale results are rejected
+    std::optional<TaskOdometry> odometry;  ///< nullopt until an attempt reported odometry
 };
 
 }  // namespace roomwise::domain

@@ -245,6 +245,34 @@ TEST_F(TaskRepositoryTest, GatherAndChargingClaimTheirTarget) {
     EXPECT_EQ(st.robot_id, "r1");
 }
 
+TEST_F(TaskRepositoryTest, OdometryIsSummedOverAttemptsAndAStaleResultAddsNothing) {
+    const auto t = create();
+    EXPECT_FALSE(repo.get(t.id)->odometry) << "no attempt reported yet";
+    const domain::TaskId ids[] = {t.id};
+    auto first = repo.claim_execute("r1", ids, at(1), 60s);
+    ASSERT_TRUE(first.ok());
+    const auto token = first->front().attempt_token;
+    auto failed = repo.record_result(t.id, token, TaskOutcome::kFailed, "door closed", at(2),
+                                     domain::TaskOdometry{12.5, 0.7, 30});
+    ASSERT_TRUE(failed.ok()) << failed.status();
+    ASSERT_TRUE(failed->odometry);
+    EXPECT_DOUBLE_EQ(failed->odometry->distance_m, 12.5);
+    EXPECT_TRUE(absl::IsFailedPrecondition(
+        repo.record_result(t.id, token, TaskOutcome::kFailed, "door closed", at(2),
+                           domain::TaskOdometry{100, 100, 100})
+            .status()));
+    auto second = repo.claim_execute("r2", ids, at(3), 60s);
+    ASSERT_TRUE(second.ok());
+    auto done = repo.record_result(t.id, second->front().attempt_token, TaskOutcome::kSucceeded,
+                                   "", at(4), domain::TaskOdometry{7.5, 0.3, 20});
+    ASSERT_TRUE(done.ok()) << done.status();
+    ASSERT_TRUE(done->odometry);
+    EXPECT_DOUBLE_EQ(done->odometry->distance_m, 20.0);
+    EXPECT_DOUBLE_EQ(done->odometry->energy_pct, 1.0);
+    EXPECT_DOUBLE_EQ(done->odometry->drive_s, 50.0);
+    EXPECT_DOUBLE_EQ(repo.get(t.id)->odometry->distance_m, 20.0);
+}
+
 TEST_F(TaskRepositoryTest, ResultHandling) {
     const auto t = create();
     const domain::TaskId ids[] = {t.id};
