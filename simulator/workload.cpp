@@ -1,15 +1,73 @@
 #include "simulator/workload.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
 namespace roomwise::sim {
 
-FreePointSampler::FreePointSampler(const common::Building& building, double clearance_m)
+namespace {
+
+/// Cells reachable from a charging station through cells `pass_clearance_m` from walls
+/// (4-connected); empty when the building has no station.
+std::vector<bool> reachable_cells(const common::Building& building, double pass_clearance_m) {
+    const auto& g = building.grid;
+    std::vector<bool> seen;
+    if (building.stations.empty()) return seen;
+    seen.assign(static_cast<std::size_t>(g.width()) * static_cast<std::size_t>(g.height()), false);
+    const auto index = [&](common::Cell c) {
+        return static_cast<std::size_t>(c.row) * static_cast<std::size_t>(g.width()) +
+               static_cast<std::size_t>(c.col);
+    };
+    const auto passable = [&](common::Cell c) {
+        return c.col >= 0 && c.row >= 0 && c.col < g.width() && c.row < g.height() &&
+               g.value(c) == 0 && g.clearance_m(c) >= pass_clearance_m;
+    };
+    std::deque<common::Cell> queue;
+    // Start from the passable cells within 1 m of each station (a station may stand by a wall).
+    const int reach = static_cast<int>(std::ceil(1.0 / g.resolution_m()));
+    for (const auto& s : building.stations) {
+        const auto centre = g.cell_of(s.position);
+        if (!centre) continue;
+        for (int dr = -reach; dr <= reach; ++dr) {
+            for (int dc = -reach; dc <= reach; ++dc) {
+                const common::Cell c{centre->col + dc, centre->row + dr};
+                if (dr * dr + dc * dc > reach * reach || !passable(c) || seen[index(c)]) continue;
+                seen[index(c)] = true;
+                queue.push_back(c);
+            }
+        }
+    }
+    while (!queue.empty()) {
+        const auto c = queue.front();
+        queue.pop_front();
+        for (const auto& n : {common::Cell{c.col + 1, c.row}, common::Cell{c.col - 1, c.row},
+                              common::Cell{c.col, c.row + 1}, common::Cell{c.col, c.row - 1}}) {
+            if (!passable(n) || seen[index(n)]) continue;
+            seen[index(n)] = true;
+            queue.push_back(n);
+        }
+    }
+    return seen;
+}
+
+}  // namespace
+
+FreePointSampler::FreePointSampler(const common::Building& building, double clearance_m,
+                                   double pass_clearance_m)
     : building_(building), clearance_m_(clearance_m) {
     const auto& g = building.grid;
+    const auto reachable = reachable_cells(building, std::min(pass_clearance_m, clearance_m));
     std::vector<std::vector<common::Cell>> by_room(building.rooms.size());
     for (int r = 0; r < g.height(); ++r) {
         for (int c = 0; c < g.width(); ++c) {
             const common::Cell cell{c, r};
             if (g.value(cell) != 0 || g.clearance_m(cell) < clearance_m) continue;
+            if (!reachable.empty() &&
+                !reachable[static_cast<std::size_t>(r) * static_cast<std::size_t>(g.width()) +
+                           static_cast<std::size_t>(c)]) {
+                continue;
+            }
             const auto p = g.centre_of(cell);
             bool in_room = false;
             for (std::size_t i = 0; i < building.rooms.size(); ++i) {

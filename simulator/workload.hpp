@@ -11,10 +11,17 @@
 namespace roomwise::sim {
 
 /// Uniform random free points of the building, `clearance_m` away from walls, in rooms (a room
-/// chosen uniformly, then a point in it) or in the corridor (outside every room).
+/// chosen uniformly, then a point in it) or in the corridor (outside every room). Only points a
+/// robot can reach are sampled: connected to a charging station through cells at least
+/// `pass_clearance_m` from walls (the robot's radius), so any building file works, also one with
+/// free cells the robots cannot get to (a closed-off room, a map artefact). A building without
+/// stations is not filtered.
 class FreePointSampler {
 public:
-    FreePointSampler(const common::Building& building, double clearance_m);
+    static constexpr double kDefaultPassClearanceM = 0.25;
+
+    FreePointSampler(const common::Building& building, double clearance_m,
+                     double pass_clearance_m = kDefaultPassClearanceM);
 
     /// A point in a room with probability `room_fraction`, else in the corridor (falls back to
     /// the other when one has no free cell). nullopt when the building has no free cell at all.

@@ -67,6 +67,34 @@ TEST(FreePointSampler, PointsStayInFreeCellsAwayFromWalls) {
     EXPECT_NEAR(in_room / 2000.0, 0.7, 0.05);
 }
 
+TEST(FreePointSampler, OnlyPointsReachableFromAStation) {
+    // The small building with the door gap walled up: the room is free but closed off.
+    auto b = small_building();
+    std::vector<int8_t> v;
+    for (int r = 0; r < b.grid.height(); ++r) {
+        for (int c = 0; c < b.grid.width(); ++c) v.push_back(b.grid.value({c, r}));
+    }
+    for (int c = 45; c < 55; ++c) v[static_cast<std::size_t>(30 * b.grid.width() + c)] = 100;
+    b.grid = common::OccupancyGrid(0, 0, 0.1, b.grid.width(), b.grid.height(), v);
+    b.stations.push_back({1, "Station", {8.0, 5.0}});  // in the corridor
+    FreePointSampler closed(b, 0.5);
+    EXPECT_EQ(closed.room_cell_count(), 0U) << "the room cannot be reached";
+    EXPECT_GT(closed.corridor_cell_count(), 0U);
+    std::mt19937_64 rng(5);
+    for (int i = 0; i < 200; ++i) {
+        const auto p = closed.sample(rng, 0.7);
+        ASSERT_TRUE(p.has_value());
+        EXPECT_FALSE(b.rooms[0].contains(*p)) << "falls back to the corridor";
+    }
+    // With the door open again the room is reachable through the 1 m gap.
+    const auto open = small_building();
+    auto with_station = open;
+    with_station.stations.push_back({1, "Station", {8.0, 5.0}});
+    EXPECT_GT(FreePointSampler(with_station, 0.5).room_cell_count(), 0U);
+    EXPECT_EQ(FreePointSampler(with_station, 0.5).room_cell_count(),
+              FreePointSampler(open, 0.5).room_cell_count());
+}
+
 TEST(WorkloadGenerator, PoissonRateChainsAndPriorities) {
     const auto b = small_building();
     WorkloadConfig c;
