@@ -3,11 +3,14 @@
 //
 //   roomwise-eval-metrics learning --server ADDR --truth CSV --day N >> mae.jsonl
 //       one line: the learned open possibilities' mean absolute error against the truth.
-//   roomwise-eval-metrics collect --server ADDR --db URL --strategy NAME --robots N
-//       --hours H --mae-log mae.jsonl --mode real --out result.json
-//       metrics of one strategy's run from the tasks table, stored in exe_rs and in result.json.
+//   roomwise-eval-metrics collect --server ADDR --db URL --strategy NAME --seed S --robots N
+//       --hours H --days D --day-starts T1,T2,.. --day-hours H --building FILE
+//       --mae-log mae.jsonl --mode real --out result.json
+//       metrics of one run (a strategy, a seed, D days) from the tasks table, including the
+//       robots' odometry, stored in exe_rs and in result.json.
 //   roomwise-eval-metrics report --results DIR --out-dir docs/evaluation
-//       the Markdown table and SVG plots comparing the strategies.
+//       the Markdown tables (mean and 95 % t-interval over seeds, paired differences, learning
+//       curve, runs) and SVG plots comparing the strategies.
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
 
@@ -127,14 +130,54 @@ json collect(const std::map<std::string, std::string>& f) {
     long submitted = 0, completed = 0, attempted = 0, first_attempt = 0, failed_trips = 0;
     long gather_done = 0, charging_done = 0;
     double charging_s = 0, gathering_s = 0;
+    // Odometry (docs/evaluation.md): what the robots reported driving, every attempt included.
+    struct Drive {
+        double distance_m = 0, energy_pct = 0, drive_s = 0;
+        void add(const v1::Task& t) {
+            distance_m += t.distance_m();
+            energy_pct += t.energy_pct();
+            drive_s += t.drive_seconds();
+        }
+    };
+    Drive on_completed, on_uncompleted, on_gather, on_charging;
+    long completed_with_odometry = 0, completed_with_distance = 0;
+    double plugged_s = 0;  // charging tasks: time at the station (the task's time minus driving)
     std::vector<double> completion_s;
     std::map<std::string, std::vector<std::pair<double, double>>> busy;  // per robot intervals
     double first_created = INFINITY, last_finish = -INFINITY;
+    // The run's clock: simulated seconds inside the measured days only, so a task carried over
+    // to the next day does not count the night (or the weekend) as waiting.
+    std::vector<double> day_starts;
+    if (f.count("day-starts")) {
+        std::stringstream list(f.at("day-starts"));
+        for (std::string item; std::getline(list, item, ',');) {
+            if (!item.empty()) day_starts.push_back(std::stod(item));
+        }
+    }
+    const double day_s = f.count("day-hours") ? std::stod(f.at("day-hours")) * 3600.0 : INFINITY;
+    const auto run_clock = [&](double t) {
+        if (day_starts.empty()) return t;
+        std::size_t i = 0;
+        while (i + 1 < day_starts.size() && t >= day_starts[i + 1]) ++i;
+        return static_cast<double>(i) * day_s + std::clamp(t - day_starts[i], 0.0, day_s);
+    };
     for (const auto& t : tasks) {
         const bool done = t.status() == v1::TASK_STATUS_RAN_TO_COMPLETION;
         const double start = seconds_of(t.start_time()), finish = seconds_of(t.finish_time());
         if (done && t.has_start_time()) busy[t.robot_id()].push_back({start, finish});
         if (done) last_finish = std::max(last_finish, finish);
+        if (t.type() == v1::TASK_TYPE_EXECUTE) {
+            (done ? on_completed : on_uncompleted).add(t);
+            if (done && t.has_distance_m()) ++completed_with_odometry;
+            if (done && t.distance_m() > 0) ++completed_with_distance;
+        } else if (t.type() == v1::TASK_TYPE_CHARGING) {
+            on_charging.add(t);
+            if (t.has_start_time() && t.has_finish_time()) {
+                plugged_s += std::max(0.0, finish - start - t.drive_seconds());
+            }
+        } else if (t.type() == v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO) {
+            on_gather.add(t);
+        }
         if (t.type() == v1::TASK_TYPE_EXECUTE) {
             ++submitted;
             first_created = std::min(first_created, seconds_of(t.created_at()));
@@ -143,7 +186,7 @@ json collect(const std::map<std::string, std::string>& f) {
             if (done) {
                 ++completed;
                 if (t.attempts() == 0) ++first_attempt;
-                completion_s.push_back(finish - seconds_of(t.created_at()));
+                completion_s.push_back(run_clock(finish) - run_clock(seconds_of(t.created_at())));
             }
         } else if (done && t.type() == v1::TASK_TYPE_CHARGING) {
             ++charging_done;
@@ -184,7 +227,31 @@ json collect(const std::map<std::string, std::string>& f) {
             if (!line.empty()) curve.push_back(json::parse(line));
         }
     }
+    const double fleet_distance = on_completed.distance_m + on_uncompleted.distance_m +
+                                  on_gather.distance_m + on_charging.distance_m;
+    const double fleet_energy = on_completed.energy_pct + on_uncompleted.energy_pct +
+                                on_gather.energy_pct + on_charging.energy_pct;
+    const double fleet_drive = on_completed.drive_s + on_uncompleted.drive_s + on_gather.drive_s +
+                               on_charging.drive_s;
+    const auto per_completed = [&](double v) { return completed ? v / completed : NAN; };
+    const double days = f.count("days") ? std::max(1.0, std::stod(f.at("days"))) : 1.0;
+    const double idle_h = std::max(0.0, hours - (fleet_drive + plugged_s) / 3600.0 / robots);
     json metrics = {
+        {"distance_per_completed_m", per_completed(fleet_distance)},
+        {"energy_per_completed_pct", per_completed(fleet_energy)},
+        {"drive_per_completed_s", per_completed(fleet_drive)},
+        {"distance_completed_tasks_m", on_completed.distance_m},
+        {"distance_uncompleted_tasks_m", on_uncompleted.distance_m},
+        {"distance_gather_m", on_gather.distance_m},
+        {"distance_charging_m", on_charging.distance_m},
+        {"fleet_distance_m", fleet_distance},
+        {"fleet_energy_pct", fleet_energy},
+        {"completed_with_odometry", completed_with_odometry},
+        {"completed_with_distance", completed_with_distance},
+        {"driving_h_per_robot_day", fleet_drive / 3600.0 / robots / days},
+        {"charging_h_per_robot_day", plugged_s / 3600.0 / robots / days},
+        {"gathering_h_per_robot_day", gathering_s / 3600.0 / robots / days},
+        {"idle_h_per_robot_day", idle_h / days},
         {"execute_submitted", submitted},
         {"execute_completed", completed},
         {"execute_attempted", attempted},
@@ -200,7 +267,8 @@ json collect(const std::map<std::string, std::string>& f) {
         {"gather_tasks", gather_done},
         {"charging_share", charging_s / robot_s},
         {"gathering_share", gathering_s / robot_s},
-        {"idle_share", std::max(0.0, 1.0 - busy_s / robot_s)},
+        {"idle_share", idle_h / hours},
+        {"busy_union_share", busy_s / robot_s},
         {"learning_curve", curve},
     };
     v1::Weights w;
@@ -211,6 +279,8 @@ json collect(const std::map<std::string, std::string>& f) {
     std::string weights_json;
     google::protobuf::util::MessageToJsonString(w, &weights_json);
     json result = {{"strategy", f.at("strategy")},
+                   {"seed", f.count("seed") ? std::stoi(f.at("seed")) : 1},
+                   {"building", f.count("building") ? f.at("building") : ""},
                    {"mode", f.count("mode") ? f.at("mode") : "real"},
                    {"robots", robots},
                    {"hours", hours},
@@ -250,61 +320,157 @@ std::string fmt(double v, int digits = 3) {
 
 const char* kColours[] = {"#2b8a3e", "#c92a2a", "#1971c2", "#e67700", "#862e9c", "#495057"};
 
-std::string bar_chart(const std::vector<std::pair<std::string, double>>& bars, const std::string& title,
-                      double max_value, const std::string& unit) {
-    const int w = 560, h = 300, left = 60, bottom = 250, top = 40;
+/// Student's t, two-sided 95 %, for `df` degrees of freedom (1.96 beyond 30).
+double t95(int df) {
+    static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                               2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                               2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+    if (df < 1) return NAN;
+    return df <= 30 ? t[df - 1] : 1.96;
+}
+
+/// Mean and the half-width of its 95 % t-interval over runs (NaN half-width for one run).
+struct Stat {
+    double mean = NAN;
+    double half = NAN;
+    int n = 0;
+};
+
+Stat stat_of(const std::vector<double>& raw) {
+    std::vector<double> v;
+    for (double x : raw) {
+        if (std::isfinite(x)) v.push_back(x);
+    }
+    Stat s;
+    s.n = static_cast<int>(v.size());
+    if (v.empty()) return s;
+    double sum = 0;
+    for (double x : v) sum += x;
+    s.mean = sum / v.size();
+    if (v.size() >= 2) {
+        double ss = 0;
+        for (double x : v) ss += (x - s.mean) * (x - s.mean);
+        s.half = t95(s.n - 1) * std::sqrt(ss / (v.size() - 1)) / std::sqrt(double(v.size()));
+    }
+    return s;
+}
+
+std::string fmt(const Stat& s, int digits = 3, double scale = 1.0) {
+    if (s.n == 0) return "n/a";
+    std::string out = fmt(s.mean * scale, digits);
+    if (std::isfinite(s.half)) out += " ± " + fmt(s.half * scale, digits);
+    return out;
+}
+
+double num(const json& m, const char* key) {
+    return m.contains(key) && m[key].is_number() ? m[key].get<double>() : NAN;
+}
+
+/// The runs (one per seed) of one strategy.
+struct StrategyRuns {
+    std::string strategy;
+    std::vector<json> runs;
+    [[nodiscard]] Stat stat(const char* key, double scale = 1.0) const {
+        std::vector<double> v;
+        for (const auto& r : runs) v.push_back(num(r["metrics"], key) * scale);
+        return stat_of(v);
+    }
+    /// Learned-model error after day `d` (1-based), over the runs.
+    [[nodiscard]] Stat mae_after(std::size_t d) const {
+        std::vector<double> v;
+        for (const auto& r : runs) {
+            const auto& c = r["metrics"]["learning_curve"];
+            if (d == 0 && !c.empty()) v.push_back(num(c[0], "mae_prior_working_hours"));
+            if (d >= 1 && d <= c.size()) v.push_back(num(c[d - 1], "mae_working_hours"));
+        }
+        return stat_of(v);
+    }
+    [[nodiscard]] std::size_t days() const {
+        std::size_t d = 0;
+        for (const auto& r : runs) d = std::max(d, r["metrics"]["learning_curve"].size());
+        return d;
+    }
+};
+
+std::string svg_head(int w, int h, const std::string& title) {
     std::ostringstream s;
     s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
       << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
       << "<text x='" << w / 2 << "' y='20' text-anchor='middle' font-size='14'>" << title << "</text>\n";
-    const double scale = max_value > 0 ? (bottom - top) / max_value : 0;
-    for (int i = 0; i <= 4; ++i) {
-        const double v = max_value * i / 4;
-        const double y = bottom - v * scale;
-        s << "<line x1='" << left << "' x2='" << w - 20 << "' y1='" << y << "' y2='" << y
-          << "' stroke='#ddd'/><text x='" << left - 5 << "' y='" << y + 4 << "' text-anchor='end'>"
-          << fmt(v, 2) << unit << "</text>\n";
-    }
-    const double slot = double(w - left - 20) / std::max<std::size_t>(1, bars.size());
-    for (std::size_t i = 0; i < bars.size(); ++i) {
-        const double v = std::isfinite(bars[i].second) ? bars[i].second : 0;
-        const double x = left + i * slot + slot * 0.15, bw = slot * 0.7;
-        s << "<rect x='" << x << "' y='" << bottom - v * scale << "' width='" << bw << "' height='"
-          << v * scale << "' fill='" << kColours[i % 6] << "'/>\n"
-          << "<text x='" << x + bw / 2 << "' y='" << bottom - v * scale - 4 << "' text-anchor='middle'>"
-          << fmt(bars[i].second, 2) << "</text>\n"
-          << "<text x='" << x + bw / 2 << "' y='" << bottom + 16 << "' text-anchor='middle'>"
-          << bars[i].first << "</text>\n";
-    }
-    s << "</svg>\n";
     return s.str();
 }
 
-std::string box_chart(const std::vector<json>& results) {
+/// Bars of the mean with a 95 % interval whisker.
+std::string bar_chart(const std::vector<std::pair<std::string, Stat>>& bars, const std::string& title,
+                      double max_value) {
+    const int w = 560, h = 300, left = 60, bottom = 250, top = 40;
+    double top_value = max_value;
+    if (top_value <= 0) {
+        for (const auto& [name, st] : bars) {
+            const double hi = st.mean + (std::isfinite(st.half) ? st.half : 0);
+            if (std::isfinite(hi)) top_value = std::max(top_value, hi * 1.15);
+        }
+        if (top_value <= 0) top_value = 1;
+    }
+    std::ostringstream s;
+    s << svg_head(w, h, title);
+    const double scale = (bottom - top) / top_value;
+    for (int i = 0; i <= 4; ++i) {
+        const double v = top_value * i / 4;
+        const double y = bottom - v * scale;
+        s << "<line x1='" << left << "' x2='" << w - 20 << "' y1='" << y << "' y2='" << y
+          << "' stroke='#ddd'/><text x='" << left - 5 << "' y='" << y + 4 << "' text-anchor='end'>"
+          << fmt(v, 2) << "</text>\n";
+    }
+    const double slot = double(w - left - 20) / std::max<std::size_t>(1, bars.size());
+    for (std::size_t i = 0; i < bars.size(); ++i) {
+        const auto& st = bars[i].second;
+        const double v = std::isfinite(st.mean) ? st.mean : 0;
+        const double x = left + i * slot + slot * 0.15, bw = slot * 0.7, cx = x + bw / 2;
+        s << "<rect x='" << x << "' y='" << bottom - v * scale << "' width='" << bw << "' height='"
+          << v * scale << "' fill='" << kColours[i % 6] << "'/>\n";
+        double label_y = bottom - v * scale - 4;
+        if (std::isfinite(st.half)) {
+            const double lo = std::max(0.0, v - st.half), hi = std::min(top_value, v + st.half);
+            s << "<line x1='" << cx << "' x2='" << cx << "' y1='" << bottom - lo * scale << "' y2='"
+              << bottom - hi * scale << "' stroke='black'/>\n<line x1='" << cx - 6 << "' x2='" << cx + 6
+              << "' y1='" << bottom - hi * scale << "' y2='" << bottom - hi * scale << "' stroke='black'/>\n"
+              << "<line x1='" << cx - 6 << "' x2='" << cx + 6 << "' y1='" << bottom - lo * scale
+              << "' y2='" << bottom - lo * scale << "' stroke='black'/>\n";
+            label_y = bottom - hi * scale - 4;
+        }
+        s << "<text x='" << cx << "' y='" << label_y << "' text-anchor='middle'>" << fmt(st.mean, 2)
+          << "</text>\n<text x='" << cx << "' y='" << bottom + 16 << "' text-anchor='middle'>"
+          << bars[i].first << "</text>\n";
+    }
+    s << "<text x='" << w / 2 << "' y='" << h - 10 << "' text-anchor='middle' fill='#555'>"
+      << "mean over seeds; whiskers: 95 % t-interval</text>\n</svg>\n";
+    return s.str();
+}
+
+/// Completion time percentiles (means over the runs) per strategy.
+std::string box_chart(const std::vector<StrategyRuns>& all) {
     const int w = 560, h = 300, left = 60, bottom = 250, top = 40;
     double max_v = 0;
-    for (const auto& r : results) {
-        const double v = r["metrics"]["completion_p95_s"].is_number() ? r["metrics"]["completion_p95_s"].get<double>() : 0;
+    for (const auto& sr : all) {
+        const double v = sr.stat("completion_p95_s").mean;
         if (std::isfinite(v)) max_v = std::max(max_v, v / 60);
     }
     if (max_v <= 0) max_v = 1;
     const double scale = (bottom - top) / max_v;
     std::ostringstream s;
-    s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
-      << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
-      << "<text x='" << w / 2 << "' y='20' text-anchor='middle' font-size='14'>Completion time from "
-      << "submission, simulated minutes (p25-p75 box, median line, p95 whisker)</text>\n";
+    s << svg_head(w, h, "Completion time from submission, simulated minutes (p25-p75 box, median, p95)");
     for (int i = 0; i <= 4; ++i) {
         const double v = max_v * i / 4, y = bottom - v * scale;
         s << "<line x1='" << left << "' x2='" << w - 20 << "' y1='" << y << "' y2='" << y
           << "' stroke='#ddd'/><text x='" << left - 5 << "' y='" << y + 4 << "' text-anchor='end'>"
           << fmt(v, 0) << "</text>\n";
     }
-    const double slot = double(w - left - 20) / std::max<std::size_t>(1, results.size());
-    for (std::size_t i = 0; i < results.size(); ++i) {
-        const auto& m = results[i]["metrics"];
+    const double slot = double(w - left - 20) / std::max<std::size_t>(1, all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
         auto get = [&](const char* k) {
-            return m[k].is_number() ? m[k].get<double>() / 60 : 0.0;
+            const double v = all[i].stat(k).mean;
+            return std::isfinite(v) ? v / 60 : 0.0;
         };
         const double p25 = get("completion_p25_s"), p50 = get("completion_p50_s"),
                      p75 = get("completion_p75_s"), p95 = get("completion_p95_s");
@@ -315,17 +481,19 @@ std::string box_chart(const std::vector<json>& results) {
           << (p75 - p25) * scale << "' fill='" << kColours[i % 6] << "' fill-opacity='0.6' stroke='black'/>\n"
           << "<line x1='" << x << "' x2='" << x + bw << "' y1='" << bottom - p50 * scale << "' y2='"
           << bottom - p50 * scale << "' stroke='black' stroke-width='2'/>\n"
-          << "<text x='" << cx << "' y='" << bottom + 16 << "' text-anchor='middle'>"
-          << results[i]["strategy"].get<std::string>() << "</text>\n";
+          << "<text x='" << cx << "' y='" << bottom + 16 << "' text-anchor='middle'>" << all[i].strategy
+          << "</text>\n";
     }
-    s << "</svg>\n";
+    s << "<text x='" << w / 2 << "' y='" << h - 10 << "' text-anchor='middle' fill='#555'>"
+      << "percentiles averaged over seeds</text>\n</svg>\n";
     return s.str();
 }
 
-std::string learning_chart(const std::vector<json>& results) {
+/// The learned model's error day by day (mean over seeds), from the prior at day 0.
+std::string learning_chart(const std::vector<StrategyRuns>& all) {
     const int w = 560, h = 300, left = 60, bottom = 250, top = 40, right = 140;
     std::size_t days = 1;
-    for (const auto& r : results) days = std::max(days, r["metrics"]["learning_curve"].size());
+    for (const auto& sr : all) days = std::max(days, sr.days());
     const double max_v = 0.5, scale = (bottom - top) / max_v;
     const double dx = double(w - left - right) / std::max<std::size_t>(1, days);
     std::ostringstream s;
@@ -341,70 +509,158 @@ std::string learning_chart(const std::vector<json>& results) {
     }
     for (std::size_t d = 0; d <= days; ++d) {
         s << "<text x='" << left + d * dx << "' y='" << bottom + 16 << "' text-anchor='middle'>"
-          << (d == 0 ? std::string("start") : "day " + std::to_string(d)) << "</text>\n";
+          << (d == 0 ? std::string("prior") : "day " + std::to_string(d)) << "</text>\n";
     }
-    for (std::size_t i = 0; i < results.size(); ++i) {
-        const auto& curve = results[i]["metrics"]["learning_curve"];
+    for (std::size_t i = 0; i < all.size(); ++i) {
         std::ostringstream pts;
-        if (!curve.empty() && curve[0]["mae_prior_working_hours"].is_number()) {
-            pts << left << "," << bottom - curve[0]["mae_prior_working_hours"].get<double>() * scale << " ";
-        }
-        for (std::size_t d = 0; d < curve.size(); ++d) {
-            if (!curve[d]["mae_working_hours"].is_number()) continue;
-            pts << left + (d + 1) * dx << "," << bottom - curve[d]["mae_working_hours"].get<double>() * scale
-                << " ";
+        for (std::size_t d = 0; d <= all[i].days(); ++d) {
+            const double v = all[i].mae_after(d).mean;
+            if (std::isfinite(v)) pts << left + d * dx << "," << bottom - v * scale << " ";
         }
         s << "<polyline fill='none' stroke-width='2' stroke='" << kColours[i % 6] << "' points='"
-          << pts.str() << "'/>\n<text x='" << w - right + 10 << "' y='" << top + 16 * i
-          << "' fill='" << kColours[i % 6] << "'>" << results[i]["strategy"].get<std::string>()
-          << "</text>\n";
+          << pts.str() << "'/>\n<text x='" << w - right + 10 << "' y='" << top + 16 * i << "' fill='"
+          << kColours[i % 6] << "'>" << all[i].strategy << "</text>\n";
     }
-    s << "</svg>\n";
+    s << "<text x='" << (w - right) / 2 + left / 2 << "' y='" << h - 10
+      << "' text-anchor='middle' fill='#555'>mean over seeds</text>\n</svg>\n";
     return s.str();
 }
 
+int strategy_rank(const std::string& s) {
+    static const std::vector<std::string> order = {"aware", "blind", "nearest", "oracle"};
+    const auto it = std::find(order.begin(), order.end(), s);
+    return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
+}
+
+/// Per-seed differences a - b of `key` (runs matched on the seed: the same workload).
+Stat paired(const StrategyRuns& a, const StrategyRuns& b, const char* key, double scale) {
+    std::vector<double> d;
+    for (const auto& ra : a.runs) {
+        for (const auto& rb : b.runs) {
+            if (ra["seed"] == rb["seed"]) d.push_back((num(ra["metrics"], key) - num(rb["metrics"], key)) * scale);
+        }
+    }
+    return stat_of(d);
+}
+
 int report(const std::map<std::string, std::string>& f) {
-    std::vector<json> results;
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(f.at("results"))) {
         if (e.path().extension() == ".json") files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
+    std::map<std::string, StrategyRuns> by_name;
     for (const auto& p : files) {
         std::ifstream in(p);
-        results.push_back(json::parse(in));
+        json r = json::parse(in);
+        if (!r.contains("seed")) r["seed"] = 1;
+        auto& sr = by_name[r["strategy"].get<std::string>()];
+        sr.strategy = r["strategy"].get<std::string>();
+        sr.runs.push_back(std::move(r));
     }
+    std::vector<StrategyRuns> all;
+    for (auto& [name, sr] : by_name) all.push_back(std::move(sr));
+    std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
+        return strategy_rank(a.strategy) < strategy_rank(b.strategy);
+    });
     const std::filesystem::path out = f.at("out-dir");
     std::filesystem::create_directories(out);
-    std::vector<std::pair<std::string, double>> first;
-    for (const auto& r : results) {
-        first.push_back({r["strategy"], r["metrics"]["first_attempt_success"].is_number()
-                                            ? r["metrics"]["first_attempt_success"].get<double>()
-                                            : NAN});
+    std::vector<std::pair<std::string, Stat>> first, distance;
+    for (const auto& sr : all) {
+        first.push_back({sr.strategy, sr.stat("first_attempt_success")});
+        distance.push_back({sr.strategy, sr.stat("distance_per_completed_m")});
     }
     std::ofstream(out / "first_attempt_success.svg")
-        << bar_chart(first, "Execute tasks that succeed at the first attempt", 1.0, "");
-    std::ofstream(out / "completion_time.svg") << box_chart(results);
-    std::ofstream(out / "learning_curve.svg") << learning_chart(results);
+        << bar_chart(first, "Execute tasks that succeed at the first attempt", 1.0);
+    std::ofstream(out / "distance_per_completed.svg")
+        << bar_chart(distance, "Fleet distance per completed execute task, m", 0.0);
+    std::ofstream(out / "completion_time.svg") << box_chart(all);
+    std::ofstream(out / "learning_curve.svg") << learning_chart(all);
 
     std::ostringstream md;
-    md << "| strategy | submitted | completed | first-attempt success | failed trips | failed trips "
-          "per completed | completion mean / p95 (min) | charging / gathering / idle share | "
-          "gather tasks | MAE working hours (last day) |\n|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& r : results) {
-        const auto& m = r["metrics"];
-        auto d = [&](const char* k) { return m[k].is_number() ? m[k].get<double>() : NAN; };
-        double last_mae = NAN;
-        if (!m["learning_curve"].empty() && m["learning_curve"].back()["mae_working_hours"].is_number()) {
-            last_mae = m["learning_curve"].back()["mae_working_hours"].get<double>();
+    md << "Mean ± half-width of the 95 % t-interval over the runs (one run per seed; no interval "
+          "with one run).\n\n";
+    md << "| strategy | runs | submitted | completed | first-attempt success | failed trips per "
+          "completed | completion mean (min) | completion p95 (min) | gather tasks | MAE working "
+          "hours (last day) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& sr : all) {
+        md << "| " << sr.strategy << " | " << sr.runs.size() << " | " << fmt(sr.stat("execute_submitted"), 0)
+           << " | " << fmt(sr.stat("execute_completed"), 0) << " | " << fmt(sr.stat("first_attempt_success"))
+           << " | " << fmt(sr.stat("failed_trips_per_completed"), 2) << " | "
+           << fmt(sr.stat("completion_mean_s"), 1, 1 / 60.0) << " | "
+           << fmt(sr.stat("completion_p95_s"), 1, 1 / 60.0) << " | " << fmt(sr.stat("gather_tasks"), 0)
+           << " | " << fmt(sr.mae_after(sr.days())) << " |\n";
+    }
+    md << "\n**Energy, distance and time** (fleet totals divided by completed execute tasks; hours "
+          "per robot and simulated day)\n\n"
+          "| strategy | distance per completed (m) | energy per completed (% battery) | distance on "
+          "completed / never-completed execute / gather / charging (km) | driving h | charging h | "
+          "gathering h | idle h |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& sr : all) {
+        md << "| " << sr.strategy << " | " << fmt(sr.stat("distance_per_completed_m"), 1) << " | "
+           << fmt(sr.stat("energy_per_completed_pct"), 2) << " | "
+           << fmt(sr.stat("distance_completed_tasks_m").mean / 1000, 2) << " / "
+           << fmt(sr.stat("distance_uncompleted_tasks_m").mean / 1000, 2) << " / "
+           << fmt(sr.stat("distance_gather_m").mean / 1000, 2) << " / "
+           << fmt(sr.stat("distance_charging_m").mean / 1000, 2) << " | "
+           << fmt(sr.stat("driving_h_per_robot_day"), 2) << " | "
+           << fmt(sr.stat("charging_h_per_robot_day"), 2) << " | "
+           << fmt(sr.stat("gathering_h_per_robot_day"), 2) << " | "
+           << fmt(sr.stat("idle_h_per_robot_day"), 2) << " |\n";
+    }
+    // Paired differences: every strategy saw the same workload for a seed.
+    const auto find = [&](const std::string& name) -> const StrategyRuns* {
+        for (const auto& sr : all) {
+            if (sr.strategy == name) return &sr;
         }
-        md << "| " << r["strategy"].get<std::string>() << " | " << m["execute_submitted"] << " | "
-           << m["execute_completed"] << " | " << fmt(d("first_attempt_success")) << " | "
-           << m["failed_trips"] << " | " << fmt(d("failed_trips_per_completed"), 2) << " | "
-           << fmt(d("completion_mean_s") / 60, 1) << " / " << fmt(d("completion_p95_s") / 60, 1)
-           << " | " << fmt(d("charging_share"), 2) << " / " << fmt(d("gathering_share"), 2) << " / "
-           << fmt(d("idle_share"), 2) << " | " << m["gather_tasks"] << " | " << fmt(last_mae)
-           << " |\n";
+        return nullptr;
+    };
+    const std::pair<const char*, const char*> pairs[] = {
+        {"aware", "blind"}, {"aware", "nearest"}, {"oracle", "aware"}, {"oracle", "blind"}};
+    std::ostringstream pd;
+    for (const auto& [a, b] : pairs) {
+        const auto* ra = find(a);
+        const auto* rb = find(b);
+        if (!ra || !rb) continue;
+        pd << "| " << a << " − " << b << " | " << fmt(paired(*ra, *rb, "first_attempt_success", 1))
+           << " | " << fmt(paired(*ra, *rb, "failed_trips_per_completed", 1), 2) << " | "
+           << fmt(paired(*ra, *rb, "completion_mean_s", 1 / 60.0), 1) << " | "
+           << fmt(paired(*ra, *rb, "execute_completed", 1), 0) << " | "
+           << fmt(paired(*ra, *rb, "distance_per_completed_m", 1), 1) << " |\n";
+    }
+    if (!pd.str().empty()) {
+        md << "\n**Paired differences** (per seed, the same workload and door schedule for both; mean "
+              "± 95 % t-interval; an interval that excludes 0 is a difference beyond the run-to-run "
+              "noise)\n\n| difference | first-attempt success | failed trips per completed | "
+              "completion mean (min) | completed | distance per completed (m) |\n"
+              "|---|---|---|---|---|---|\n"
+           << pd.str();
+    }
+    std::size_t days = 0;
+    for (const auto& sr : all) days = std::max(days, sr.days());
+    md << "\n**Learning curve**: MAE of the learned open possibilities against the truth, working "
+          "hours of working days, after each day (day 0: the prior)\n\n| day |";
+    for (const auto& sr : all) md << " " << sr.strategy << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < all.size(); ++i) md << "---|";
+    md << "\n";
+    for (std::size_t d = 0; d <= days; ++d) {
+        md << "| " << d << " |";
+        for (const auto& sr : all) md << " " << fmt(sr.mae_after(d)) << " |";
+        md << "\n";
+    }
+    md << "\n**Runs**\n\n| strategy | seed | completed | first-attempt success | failed trips per "
+          "completed | completion mean (min) | distance per completed (m) | exe_rs id |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (const auto& sr : all) {
+        for (const auto& r : sr.runs) {
+            const auto& m = r["metrics"];
+            md << "| " << sr.strategy << " | " << r["seed"] << " | " << m["execute_completed"] << " | "
+               << fmt(num(m, "first_attempt_success")) << " | " << fmt(num(m, "failed_trips_per_completed"), 2)
+               << " | " << fmt(num(m, "completion_mean_s") / 60, 1) << " | "
+               << fmt(num(m, "distance_per_completed_m"), 1) << " | "
+               << (r.contains("exe_rs_id") ? r["exe_rs_id"].dump() : "-") << " |\n";
+        }
     }
     std::ofstream(out / "results.md") << md.str();
     std::cout << md.str();
