@@ -185,7 +185,9 @@ private:
 
     void disconnect(const std::string& why) {
         if (!stream_) return;
-        ctx_->TryCancel();
+        // A stream the server ended keeps the server's status (e.g. PERMISSION_DENIED for a
+        // robot id its certificate does not name); cancelling it first would say CANCELLED.
+        if (!reader_done_) ctx_->TryCancel();
         if (reader_.joinable()) reader_.join();
         const auto status = stream_->Finish();
         if (welcomed_ || why != "shutdown") {
