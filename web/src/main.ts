@@ -28,8 +28,21 @@ const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as 
 /// A failed REST call, with the AIP-193 message when the server sent one.
 class ApiError extends Error {}
 
+/// Bearer token for a server with auth on (docs/security.md): given once as ?token=..., then
+/// kept in localStorage (and taken out of the address bar).
+const token: string = (() => {
+  const fromUrl = new URLSearchParams(location.search).get('token');
+  if (fromUrl) {
+    localStorage.setItem('roomwise-token', fromUrl);
+    history.replaceState(null, '', location.pathname);
+  }
+  return fromUrl ?? localStorage.getItem('roomwise-token') ?? '';
+})();
+
 async function api<T>(path: string, init?: RequestInit): Promise<T> {
-  const res = await fetch(path, init);
+  const headers = new Headers(init?.headers);
+  if (token) headers.set('Authorization', `Bearer ${token}`);
+  const res = await fetch(path, { ...init, headers });
   const text = await res.text();
   let body: any = undefined;
   try { body = text ? JSON.parse(text) : undefined; } catch { /* not JSON */ }
@@ -311,7 +324,8 @@ async function refreshRing() {
 // ---- live updates ------------------------------------------------------------------------
 function connect() {
   const live = $('live');
-  const es = new EventSource('/events');
+  // EventSource cannot send headers: the token goes in the query.
+  const es = new EventSource(token ? `/events?token=${encodeURIComponent(token)}` : '/events');
   es.onopen = () => { live.textContent = 'live'; live.className = 'live on'; document.body.dataset.live = 'on'; };
   es.onerror = () => { live.textContent = 'reconnecting'; live.className = 'live off'; document.body.dataset.live = 'off'; };
   es.onmessage = (ev) => {
