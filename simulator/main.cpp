@@ -3,6 +3,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include "simulator/door_schedule.hpp"
 #include "simulator/door_simulator.hpp"
 #include "simulator/sim_services.hpp"
+#include "simulator/submission_queue.hpp"
 #include "simulator/workload.hpp"
 #include "spdlog/spdlog.h"
 
@@ -248,6 +250,8 @@ int main(int argc, char** argv) {
     if (f.workload_from_epoch) wc.start = clock.epoch();
     sim::WorkloadGenerator workload(wc, *building);
 
+    sim::SubmissionQueue submissions([&](const sim::Submission& s) { submit(*tasks, s); });
+    std::size_t max_backlog = 0;  // submissions waiting for the server: is it keeping up?
     auto next_broadcast = common::steady_now();
     auto next_clock = common::steady_now() + std::chrono::seconds(5);
     while (!common::Shutdown::requested()) {
@@ -270,10 +274,13 @@ int main(int argc, char** argv) {
             next_clock = steady + std::chrono::seconds(5);
             (void)fetch_clock();  // follows a re-anchored or re-speeded server clock
         }
-        for (const auto& s : workload.due(now)) submit(*tasks, s);
+        submissions.push(workload.due(now));
+        max_backlog = std::max(max_backlog, submissions.backlog());
         common::Shutdown::wait_for(std::chrono::milliseconds(f.tick));
     }
-    spdlog::info("roomwise-sim stopping");
+    spdlog::info("roomwise-sim stopping: {} workload submissions not sent, at most {} were waiting",
+                 submissions.backlog(), max_backlog);
+    submissions.stop();
     broadcaster.stop();
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
     return 0;

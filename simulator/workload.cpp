@@ -133,12 +133,14 @@ std::vector<Submission> WorkloadGenerator::due(common::Timestamp now) {
         next_ = common::add(config_.start.value_or(now), common::Seconds{gap(rng_)});
         if (!config_.start) return out;
     }
-    // Bounded so a clock jump does not flood the server.
-    while (*next_ <= now && out.size() < 100) {
+    // Bounded per call so a clock jump does not flood the server. Counted from a fixed start
+    // (the evaluation) the rest comes with the next calls, so every run gets every arrival;
+    // otherwise the process restarts from `now`.
+    while (*next_ <= now && out.size() < kMaxPerCall) {
         out.push_back(make());
         next_ = common::add(*next_, common::Seconds{gap(rng_)});
     }
-    if (*next_ <= now) next_ = common::add(now, common::Seconds{gap(rng_)});
+    if (*next_ <= now && !config_.start) next_ = common::add(now, common::Seconds{gap(rng_)});
     std::erase_if(out, [](const Submission& s) { return s.points.empty(); });
     return out;
 }

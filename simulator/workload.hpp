@@ -46,8 +46,9 @@ struct WorkloadConfig {
     double clearance_m = 0.5;
     uint64_t seed = 1;
     /// Arrivals are counted from here (e.g. the clock's epoch) instead of the first call, and
-    /// ones already due are submitted at once: runs with the same seed then submit the same
-    /// tasks for the same simulated times whatever their start-up delay (the evaluation).
+    /// ones already due are submitted at once (kMaxPerCall per call, the rest on the next ones,
+    /// never dropped): runs with the same seed then submit the same tasks whatever their
+    /// start-up delay or a slow server (the evaluation).
     std::optional<common::Timestamp> start;
 };
 
@@ -60,6 +61,9 @@ struct Submission {
 /// Poisson arrivals of execute tasks in simulated time.
 class WorkloadGenerator {
 public:
+    /// At most this many submissions per call of due().
+    static constexpr std::size_t kMaxPerCall = 100;
+
     WorkloadGenerator(WorkloadConfig config, const common::Building& building);
     /// The submissions that arrived up to `now`; the first call only starts the process.
     [[nodiscard]] std::vector<Submission> due(common::Timestamp now);

@@ -121,6 +121,34 @@ TEST(WorkloadGenerator, PoissonRateChainsAndPriorities) {
     EXPECT_NEAR(static_cast<double>(chains) / static_cast<double>(n), 0.2, 0.06);
 }
 
+TEST(WorkloadGenerator, FromAFixedStartALateOrSlowCallerGetsEveryArrival) {
+    // The same seed polled every minute, or once after 10 h and then in bursts: the same tasks.
+    const auto b = small_building();
+    const common::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
+    WorkloadConfig c;
+    c.tasks_per_hour = 120;
+    c.seed = 9;
+    c.start = t0;
+    WorkloadGenerator steady(c, b), late(c, b);
+    std::vector<Submission> a, z;
+    const auto end = t0 + std::chrono::hours{10};
+    for (int minute = 1; minute <= 600; ++minute) {
+        for (auto& s : steady.due(t0 + std::chrono::minutes{minute})) a.push_back(std::move(s));
+    }
+    for (int call = 0; call < 100; ++call) {
+        auto batch = late.due(end);
+        EXPECT_LE(batch.size(), WorkloadGenerator::kMaxPerCall);
+        for (auto& s : batch) z.push_back(std::move(s));
+    }
+    ASSERT_GT(a.size(), WorkloadGenerator::kMaxPerCall * 5) << "enough to need several calls";
+    ASSERT_EQ(a.size(), z.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].points.size(), z[i].points.size());
+        EXPECT_EQ(a[i].priority, z[i].priority);
+        EXPECT_DOUBLE_EQ(a[i].points[0].x_m, z[i].points[0].x_m);
+    }
+}
+
 }  // namespace
 }  // namespace roomwise::sim
 
