@@ -5,6 +5,8 @@ add_library(roomwise_api
   environment_service.cpp
   weights_service.cpp
   robot_link_service.cpp
+  request_validation.cpp
+  robot_message_validation.cpp
   request_guard.cpp
   guarded_services.cpp
 )

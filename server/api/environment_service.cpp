@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
+#include "api/request_validation.hpp"
 #include "api/task_service.hpp"
 
 namespace roomwise::api {
@@ -77,15 +78,7 @@ grpc::Status EnvironmentServiceImpl::ListOpenPossibilities(
     grpc::ServerContext*, const v1::ListOpenPossibilitiesRequest* req,
     v1::ListOpenPossibilitiesResponse* out) {
     return guarded("ListOpenPossibilities", [&] {
-        if (req->weekday() < 0 || req->weekday() > 7) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                absl::StrCat("weekday must be 1 (Monday) .. 7 (Sunday) or 0 for any, got ",
-                                             req->weekday()));
-        }
-        if (req->door_id() < 0) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                absl::StrCat("door_id must be a door id or 0 for any, got ", req->door_id()));
-        }
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
         db::OpenPossibilityFilter f;
         if (req->door_id() != 0) f.door_id = req->door_id();
         if (req->weekday() != 0) f.iso_weekday = req->weekday();
@@ -98,10 +91,7 @@ grpc::Status EnvironmentServiceImpl::ListMeasurements(grpc::ServerContext*,
                                                       const v1::ListMeasurementsRequest* req,
                                                       v1::ListMeasurementsResponse* out) {
     return guarded("ListMeasurements", [&] {
-        if (req->page_size() < 0) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                absl::StrCat("page_size must not be negative, got ", req->page_size()));
-        }
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
         db::MeasurementFilter f;
         if (req->door_id() != 0) f.door_id = req->door_id();
         if (!req->robot_id().empty()) {
@@ -135,21 +125,8 @@ grpc::Status EnvironmentServiceImpl::ListChargingStations(grpc::ServerContext*,
 grpc::Status EnvironmentServiceImpl::UpdateChargingStation(
     grpc::ServerContext*, const v1::UpdateChargingStationRequest* req, v1::ChargingStation* out) {
     return guarded("UpdateChargingStation", [&] {
-        auto status = from_proto(req->status());
-        if (!status) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                absl::StrCat("status must be a station status, got ", req->status()));
-        }
-        if (!std::isfinite(req->battery_level()) || req->battery_level() < 0 ||
-            req->battery_level() > 100) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                absl::StrCat("battery_level must be 0..100, got ", req->battery_level()));
-        }
-        if (!std::isfinite(req->remaining_seconds()) || req->remaining_seconds() < 0) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                absl::StrCat("remaining_seconds must be >= 0, got ",
-                                             req->remaining_seconds()));
-        }
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
+        const auto status = from_proto(req->status());
         std::optional<domain::RobotId> robot;
         if (!req->robot_id().empty()) robot = req->robot_id();
         auto st = env_.update_station_state(req->id(), *status, robot, req->battery_level(),

@@ -9,6 +9,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
+#include "api/robot_message_validation.hpp"
 #include "api/task_service.hpp"
 #include "db/errors.hpp"
 
@@ -137,12 +138,13 @@ grpc::Status RobotLinkService::Connect(
                       "the first message on a robot stream must be Hello"};
             break;
         }
-        if (msg.has_hello() &&
-            (msg.hello().robot_id().empty() || msg.hello().robot_id().size() > 128)) {
-            result = {grpc::StatusCode::INVALID_ARGUMENT,
-                      absl::StrCat("hello.robot_id must be 1..128 characters, got '",
-                                   msg.hello().robot_id().substr(0, 140), "'")};
-            break;
+        if (auto st = validate_robot_message(msg); !st.ok()) {
+            if (msg.has_hello()) {
+                result = to_grpc(st);
+                break;
+            }
+            for (const auto& reply : rejection_replies(msg, st)) session->write(reply);
+            continue;
         }
         if (msg.has_hello() && options_.check_robot_id) {
             // The identity comes from the credentials (certificate or token), not the message.
@@ -358,6 +360,11 @@ void RobotLinkService::apply_result(Session& s, const v1::TaskResult& result) {
     const int reached = result.goals_reached();
     for (int i = 0; i < result.task_ids_size(); ++i) {
         const auto id = result.task_ids(i);
+        if (auto owner = check_result_owner(tasks_, id, s.robot_id); !owner.ok()) {
+            spdlog::warn("robot {}: result for task {} ignored: {}", s.robot_id, id,
+                         std::string(owner.message()));
+            continue;
+        }
         db::TaskOutcome outcome = db::TaskOutcome::kSucceeded;
         std::string reason = result.description();
         if (!result.succeeded()) {

@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
+#include "api/request_validation.hpp"
 #include "db/errors.hpp"
 
 namespace roomwise::api {
@@ -31,13 +32,7 @@ TaskServiceImpl::TaskServiceImpl(services::TaskSubmission& submission, db::TaskR
 grpc::Status TaskServiceImpl::SubmitTask(grpc::ServerContext*, const v1::SubmitTaskRequest* req,
                                          v1::Task* out) {
     return guarded("SubmitTask", [&] {
-        if (!req->has_target()) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "target is required");
-        }
-        if (req->dependency() < 0) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                absl::StrCat("dependency must be a task id, got ", req->dependency()));
-        }
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
         services::ExecuteRequest r;
         r.target = {req->target().x(), req->target().y()};
         r.priority = req->priority();
@@ -55,6 +50,7 @@ grpc::Status TaskServiceImpl::SubmitTask(grpc::ServerContext*, const v1::SubmitT
 grpc::Status TaskServiceImpl::SubmitChain(grpc::ServerContext*, const v1::SubmitChainRequest* req,
                                           v1::SubmitChainResponse* out) {
     return guarded("SubmitChain", [&] {
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
         std::vector<domain::Point2> points;
         for (const auto& p : req->points()) points.push_back({p.x(), p.y()});
         std::optional<domain::Timestamp> earliest;
@@ -80,31 +76,9 @@ grpc::Status TaskServiceImpl::GetTask(grpc::ServerContext*, const v1::GetTaskReq
 grpc::Status TaskServiceImpl::ListTasks(grpc::ServerContext*, const v1::ListTasksRequest* req,
                                         v1::ListTasksResponse* out) {
     return guarded("ListTasks", [&] {
-        if (req->page_size() < 0) {
-            return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                absl::StrCat("page_size must not be negative, got ", req->page_size()));
-        }
-        db::TaskFilter f;
-        if (req->status() != v1::TASK_STATUS_UNSPECIFIED) {
-            auto s = from_proto(req->status());
-            if (!s) {
-                return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                    absl::StrCat("unknown status ", req->status()));
-            }
-            f.status = s;
-        }
-        if (req->type() != v1::TASK_TYPE_UNSPECIFIED) {
-            auto t = from_proto(req->type());
-            if (!t) {
-                return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                                    absl::StrCat("unknown type ", req->type()));
-            }
-            f.type = t;
-        }
-        if (!req->robot_id().empty()) f.robot_id = req->robot_id();
-        if (req->has_created_after()) f.created_after = from_proto(req->created_after());
-        if (req->has_created_before()) f.created_before = from_proto(req->created_before());
-        auto page = tasks_.list(f, req->page_size(), req->page_token());
+        auto f = task_filter_from_proto(*req);
+        if (!f.ok()) return to_grpc(f.status());
+        auto page = tasks_.list(*f, req->page_size(), req->page_token());
         if (!page.ok()) return to_grpc(page.status());
         for (const auto& t : page->tasks) to_proto(t, out->add_tasks());
         out->set_next_page_token(page->next_page_token);
@@ -115,6 +89,7 @@ grpc::Status TaskServiceImpl::ListTasks(grpc::ServerContext*, const v1::ListTask
 grpc::Status TaskServiceImpl::CancelTask(grpc::ServerContext*, const v1::CancelTaskRequest* req,
                                          v1::Task* out) {
     return guarded("CancelTask", [&] {
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
         auto r = tasks_.cancel(req->id(), clock_.now());
         if (!r.ok()) return to_grpc(r.status());
         if (r->notify_robot && notify_) {

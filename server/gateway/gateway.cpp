@@ -12,6 +12,7 @@
 #include <cmath>
 #include <future>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "gateway/openapi.hpp"
 #include "google/api/annotations.pb.h"
@@ -173,6 +174,51 @@ std::optional<std::string> set_from_text(pb::Message* msg, const pb::FieldDescri
     return wrong("a scalar");
 }
 
+/// Finds a key given twice in one JSON object. proto3 JSON silently keeps the last, other
+/// parsers the first: a request must mean one thing, so the gateway refuses such bodies.
+class DuplicateKeyFinder final : public nlohmann::json_sax<nlohmann::json> {
+public:
+    std::optional<std::string> duplicate;
+
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override {
+        keys_.emplace_back();
+        return true;
+    }
+    bool key(string_t& k) override {
+        if (!keys_.back().insert(k).second) {
+            duplicate = k;
+            return false;  // stop: one is enough
+        }
+        return true;
+    }
+    bool end_object() override {
+        keys_.pop_back();
+        return true;
+    }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+        return false;  // malformed JSON: protobuf's parser reports it
+    }
+
+private:
+    std::vector<std::set<std::string>> keys_;  ///< keys seen per open object, innermost last
+};
+
+std::optional<std::string> duplicate_key(const std::string& body) {
+    DuplicateKeyFinder finder;
+    (void)nlohmann::json::sax_parse(body, &finder, nlohmann::json::input_format_t::json,
+                                    /*strict=*/true);
+    return finder.duplicate;
+}
+
 std::string json_error_text(const pb::util::Status& s) {
     std::string m(s.message());
     return m.empty() ? "malformed JSON" : m;
@@ -236,6 +282,10 @@ std::variant<Gateway::Call, HttpResponse> build_call(
     parse.ignore_unknown_fields = false;
     if (!b.body.empty()) {
         const std::string body = req.body.empty() ? "{}" : req.body;
+        if (auto dup = duplicate_key(body)) {
+            return error_response(kInvalidArgument,
+                                  "invalid JSON body: key '" + *dup + "' appears twice in one object");
+        }
         if (b.body == "*") {
             auto st = pb::util::JsonStringToMessage(body, msg.get(), parse);
             if (!st.ok()) return error_response(kInvalidArgument, "invalid JSON body: " + json_error_text(st));

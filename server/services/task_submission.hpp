@@ -23,8 +23,10 @@ struct ExecuteRequest {
     std::string description;
 };
 
-/// Validates and stores users' execute tasks and chains. Every rejection is INVALID_ARGUMENT
-/// (or NOT_FOUND for a missing dependency) with the offending value in the message.
+/// Validates and stores users' execute tasks and chains: priority 2..4, description at most
+/// kMaxDescriptionBytes without NUL bytes, every point finite, on the map, free and reachable.
+/// Every rejection is INVALID_ARGUMENT (or NOT_FOUND for a missing dependency) with the offending
+/// value in the message; a chain with one bad point stores none.
 class TaskSubmission {
 public:
     static constexpr std::size_t kMaxDescriptionBytes = 4096;
