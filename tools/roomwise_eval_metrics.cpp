@@ -101,7 +101,7 @@ json learning(const std::map<std::string, std::string>& f) {
     auto st = env->ListOpenPossibilities(c.get(), {}, &resp);
     if (!st.ok()) throw std::runtime_error("ListOpenPossibilities: " + st.error_message());
     double sum = 0, sum_w = 0, sum_prior_w = 0;
-    long n = 0, n_w = 0;
+    long n = 0, n_w = 0, measured_w = 0, measurements_w = 0;
     for (const auto& row : resp.possibilities()) {
         const int hour = std::atoi(row.start_time().substr(0, 2).c_str());
         auto it = truth.find({row.door_id(), row.weekday(), hour});
@@ -113,12 +113,21 @@ json learning(const std::map<std::string, std::string>& f) {
             sum_w += std::abs(row.possibility() - it->second);
             sum_prior_w += std::abs(row.init_possibility() - it->second);
             ++n_w;
+            if (row.total() > 0) {
+                ++measured_w;
+                measurements_w += row.total();
+            }
         }
     }
     return {{"day", std::stoi(f.count("day") ? f.at("day") : "0")},
             {"mae_all_slots", n ? sum / n : NAN},
             {"mae_working_hours", n_w ? sum_w / n_w : NAN},
-            {"mae_prior_working_hours", n_w ? sum_prior_w / n_w : NAN}};
+            {"mae_prior_working_hours", n_w ? sum_prior_w / n_w : NAN},
+            // How much the model has to go on: working-hour slots with a measurement, and the
+            // mean number of measurements in those.
+            {"measured_working_slots", measured_w},
+            {"measurements_per_measured_slot",
+             measured_w ? double(measurements_w) / measured_w : NAN}};
 }
 
 json collect(const std::map<std::string, std::string>& f) {
