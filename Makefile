@@ -5,8 +5,10 @@ JOBS ?= $(shell nproc)
 ROBOTS ?= 4
 SPEED ?= 60
 CMAKE_FLAGS ?=
+FUZZ_TIME ?= 300
+FUZZ_DIR ?= $(BUILD_DIR)/fuzz
 
-.PHONY: all deps configure build test test-unit test-pg test-e2e run bench clean
+.PHONY: all deps configure build test test-unit test-pg test-e2e test-fuzz fuzz run bench clean
 
 all: build
 
@@ -32,6 +34,13 @@ test-pg: build
 
 test-e2e: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L e2e
+
+test-fuzz: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -L fuzz
+
+# Longer fuzzing: every target for FUZZ_TIME seconds (tests/fuzz/run.sh; FUZZ_TARGETS to pick).
+fuzz: deps
+	tests/fuzz/run.sh $(FUZZ_DIR) $(FUZZ_TIME) $(FUZZ_TARGETS)
 
 .PHONY: test-containers
 test-containers:

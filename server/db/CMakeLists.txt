@@ -8,6 +8,7 @@ add_library(roomwise_db
   embedded_postgres.cpp
   migrator.cpp
   building_repository.cpp
+  page_token.cpp
   task_repository.cpp
   measurement_repository.cpp
   environment_repository.cpp

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "absl/strings/escaping.h"
+#include "db/page_token.hpp"
 #include "db/run_transaction.hpp"
 
 namespace roomwise::db {
@@ -54,7 +55,6 @@ inline constexpr Statement kListMeasurements{
     "SELECT id, door_id, robot_id, measured_at, open, received_at FROM measurements"
     " WHERE ($1::int IS NULL OR door_id = $1) AND id > $2 ORDER BY id LIMIT $3"};
 
-constexpr std::string_view kTokenPrefix = "m1:";
 constexpr int kDefaultPageSize = 100;
 constexpr int kMaxPageSize = 5000;
 
@@ -118,14 +118,9 @@ absl::StatusOr<MeasurementPage> MeasurementRepository::list_measurements(
     const int size = page_size == 0 ? kDefaultPageSize : std::min(page_size, kMaxPageSize);
     std::int64_t after_id = 0;
     if (!page_token.empty()) {
-        std::string raw;
-        bool ok = absl::WebSafeBase64Unescape(page_token, &raw) && raw.starts_with(kTokenPrefix);
-        if (ok) {
-            const auto [p, ec] = std::from_chars(raw.data() + kTokenPrefix.size(),
-                                                 raw.data() + raw.size(), after_id);
-            ok = ec == std::errc{} && p == raw.data() + raw.size();
-        }
-        if (!ok) return absl::InvalidArgumentError("invalid page_token '" + page_token + "'");
+        const auto id = decode_measurement_page_token(page_token);
+        if (!id) return absl::InvalidArgumentError("invalid page_token '" + page_token + "'");
+        after_id = *id;
     }
     auto conn = pool_.acquire();
     const auto r = conn->exec(kListMeasurements, filter.door_id, after_id, size + 1);
@@ -137,8 +132,7 @@ absl::StatusOr<MeasurementPage> MeasurementRepository::list_measurements(
              row.get<domain::Timestamp>(3), row.get<bool>(4), row.get<domain::Timestamp>(5)});
     }
     if (r.size() > size) {
-        page.next_page_token = absl::WebSafeBase64Escape(
-            std::string(kTokenPrefix) + std::to_string(page.measurements.back().id));
+        page.next_page_token = encode_measurement_page_token(page.measurements.back().id);
     }
     return page;
 }

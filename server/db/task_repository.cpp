@@ -7,6 +7,7 @@
 #include <set>
 
 #include "absl/strings/escaping.h"
+#include "db/page_token.hpp"
 #include "db/row_mapping.hpp"
 #include "db/run_transaction.hpp"
 
@@ -152,36 +153,6 @@ inline constexpr Statement kRenewLease{
     "renew_lease",
     "UPDATE tasks SET lease_expires_at = $2 WHERE robot_id = $1 AND status = 'Running'"};
 
-constexpr std::string_view kTokenPrefix = "t1:";
-
-std::int64_t to_micros(Timestamp t) {
-    return std::chrono::duration_cast<std::chrono::microseconds>(t.time_since_epoch()).count();
-}
-
-std::string encode_page_token(const Task& last) {
-    return absl::WebSafeBase64Escape(std::string(kTokenPrefix) +
-                                     std::to_string(to_micros(last.created_at)) + ":" +
-                                     std::to_string(last.id));
-}
-
-bool decode_page_token(const std::string& token, Timestamp& created_at, std::int64_t& id) {
-    std::string raw;
-    if (!absl::WebSafeBase64Unescape(token, &raw) || !raw.starts_with(kTokenPrefix)) return false;
-    const std::string_view rest = std::string_view(raw).substr(kTokenPrefix.size());
-    const auto colon = rest.find(':');
-    if (colon == std::string_view::npos) return false;
-    std::int64_t us = 0;
-    auto [p1, e1] = std::from_chars(rest.data(), rest.data() + colon, us);
-    auto [p2, e2] = std::from_chars(rest.data() + colon + 1, rest.data() + rest.size(), id);
-    if (e1 != std::errc{} || e2 != std::errc{} || p1 != rest.data() + colon ||
-        p2 != rest.data() + rest.size()) {
-        return false;
-    }
-    created_at =
-        Timestamp(std::chrono::duration_cast<domain::Duration>(std::chrono::microseconds{us}));
-    return true;
-}
-
 absl::Status validate(const NewExecuteTask& t) {
     if (!domain::is_finite(t.target)) {
         return absl::InvalidArgumentError("execute task target must be finite, got (" +
@@ -270,13 +241,10 @@ absl::StatusOr<TaskPage> TaskRepository::list(const TaskFilter& filter, int page
     std::optional<Timestamp> after_time;
     std::optional<std::int64_t> after_id;
     if (!page_token.empty()) {
-        Timestamp t{};
-        std::int64_t id = 0;
-        if (!decode_page_token(page_token, t, id)) {
-            return absl::InvalidArgumentError("invalid page_token '" + page_token + "'");
-        }
-        after_time = t;
-        after_id = id;
+        const auto key = decode_task_page_token(page_token);
+        if (!key) return absl::InvalidArgumentError("invalid page_token '" + page_token + "'");
+        after_time = key->created_at;
+        after_id = key->id;
     }
     std::optional<std::string> status, type;
     if (filter.status) status = std::string(domain::to_string(*filter.status));
@@ -289,7 +257,10 @@ absl::StatusOr<TaskPage> TaskRepository::list(const TaskFilter& filter, int page
     for (int i = 0; i < std::min(r.size(), size); ++i) {
         page.tasks.push_back(detail::task_from_row(r[i]));
     }
-    if (r.size() > size) page.next_page_token = encode_page_token(page.tasks.back());
+    if (r.size() > size) {
+        page.next_page_token =
+            encode_task_page_token({page.tasks.back().created_at, page.tasks.back().id});
+    }
     return page;
 }
 

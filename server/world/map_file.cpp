@@ -22,7 +22,9 @@ absl::StatusOr<OccupancyGrid> load_occupancy_grid(const std::filesystem::path& m
             absl::StrCat(at.child("resolution").str(), ": must be > 0, got ", resolution));
     }
     const YAML::Node origin = root["origin"];
-    if (!origin.IsSequence() || origin.size() != 3) {
+    // IsDefined first: yaml-cpp throws InvalidNode from IsSequence() on a missing key, which
+    // ended the server with std::terminate (found with tests/fuzz/building_loader_fuzzer).
+    if (!origin.IsDefined() || !origin.IsSequence() || origin.size() != 3) {
         return absl::InvalidArgumentError(absl::StrCat(
             at.child("origin").str(), ": expected [x, y, yaw], got ", detail::show(origin)));
     }

@@ -79,6 +79,12 @@ absl::StatusOr<PgmImage> parse_pgm(std::string_view bytes, const std::string& na
     img.height = static_cast<int>(h);
     img.max_value = static_cast<int>(maxval);
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    // Every pixel takes at least one byte: check before allocating, or a 20-byte header
+    // claiming 99999x99999 pixels allocates 20 GB (found with tests/fuzz/pgm_fuzzer).
+    if (r.remaining() < n) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            name, ": PGM raster truncated: ", r.remaining(), " bytes for ", w, "x", h, " pixels"));
+    }
     img.pixels.resize(n);
     if (binary) {
         // Exactly one whitespace byte separates maxval from the raster.
