@@ -289,6 +289,8 @@ private:
             case v1::ServerMessage::kWelcome: on_welcome(m.welcome()); break;
             case v1::ServerMessage::kGoal: on_goal(m.goal(), sim_now); break;
             case v1::ServerMessage::kNoTask: {
+                // A nudge (reply_to_seq 0) while a request is out: the answer is on its way.
+                if (m.no_task().reply_to_seq() == 0 && awaiting_answer_) break;
                 awaiting_answer_ = false;
                 const double wall_s = m.no_task().retry_after_seconds() / std::max(1e-9, clock_.speed());
                 next_request_ = common::steady_now() +

@@ -111,6 +111,28 @@ double metric(const std::string& body, const std::string& name) {
     return -1.0;
 }
 
+/// Quantile `q` of a Prometheus histogram in `body` (upper bound of the first bucket holding it,
+/// ms); -1 when the histogram is missing or empty.
+double histogram_quantile_ms(const std::string& body, const std::string& name, double q) {
+    std::istringstream in(body);
+    std::string line;
+    std::vector<std::pair<double, double>> buckets;  // (le seconds, cumulative count)
+    const std::string prefix = name + "_bucket{le=\"";
+    while (std::getline(in, line)) {
+        if (line.rfind(prefix, 0) != 0) continue;
+        const auto q_end = line.find('"', prefix.size());
+        const std::string le = line.substr(prefix.size(), q_end - prefix.size());
+        const double bound = le == "+Inf" ? 1e9 : std::atof(le.c_str());
+        buckets.emplace_back(bound, std::atof(line.c_str() + line.rfind(' ') + 1));
+    }
+    if (buckets.empty() || buckets.back().second <= 0) return -1.0;
+    const double want = q * buckets.back().second;
+    for (const auto& [bound, count] : buckets) {
+        if (count >= want) return bound * 1e3;
+    }
+    return -1.0;
+}
+
 struct ProcSample {
     double cpu_s = 0.0;  ///< utime + stime
     double rss_mib = 0.0;
@@ -186,7 +208,9 @@ void probe(int index, roomwise::domain::Point2 at, std::atomic<Phase*>& phase,
         bool answered = false;
         while (!answered) {
             if (!stream->Read(&in)) return;
-            answered = in.has_goal() || in.has_no_task();
+            // The answer to this request, not a nudge to idle robots or an older answer.
+            answered = (in.has_goal() && in.goal().reply_to_seq() == req.seq()) ||
+                       (in.has_no_task() && in.no_task().reply_to_seq() == req.seq());
         }
         const double ms = std::chrono::duration<double, std::milli>(Steady::now() - t0).count();
         if (Phase* p = phase.load(); p != nullptr) {
@@ -287,10 +311,12 @@ int main(int argc, char** argv) {
         double pending;
     };
     std::vector<Row> rows;
+    std::string last_metrics;
     const auto t0 = Steady::now();
     for (int t = 0; t <= run_s; t += 10) {
         if (t > 0) std::this_thread::sleep_until(t0 + std::chrono::seconds(t));
         const auto body = http_get(kHttpPort, "/metrics");
+        last_metrics = body;
         rows.push_back({static_cast<double>(t), proc_sample(server),
                         metric(body, "roomwise_measurements_ingested_total"),
                         metric(body, "roomwise_connected_robots"),
@@ -335,6 +361,16 @@ int main(int argc, char** argv) {
     std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n", row, loaded.ms.size(),
                 percentile(loaded.ms, 0.5), p99, "<= 20",
                 p99 <= kLatencyTargetMs ? "PASS" : "MISS");
+    std::printf("%-52s %10.0f %10s %10s %8s %6s\n",
+                "server side, every robot's request (histogram bucket)",
+                metric(last_metrics, "roomwise_task_request_seconds_count"),
+                ("<=" + std::to_string(histogram_quantile_ms(last_metrics,
+                                                             "roomwise_task_request_seconds", 0.5)))
+                    .substr(0, 8).c_str(),
+                ("<=" + std::to_string(histogram_quantile_ms(last_metrics,
+                                                             "roomwise_task_request_seconds", 0.99)))
+                    .substr(0, 8).c_str(),
+                "-", "");
     std::printf("%-52s %10s %9.1fx\n", "ratio loaded / baseline p99", "",
                 p99 / std::max(1e-9, percentile(baseline.ms, 0.99)));
     std::printf(

@@ -27,6 +27,9 @@ struct RobotLinkService::Session {
     std::deque<v1::TaskResult> unrecorded_results;
     bool closed = false;  ///< guarded by write_mu; the stream is gone once Connect returns
     std::atomic<bool> idle{false};  ///< the last answer to a task request was NoTask
+    /// Wall times of the last lease renewal and presence write (read thread only).
+    std::optional<std::chrono::steady_clock::time_point> last_renew;
+    std::optional<std::chrono::steady_clock::time_point> last_presence;
 
     bool write(const v1::ServerMessage& m) {
         std::lock_guard lock(write_mu);
@@ -173,8 +176,7 @@ grpc::Status RobotLinkService::Connect(
             if (it != sessions_.end() && it->second == session) sessions_.erase(it);
         }
         try {
-            (void)events_.robot_seen(session->robot_id, session->battery, session->pose, false,
-                                     session->current_task);
+            record_presence(*session, false, session->current_task, /*force=*/true);
         } catch (...) {
             // The database may be the reason the stream ended; the lease covers the rest.
         }
@@ -188,7 +190,7 @@ grpc::Status RobotLinkService::Connect(
 void RobotLinkService::handle(Session& s, const v1::RobotMessage& msg) {
     switch (msg.body_case()) {
         case v1::RobotMessage::kHello: on_hello(s, msg.hello()); break;
-        case v1::RobotMessage::kTaskRequest: on_task_request(s, msg.task_request()); break;
+        case v1::RobotMessage::kTaskRequest: on_task_request(s, msg.seq(), msg.task_request()); break;
         case v1::RobotMessage::kFeedback: on_feedback(s, msg.seq(), msg.feedback()); return;
         case v1::RobotMessage::kResult: on_result(s, msg.result()); break;
         case v1::RobotMessage::kState: on_state(s, msg.state()); break;
@@ -223,19 +225,20 @@ void RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
     *w->mutable_clock() = clock_info_();
     w->set_lease_seconds(options_.lease_seconds);
     s.write(m);
-    renew(s);
-    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);
+    renew(s, /*force=*/true);
+    record_presence(s, true, std::nullopt, /*force=*/true);
     spdlog::info("robot {} connected (battery {:.1f}%, holds {} task(s))", s.robot_id, s.battery,
                  w->held_task_ids_size());
 }
 
-void RobotLinkService::on_task_request(Session& s, const v1::TaskRequest& req) {
+void RobotLinkService::on_task_request(Session& s, std::uint64_t seq, const v1::TaskRequest& req) {
     v1::ServerMessage m;
     if (!valid_battery(req.battery()) || !valid_pose(req.pose())) {
         auto* n = m.mutable_no_task();
         n->set_reason(absl::StrCat("invalid task request: battery must be 0..100 and the pose finite (battery ",
                                    req.battery(), ")"));
         n->set_retry_after_seconds(5);
+        n->set_reply_to_seq(seq);
         s.write(m);
         return;
     }
@@ -267,6 +270,11 @@ void RobotLinkService::on_task_request(Session& s, const v1::TaskRequest& req) {
         s.current_task = a->tasks.empty() ? std::nullopt : std::optional(a->tasks.front().id);
         spdlog::info("robot {} <- {} task(s) {} ({})", s.robot_id, a->tasks.size(),
                      a->tasks.empty() ? 0 : a->tasks.front().id, a->explanation);
+    }
+    if (m.has_goal()) {
+        m.mutable_goal()->set_reply_to_seq(seq);
+    } else {
+        m.mutable_no_task()->set_reply_to_seq(seq);
     }
     latency_.record(domain::steady_now() - started);
     s.write(m);
@@ -340,7 +348,7 @@ void RobotLinkService::on_result(Session& s, const v1::TaskResult& result) {
     if (!kept) s.unrecorded_results.push_back(result);
     retry_unrecorded_results(s, false);
     s.current_task.reset();
-    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true, std::nullopt);
+    record_presence(s, true, std::nullopt);
 }
 
 void RobotLinkService::retry_unrecorded_results(Session& s, bool late) {
@@ -389,11 +397,12 @@ void RobotLinkService::apply_result(Session& s, const v1::TaskResult& result) {
 void RobotLinkService::on_state(Session& s, const v1::RobotState& state) {
     if (valid_battery(state.battery())) s.battery = state.battery();
     if (valid_pose(state.pose())) s.pose = from_proto_pose(state.pose());
+    if (state.current_task_id() != 0) s.current_task = state.current_task_id();
     renew(s);
     retry_unrecorded_results(s, true);
-    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, true,
-                             state.current_task_id() ? std::optional(state.current_task_id())
-                                                     : std::nullopt);
+    record_presence(s, true,
+                    state.current_task_id() ? std::optional(state.current_task_id())
+                                            : std::nullopt);
 }
 
 std::vector<domain::TaskId> RobotLinkService::release_running(const domain::RobotId& robot,
@@ -426,10 +435,30 @@ std::vector<domain::TaskId> RobotLinkService::release_running(const domain::Robo
     return kept;
 }
 
-void RobotLinkService::renew(Session& s) {
+void RobotLinkService::renew(Session& s, bool force) {
+    if (!force && !s.current_task) return;  // nothing held, nothing to renew
+    const auto now = domain::steady_now();
+    const double lease_wall_s = options_.lease_seconds / std::max(clock_.speed(), 1e-9);
+    if (!force && s.last_renew &&
+        std::chrono::duration<double>(now - *s.last_renew).count() < lease_wall_s / 4.0) {
+        return;
+    }
     const auto until = clock_.now() + std::chrono::duration_cast<domain::Duration>(
                                           std::chrono::duration<double>(options_.lease_seconds));
     (void)tasks_.renew_lease(s.robot_id, until);
+    s.last_renew = now;
+}
+
+void RobotLinkService::record_presence(Session& s, bool connected,
+                                       std::optional<domain::TaskId> task, bool force) {
+    const auto now = domain::steady_now();
+    if (!force && s.last_presence &&
+        std::chrono::duration<double>(now - *s.last_presence).count() <
+            options_.presence_every_wall_s) {
+        return;
+    }
+    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, connected, task);
+    s.last_presence = now;
 }
 
 }  // namespace roomwise::api

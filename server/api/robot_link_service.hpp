@@ -29,6 +29,11 @@ public:
         /// raised to it); new work wakes idle robots at once (nudge_idle), so a fleet of idle
         /// robots at a high speed factor does not poll the allocator hundreds of times a second.
         double idle_retry_floor_wall_s = 2.0;
+        /// A robot's row in `robots` (battery, pose, last_seen) is written at most this often
+        /// (wall seconds) while it stays connected; connects and disconnects at once. Each
+        /// write is a commit, and 200 robots reporting every second would otherwise keep the
+        /// database's WAL flush busy (docs/benchmarks.md, fleet).
+        double presence_every_wall_s = 2.0;
         /// Whether the stream's caller may say it is this robot (Hello.robot_id): OK, or the
         /// status the stream ends with (PERMISSION_DENIED). Empty: every id is accepted.
         std::function<grpc::Status(const grpc::ServerContext&, const std::string& robot_id)>
@@ -61,11 +66,16 @@ private:
     struct Session;
     void handle(Session& s, const v1::RobotMessage& msg);
     void on_hello(Session& s, const v1::Hello& hello);
-    void on_task_request(Session& s, const v1::TaskRequest& req);
+    void on_task_request(Session& s, std::uint64_t seq, const v1::TaskRequest& req);
     void on_feedback(Session& s, std::uint64_t seq, const v1::TaskFeedback& fb);
     void on_result(Session& s, const v1::TaskResult& result);
     void on_state(Session& s, const v1::RobotState& state);
-    void renew(Session& s);
+    /// Extends the leases of the robot's Running tasks; skipped unless `force` when the robot
+    /// holds no task or the last renewal is younger than a quarter of the lease (wall time).
+    void renew(Session& s, bool force = false);
+    /// Writes the robot's presence row (throttled by presence_every_wall_s unless `force`).
+    void record_presence(Session& s, bool connected, std::optional<domain::TaskId> task,
+                         bool force = false);
     /// Records a robot's result; throws db::DatabaseUnavailable while the database is away.
     void apply_result(Session& s, const v1::TaskResult& result);
     /// Applies the session's results that could not be stored before, oldest first (`late`:

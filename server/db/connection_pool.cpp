@@ -1,5 +1,6 @@
 #include "db/connection_pool.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "db/errors.hpp"
@@ -19,20 +20,29 @@ PooledConnection ConnectionPool::acquire() {
     std::size_t slot = 0;
     {
         std::unique_lock lock(mu_);
-        const auto deadline = std::chrono::steady_clock::now() + config_.acquire_timeout;
-        auto free_slot = [&] {
-            for (std::size_t i = 0; i < busy_.size(); ++i) {
-                if (!busy_[i]) return static_cast<long>(i);
-            }
-            return -1L;
-        };
         long found = -1;
-        while ((found = free_slot()) < 0) {
-            if (cv_.wait_until(lock, deadline) == std::cv_status::timeout && free_slot() < 0) {
-                throw DatabaseUnavailable("no free database connection within " +
-                                          std::to_string(config_.acquire_timeout.count()) +
-                                          " ms (pool size " + std::to_string(config_.size) + ")");
+        if (waiters_.empty()) {  // nobody queued ahead of us: take a free slot if there is one
+            for (std::size_t i = 0; i < busy_.size(); ++i) {
+                if (!busy_[i]) {
+                    found = static_cast<long>(i);
+                    break;
+                }
             }
+        }
+        if (found < 0) {
+            Waiter me;
+            waiters_.push_back(&me);
+            const auto deadline = std::chrono::steady_clock::now() + config_.acquire_timeout;
+            while (me.slot < 0) {
+                if (me.cv.wait_until(lock, deadline) == std::cv_status::timeout && me.slot < 0) {
+                    std::erase(waiters_, &me);
+                    throw DatabaseUnavailable("no free database connection within " +
+                                              std::to_string(config_.acquire_timeout.count()) +
+                                              " ms (pool size " + std::to_string(config_.size) +
+                                              ")");
+                }
+            }
+            found = me.slot;  // handed over by release(), already marked busy
         }
         slot = static_cast<std::size_t>(found);
         busy_[slot] = true;
@@ -52,6 +62,11 @@ PooledConnection ConnectionPool::acquire() {
     }
 }
 
+std::size_t ConnectionPool::waiting() const {
+    std::lock_guard lock(mu_);
+    return waiters_.size();
+}
+
 void ConnectionPool::release(std::size_t slot) {
     {
         std::lock_guard lock(mu_);
@@ -59,9 +74,16 @@ void ConnectionPool::release(std::size_t slot) {
         // A connection returned mid-transaction (an exception skipped ROLLBACK) or broken is
         // dropped; the next acquire opens a fresh one.
         if (c && (!c->is_ok() || c->in_transaction())) c.reset();
-        busy_[slot] = false;
+        if (waiters_.empty()) {
+            busy_[slot] = false;
+            return;
+        }
+        // Hand the slot straight to the oldest waiter: nobody can take it in between.
+        Waiter* next = waiters_.front();
+        waiters_.pop_front();
+        next->slot = static_cast<long>(slot);
+        next->cv.notify_one();  // under the lock: `next` lives on its thread's stack
     }
-    cv_.notify_one();
 }
 
 }  // namespace roomwise::db

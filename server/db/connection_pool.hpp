@@ -3,6 +3,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -44,7 +45,9 @@ private:
 
 /// A fixed number of connections shared by threads. Connections open lazily; one found broken
 /// (server restarted) is reconnected on the next acquire, so a restart costs one failed call.
-/// Thread-safe.
+/// Fair: when all connections are busy, waiters are served first come, first served (a released
+/// connection is handed to the oldest waiter), so under load no caller starves while others
+/// overtake it. Thread-safe.
 class ConnectionPool {
 public:
     explicit ConnectionPool(ConnectionPoolConfig config);
@@ -56,14 +59,22 @@ public:
     [[nodiscard]] PooledConnection acquire();
 
     [[nodiscard]] const ConnectionPoolConfig& config() const { return config_; }
+    /// Threads queued in acquire() right now.
+    [[nodiscard]] std::size_t waiting() const;
 
 private:
     friend class PooledConnection;
     void release(std::size_t slot);
 
+    /// A thread waiting in acquire(); release() hands it a slot.
+    struct Waiter {
+        std::condition_variable cv;
+        long slot = -1;
+    };
+
     ConnectionPoolConfig config_;
-    std::mutex mu_;
-    std::condition_variable cv_;
+    mutable std::mutex mu_;
+    std::deque<Waiter*> waiters_;  ///< oldest first
     std::vector<std::unique_ptr<Connection>> conns_;
     std::vector<bool> busy_;
 };

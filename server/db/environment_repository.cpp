@@ -116,6 +116,7 @@ absl::Status EnvironmentRepository::upsert_robot(const domain::RobotId& id, doub
                                                  const domain::Pose2& pose, bool connected,
                                                  domain::Timestamp now) {
     return run_transaction(pool_, [&](Transaction& tx) -> absl::Status {
+        tx.exec(kAsyncCommit);  // presence is rewritten every few seconds
         tx.exec(kUpsertRobot, id, battery_pct, pose.x_m, pose.y_m, pose.yaw_rad, connected, now);
         return absl::OkStatus();
     });

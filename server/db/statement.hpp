@@ -12,4 +12,10 @@ struct Statement {
     std::string_view sql;
 };
 
+/// First statement of a transaction whose loss in a crash is harmless (lease renewals, robot
+/// presence): its COMMIT returns without waiting for the WAL flush. Durable writes (tasks,
+/// measurements, results) never use it.
+inline constexpr Statement kAsyncCommit{
+    "async_commit", "SELECT set_config('synchronous_commit', 'off', true)"};
+
 }  // namespace roomwise::db

@@ -437,6 +437,7 @@ absl::StatusOr<long> TaskRepository::requeue_expired_leases(Timestamp now) {
 
 absl::StatusOr<long> TaskRepository::renew_lease(const domain::RobotId& robot, Timestamp until) {
     return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<long> {
+        tx.exec(kAsyncCommit);  // a lost renewal is renewed again within a quarter lease
         return tx.exec(kRenewLease, robot, until).affected();
     });
 }

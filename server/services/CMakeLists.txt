@@ -1,4 +1,5 @@
 add_library(roomwise_services
+  claim_reservations.cpp
   dispatcher.cpp
   task_submission.cpp
   fleet_recorder.cpp

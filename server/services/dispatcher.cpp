@@ -12,7 +12,7 @@ Dispatcher::Dispatcher(db::TaskRepository& tasks, const allocator::Allocator& al
                        const planner::Planner& planner, const domain::Building& building,
                        const domain::Clock& clock, CostModelSource model, Options options)
     : tasks_(tasks), allocator_(allocator), planner_(planner), building_(building), clock_(clock),
-      model_(std::move(model)), options_(options) {}
+      model_(std::move(model)), options_(options), reservations_(options.reservation_hold) {}
 
 std::string explain(const allocator::Offer& o) {
     return absl::StrFormat(
@@ -28,8 +28,18 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
     allocator::AllocateOptions excluded;
     for (int round = 0; round < options_.max_decisions; ++round) {
         const auto now = clock_.now();
+        const auto snapshot_loaded = domain::steady_now();
         const auto snapshot = tasks_.load_snapshot();
-        const auto decision = allocator_.decide(now, request, snapshot, model, excluded);
+        allocator::Decision decision;
+        {
+            std::lock_guard lock(decide_mu_);
+            allocator::AllocateOptions options = excluded;
+            reservations_.exclude_reserved(options, snapshot_loaded, domain::steady_now());
+            decision = allocator_.decide(now, request, snapshot, model, options);
+            const auto reserved_at = domain::steady_now();
+            if (decision.offer) reservations_.reserve(*decision.offer, reserved_at);
+            for (const auto& alt : decision.alternatives) reservations_.reserve(alt, reserved_at);
+        }
         if (decision.kind == allocator::DecisionKind::kIdle || !decision.offer) {
             Assignment idle;
             idle.kind = allocator::DecisionKind::kIdle;
@@ -39,10 +49,25 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
         }
         std::vector<const allocator::Offer*> offers{&*decision.offer};
         for (const auto& alt : decision.alternatives) offers.push_back(&alt);
-        for (const auto* offer : offers) {
+        // Runner-ups not tried (an earlier offer was claimed, or an error) go back at once; a
+        // claimed or lost offer stays reserved until the hold ends.
+        auto release_from = [&](std::size_t first) {
+            std::lock_guard lock(decide_mu_);
+            for (std::size_t k = first; k < offers.size(); ++k) reservations_.release(*offers[k]);
+        };
+        for (std::size_t k = 0; k < offers.size(); ++k) {
+            const auto* offer = offers[k];
             auto claimed = try_claim(request, decision.kind, *offer, model, now);
-            if (!claimed.ok()) return claimed.status();
+            if (!claimed.ok()) {
+                release_from(k);
+                return claimed.status();
+            }
+            {
+                std::lock_guard lock(decide_mu_);
+                reservations_.settle(*offer, domain::steady_now());
+            }
             if (*claimed) {
+                release_from(k + 1);
                 (*claimed)->explanation = absl::StrCat(decision.reason, "; ", explain(*offer));
                 return std::move(**claimed);
             }

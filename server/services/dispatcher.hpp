@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "domain/clock.hpp"
 #include "domain/fleet_state.hpp"
 #include "planner/planner.hpp"
+#include "services/claim_reservations.hpp"
 
 namespace roomwise::services {
 
@@ -38,12 +40,17 @@ using CostModelSource = std::function<domain::CostModel()>;
 /// The task-request path of thesis 4.3.1: load the snapshot from the database, decide with the
 /// pure allocator, claim the choice in one transaction (retrying the runner-ups, then a fresh
 /// decision, when another robot or server won the race), and plan the full trajectory of what
-/// was handed out.
+/// was handed out. Decisions of concurrent requests are serialised (a millisecond or two each)
+/// and see each other's reservations, so they pick different offers; snapshot loading, claims
+/// and trajectory planning run in parallel.
 class Dispatcher {
 public:
     struct Options {
         std::chrono::seconds lease{120};
         int max_decisions = 3;  ///< fresh decisions after every runner-up lost its race
+        /// How long this server keeps an offer it is claiming (or just claimed) out of its
+        /// other requests' decisions (ClaimReservations), wall time.
+        std::chrono::milliseconds reservation_hold{2000};
     };
 
     Dispatcher(db::TaskRepository& tasks, const allocator::Allocator& allocator,
@@ -69,6 +76,8 @@ private:
     const domain::Clock& clock_;
     CostModelSource model_;
     Options options_;
+    std::mutex decide_mu_;  ///< guards reservations_ and makes decide + reserve atomic
+    ClaimReservations reservations_;
 };
 
 /// One line explaining an offer's cost terms, e.g. for logs and the dashboard.

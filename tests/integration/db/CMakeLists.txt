@@ -2,6 +2,7 @@
 add_executable(roomwise_db_tests
   pg_fixture.cpp
   embedded_postgres_test.cpp
+  connection_pool_test.cpp
   migrator_test.cpp
   building_repository_test.cpp
   task_repository_test.cpp
