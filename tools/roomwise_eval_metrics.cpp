@@ -8,7 +8,8 @@
 //       --mae-log mae.jsonl --mode real --out result.json
 //       metrics of one run (a strategy, a seed, D days) from the tasks table, including the
 //       robots' odometry, stored in exe_rs and in result.json.
-//   roomwise-eval-metrics report --results DIR --out-dir docs/evaluation
+//   roomwise-eval-metrics report --results DIR --out-dir docs/evaluation [--timings timings.tsv]
+//       [--max-unsent 0.01]
 //       the Markdown tables (mean and 95 % t-interval over seeds, paired differences, learning
 //       curve, runs) and SVG plots comparing the strategies.
 #include <google/protobuf/util/json_util.h>
@@ -558,11 +559,46 @@ int report(const std::map<std::string, std::string>& f) {
         if (e.path().extension() == ".json") files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
+    // Runs whose simulator could not hand the server its workload in time (submissions still
+    // queued at the end of the day, roomwise-eval's timings.tsv) did not get the same tasks as
+    // the others: left out above --max-unsent (a share of the run's submitted tasks).
+    std::map<std::pair<int, std::string>, long> unsent;
+    if (f.count("timings")) {
+        std::ifstream tin(f.at("timings"));
+        std::string line;
+        std::getline(tin, line);  // header
+        while (std::getline(tin, line)) {
+            std::stringstream row(line);
+            std::string seed, strategy, day, wall, not_sent;
+            std::getline(row, seed, '\t');
+            std::getline(row, strategy, '\t');
+            std::getline(row, day, '\t');
+            std::getline(row, wall, '\t');
+            std::getline(row, not_sent, '\t');
+            if (day == "warm-up" || not_sent.empty() || not_sent == "?") continue;
+            unsent[{std::stoi(seed), strategy}] += std::stol(not_sent);
+        }
+    }
+    const double max_unsent = f.count("max-unsent") ? std::stod(f.at("max-unsent")) : 0.01;
+    std::ostringstream excluded;
+    std::vector<json> left_out;
     std::map<std::string, StrategyRuns> by_name;
     for (const auto& p : files) {
         std::ifstream in(p);
         json r = json::parse(in);
         if (!r.contains("seed")) r["seed"] = 1;
+        const auto key = std::make_pair(r["seed"].get<int>(), r["strategy"].get<std::string>());
+        const double submitted = num(r["metrics"], "execute_submitted");
+        if (auto it = unsent.find(key); it != unsent.end()) {
+            r["submissions_not_sent"] = it->second;
+            if (it->second > max_unsent * submitted) {
+                excluded << "| " << key.second << " | " << key.first << " | " << it->second << " | "
+                         << fmt(submitted, 0) << " |\n";
+                r["left_out"] = true;
+                left_out.push_back(std::move(r));
+                continue;
+            }
+        }
         auto& sr = by_name[r["strategy"].get<std::string>()];
         sr.strategy = r["strategy"].get<std::string>();
         sr.runs.push_back(std::move(r));
@@ -658,18 +694,33 @@ int report(const std::map<std::string, std::string>& f) {
         for (const auto& sr : all) md << " " << fmt(sr.mae_after(d)) << " |";
         md << "\n";
     }
-    md << "\n**Runs**\n\n| strategy | seed | completed | first-attempt success | failed trips per "
-          "completed | completion mean (min) | distance per completed (m) | exe_rs id |\n"
-          "|---|---|---|---|---|---|---|---|\n";
-    for (const auto& sr : all) {
-        for (const auto& r : sr.runs) {
+    md << "\n**Runs**\n\n| strategy | seed | submitted | completed | first-attempt success | failed "
+          "trips per completed | completion mean (min) | distance per completed (m) | submissions "
+          "not sent | exe_rs id |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<json> listed;
+    for (const auto& sr : all) listed.insert(listed.end(), sr.runs.begin(), sr.runs.end());
+    listed.insert(listed.end(), left_out.begin(), left_out.end());
+    {
+        for (const auto& r : listed) {
             const auto& m = r["metrics"];
-            md << "| " << sr.strategy << " | " << r["seed"] << " | " << m["execute_completed"] << " | "
+            const std::string name = r["strategy"].get<std::string>() +
+                                     (r.contains("left_out") ? " (left out)" : "");
+            md << "| " << name << " | " << r["seed"] << " | " << m["execute_submitted"] << " | "
+               << m["execute_completed"] << " | "
                << fmt(num(m, "first_attempt_success")) << " | " << fmt(num(m, "failed_trips_per_completed"), 2)
                << " | " << fmt(num(m, "completion_mean_s") / 60, 1) << " | "
                << fmt(num(m, "distance_per_completed_m"), 1) << " | "
+               << (r.contains("submissions_not_sent") ? r["submissions_not_sent"].dump() : "?") << " | "
                << (r.contains("exe_rs_id") ? r["exe_rs_id"].dump() : "-") << " |\n";
         }
+    }
+    if (!excluded.str().empty()) {
+        md << "\n**Runs left out**: the server fell behind the clock (more than "
+           << fmt(100 * max_unsent, 0)
+           << " % of the run's tasks were still queued in the simulator when the day ended), so the "
+              "run did not get the same workload as the others\n\n| strategy | seed | "
+              "submissions not sent | tasks submitted |\n|---|---|---|---|\n"
+           << excluded.str();
     }
     std::ofstream(out / "results.md") << md.str();
     std::cout << md.str();
