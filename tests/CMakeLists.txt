@@ -8,5 +8,6 @@ set(ROOMWISE_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in CTes
 if(ROOMWISE_FUZZ_SMOKE)
   add_test(NAME fuzz_smoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_BINARY_DIR}/fuzz ${ROOMWISE_FUZZ_SECONDS})
-  set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 900)
+  # Serial: its build takes both cores, which would slow the timed e2e tests beside it.
+  set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
