@@ -27,10 +27,11 @@ std::string shorten(std::string_view value, std::size_t max_bytes) {
 }
 
 absl::Status validate_timestamp(const google::protobuf::Timestamp& t, std::string_view field) {
-    if (t.seconds() < kMinTimestampSeconds || t.seconds() > kMaxTimestampSeconds ||
-        t.nanos() < 0 || t.nanos() > 999'999'999) {
+    if (t.seconds() < kMinTimestampSeconds || t.seconds() > kMaxTimestampSeconds || t.nanos() < 0 ||
+        t.nanos() > 999'999'999) {
         return invalid(field, absl::StrCat("must be a timestamp between 0001-01-01 and 9999-12-31, "
-                                           "got seconds ", t.seconds(), " nanos ", t.nanos()));
+                                           "got seconds ",
+                                           t.seconds(), " nanos ", t.nanos()));
     }
     return absl::OkStatus();
 }
@@ -52,11 +53,12 @@ absl::Status validate_robot_id(std::string_view id, std::string_view field) {
 
 absl::Status validate_text(std::string_view text, std::string_view field, std::size_t max_bytes) {
     if (text.size() > max_bytes) {
-        return invalid(field, absl::StrCat("is ", text.size(), " bytes; at most ", max_bytes,
-                                           " are allowed"));
+        return invalid(
+            field, absl::StrCat("is ", text.size(), " bytes; at most ", max_bytes, " are allowed"));
     }
     if (auto nul = text.find('\0'); nul != std::string_view::npos) {
-        return invalid(field, absl::StrCat("must not contain NUL bytes, found one at offset ", nul));
+        return invalid(field,
+                       absl::StrCat("must not contain NUL bytes, found one at offset ", nul));
     }
     return absl::OkStatus();
 }
@@ -68,7 +70,8 @@ absl::Status validate_page_token(std::string_view token) {
                                                   shorten(token, 32), "')"));
     }
     if (token.find('\0') != std::string_view::npos) {
-        return invalid("page_token", "must not contain NUL bytes: pass a next_page_token unchanged");
+        return invalid("page_token",
+                       "must not contain NUL bytes: pass a next_page_token unchanged");
     }
     return absl::OkStatus();
 }
@@ -97,11 +100,13 @@ absl::Status validate(const v1::CancelTaskRequest& r) {
 
 absl::Status validate(const v1::ListOpenPossibilitiesRequest& r) {
     if (r.weekday() < 0 || r.weekday() > 7) {
-        return invalid("weekday", absl::StrCat("must be 1 (Monday) .. 7 (Sunday) or 0 for any, got ",
-                                               r.weekday()));
+        return invalid(
+            "weekday",
+            absl::StrCat("must be 1 (Monday) .. 7 (Sunday) or 0 for any, got ", r.weekday()));
     }
     if (r.door_id() < 0) {
-        return invalid("door_id", absl::StrCat("must be a door id or 0 for any, got ", r.door_id()));
+        return invalid("door_id",
+                       absl::StrCat("must be a door id or 0 for any, got ", r.door_id()));
     }
     return absl::OkStatus();
 }
@@ -111,7 +116,8 @@ absl::Status validate(const v1::ListMeasurementsRequest& r) {
         return invalid("page_size", absl::StrCat("must not be negative, got ", r.page_size()));
     }
     if (r.door_id() < 0) {
-        return invalid("door_id", absl::StrCat("must be a door id or 0 for any, got ", r.door_id()));
+        return invalid("door_id",
+                       absl::StrCat("must be a door id or 0 for any, got ", r.door_id()));
     }
     if (!r.robot_id().empty()) {
         if (auto st = validate_robot_id(r.robot_id(), "robot_id"); !st.ok()) return st;

@@ -26,9 +26,9 @@ absl::Status check_battery(double pct, std::string_view field) {
 absl::Status check_pose(const v1::Pose& p, std::string_view field) {
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.yaw()) ||
         std::abs(p.x()) > kMaxCoordinateM || std::abs(p.y()) > kMaxCoordinateM) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            sv(field), " must be finite with |x|, |y| <= ", kMaxCoordinateM, " m, got (", p.x(), ", ",
-            p.y(), ", ", p.yaw(), ")"));
+        return absl::InvalidArgumentError(
+            absl::StrCat(sv(field), " must be finite with |x|, |y| <= ", kMaxCoordinateM,
+                         " m, got (", p.x(), ", ", p.y(), ", ", p.yaw(), ")"));
     }
     return absl::OkStatus();
 }
@@ -91,20 +91,24 @@ absl::Status check_result(const v1::TaskResult& r) {
 
 absl::Status validate_robot_message(const v1::RobotMessage& m) {
     switch (m.body_case()) {
-        case v1::RobotMessage::kHello: return check_hello(m.hello());
+        case v1::RobotMessage::kHello:
+            return check_hello(m.hello());
         case v1::RobotMessage::kTaskRequest: {
             const auto& r = m.task_request();
             if (auto st = check_battery(r.battery(), "task_request.battery"); !st.ok()) return st;
             return check_pose(r.pose(), "task_request.pose");
         }
-        case v1::RobotMessage::kFeedback: return check_feedback(m.feedback());
-        case v1::RobotMessage::kResult: return check_result(m.result());
+        case v1::RobotMessage::kFeedback:
+            return check_feedback(m.feedback());
+        case v1::RobotMessage::kResult:
+            return check_result(m.result());
         case v1::RobotMessage::kState: {
             const auto& s = m.state();
             if (auto st = check_battery(s.battery(), "state.battery"); !st.ok()) return st;
             return check_pose(s.pose(), "state.pose");
         }
-        case v1::RobotMessage::BODY_NOT_SET: return absl::OkStatus();  // acked, nothing to do
+        case v1::RobotMessage::BODY_NOT_SET:
+            return absl::OkStatus();  // acked, nothing to do
     }
     return absl::OkStatus();
 }

@@ -19,8 +19,9 @@ constexpr std::string_view kSeparator = "\n#----8<----\n";
 
 std::filesystem::path work_dir() {
     static const std::filesystem::path dir = [] {
-        const std::filesystem::path base =
-            std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
+        const std::filesystem::path base = std::filesystem::exists("/dev/shm")
+                                               ? "/dev/shm"
+                                               : std::filesystem::temp_directory_path();
         auto d = base / ("roomwise-fuzz-" + std::to_string(getpid()));
         std::filesystem::create_directories(d);
         return d;
@@ -41,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int i = 0; i < 3; ++i) {
         const auto sep = i < 2 ? in.find(kSeparator) : std::string_view::npos;
         parts[i] = in.substr(0, sep);
-        in = sep == std::string_view::npos ? std::string_view{} : in.substr(sep + kSeparator.size());
+        in =
+            sep == std::string_view::npos ? std::string_view{} : in.substr(sep + kSeparator.size());
     }
     const auto dir = work_dir();
     write(dir / "building.yaml", parts[0]);
@@ -51,7 +53,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!world.ok()) return 0;
     // Whatever loaded is self-consistent enough to query.
     for (const auto& room : world->building.rooms) {
-        (void)world->validate_target({(room.x_min_m + room.x_max_m) / 2, (room.y_min_m + room.y_max_m) / 2});
+        (void)world->validate_target(
+            {(room.x_min_m + room.x_max_m) / 2, (room.y_min_m + room.y_max_m) / 2});
     }
     (void)world->validate_target({1e300, -1e300});
     return 0;

@@ -41,8 +41,9 @@ inline void parse_query(std::string_view q, gateway::HttpRequest& req) {
         const auto pair = q.substr(0, amp);
         const auto eq = pair.find('=');
         if (!pair.empty()) {
-            req.query.emplace(percent_decode(pair.substr(0, eq)),
-                              eq == std::string_view::npos ? "" : percent_decode(pair.substr(eq + 1)));
+            req.query.emplace(
+                percent_decode(pair.substr(0, eq)),
+                eq == std::string_view::npos ? "" : percent_decode(pair.substr(eq + 1)));
         }
         if (amp == std::string_view::npos) break;
         q.remove_prefix(amp + 1);

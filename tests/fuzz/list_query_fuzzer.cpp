@@ -7,7 +7,6 @@
 #include <cstdlib>
 
 #include "absl/strings/escaping.h"
-
 #include "api/request_validation.hpp"
 #include "db/page_token.hpp"
 #include "fuzz_http.hpp"

@@ -54,20 +54,24 @@ TEST_F(HostileEnvironmentTest, StationBatteryOutOfRangeAndUnknownStationsAreReje
                       Code::INVALID_ARGUMENT, "42");
     expect_grpc_error(update_station(id, v1::STATION_STATUS_UNSPECIFIED, 50, 0),
                       Code::INVALID_ARGUMENT, "status");
-    for (int unknown : {0, -1, 9999, std::numeric_limits<int>::max(), std::numeric_limits<int>::min()}) {
+    for (int unknown :
+         {0, -1, 9999, std::numeric_limits<int>::max(), std::numeric_limits<int>::min()}) {
         expect_grpc_error(update_station(unknown, v1::STATION_STATUS_FREE, 50, 0), Code::NOT_FOUND,
                           std::to_string(unknown));
     }
     // A robot id with a NUL or over 128 characters is no robot id.
-    expect_grpc_error(update_station(id, v1::STATION_STATUS_CHARGING, 50, 10, std::string("r\0x", 3)),
-                      Code::INVALID_ARGUMENT, "robot_id");
-    expect_grpc_error(update_station(id, v1::STATION_STATUS_CHARGING, 50, 10, std::string(200, 'r')),
-                      Code::INVALID_ARGUMENT, "robot_id");
+    expect_grpc_error(
+        update_station(id, v1::STATION_STATUS_CHARGING, 50, 10, std::string("r\0x", 3)),
+        Code::INVALID_ARGUMENT, "robot_id");
+    expect_grpc_error(
+        update_station(id, v1::STATION_STATUS_CHARGING, 50, 10, std::string(200, 'r')),
+        Code::INVALID_ARGUMENT, "robot_id");
     // The same over HTTP, with JSON's spellings of non-finite numbers.
     const std::string path = "/v1/charging-stations/" + std::to_string(id) + ":update";
     for (const std::string b : {R"("NaN")", R"("Infinity")", "-1", "101", "1e308"}) {
-        expect_http_error(http_post(path, R"({"status":"STATION_STATUS_FREE","batteryLevel":)" + b + "}"),
-                          400, "INVALID_ARGUMENT", "battery_level");
+        expect_http_error(
+            http_post(path, R"({"status":"STATION_STATUS_FREE","batteryLevel":)" + b + "}"), 400,
+            "INVALID_ARGUMENT", "battery_level");
     }
     expect_http_error(http_post("/v1/charging-stations/9999:update",
                                 R"({"status":"STATION_STATUS_FREE","batteryLevel":50})"),
@@ -98,17 +102,21 @@ TEST_F(HostileEnvironmentTest, UnknownAndNegativeDoorIdsAndBadFilters) {
     expect_grpc_error(env_->ListMeasurements(context().get(), m, &mr), Code::INVALID_ARGUMENT,
                       "door_id");
     m.set_door_id(0);
-    for (const std::string& tok : {std::string("'; DROP TABLE measurements; --"), std::string(1 << 20, 'A'),
-                                  std::string("\0", 1)}) {
+    for (const std::string& tok : {std::string("'; DROP TABLE measurements; --"),
+                                   std::string(1 << 20, 'A'), std::string("\0", 1)}) {
         m.set_page_token(tok);
         auto st = env_->ListMeasurements(context().get(), m, &mr);
         expect_grpc_error(st, Code::INVALID_ARGUMENT, "page_token");
         EXPECT_LT(st.error_message().size(), 1000u);
     }
-    expect_http_error(http_get("/v1/open-possibilities?doorId=-1"), 400, "INVALID_ARGUMENT", "door_id");
-    expect_http_error(http_get("/v1/open-possibilities?weekday=1e1"), 400, "INVALID_ARGUMENT", "1e1");
-    expect_http_error(http_get("/v1/measurements?doorId=%27%20OR%201%3D1"), 400, "INVALID_ARGUMENT", "");
-    expect_http_error(http_get("/v1/measurements?pageToken=%00"), 400, "INVALID_ARGUMENT", "page_token");
+    expect_http_error(http_get("/v1/open-possibilities?doorId=-1"), 400, "INVALID_ARGUMENT",
+                      "door_id");
+    expect_http_error(http_get("/v1/open-possibilities?weekday=1e1"), 400, "INVALID_ARGUMENT",
+                      "1e1");
+    expect_http_error(http_get("/v1/measurements?doorId=%27%20OR%201%3D1"), 400, "INVALID_ARGUMENT",
+                      "");
+    expect_http_error(http_get("/v1/measurements?pageToken=%00"), 400, "INVALID_ARGUMENT",
+                      "page_token");
     expect_still_serving();
 }
 

@@ -16,15 +16,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using HostileRobotLinkTest = HostileTest;
 
 TEST_F(HostileRobotLinkTest, HelloWithBadIdentityOrBatteryEndsTheStream) {
-    const std::pair<std::string, double> hellos[] = {
-        {"", 50.0},
-        {std::string(129, 'r'), 50.0},
-        {std::string("robot\0evil", 10), 50.0},
-        {"robot\nwith newline", 50.0},
-        {"hostile-bad-battery", kNaN},
-        {"hostile-bad-battery", -1.0},
-        {"hostile-bad-battery", 100.5},
-        {"hostile-bad-battery", kInf}};
+    const std::pair<std::string, double> hellos[] = {{"", 50.0},
+                                                     {std::string(129, 'r'), 50.0},
+                                                     {std::string("robot\0evil", 10), 50.0},
+                                                     {"robot\nwith newline", 50.0},
+                                                     {"hostile-bad-battery", kNaN},
+                                                     {"hostile-bad-battery", -1.0},
+                                                     {"hostile-bad-battery", 100.5},
+                                                     {"hostile-bad-battery", kInf}};
     for (const auto& [id, battery] : hellos) {
         RawRobot r(*link_, id);
         r.send(hello_message(id, battery));

@@ -105,8 +105,9 @@ TEST_F(HostileTaskTest, OneMegabyteStringsAreInvalid) {
     expect_http_error(http_post("/v1/tasks", task_json(kRoom1X, kRoom1Y, 3, mb)), 413,
                       "RESOURCE_EXHAUSTED", "exceeds");
     // Just under the body limit reaches the service, which names the field.
-    expect_http_error(http_post("/v1/tasks", task_json(kRoom1X, kRoom1Y, 3, std::string(1000000, 'y'))),
-                      400, "INVALID_ARGUMENT", "description");
+    expect_http_error(
+        http_post("/v1/tasks", task_json(kRoom1X, kRoom1Y, 3, std::string(1000000, 'y'))), 400,
+        "INVALID_ARGUMENT", "description");
     EXPECT_EQ(count_tasks(), before);
     expect_still_serving();
 }
@@ -114,16 +115,16 @@ TEST_F(HostileTaskTest, OneMegabyteStringsAreInvalid) {
 TEST_F(HostileTaskTest, NonFiniteAndHugeCoordinatesAreInvalid) {
     const auto before = count_tasks();
     const std::pair<double, double> points[] = {
-        {kNaN, kRoom1Y}, {kRoom1X, kNaN},   {kInf, kRoom1Y}, {-kInf, kRoom1Y},
-        {kRoom1X, kInf}, {1e308, kRoom1Y},  {kRoom1X, -1e308}, {-1e308, 1e308},
+        {kNaN, kRoom1Y}, {kRoom1X, kNaN},        {kInf, kRoom1Y},   {-kInf, kRoom1Y},
+        {kRoom1X, kInf}, {1e308, kRoom1Y},       {kRoom1X, -1e308}, {-1e308, 1e308},
         {1e15, 1e15},    {kRoom1X, 5e-324 - 1.0}};
     for (const auto& [x, y] : points) {
         v1::Task t;
         expect_grpc_error(submit(x, y, 3, "", &t), Code::INVALID_ARGUMENT, "target");
         // A chain with one bad point among good ones stores none of them.
         v1::SubmitChainRequest chain;
-        for (const auto& [px, py] : {std::pair{kRoom1X, kRoom1Y}, std::pair{x, y},
-                                     std::pair{kRoom2X, kRoom2Y}}) {
+        for (const auto& [px, py] :
+             {std::pair{kRoom1X, kRoom1Y}, std::pair{x, y}, std::pair{kRoom2X, kRoom2Y}}) {
             auto* p = chain.add_points();
             p->set_x(px);
             p->set_y(py);
@@ -141,16 +142,17 @@ TEST_F(HostileTaskTest, NonFiniteAndHugeCoordinatesAreInvalid) {
     }
     expect_http_error(http_post("/v1/tasks", R"({"target":{"x":1e999,"y":4},"priority":3})"), 400,
                       "INVALID_ARGUMENT", "JSON");
-    expect_http_error(
-        http_post("/v1/tasks:chain", R"({"points":[{"x":3,"y":4},{"x":"NaN","y":4}],"priority":3})"),
-        400, "INVALID_ARGUMENT", "points[1]");
+    expect_http_error(http_post("/v1/tasks:chain",
+                                R"({"points":[{"x":3,"y":4},{"x":"NaN","y":4}],"priority":3})"),
+                      400, "INVALID_ARGUMENT", "points[1]");
     EXPECT_EQ(count_tasks(), before);
     expect_still_serving();
 }
 
 TEST_F(HostileTaskTest, PrioritiesOutOfRangeAreInvalid) {
     const auto before = count_tasks();
-    for (int p : {std::numeric_limits<int>::min(), -1, 0, 1, 5, 100, std::numeric_limits<int>::max()}) {
+    for (int p :
+         {std::numeric_limits<int>::min(), -1, 0, 1, 5, 100, std::numeric_limits<int>::max()}) {
         v1::Task t;
         expect_grpc_error(submit(kRoom1X, kRoom1Y, p, "", &t), Code::INVALID_ARGUMENT,
                           "got " + std::to_string(p));
@@ -158,8 +160,8 @@ TEST_F(HostileTaskTest, PrioritiesOutOfRangeAreInvalid) {
                           "INVALID_ARGUMENT", "priority");
     }
     // Wrong JSON types and numbers beyond int32.
-    for (const std::string p : {"3.5", R"("high")", "1e20", "99999999999", "true", "[3]", "{}",
-                                "null"}) {
+    for (const std::string p :
+         {"3.5", R"("high")", "1e20", "99999999999", "true", "[3]", "{}", "null"}) {
         auto r = http_post("/v1/tasks", R"({"target":{"x":3,"y":4},"priority":)" + p + "}");
         expect_http_error(r, 400, "INVALID_ARGUMENT", "");
     }
@@ -169,9 +171,9 @@ TEST_F(HostileTaskTest, PrioritiesOutOfRangeAreInvalid) {
 
 TEST_F(HostileTaskTest, UnknownAndMalformedTaskIds) {
     const auto before = count_tasks();
-    for (std::int64_t id : {std::int64_t{0}, std::int64_t{-1}, std::int64_t{987654321},
-                            std::numeric_limits<std::int64_t>::max(),
-                            std::numeric_limits<std::int64_t>::min()}) {
+    for (std::int64_t id :
+         {std::int64_t{0}, std::int64_t{-1}, std::int64_t{987654321},
+          std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::min()}) {
         v1::GetTaskRequest get;
         get.set_id(id);
         v1::Task t;
@@ -185,8 +187,8 @@ TEST_F(HostileTaskTest, UnknownAndMalformedTaskIds) {
                           std::to_string(id));
     }
     // A path id that is no int64: 404 naming the value, never a 500.
-    for (const std::string id : {"abc", "1.5", "99999999999999999999", "%27%3B%20DROP%20TABLE%20tasks%3B--",
-                                 "1%00", "0x10", "%20"}) {
+    for (const std::string id : {"abc", "1.5", "99999999999999999999",
+                                 "%27%3B%20DROP%20TABLE%20tasks%3B--", "1%00", "0x10", "%20"}) {
         expect_http_error(http_get("/v1/tasks/" + id), 404, "NOT_FOUND", "");
         expect_http_error(http_post("/v1/tasks/" + id + ":cancel", "{}"), 404, "NOT_FOUND", "");
     }
@@ -210,8 +212,9 @@ TEST_F(HostileTaskTest, ClientsCannotChooseTaskIdsOrFieldsTheServerOwns) {
     // The submit messages have no id, status or robot: JSON naming them is an unknown field.
     for (const std::string field : {R"("id":"5")", R"("status":"TASK_STATUS_RUNNING")",
                                     R"("robotId":"robot-1")", R"("attempts":0)"}) {
-        expect_http_error(http_post("/v1/tasks", R"({"target":{"x":3,"y":4},"priority":3,)" + field + "}"),
-                          400, "INVALID_ARGUMENT", "");
+        expect_http_error(
+            http_post("/v1/tasks", R"({"target":{"x":3,"y":4},"priority":3,)" + field + "}"), 400,
+            "INVALID_ARGUMENT", "");
     }
     // Two submissions of the same body are two tasks with server-chosen ids, never a merge.
     auto a = http_post("/v1/tasks", task_json(kRoom1X, kRoom1Y, 3, "twice"));
@@ -279,8 +282,7 @@ TEST_F(HostileTaskTest, ListFiltersAndPageTokensAreValidated) {
     // Page tokens: garbage, injection, base64 of a wrong payload, a NUL, a forged huge id.
     for (const std::string& tok :
          {std::string("not-a-token"), std::string("'; DROP TABLE tasks; --"), std::string("dDE6"),
-          std::string("dDE6YWJjOmRlZg"), std::string("\0\0\0", 3),
-          std::string("====")}) {
+          std::string("dDE6YWJjOmRlZg"), std::string("\0\0\0", 3), std::string("====")}) {
         v1::ListTasksRequest req;
         req.set_page_token(tok);
         expect_grpc_error(tasks_->ListTasks(context().get(), req, &resp), Code::INVALID_ARGUMENT,

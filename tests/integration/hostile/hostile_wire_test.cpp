@@ -25,9 +25,9 @@ TEST_F(HostileWireTest, MalformedJsonIsA400AndStoresNothing) {
         return s;
     }();
     const std::string bodies[] = {
-        R"({"target": {"x": 3)",                             // truncated
-        R"({"target": {"x": 3, "y": 4}, "priority": 3)",     // truncated at the end
-        R"({"target": "here", "priority": 3})",              // wrong type: string for a message
+        R"({"target": {"x": 3)",                          // truncated
+        R"({"target": {"x": 3, "y": 4}, "priority": 3)",  // truncated at the end
+        R"({"target": "here", "priority": 3})",           // wrong type: string for a message
         R"({"target": {"x": "three", "y": 4}, "priority": 3})",
         R"({"target": [3, 4], "priority": 3})",
         R"({"target": {"x": 3, "y": 4}, "priority": 3, "dependency": 99999999999999999999999})",
@@ -155,7 +155,8 @@ TEST_F(HostileWireTest, ManySmallHttpRequestsAreServedOrThrottled) {
     constexpr int kRequests = 1000;
     int ok = 0, throttled = 0, other = 0;
     for (int i = 0; i < kRequests; ++i) {
-        auto r = http_->Get(i % 2 == 0 ? "/v1/tasks?pageSize=1" : "/v1/nothing-" + std::to_string(i));
+        auto r =
+            http_->Get(i % 2 == 0 ? "/v1/tasks?pageSize=1" : "/v1/nothing-" + std::to_string(i));
         if (!r) {
             ++other;
             continue;
