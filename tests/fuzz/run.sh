@@ -46,7 +46,7 @@ for t in "${targets[@]}"; do
   # The first folder receives new inputs; the seed folders are only read.
   if "$exe" "$work" "${seeds[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
        -max_len=131072 -print_final_stats=1 -artifact_prefix="$build/artifacts/${t}-" \
-       -close_fd_mask=3 >"$log" 2>&1; then
+       >"$log" 2>&1; then
     result=ok
   else
     result=FAILED
