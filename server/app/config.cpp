@@ -42,16 +42,21 @@ Setter bool_setter(const std::string& name, bool Config::*field) {
     };
 }
 
+absl::StatusOr<double> parse_double(const std::string& name, const std::string& v, double min,
+                                    double max) {
+    double d = 0;
+    const auto* end = v.data() + v.size();
+    auto [ptr, ec] = std::from_chars(v.data(), end, d);
+    if (ec != std::errc() || ptr != end || !std::isfinite(d)) return bad(name, v, "not a number");
+    if (d < min || d > max) return bad(name, v, absl::StrCat("must be between ", min, " and ", max));
+    return d;
+}
+
 Setter double_setter(const std::string& name, double Config::*field, double min, double max) {
     return [=](Config& c, const std::string& v) {
-        double d = 0;
-        const auto* end = v.data() + v.size();
-        auto [ptr, ec] = std::from_chars(v.data(), end, d);
-        if (ec != std::errc() || ptr != end || !std::isfinite(d)) return bad(name, v, "not a number");
-        if (d < min || d > max) {
-            return bad(name, v, absl::StrCat("must be between ", min, " and ", max));
-        }
-        c.*field = d;
+        auto d = parse_double(name, v, min, max);
+        if (!d.ok()) return d.status();
+        c.*field = *d;
         return absl::OkStatus();
     };
 }
@@ -161,8 +166,15 @@ std::vector<Setting> settings() {
     s.push_back({"insecure-allow-remote",
                  "true: listen on non-loopback addresses although auth is off",
                  bool_setter("insecure-allow-remote", &Config::insecure_allow_remote)});
-    s.push_back({"rate-limit", "user API requests per second per client (0: no limit)",
-                 double_setter("rate-limit", &Config::rate_limit_per_s, 0, 1e6)});
+    s.push_back({"rate-limit",
+                 "user API requests per second per client (0: no limit; default 50 with auth on, "
+                 "none with auth off)",
+                 [](Config& c, const std::string& v) {
+                     auto d = parse_double("rate-limit", v, 0, 1e6);
+                     if (!d.ok()) return d.status();
+                     c.rate_limit_per_s = *d;
+                     return absl::OkStatus();
+                 }});
     s.push_back({"rate-burst", "user API requests a client may make at once",
                  double_setter("rate-burst", &Config::rate_limit_burst, 1, 1e6)});
     return s;

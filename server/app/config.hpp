@@ -55,7 +55,9 @@ struct Config {
     /// Without tokens and client CA (auth off) the server refuses non-loopback addresses
     /// unless this is set.
     bool insecure_allow_remote = false;
-    double rate_limit_per_s = 50.0;  ///< user API requests per second per client; 0: none
+    /// User API requests per second per client; 0: none. Unset: 50 with auth on, none with
+    /// auth off (loopback only, where every local client shares one address).
+    std::optional<double> rate_limit_per_s;
     double rate_limit_burst = 100.0;
 };
 

@@ -343,8 +343,10 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         p->token_store = std::move(*store);
         spdlog::info("{} bearer token(s) from {}", p->token_store->size(), config.tokens_file);
     }
+    const bool auth_on = p->token_store.has_value() || !config.tls_client_ca.empty();
+    const double rate_per_s = config.rate_limit_per_s.value_or(auth_on ? 50.0 : 0.0);
     p->limiter = std::make_unique<security::RateLimiter>(
-        security::RateLimiter::Options{config.rate_limit_per_s, config.rate_limit_burst, 10000});
+        security::RateLimiter::Options{rate_per_s, config.rate_limit_burst, 10000});
     p->authorizer = std::make_unique<security::RequestAuthorizer>(security::RequestAuthorizer::Options{
         p->token_store ? &*p->token_store : nullptr, !config.tls_client_ca.empty(), p->limiter.get()});
     const std::string gateway_secret = random_secret();
@@ -665,7 +667,7 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         spdlog::info("auth is on: {} token(s){}; rate limit {} requests/s per client (burst {})",
                      p->token_store ? p->token_store->size() : 0,
                      config.tls_client_ca.empty() ? "" : ", robots by client certificate",
-                     config.rate_limit_per_s, config.rate_limit_burst);
+                     rate_per_s, config.rate_limit_burst);
     } else if (remote) {
         spdlog::warn("auth is off and insecure-allow-remote is set: anyone who reaches {} / {} "
                      "can use the whole API", config.grpc_listen, config.http_listen);

@@ -1,0 +1,10 @@
+# The agent's gRPC session against a scripted RobotLink server in the test process (no
+# database; label e2e as it runs the real session over loopback TCP).
+add_executable(roomwise_agent_session_tests
+  result_resend_test.cpp
+  ${PROJECT_SOURCE_DIR}/robot_agent/robot_session.cpp
+)
+target_link_libraries(roomwise_agent_session_tests PRIVATE roomwise::agent_core roomwise::sim_common
+  roomwise::proto spdlog::spdlog GTest::gtest_main Threads::Threads roomwise::warnings)
+add_test(NAME agent_session_e2e COMMAND roomwise_agent_session_tests)
+set_tests_properties(agent_session_e2e PROPERTIES LABELS e2e TIMEOUT 60)
