@@ -27,9 +27,8 @@ struct RobotLinkService::Session {
     std::deque<v1::TaskResult> unrecorded_results;
     bool closed = false;  ///< guarded by write_mu; the stream is gone once Connect returns
     std::atomic<bool> idle{false};  ///< the last answer to a task request was NoTask
-    /// Wall times of the last lease renewal and presence write (read thread only).
+    /// Wall time of the last lease renewal (read thread only).
     std::optional<std::chrono::steady_clock::time_point> last_renew;
-    std::optional<std::chrono::steady_clock::time_point> last_presence;
 
     bool write(const v1::ServerMessage& m) {
         std::lock_guard lock(write_mu);
@@ -451,14 +450,11 @@ void RobotLinkService::renew(Session& s, bool force) {
 
 void RobotLinkService::record_presence(Session& s, bool connected,
                                        std::optional<domain::TaskId> task, bool force) {
-    const auto now = domain::steady_now();
-    if (!force && s.last_presence &&
-        std::chrono::duration<double>(now - *s.last_presence).count() <
-            options_.presence_every_wall_s) {
-        return;
+    if (force || !connected) {
+        (void)events_.robot_seen(s.robot_id, s.battery, s.pose, connected, task);
+    } else {
+        events_.robot_heartbeat(s.robot_id, s.battery, s.pose);  // batched, ~1 s
     }
-    (void)events_.robot_seen(s.robot_id, s.battery, s.pose, connected, task);
-    s.last_presence = now;
 }
 
 }  // namespace roomwise::api

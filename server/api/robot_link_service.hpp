@@ -29,11 +29,6 @@ public:
         /// raised to it); new work wakes idle robots at once (nudge_idle), so a fleet of idle
         /// robots at a high speed factor does not poll the allocator hundreds of times a second.
         double idle_retry_floor_wall_s = 2.0;
-        /// A robot's row in `robots` (battery, pose, last_seen) is written at most this often
-        /// (wall seconds) while it stays connected; connects and disconnects at once. Each
-        /// write is a commit, and 200 robots reporting every second would otherwise keep the
-        /// database's WAL flush busy (docs/benchmarks.md, fleet).
-        double presence_every_wall_s = 2.0;
         /// Whether the stream's caller may say it is this robot (Hello.robot_id): OK, or the
         /// status the stream ends with (PERMISSION_DENIED). Empty: every id is accepted.
         std::function<grpc::Status(const grpc::ServerContext&, const std::string& robot_id)>
@@ -73,7 +68,9 @@ private:
     /// Extends the leases of the robot's Running tasks; skipped unless `force` when the robot
     /// holds no task or the last renewal is younger than a quarter of the lease (wall time).
     void renew(Session& s, bool force = false);
-    /// Writes the robot's presence row (throttled by presence_every_wall_s unless `force`).
+    /// The robot's row in `robots`: written at once when `force` (connect) or on disconnect,
+    /// otherwise noted as a heartbeat that the app writes with all others about every second
+    /// (one commit per robot and second kept 200 robots' database busy: docs/benchmarks.md).
     void record_presence(Session& s, bool connected, std::optional<domain::TaskId> task,
                          bool force = false);
     /// Records a robot's result; throws db::DatabaseUnavailable while the database is away.

@@ -688,6 +688,11 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
                 ok = false;
             }
             try {
+                if (ok) (void)parts->recorder->flush_heartbeats();
+            } catch (...) {
+                ok = false;
+            }
+            try {
                 // Streams renew `last_seen` at least every few wall seconds; a robot silent for
                 // 30 s of wall time has no stream (its server may have crashed).
                 const auto stale = parts->clock->now() -

@@ -34,6 +34,14 @@ inline constexpr Statement kUpsertRobot{
     " ON CONFLICT (id) DO UPDATE SET last_battery_pct = EXCLUDED.last_battery_pct,"
     "  x_m = EXCLUDED.x_m, y_m = EXCLUDED.y_m, yaw_rad = EXCLUDED.yaw_rad,"
     "  connected = EXCLUDED.connected, last_seen = EXCLUDED.last_seen"};
+// Heartbeats of many robots in one statement (arrays zipped by unnest).
+inline constexpr Statement kUpdateHeartbeats{
+    "update_heartbeats",
+    "UPDATE robots AS r SET last_battery_pct = v.battery, x_m = v.x, y_m = v.y, yaw_rad = v.yaw,"
+    "  connected = true, last_seen = $6"
+    " FROM unnest($1::text[], $2::float8[], $3::float8[], $4::float8[], $5::float8[])"
+    "  AS v(id, battery, x, y, yaw)"
+    " WHERE r.id = v.id"};
 // Only robots not heard of since `$1`: a second server's robots keep their flag.
 inline constexpr Statement kMarkStaleRobotsDisconnected{
     "mark_stale_robots_disconnected",
@@ -109,6 +117,24 @@ absl::Status EnvironmentRepository::update_station_state(
             return absl::NotFoundError("charging station " + std::to_string(id) + " not found");
         }
         return absl::OkStatus();
+    });
+}
+
+absl::StatusOr<long> EnvironmentRepository::update_heartbeats(std::span<const Heartbeat> beats,
+                                                             domain::Timestamp now) {
+    if (beats.empty()) return 0L;
+    std::vector<std::string> ids;
+    std::vector<double> battery, x, y, yaw;
+    for (const auto& b : beats) {
+        ids.push_back(b.id);
+        battery.push_back(b.battery_pct);
+        x.push_back(b.pose.x_m);
+        y.push_back(b.pose.y_m);
+        yaw.push_back(b.pose.yaw_rad);
+    }
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<long> {
+        tx.exec(kAsyncCommit);  // rewritten about every second
+        return tx.exec(kUpdateHeartbeats, ids, battery, x, y, yaw, now).affected();
     });
 }
 

@@ -2,9 +2,11 @@
 
 #include <optional>
 #include <string>
+#include <span>
 #include <vector>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "db/connection_pool.hpp"
 #include "domain/building.hpp"
 #include "domain/fleet_state.hpp"
@@ -50,6 +52,15 @@ public:
     /// Inserts or updates a robot's last known battery (percent) and pose.
     absl::Status upsert_robot(const domain::RobotId& id, double battery_pct,
                               const domain::Pose2& pose, bool connected, domain::Timestamp now);
+    /// A connected robot's latest battery and pose, for update_heartbeats.
+    struct Heartbeat {
+        domain::RobotId id;
+        double battery_pct = 0.0;
+        domain::Pose2 pose;
+    };
+    /// Updates the rows of robots already known (connected = true, last_seen = now) in one
+    /// statement and one asynchronous commit; returns how many rows changed.
+    absl::StatusOr<long> update_heartbeats(std::span<const Heartbeat> beats, domain::Timestamp now);
     /// Marks a robot disconnected (stream closed); NOT_FOUND if unknown.
     absl::Status set_robot_connected(const domain::RobotId& id, bool connected,
                                      domain::Timestamp now);

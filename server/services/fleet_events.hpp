@@ -27,7 +27,12 @@ public:
     virtual ~FleetEvents() = default;
     /// Stores the measurements and updates the open possibilities; returns how many were new.
     virtual absl::StatusOr<std::size_t> ingest(std::span<const DoorObservation> batch) = 0;
-    /// Records a robot's last known battery, pose and connection.
+    /// Notes a connected robot's latest battery and pose; stored later, in a batch with the
+    /// other robots' (FleetRecorder::flush_heartbeats), so a large fleet does not commit once
+    /// per robot and second.
+    virtual void robot_heartbeat(const domain::RobotId& robot, double battery_pct,
+                                 domain::Pose2 pose) = 0;
+    /// Records a robot's last known battery, pose and connection now (connects, disconnects).
     virtual absl::Status robot_seen(const domain::RobotId& robot, double battery_pct,
                                     domain::Pose2 pose, bool connected,
                                     std::optional<domain::TaskId> current_task) = 0;

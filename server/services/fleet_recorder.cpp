@@ -8,7 +8,8 @@ FleetRecorder::FleetRecorder(db::MeasurementRepository& measurements,
     : measurements_(measurements), env_(env), table_(table), clock_(clock) {}
 
 absl::StatusOr<std::size_t> FleetRecorder::ingest(std::span<const DoorObservation> batch) {
-    std::vector<domain::Measurement> fresh;
+    Pending me;
+    me.batch = batch;
     {
         std::lock_guard lock(mu_);
         for (const auto& o : batch) {
@@ -19,32 +20,94 @@ absl::StatusOr<std::size_t> FleetRecorder::ingest(std::span<const DoorObservatio
             m.robot_id = o.robot_id;
             m.measured_at = o.measured_at;
             m.open = o.open;
-            fresh.push_back(m);
+            me.fresh.push_back(m);
         }
     }
-    if (fresh.empty()) return std::size_t{0};
-    auto report = measurements_.ingest(fresh, clock_.now());
-    if (!report.ok()) return report.status();
+    if (me.fresh.empty()) return std::size_t{0};
+    // Group commit: queue, and whoever finds no transaction running takes the whole queue.
+    std::unique_lock lock(group_mu_);
+    queue_.push_back(&me);
+    while (!me.done) {
+        if (leader_) {
+            group_cv_.wait(lock);
+            continue;
+        }
+        leader_ = true;
+        std::vector<Pending*> group;
+        group.swap(queue_);
+        lock.unlock();
+        commit_group(group);
+        lock.lock();
+        for (auto* p : group) p->done = true;
+        leader_ = false;
+        group_cv_.notify_all();
+    }
+    if (me.error) std::rethrow_exception(me.error);  // e.g. db::DatabaseUnavailable
+    if (!me.status.ok()) return me.status;
+    return me.fresh.size();
+}
+
+void FleetRecorder::commit_group(const std::vector<Pending*>& group) {
+    std::vector<domain::Measurement> all;
+    for (const auto* p : group) all.insert(all.end(), p->fresh.begin(), p->fresh.end());
+    absl::StatusOr<db::IngestReport> report;
+    std::exception_ptr error;
+    try {
+        report = measurements_.ingest(all, clock_.now());
+    } catch (...) {
+        error = std::current_exception();
+    }
+    if (error || !report.ok()) {
+        for (auto* p : group) {
+            p->error = error;
+            if (!error) p->status = report.status();
+        }
+        return;
+    }
     std::lock_guard lock(mu_);
-    for (const auto& m : fresh) table_.record(m.door_id, m.measured_at, m.open);
-    for (const auto& o : batch) {
-        if (o.measurement_id == 0) continue;
-        auto& seen = seen_[o.robot_id];
-        if (seen.ids.insert(o.measurement_id).second) {
-            seen.order.push_back(o.measurement_id);
-            if (seen.order.size() > kRememberPerRobot) {
-                seen.ids.erase(seen.order.front());
-                seen.order.pop_front();
+    for (const auto& m : all) table_.record(m.door_id, m.measured_at, m.open);
+    for (const auto* p : group) {
+        for (const auto& o : p->batch) {
+            if (o.measurement_id == 0) continue;
+            auto& seen = seen_[o.robot_id];
+            if (seen.ids.insert(o.measurement_id).second) {
+                seen.order.push_back(o.measurement_id);
+                if (seen.order.size() > kRememberPerRobot) {
+                    seen.ids.erase(seen.order.front());
+                    seen.order.pop_front();
+                }
             }
         }
     }
     ingested_ += static_cast<std::uint64_t>(report->stored);
-    return static_cast<std::size_t>(report->stored);
+}
+
+void FleetRecorder::robot_heartbeat(const domain::RobotId& robot, double battery_pct,
+                                    domain::Pose2 pose) {
+    std::lock_guard lock(heartbeat_mu_);
+    heartbeats_[robot] = {robot, battery_pct, pose};
+}
+
+absl::Status FleetRecorder::flush_heartbeats() {
+    std::vector<db::EnvironmentRepository::Heartbeat> beats;
+    {
+        std::lock_guard lock(heartbeat_mu_);
+        beats.reserve(heartbeats_.size());
+        for (auto& [id, b] : heartbeats_) beats.push_back(std::move(b));
+        heartbeats_.clear();
+    }
+    auto n = env_.update_heartbeats(beats, clock_.now());
+    return n.ok() ? absl::OkStatus() : n.status();
 }
 
 absl::Status FleetRecorder::robot_seen(const domain::RobotId& robot, double battery_pct,
                                        domain::Pose2 pose, bool connected,
                                        std::optional<domain::TaskId>) {
+    {
+        // A heartbeat noted before this (a disconnect, say) must not overwrite it later.
+        std::lock_guard lock(heartbeat_mu_);
+        heartbeats_.erase(robot);
+    }
     return env_.upsert_robot(robot, battery_pct, pose, connected, clock_.now());
 }
 

@@ -1,9 +1,12 @@
 #pragma once
 
+#include <condition_variable>
 #include <deque>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <set>
+#include <vector>
 
 #include "allocator/open_possibility_table.hpp"
 #include "db/environment_repository.hpp"
@@ -13,10 +16,13 @@
 
 namespace roomwise::services {
 
-/// FleetEvents over PostgreSQL: measurements are stored in one batched transaction per feedback
-/// message (which also updates the open-possibility rows), then mirrored into the in-memory
-/// table the allocator reads. A measurement id a robot resends (after a lost ack) is stored once
-/// while this process remembers it (the last kRememberPerRobot ids per robot).
+/// FleetEvents over PostgreSQL: measurements are stored in batched transactions (which also
+/// update the open-possibility rows), then mirrored into the in-memory table the allocator reads.
+/// Concurrent ingest() calls are group-committed: while one call's transaction runs, the others
+/// queue, and the next transaction stores all of them at once; each call returns once its own
+/// measurements are durable (or failed). A measurement id a robot resends (after a lost ack) is
+/// stored once while this process remembers it (the last kRememberPerRobot ids per robot).
+/// Heartbeats are kept in memory and written by flush_heartbeats(), one statement for all.
 class FleetRecorder final : public FleetEvents {
 public:
     static constexpr std::size_t kRememberPerRobot = 1024;
@@ -25,8 +31,13 @@ public:
                   allocator::OpenPossibilityTable& table, const domain::Clock& clock);
 
     absl::StatusOr<std::size_t> ingest(std::span<const DoorObservation> batch) override;
+    void robot_heartbeat(const domain::RobotId& robot, double battery_pct,
+                         domain::Pose2 pose) override;
     absl::Status robot_seen(const domain::RobotId& robot, double battery_pct, domain::Pose2 pose,
                             bool connected, std::optional<domain::TaskId> current_task) override;
+
+    /// Writes the heartbeats noted since the last flush (the app calls it every second).
+    absl::Status flush_heartbeats();
 
     /// Measurements stored since start.
     [[nodiscard]] std::uint64_t ingested() const;
@@ -40,9 +51,28 @@ private:
     db::EnvironmentRepository& env_;
     allocator::OpenPossibilityTable& table_;
     const domain::Clock& clock_;
-    mutable std::mutex mu_;
+    /// One ingest() call waiting for a group commit.
+    struct Pending {
+        std::span<const DoorObservation> batch;
+        std::vector<domain::Measurement> fresh;
+        bool done = false;
+        absl::Status status;
+        std::exception_ptr error;  ///< what the transaction threw, rethrown to every caller
+    };
+    /// Stores `group` in one transaction and completes its calls (the group's leader runs it).
+    void commit_group(const std::vector<Pending*>& group);
+
+    mutable std::mutex mu_;  // guards seen_, ingested_ and the table updates
     std::map<domain::RobotId, Seen> seen_;
     std::uint64_t ingested_ = 0;
+
+    std::mutex group_mu_;  // guards queue_ and leader_
+    std::condition_variable group_cv_;
+    std::vector<Pending*> queue_;
+    bool leader_ = false;  ///< a call is running a group transaction
+
+    std::mutex heartbeat_mu_;
+    std::map<domain::RobotId, db::EnvironmentRepository::Heartbeat> heartbeats_;
 };
 
 }  // namespace roomwise::services
