@@ -121,6 +121,7 @@ std::vector<v1::ServerMessage> rejection_replies(const v1::RobotMessage& m,
         auto& no_task = out.emplace_back();
         no_task.mutable_no_task()->set_reason(absl::StrCat("invalid task request: ", text));
         no_task.mutable_no_task()->set_retry_after_seconds(5);
+        no_task.mutable_no_task()->set_reply_to_seq(m.seq());  // the answer to that request
     }
     auto& ack = out.emplace_back();
     ack.mutable_ack()->set_seq(m.seq());
