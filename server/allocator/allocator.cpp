@@ -52,6 +52,36 @@ void rank(std::span<Scored> v) {
     });
 }
 
+/// Re-costs the first `k` of `ranked` (sorted by coarse cost) with exact legs from `from`, one
+/// batch, and ranks them again. `target_of(sc)` is a candidate's first goal; `rescore(sc, leg)`
+/// its new score, or nullopt to drop it (counted as unreachable). Exact costs are not above
+/// coarse ones, so the refined candidates stay ahead of the rest.
+template <class TargetOf, class Rescore>
+void refine_best(std::vector<Scored>& ranked, std::size_t k,
+                 const domain::TravelCostEstimator& est, Point2 from, TargetOf target_of,
+                 Rescore rescore, DecisionStats& stats) {
+    k = std::min(k, ranked.size());
+    if (k == 0) return;
+    std::vector<Point2> targets;
+    targets.reserve(k);
+    for (std::size_t i = 0; i < k; ++i) targets.push_back(target_of(ranked[i]));
+    ++stats.estimator_batch_calls;
+    const auto exact = est.estimate_many(from, targets);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < k; ++i) {
+        std::optional<Scored> sc;
+        if (exact[i]) sc = rescore(ranked[i], *exact[i]);
+        if (!sc) {
+            ++stats.unreachable;
+            continue;
+        }
+        ranked[kept++] = *sc;
+    }
+    ranked.erase(ranked.begin() + static_cast<std::ptrdiff_t>(kept),
+                 ranked.begin() + static_cast<std::ptrdiff_t>(k));
+    rank(std::span(ranked).first(kept));
+}
+
 /// Battery (percent) to the nearest reachable station from `from`; nullopt if none is
 /// reachable. One batch query.
 std::optional<double> battery_to_nearest_station(const domain::TravelCostEstimator& est,
@@ -332,32 +362,16 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
         scored.push_back(*sc);
     }
     rank(scored);
-    // Re-cost the best few with exact first legs (one batch, sharing the coarse search) and
-    // rank them again; exact costs are not above coarse ones, so they stay ahead of the rest.
-    const std::size_t refined = std::min(scored.size(), config_.refine_best);
-    if (refined > 0) {
-        std::vector<Point2> heads;
-        heads.reserve(refined);
-        for (std::size_t k = 0; k < refined; ++k) {
-            heads.push_back(tasks[chains.chain(scored[k].index).front()].target);
-        }
-        ++d.stats.estimator_batch_calls;
-        const auto exact = estimator_.estimate_many(here, heads);
-        std::size_t kept = 0;
-        for (std::size_t k = 0; k < refined; ++k) {
-            std::optional<Scored> sc;
-            if (exact[k]) sc = score_chain(scored[k].index, *exact[k]);
-            if (!sc) {
-                ++d.stats.unreachable;
-                continue;
-            }
-            first_legs_exact.emplace(sc->index, *exact[k]);
-            scored[kept++] = *sc;
-        }
-        scored.erase(scored.begin() + static_cast<std::ptrdiff_t>(kept),
-                     scored.begin() + static_cast<std::ptrdiff_t>(refined));
-        rank(std::span(scored).first(kept));
-    }
+    // Re-cost the best few with exact first legs (one batch, sharing the coarse search).
+    refine_best(
+        scored, config_.refine_best, estimator_, here,
+        [&](const Scored& sc) { return tasks[chains.chain(sc.index).front()].target; },
+        [&](const Scored& sc, const TravelCost& leg) {
+            auto out = score_chain(sc.index, leg);
+            if (out) first_legs_exact.emplace(sc.index, leg);
+            return out;
+        },
+        d.stats);
     d.candidates_considered += scored.size();
     std::erase_if(scored, [&](const Scored& sc) {
         if (sc.cost < model.execute.threshold) return false;
@@ -455,25 +469,13 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
         }
         rank(doors);
         // As for chains: re-cost the best few doors with exact legs.
-        const std::size_t refined_doors = std::min(doors.size(), config_.refine_best);
-        if (refined_doors > 0) {
-            std::vector<Point2> at;
-            at.reserve(refined_doors);
-            for (std::size_t k = 0; k < refined_doors; ++k) {
-                at.push_back(snapshot.doors[door_candidates[doors[k].index]].door.position);
-            }
-            ++d.stats.estimator_batch_calls;
-            const auto exact = estimator_.estimate_many(here, at);
-            std::size_t kept = 0;
-            for (std::size_t k = 0; k < refined_doors; ++k) {
-                if (!exact[k]) continue;
-                doors[kept] = score_door(doors[k].index, *exact[k]);
-                ++kept;
-            }
-            doors.erase(doors.begin() + static_cast<std::ptrdiff_t>(kept),
-                        doors.begin() + static_cast<std::ptrdiff_t>(refined_doors));
-            rank(std::span(doors).first(kept));
-        }
+        refine_best(
+            doors, config_.refine_best, estimator_, here,
+            [&](const Scored& sc) { return snapshot.doors[door_candidates[sc.index]].door.position; },
+            [&](const Scored& sc, const TravelCost& leg) {
+                return std::optional<Scored>(score_door(sc.index, leg));
+            },
+            d.stats);
         for (const auto& sc : doors) {
             if (offer_count(d) >= wanted) break;
             const auto& ds = snapshot.doors[door_candidates[sc.index]];
