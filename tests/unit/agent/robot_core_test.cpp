@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "robot_agent/robot_core.hpp"
+#include "robot_core_fixtures.hpp"
 
 namespace roomwise::agent {
 namespace {
@@ -11,35 +12,10 @@ using common::Seconds;
 using common::Timestamp;
 constexpr double kPi = std::numbers::pi;
 
-// 2020-06-01 09:00:00 UTC, a Monday, as in the thesis's tables.
-const Timestamp kT0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1} + std::chrono::hours{9};
-
-RobotConfig config() {
-    RobotConfig c;
-    c.motion = {0.5, 1.0};
-    c.battery = {0.05, 0.02};
-    return c;
-}
-
-TaskAssignment execute(std::vector<TaskGoalPoint> goals, std::vector<common::Point> path = {}) {
-    TaskAssignment t;
-    t.kind = TaskKind::kExecute;
-    for (const auto& g : goals) t.task_ids.push_back(g.task_id);
-    t.goals = std::move(goals);
-    t.path = std::move(path);
-    t.attempt_token = 77;
-    return t;
-}
-
-// Run the core in 50 ms steps for up to `seconds`, stopping at an outcome.
-std::optional<TaskOutcome> run(RobotCore& core, Timestamp& now, double seconds) {
-    for (int i = 0; i < static_cast<int>(seconds * 20); ++i) {
-        now = common::add(now, Seconds{0.05});
-        core.step(Seconds{0.05}, now);
-        if (auto o = core.take_outcome()) return o;
-    }
-    return std::nullopt;
-}
+using testing::config;
+using testing::execute;
+using testing::kT0;
+using testing::run;
 
 TEST(RobotCore, SmallTaskSucceedsInTheExpectedTimeAndDrainsPerEquation31) {
     RobotCore core(config(), {0, 0, 0}, 100.0, 1);
