@@ -28,13 +28,9 @@ WORK=$(mktemp -d /tmp/roomwise-browser.XXXXXX)
 chmod 755 "$WORK"
 GRPC=127.0.0.1:50351 HTTP=127.0.0.1:18351 SIM=127.0.0.1:50361
 PIDS=()
+source "$SRC/tests/lib/stop_pids.sh"
 cleanup() {
-  for ((i=${#PIDS[@]}-1; i>=0; i--)); do kill -TERM "${PIDS[$i]}" 2>/dev/null; done
-  for pid in "${PIDS[@]}"; do
-    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -KILL "$pid" 2>/dev/null
-  done
-  wait 2>/dev/null
+  stop_pids
   rm -rf "$WORK"
 }
 trap cleanup EXIT

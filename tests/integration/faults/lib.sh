@@ -159,14 +159,9 @@ audit() {
   log "AUDIT ok: submitted $n_sub, found $n_found, $AUDIT_STATUS"
 }
 
+source "$SRC/tests/lib/stop_pids.sh"
 cleanup() {
-  local i pid
-  for ((i=${#PIDS[@]}-1; i>=0; i--)); do kill -TERM "${PIDS[$i]}" 2>/dev/null; done
-  for pid in "${PIDS[@]}"; do
-    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -KILL "$pid" 2>/dev/null
-  done
-  wait 2>/dev/null
+  stop_pids
   [[ $PG_UP -eq 1 ]] && as_pg "$PG_BIN/pg_ctl" -D "$PG_DATA" -m immediate -w -t 20 stop >/dev/null 2>&1
   [[ ${KEEP_WORK:-0} -eq 1 ]] && echo "work dir kept: $WORK" || rm -rf "$WORK"
 }

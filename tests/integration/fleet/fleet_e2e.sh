@@ -11,13 +11,9 @@ chmod 755 "$WORK"
 GRPC=127.0.0.1:50251 HTTP=127.0.0.1:18251 SIM=127.0.0.1:50261
 PIDS=()
 fail() { echo "FAIL: $*"; tail -30 "$WORK/server.log"; exit 1; }
+source "$SRC/tests/lib/stop_pids.sh"
 cleanup() {
-  for ((i=${#PIDS[@]}-1; i>=0; i--)); do kill -TERM "${PIDS[$i]}" 2>/dev/null; done
-  for pid in "${PIDS[@]}"; do
-    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -KILL "$pid" 2>/dev/null
-  done
-  wait 2>/dev/null
+  stop_pids
   rm -rf "$WORK"
 }
 trap cleanup EXIT

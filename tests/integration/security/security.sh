@@ -24,13 +24,9 @@ fail() {
   for f in "$WORK"/*.log; do [[ -f $f ]] && { echo "--- $f"; tail -15 "$f"; }; done
   exit 1
 }
+source "$SRC/tests/lib/stop_pids.sh"
 cleanup() {
-  for ((i=${#PIDS[@]}-1; i>=0; i--)); do kill -TERM "${PIDS[$i]}" 2>/dev/null; done
-  for pid in "${PIDS[@]}"; do
-    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -KILL "$pid" 2>/dev/null
-  done
-  wait 2>/dev/null
+  stop_pids
   rm -rf "$WORK"
 }
 trap cleanup EXIT
