@@ -112,12 +112,14 @@ double metric(const std::string& body, const std::string& name) {
 }
 
 /// Quantile `q` of a Prometheus histogram in `body` (upper bound of the first bucket holding it,
-/// ms); -1 when the histogram is missing or empty.
-double histogram_quantile_ms(const std::string& body, const std::string& name, double q) {
+/// ms); -1 when the histogram is missing or empty. `labels` selects one series of a labelled
+/// family, e.g. `stage="claim",`.
+double histogram_quantile_ms(const std::string& body, const std::string& name, double q,
+                             const std::string& labels = "") {
     std::istringstream in(body);
     std::string line;
     std::vector<std::pair<double, double>> buckets;  // (le seconds, cumulative count)
-    const std::string prefix = name + "_bucket{le=\"";
+    const std::string prefix = name + "_bucket{" + labels + "le=\"";
     while (std::getline(in, line)) {
         if (line.rfind(prefix, 0) != 0) continue;
         const auto q_end = line.find('"', prefix.size());
@@ -371,6 +373,21 @@ int main(int argc, char** argv) {
                                                              "roomwise_task_request_seconds", 0.99)))
                     .substr(0, 8).c_str(),
                 "-", "");
+    for (const char* stage : {"snapshot", "decide", "claim", "plan"}) {
+        const std::string labels = std::string("stage=\"") + stage + "\",";
+        const std::string family = "roomwise_task_request_stage_seconds";
+        const double n = metric(last_metrics, family + "_count{stage=\"" + stage + "\"}");
+        const double sum = metric(last_metrics, family + "_sum{stage=\"" + stage + "\"}");
+        char name[80];
+        std::snprintf(name, sizeof name, "  stage %s (histogram bucket; mean %.2f ms)", stage,
+                      n > 0 ? 1e3 * sum / n : 0.0);
+        std::printf("%-52s %10.0f %10s %10s %8s %6s\n", name, n,
+                    ("<=" + std::to_string(histogram_quantile_ms(last_metrics, family, 0.5, labels)))
+                        .substr(0, 8).c_str(),
+                    ("<=" + std::to_string(histogram_quantile_ms(last_metrics, family, 0.99, labels)))
+                        .substr(0, 8).c_str(),
+                    "-", "");
+    }
     std::printf("%-52s %10s %9.1fx\n", "ratio loaded / baseline p99", "",
                 p99 / std::max(1e-9, percentile(baseline.ms, 0.99)));
     std::printf(

@@ -3,6 +3,21 @@
 #include "absl/strings/str_cat.h"
 
 namespace roomwise::app {
+namespace {
+
+/// One histogram's buckets, sum and count; `labels` is "" or e.g. `stage="claim",`.
+void append_histogram(std::string& out, const std::string& name, const std::string& labels,
+                      const services::LatencyHistogram& h) {
+    for (std::size_t i = 0; i < services::LatencyHistogram::kBounds.size(); ++i) {
+        absl::StrAppend(&out, name, "_bucket{", labels, "le=\"",
+                        services::LatencyHistogram::kBounds[i], "\"} ", h.cumulative(i), "\n");
+    }
+    const std::string plain = labels.empty() ? "" : "{" + labels.substr(0, labels.size() - 1) + "}";
+    absl::StrAppend(&out, name, "_bucket{", labels, "le=\"+Inf\"} ", h.count(), "\n", name, "_sum",
+                    plain, " ", h.sum_seconds(), "\n", name, "_count", plain, " ", h.count(), "\n");
+}
+
+}  // namespace
 
 std::string Metrics::render(const MetricsSample& sample) const {
     std::string out = absl::StrCat(
@@ -35,13 +50,18 @@ std::string Metrics::render(const MetricsSample& sample) const {
                         "# HELP roomwise_task_request_seconds Time to answer a robot's task request "
                         "(snapshot, decision, claim, trajectory).\n"
                         "# TYPE roomwise_task_request_seconds histogram\n");
-        for (std::size_t i = 0; i < services::LatencyHistogram::kBounds.size(); ++i) {
-            absl::StrAppend(&out, "roomwise_task_request_seconds_bucket{le=\"",
-                            services::LatencyHistogram::kBounds[i], "\"} ", h->cumulative(i), "\n");
+        append_histogram(out, "roomwise_task_request_seconds", "", *h);
+    }
+    if (!sample.task_request_stages.empty()) {
+        absl::StrAppend(&out,
+                        "# HELP roomwise_task_request_stage_seconds Time of each stage of a task "
+                        "request: snapshot load, decision (with its wait), claim transactions, "
+                        "trajectory planning.\n"
+                        "# TYPE roomwise_task_request_stage_seconds histogram\n");
+        for (const auto& [stage, h] : sample.task_request_stages) {
+            append_histogram(out, "roomwise_task_request_stage_seconds",
+                             absl::StrCat("stage=\"", stage, "\","), *h);
         }
-        absl::StrAppend(&out, "roomwise_task_request_seconds_bucket{le=\"+Inf\"} ", h->count(),
-                        "\nroomwise_task_request_seconds_sum ", h->sum_seconds(),
-                        "\nroomwise_task_request_seconds_count ", h->count(), "\n");
     }
     if (!sample.tasks_known) return out;
     // Label values come from the database's CHECK-constrained enums: no escaping needed.

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "services/latency_histogram.hpp"
@@ -25,6 +26,8 @@ struct MetricsSample {
     std::size_t robot_streams = 0;             ///< open RobotLink streams
     std::uint64_t database_errors = 0;         ///< db::infrastructure_errors_total()
     const services::LatencyHistogram* task_request_latency = nullptr;
+    /// Where the task requests' time went: (stage, histogram), e.g. ("snapshot", ...).
+    std::vector<std::pair<std::string, const services::LatencyHistogram*>> task_request_stages;
 };
 
 /// Prometheus text exposition of the server's counters.

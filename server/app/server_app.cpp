@@ -609,6 +609,9 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             sample.robot_streams = parts->robot_link->streams();
             sample.database_errors = db::infrastructure_errors_total();
             sample.task_request_latency = &parts->robot_link->request_latency();
+            for (const auto& [stage, h] : parts->dispatcher->stages().named()) {
+                sample.task_request_stages.emplace_back(stage, h);
+            }
             try {
                 for (const auto& c : parts->tasks->count_by_status_and_type()) {
                     sample.tasks.push_back({std::string(domain::to_string(c.status)),

@@ -48,6 +48,18 @@ void ClaimReservations::exclude_reserved(allocator::AllocateOptions& options, Ti
     exclude_live(stations_, options.excluded_stations, snapshot_loaded, now, hold_);
 }
 
+bool ClaimReservations::conflicts(const allocator::Offer& offer, Time snapshot_loaded, Time now) {
+    bool hit = false;
+    for_each_key(offer, [&](auto& map, auto id) {
+        const auto it = map.find(id);
+        if (it == map.end()) return;
+        const Entry& e = it->second;
+        if (now - e.settled.value_or(e.reserved) >= hold_) return;
+        if (!e.settled || *e.settled >= snapshot_loaded) hit = true;
+    });
+    return hit;
+}
+
 void ClaimReservations::reserve(const allocator::Offer& offer, Time now) {
     for_each_key(offer, [now](auto& map, auto id) { map[id] = Entry{now, std::nullopt}; });
 }

@@ -33,6 +33,10 @@ public:
     /// `snapshot_loaded` must not offer; forgets entries past their hold at `now`.
     void exclude_reserved(allocator::AllocateOptions& options, Time snapshot_loaded, Time now);
 
+    /// Whether `offer`, decided on a snapshot loaded at `snapshot_loaded`, touches what
+    /// exclude_reserved would now leave out: something another decision reserved meanwhile.
+    [[nodiscard]] bool conflicts(const allocator::Offer& offer, Time snapshot_loaded, Time now);
+
     /// Puts what `offer` would claim (its tasks, its door or its station) in flight.
     void reserve(const allocator::Offer& offer, Time now);
 

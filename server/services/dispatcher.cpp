@@ -30,44 +30,48 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
         const auto now = clock_.now();
         const auto snapshot_loaded = domain::steady_now();
         const auto snapshot = tasks_.load_snapshot();
-        allocator::Decision decision;
-        {
-            std::lock_guard lock(decide_mu_);
-            allocator::AllocateOptions options = excluded;
-            reservations_.exclude_reserved(options, snapshot_loaded, domain::steady_now());
-            decision = allocator_.decide(now, request, snapshot, model, options);
-            const auto reserved_at = domain::steady_now();
-            if (decision.offer) reservations_.reserve(*decision.offer, reserved_at);
-            for (const auto& alt : decision.alternatives) reservations_.reserve(alt, reserved_at);
-        }
+        const auto decide_from = domain::steady_now();
+        stages_.snapshot.record(decide_from - snapshot_loaded);
+        auto decided = decide_and_reserve(now, request, snapshot, model, excluded, snapshot_loaded);
+        stages_.decide.record(domain::steady_now() - decide_from);
+        if (!decided) continue;  // every offer was taken by concurrent decisions: reload
+        auto& decision = decided->decision;
         if (decision.kind == allocator::DecisionKind::kIdle || !decision.offer) {
             Assignment idle;
             idle.kind = allocator::DecisionKind::kIdle;
             idle.explanation = decision.reason;
             idle.retry_after = decision.retry_after;
+            if (decided->saw_reservations) {
+                // Work may have been left out only because other requests were claiming it
+                // just now; if they lose their race it is free again in a moment.
+                idle.retry_after = std::min(idle.retry_after, std::chrono::seconds(1));
+            }
             return idle;
         }
         std::vector<const allocator::Offer*> offers{&*decision.offer};
         for (const auto& alt : decision.alternatives) offers.push_back(&alt);
-        // Runner-ups not tried (an earlier offer was claimed, or an error) go back at once; a
-        // claimed or lost offer stays reserved until the hold ends.
-        auto release_from = [&](std::size_t first) {
-            std::lock_guard lock(decide_mu_);
-            for (std::size_t k = first; k < offers.size(); ++k) reservations_.release(*offers[k]);
-        };
         for (std::size_t k = 0; k < offers.size(); ++k) {
             const auto* offer = offers[k];
+            if (k > 0) {
+                // A runner-up is reserved only when its turn comes, so that it is not kept from
+                // other requests while this one is still claiming its first choice.
+                std::lock_guard lock(reservations_mu_);
+                const auto at = domain::steady_now();
+                if (reservations_.conflicts(*offer, snapshot_loaded, at)) continue;
+                reservations_.reserve(*offer, at);
+            }
             auto claimed = try_claim(request, decision.kind, *offer, model, now);
             if (!claimed.ok()) {
-                release_from(k);
+                std::lock_guard lock(reservations_mu_);
+                reservations_.release(*offer);
                 return claimed.status();
             }
             {
-                std::lock_guard lock(decide_mu_);
+                // A claimed or lost offer stays reserved until the hold ends.
+                std::lock_guard lock(reservations_mu_);
                 reservations_.settle(*offer, domain::steady_now());
             }
             if (*claimed) {
-                release_from(k + 1);
                 (*claimed)->explanation = absl::StrCat(decision.reason, "; ", explain(*offer));
                 return std::move(**claimed);
             }
@@ -87,6 +91,46 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
     return idle;
 }
 
+std::optional<Dispatcher::Decided> Dispatcher::decide_and_reserve(
+    domain::Timestamp now, const domain::TaskRequest& request,
+    const domain::AllocationSnapshot& snapshot, const domain::CostModel& model,
+    const allocator::AllocateOptions& excluded, ReservationTime snapshot_loaded) {
+    for (int attempt = 0; attempt < kDecideAttempts; ++attempt) {
+        allocator::AllocateOptions options = excluded;
+        {
+            std::lock_guard lock(reservations_mu_);
+            reservations_.exclude_reserved(options, snapshot_loaded, domain::steady_now());
+        }
+        const bool saw_reservations =
+            options.excluded_tasks.size() + options.excluded_doors.size() +
+                options.excluded_stations.size() >
+            excluded.excluded_tasks.size() + excluded.excluded_doors.size() +
+                excluded.excluded_stations.size();
+        // The allocator runs outside the lock, in parallel with other requests' decisions.
+        Decided out{allocator_.decide(now, request, snapshot, model, options), saw_reservations};
+        auto& decision = out.decision;
+        if (decision.kind == allocator::DecisionKind::kIdle || !decision.offer) return out;
+        std::lock_guard lock(reservations_mu_);
+        // Offers another decision reserved meanwhile are dropped, in rank order; the first one
+        // left is reserved now, the runner-ups when their turn comes (request_task).
+        const auto at = domain::steady_now();
+        std::vector<allocator::Offer> kept;
+        if (!reservations_.conflicts(*decision.offer, snapshot_loaded, at)) {
+            kept.push_back(std::move(*decision.offer));
+        }
+        for (auto& alt : decision.alternatives) {
+            if (!reservations_.conflicts(alt, snapshot_loaded, at)) kept.push_back(std::move(alt));
+        }
+        if (kept.empty()) continue;  // all taken: decide again around the new reservations
+        reservations_.reserve(kept.front(), at);
+        decision.offer = std::move(kept.front());
+        decision.alternatives.assign(std::make_move_iterator(kept.begin() + 1),
+                                     std::make_move_iterator(kept.end()));
+        return out;
+    }
+    return std::nullopt;
+}
+
 absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
     const domain::TaskRequest& request, allocator::DecisionKind kind,
     const allocator::Offer& offer, const domain::CostModel& model, domain::Timestamp now) {
@@ -95,6 +139,7 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
     a.goals = offer.goals;
     a.cost = offer.cost;
     const auto lease = options_.lease;
+    const auto claim_from = domain::steady_now();
     absl::StatusOr<std::vector<domain::Task>> claimed;
     switch (offer.type) {
         case domain::TaskType::kExecute:
@@ -124,6 +169,7 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
             break;
         }
     }
+    stages_.claim.record(domain::steady_now() - claim_from);
     if (!claimed.ok()) {
         if (db::is_lost_race(claimed.status())) return std::optional<Assignment>{};
         return claimed.status();
@@ -144,7 +190,9 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
     // Only now, for what was actually handed out, plan the full OMPL trajectory.
     std::vector<domain::Point2> points;
     for (const auto& g : a.goals) points.push_back(g.position);
+    const auto plan_from = domain::steady_now();
     auto legs = planner_.plan_chain(request.pose, points);
+    stages_.plan.record(domain::steady_now() - plan_from);
     if (legs.ok()) {
         for (const auto& leg : *legs) {
             const bool skip_first = !a.path.empty() && !leg.empty();

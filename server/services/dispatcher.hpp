@@ -1,10 +1,12 @@
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -15,6 +17,7 @@
 #include "domain/fleet_state.hpp"
 #include "planner/planner.hpp"
 #include "services/claim_reservations.hpp"
+#include "services/latency_histogram.hpp"
 
 namespace roomwise::services {
 
@@ -34,15 +37,30 @@ struct Assignment {
     std::chrono::seconds retry_after{0};   ///< idle only
 };
 
+/// Where a task request's time goes (wall time per stage, every request), for /metrics.
+struct DispatchStages {
+    LatencyHistogram snapshot;  ///< loading the allocation snapshot from the database
+    LatencyHistogram decide;    ///< waiting for and holding the decision section
+    LatencyHistogram claim;     ///< claim transactions, runner-ups included
+    LatencyHistogram plan;      ///< the full trajectory of what was handed out
+
+    /// (name, histogram) pairs in request order.
+    [[nodiscard]] std::array<std::pair<const char*, const LatencyHistogram*>, 4> named() const {
+        return {{{"snapshot", &snapshot}, {"decide", &decide}, {"claim", &claim}, {"plan", &plan}}};
+    }
+};
+
 /// Source of the current cost model (weights change at run time through the API).
 using CostModelSource = std::function<domain::CostModel()>;
 
 /// The task-request path of thesis 4.3.1: load the snapshot from the database, decide with the
 /// pure allocator, claim the choice in one transaction (retrying the runner-ups, then a fresh
 /// decision, when another robot or server won the race), and plan the full trajectory of what
-/// was handed out. Decisions of concurrent requests are serialised (a millisecond or two each)
-/// and see each other's reservations, so they pick different offers; snapshot loading, claims
-/// and trajectory planning run in parallel.
+/// was handed out. Concurrent requests decide in parallel and then reserve what they chose;
+/// an offer another request reserved meanwhile is dropped (the next runner-up moves up, or the
+/// request decides again around the reservations), so concurrent requests pick different
+/// offers without queueing behind one another's decisions. Only the offer being claimed is
+/// reserved: runner-ups stay available to other requests until their turn comes.
 class Dispatcher {
 public:
     struct Options {
@@ -61,8 +79,27 @@ public:
     absl::StatusOr<Assignment> request_task(const domain::TaskRequest& request);
 
     [[nodiscard]] const Options& options() const { return options_; }
+    [[nodiscard]] const DispatchStages& stages() const { return stages_; }
 
 private:
+    using ReservationTime = ClaimReservations::Time;
+    /// Decisions in a row whose every offer another request reserved first, before the
+    /// snapshot is loaded again.
+    static constexpr int kDecideAttempts = 3;
+
+    struct Decided {
+        allocator::Decision decision;
+        bool saw_reservations = false;  ///< other requests' reservations were left out
+    };
+
+    /// Decides without holding the lock, then keeps the offers no concurrent decision reserved
+    /// meanwhile, in rank order, and reserves the first. nullopt when every attempt's offers
+    /// were all taken.
+    std::optional<Decided> decide_and_reserve(
+        domain::Timestamp now, const domain::TaskRequest& request,
+        const domain::AllocationSnapshot& snapshot, const domain::CostModel& model,
+        const allocator::AllocateOptions& excluded, ReservationTime snapshot_loaded);
+
     absl::StatusOr<std::optional<Assignment>> try_claim(const domain::TaskRequest& request,
                                                         allocator::DecisionKind kind,
                                                         const allocator::Offer& offer,
@@ -76,8 +113,9 @@ private:
     const domain::Clock& clock_;
     CostModelSource model_;
     Options options_;
-    std::mutex decide_mu_;  ///< guards reservations_ and makes decide + reserve atomic
+    std::mutex reservations_mu_;  ///< guards reservations_ (held for bookkeeping only)
     ClaimReservations reservations_;
+    DispatchStages stages_;
 };
 
 /// One line explaining an offer's cost terms, e.g. for logs and the dashboard.

@@ -2,8 +2,15 @@
 #include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
+#include <httplib.h>
+
 #include <algorithm>
+#include <barrier>
+#include <cstdlib>
+#include <map>
 #include <set>
+#include <sstream>
+#include <thread>
 
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "roomwise/v1/robot_link.grpc.pb.h"
@@ -88,6 +95,20 @@ v1::RobotMessage result(const v1::TaskGoal& goal, std::int64_t token, bool succe
     r->set_goals_reached(succeeded ? goal.goals_size() : 0);
     r->set_battery(45.0);
     return m;
+}
+
+/// A sample of the server's /metrics, e.g. `roomwise_task_request_stage_seconds_count{stage="claim"}`;
+/// -1 when it is missing.
+double scrape(const std::string& series) {
+    httplib::Client http("127.0.0.1", ServerEnvironment::get().http_port());
+    auto r = http.Get("/metrics");
+    if (!r || r->status != 200) return -1.0;
+    std::istringstream in(r->body);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind(series + " ", 0) == 0) return std::atof(line.c_str() + series.size() + 1);
+    }
+    return -1.0;
 }
 
 class RobotLinkTest : public ::testing::Test {
@@ -466,6 +487,56 @@ TEST_F(RobotLinkTest, ATaskIsNotHandedOutBeforeItsEarliestStart) {
     EXPECT_GT(msg->no_task().retry_after_seconds(), 0.0);
     EXPECT_EQ(get(task.id()).status(), v1::TASK_STATUS_PENDING);
     EXPECT_TRUE(robot.finish().ok());
+}
+
+TEST_F(RobotLinkTest, RobotsAskingAtOnceGetDistinctTasksWithoutLosingRaces) {
+    // Eight robots at the same spot ask at the same moment for eight equal tasks: every
+    // decision, made in parallel, ranks the same task first. Each must still get its own task,
+    // and through the reservations none may lose a claim race on this one server: exactly one
+    // claim transaction per robot.
+    constexpr int kRobots = 8;
+    std::set<std::int64_t> submitted;
+    for (int i = 0; i < kRobots; ++i) submitted.insert(submit(9.0, 4.0).id());
+    const std::string claims = "roomwise_task_request_stage_seconds_count{stage=\"claim\"}";
+    const double claims_before = scrape(claims);
+    ASSERT_GE(claims_before, 0.0);
+    std::vector<std::unique_ptr<FakeRobot>> robots;
+    for (int i = 0; i < kRobots; ++i) {
+        robots.push_back(std::make_unique<FakeRobot>(*link_, "api-test-herd-" + std::to_string(i)));
+        robots.back()->send(hello(robots.back()->id(), 90.0));
+        ASSERT_TRUE(robots.back()->next());  // Welcome
+    }
+    std::barrier start(kRobots);
+    std::vector<std::optional<v1::ServerMessage>> answers(kRobots);
+    std::vector<std::thread> threads;
+    for (int i = 0; i < kRobots; ++i) {
+        threads.emplace_back([&, i] {
+            start.arrive_and_wait();
+            robots[i]->send(task_request(robots[i]->id(), 90.0));
+            answers[i] = robots[i]->next();
+        });
+    }
+    for (auto& t : threads) t.join();
+    std::map<std::int64_t, int> handed_out;
+    for (int i = 0; i < kRobots; ++i) {
+        ASSERT_TRUE(answers[i]) << "robot " << i;
+        ASSERT_TRUE(answers[i]->has_goal()) << answers[i]->DebugString();
+        ASSERT_EQ(answers[i]->goal().task_ids_size(), 1);
+        ++handed_out[answers[i]->goal().task_ids(0)];
+    }
+    EXPECT_EQ(handed_out.size(), static_cast<std::size_t>(kRobots));
+    for (const auto& [id, n] : handed_out) {
+        EXPECT_EQ(n, 1) << "task " << id;
+        EXPECT_TRUE(submitted.contains(id)) << "task " << id;
+        EXPECT_EQ(get(id).status(), v1::TASK_STATUS_RUNNING);
+    }
+    EXPECT_EQ(scrape(claims) - claims_before, kRobots);
+    for (int i = 0; i < kRobots; ++i) {
+        const auto& g = answers[i]->goal();
+        const auto seq = robots[i]->send(result(g, g.attempt_token(), true));
+        ASSERT_TRUE(robots[i]->next(seq));
+        EXPECT_TRUE(robots[i]->finish().ok());
+    }
 }
 
 TEST_F(RobotLinkTest, FirstMessageNotHelloEndsTheStreamWithFailedPrecondition) {

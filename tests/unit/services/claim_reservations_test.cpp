@@ -56,6 +56,39 @@ TEST(ClaimReservations, SettledOffersAreExcludedOnlyFromOlderSnapshots) {
     EXPECT_FALSE(fresh.excluded_tasks.contains(5));
 }
 
+TEST(ClaimReservations, ConflictsAgreesWithTheExclusions) {
+    // A decision made without the lock is checked afterwards: whatever exclude_reserved would
+    // have left out conflicts, anything else does not.
+    ClaimReservations r(2000ms);
+    r.reserve(execute({1}), t0);
+    const auto settled = execute({2});
+    r.reserve(settled, t0);
+    r.settle(settled, t0 + 10ms);
+    r.reserve(gather(7), t0);
+    r.reserve(charging(3), t0);
+    const auto before = t0 + 5ms;  // snapshot loaded before task 2's claim settled
+    const auto after = t0 + 15ms;
+    EXPECT_TRUE(r.conflicts(execute({9, 1}), after, t0 + 20ms));  // in flight: any snapshot
+    EXPECT_TRUE(r.conflicts(execute({2}), before, t0 + 20ms));
+    EXPECT_FALSE(r.conflicts(execute({2}), after, t0 + 20ms));  // the snapshot knows
+    EXPECT_TRUE(r.conflicts(gather(7), after, t0 + 20ms));
+    EXPECT_FALSE(r.conflicts(gather(8), after, t0 + 20ms));
+    EXPECT_TRUE(r.conflicts(charging(3), after, t0 + 20ms));
+    EXPECT_FALSE(r.conflicts(charging(4), after, t0 + 20ms));
+    EXPECT_FALSE(r.conflicts(execute({3, 7}), after, t0 + 20ms));  // ids of other kinds
+    EXPECT_FALSE(r.conflicts(execute({1}), after, t0 + 2001ms));   // past the hold
+    for (const auto& offer : {execute({1}), execute({2}), gather(7), charging(4)}) {
+        allocator::AllocateOptions o;
+        r.exclude_reserved(o, before, t0 + 20ms);
+        const bool excluded = offer.type == domain::TaskType::kExecute
+                                  ? o.excluded_tasks.contains(offer.task_ids.front())
+                              : offer.type == domain::TaskType::kGatherEnvironmentInfo
+                                  ? o.excluded_doors.contains(7)
+                                  : o.excluded_stations.contains(4);
+        EXPECT_EQ(r.conflicts(offer, before, t0 + 20ms), excluded);
+    }
+}
+
 TEST(ClaimReservations, ReleasedRunnerUpsAreOfferedAgainAtOnce) {
     ClaimReservations r(2000ms);
     const auto runner_up = execute({8});

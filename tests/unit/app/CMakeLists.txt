@@ -1,0 +1,7 @@
+include(GoogleTest)
+add_executable(roomwise_app_tests
+  metrics_test.cpp
+)
+target_link_libraries(roomwise_app_tests PRIVATE roomwise::server_app roomwise::warnings
+  GTest::gtest GTest::gmock GTest::gtest_main)
+gtest_discover_tests(roomwise_app_tests PROPERTIES LABELS unit)
