@@ -44,7 +44,16 @@ std::string Metrics::render(const MetricsSample& sample) const {
         "# HELP roomwise_database_errors_total Database failures (unreachable, lost, rejected).\n"
         "# TYPE roomwise_database_errors_total counter\n"
         "roomwise_database_errors_total ",
-        sample.database_errors, "\n");
+        sample.database_errors, "\n",
+        "# HELP roomwise_snapshot_loads_total Allocation snapshots read from the database.\n"
+        "# TYPE roomwise_snapshot_loads_total counter\n"
+        "roomwise_snapshot_loads_total ",
+        sample.snapshot_loads, "\n",
+        "# HELP roomwise_snapshot_shared_total Task-request decisions made on a snapshot another "
+        "request loaded.\n"
+        "# TYPE roomwise_snapshot_shared_total counter\n"
+        "roomwise_snapshot_shared_total ",
+        sample.snapshot_shared, "\n");
     if (const auto* h = sample.task_request_latency) {
         absl::StrAppend(&out,
                         "# HELP roomwise_task_request_seconds Time to answer a robot's task request "

@@ -26,6 +26,8 @@ struct MetricsSample {
     std::size_t robot_streams = 0;             ///< open RobotLink streams
     std::uint64_t database_errors = 0;         ///< db::infrastructure_errors_total()
     const services::LatencyHistogram* task_request_latency = nullptr;
+    std::uint64_t snapshot_loads = 0;   ///< allocation snapshots read from the database
+    std::uint64_t snapshot_shared = 0;  ///< task requests answered from another's snapshot
     /// Where the task requests' time went: (stage, histogram), e.g. ("snapshot", ...).
     std::vector<std::pair<std::string, const services::LatencyHistogram*>> task_request_stages;
 };

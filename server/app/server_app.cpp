@@ -609,6 +609,8 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             sample.robot_streams = parts->robot_link->streams();
             sample.database_errors = db::infrastructure_errors_total();
             sample.task_request_latency = &parts->robot_link->request_latency();
+            sample.snapshot_loads = parts->dispatcher->snapshots().loads();
+            sample.snapshot_shared = parts->dispatcher->snapshots().shared();
             for (const auto& [stage, h] : parts->dispatcher->stages().named()) {
                 sample.task_request_stages.emplace_back(stage, h);
             }

@@ -204,12 +204,14 @@ void release_target(Transaction& tx, const Task& t, Timestamp now) {
 
 absl::StatusOr<Task> TaskRepository::create_execute_task(const NewExecuteTask& task,
                                                          Timestamp now) {
+    const CountChange counted(changes_);
     return run_transaction(
         pool_, [&](Transaction& tx) { return insert_execute(tx, task, task.dependency, now); });
 }
 
 absl::StatusOr<std::vector<Task>> TaskRepository::create_chain(
     std::span<const NewExecuteTask> tasks, Timestamp now) {
+    const CountChange counted(changes_);
     if (tasks.empty()) return absl::InvalidArgumentError("a task chain needs at least one task");
     return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<std::vector<Task>> {
         std::vector<Task> out;
@@ -279,6 +281,7 @@ std::vector<TaskCount> TaskRepository::count_by_status_and_type() {
 }
 
 absl::StatusOr<CancelResult> TaskRepository::cancel(domain::TaskId id, Timestamp now) {
+    const CountChange counted(changes_);
     return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<CancelResult> {
         const auto r = tx.exec(kSelectTaskForUpdate, id);
         if (r.empty()) return absl::NotFoundError("task " + std::to_string(id) + " not found");
@@ -317,6 +320,7 @@ domain::AllocationSnapshot TaskRepository::load_snapshot() {
 absl::StatusOr<std::vector<Task>> TaskRepository::claim_execute(
     const domain::RobotId& robot, std::span<const domain::TaskId> chain, Timestamp now,
     std::chrono::seconds lease) {
+    const CountChange counted(changes_);
     if (chain.empty()) return absl::InvalidArgumentError("claim_execute needs at least one task");
     if (robot.empty()) return absl::InvalidArgumentError("claim_execute needs a robot id");
     const std::set<domain::TaskId> distinct(chain.begin(), chain.end());
@@ -345,6 +349,7 @@ absl::StatusOr<std::vector<Task>> TaskRepository::claim_execute(
 absl::StatusOr<Task> TaskRepository::create_and_claim_gather(const domain::RobotId& robot,
                                                              domain::DoorId door, Timestamp now,
                                                              std::chrono::seconds lease) {
+    const CountChange counted(changes_);
     if (robot.empty()) return absl::InvalidArgumentError("gather task needs a robot id");
     return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<Task> {
         const auto used = tx.exec(kUseDoor, door);
@@ -365,6 +370,7 @@ absl::StatusOr<Task> TaskRepository::create_and_claim_charging(const domain::Rob
                                                                domain::StationId station,
                                                                Timestamp now,
                                                                std::chrono::seconds lease) {
+    const CountChange counted(changes_);
     if (robot.empty()) return absl::InvalidArgumentError("charging task needs a robot id");
     return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<Task> {
         const auto reserved = tx.exec(kReserveStation, station, robot, now);
@@ -386,6 +392,7 @@ absl::StatusOr<Task> TaskRepository::record_result(domain::TaskId id, std::int64
                                                    TaskOutcome outcome, const std::string& reason,
                                                    Timestamp now,
                                                    const std::optional<domain::TaskOdometry>& odometry) {
+    const CountChange counted(changes_);
     return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<Task> {
         const auto r = tx.exec(kSelectTaskForUpdate, id);
         if (r.empty()) return absl::NotFoundError("task " + std::to_string(id) + " not found");
@@ -418,7 +425,9 @@ absl::StatusOr<Task> TaskRepository::record_result(domain::TaskId id, std::int64
 }
 
 absl::StatusOr<long> TaskRepository::requeue_expired_leases(Timestamp now) {
-    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<long> {
+    // Called every second: counted only when it changed something (or may have: it threw).
+    CountChange counted(changes_);
+    auto result = run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<long> {
         long changed = 0;
         for (auto row : tx.exec(kSelectExpired, now)) {
             const Task t = detail::task_from_row(row);
@@ -433,6 +442,8 @@ absl::StatusOr<long> TaskRepository::requeue_expired_leases(Timestamp now) {
         }
         return changed;
     });
+    if (result.ok() && *result == 0) counted.cancel();
+    return result;
 }
 
 absl::StatusOr<long> TaskRepository::renew_lease(const domain::RobotId& robot, Timestamp until) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <optional>
 #include <span>
@@ -133,8 +134,30 @@ public:
     /// Extends the lease of every task `robot` runs to `until`; returns how many.
     absl::StatusOr<long> renew_lease(const domain::RobotId& robot, domain::Timestamp until);
 
+    /// Counts this repository's writes that may change what load_snapshot returns (all but
+    /// renew_lease), each counted once its transaction has ended, committed or not. A snapshot
+    /// loaded after the counter reached n shows every such write counted up to n.
+    [[nodiscard]] std::uint64_t changes() const { return changes_.load(std::memory_order_acquire); }
+
 private:
+    /// Counts a write when it goes out of scope, after the transaction's commit (or failure).
+    class CountChange {
+    public:
+        explicit CountChange(std::atomic<std::uint64_t>& n) : n_(n) {}
+        ~CountChange() {
+            if (!cancelled_) n_.fetch_add(1, std::memory_order_acq_rel);
+        }
+        CountChange(const CountChange&) = delete;
+        CountChange& operator=(const CountChange&) = delete;
+        void cancel() { cancelled_ = true; }  ///< the write changed nothing after all
+
+    private:
+        std::atomic<std::uint64_t>& n_;
+        bool cancelled_ = false;
+    };
+
     ConnectionPool& pool_;
+    std::atomic<std::uint64_t> changes_{0};
 };
 
 }  // namespace roomwise::db

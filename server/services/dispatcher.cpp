@@ -12,7 +12,10 @@ Dispatcher::Dispatcher(db::TaskRepository& tasks, const allocator::Allocator& al
                        const planner::Planner& planner, const domain::Building& building,
                        const domain::Clock& clock, CostModelSource model, Options options)
     : tasks_(tasks), allocator_(allocator), planner_(planner), building_(building), clock_(clock),
-      model_(std::move(model)), options_(options), reservations_(options.reservation_hold) {}
+      model_(std::move(model)), options_(options), reservations_(options.reservation_hold),
+      snapshots_({[this] { return tasks_.load_snapshot(); }, [this] { return tasks_.changes(); },
+                  [] { return domain::steady_now(); }},
+                 options.snapshot_max_age) {}
 
 std::string explain(const allocator::Offer& o) {
     return absl::StrFormat(
@@ -26,12 +29,15 @@ std::string explain(const allocator::Offer& o) {
 absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& request) {
     const auto model = model_();
     allocator::AllocateOptions excluded;
+    std::optional<ReservationTime> lost_at;  // a claim race was lost then: see its winner
     for (int round = 0; round < options_.max_decisions; ++round) {
         const auto now = clock_.now();
-        const auto snapshot_loaded = domain::steady_now();
-        const auto snapshot = tasks_.load_snapshot();
+        const auto asked = domain::steady_now();
+        const auto loaded = snapshots_.get(lost_at);
+        const auto& snapshot = *loaded.snapshot;
+        const auto snapshot_loaded = loaded.started;
         const auto decide_from = domain::steady_now();
-        stages_.snapshot.record(decide_from - snapshot_loaded);
+        stages_.snapshot.record(decide_from - asked);
         auto decided = decide_and_reserve(now, request, snapshot, model, excluded, snapshot_loaded);
         stages_.decide.record(domain::steady_now() - decide_from);
         if (!decided) continue;  // every offer was taken by concurrent decisions: reload
@@ -76,6 +82,7 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
                 return std::move(**claimed);
             }
             // Lost the race for this offer: leave it out of the next decision too.
+            lost_at = domain::steady_now();
             for (auto id : offer->task_ids) excluded.excluded_tasks.insert(id);
             if (offer->type == domain::TaskType::kGatherEnvironmentInfo) {
                 excluded.excluded_doors.insert(static_cast<domain::DoorId>(offer->goals.front().target_id));

@@ -18,6 +18,7 @@
 #include "planner/planner.hpp"
 #include "services/claim_reservations.hpp"
 #include "services/latency_histogram.hpp"
+#include "services/snapshot_cache.hpp"
 
 namespace roomwise::services {
 
@@ -53,7 +54,8 @@ struct DispatchStages {
 /// Source of the current cost model (weights change at run time through the API).
 using CostModelSource = std::function<domain::CostModel()>;
 
-/// The task-request path of thesis 4.3.1: load the snapshot from the database, decide with the
+/// The task-request path of thesis 4.3.1: load the snapshot from the database (shared among
+/// concurrent requests, SnapshotCache), decide with the
 /// pure allocator, claim the choice in one transaction (retrying the runner-ups, then a fresh
 /// decision, when another robot or server won the race), and plan the full trajectory of what
 /// was handed out. Concurrent requests decide in parallel and then reserve what they chose;
@@ -69,6 +71,10 @@ public:
         /// How long this server keeps an offer it is claiming (or just claimed) out of its
         /// other requests' decisions (ClaimReservations), wall time.
         std::chrono::milliseconds reservation_hold{2000};
+        /// How old (wall time) a shared snapshot may be for what this server does not count
+        /// as a change: learned door possibilities, station states, other servers' writes
+        /// (SnapshotCache). 0 loads one per request.
+        std::chrono::milliseconds snapshot_max_age{100};
     };
 
     Dispatcher(db::TaskRepository& tasks, const allocator::Allocator& allocator,
@@ -80,6 +86,7 @@ public:
 
     [[nodiscard]] const Options& options() const { return options_; }
     [[nodiscard]] const DispatchStages& stages() const { return stages_; }
+    [[nodiscard]] const SnapshotCache& snapshots() const { return snapshots_; }
 
 private:
     using ReservationTime = ClaimReservations::Time;
@@ -115,6 +122,7 @@ private:
     Options options_;
     std::mutex reservations_mu_;  ///< guards reservations_ (held for bookkeeping only)
     ClaimReservations reservations_;
+    SnapshotCache snapshots_;
     DispatchStages stages_;
 };
 

@@ -330,5 +330,45 @@ TEST_F(TaskRepositoryTest, ExpiredLeasesAreRequeued) {
     EXPECT_FALSE(EnvironmentRepository(pool()).list_doors()[0].is_used);
 }
 
+TEST_F(TaskRepositoryTest, EveryWriteThatCanChangeTheSnapshotIsCounted) {
+    // SnapshotCache relies on this: a snapshot loaded before a counted write is not reused.
+    auto n = repo.changes();
+    const auto counted = [&](const char* what) {
+        EXPECT_EQ(repo.changes(), n + 1) << what;
+        n = repo.changes();
+    };
+    const auto t = create();
+    counted("create");
+    NewExecuteTask a{{1.0, 2.0}, 1, 3, std::nullopt, std::nullopt, "a"};
+    ASSERT_TRUE(repo.create_chain(std::vector<NewExecuteTask>{a, a}, at()).ok());
+    counted("chain");
+    const domain::TaskId ids[] = {t.id};
+    auto claimed = repo.claim_execute("r1", ids, at(1), 10s);
+    ASSERT_TRUE(claimed.ok());
+    counted("claim");
+    EXPECT_TRUE(is_lost_race(repo.claim_execute("r2", ids, at(1), 10s).status()));
+    counted("lost claim");  // changed nothing, but counting it costs only a reload
+    ASSERT_TRUE(repo.renew_lease("r1", at(30)).ok());
+    EXPECT_EQ(repo.changes(), n) << "renew_lease does not change the snapshot";
+    ASSERT_TRUE(repo.requeue_expired_leases(at(5)).ok());
+    EXPECT_EQ(repo.changes(), n) << "a housekeeping pass that requeued nothing";
+    ASSERT_TRUE(repo.record_result(t.id, claimed->front().attempt_token, TaskOutcome::kFailed,
+                                   "door closed", at(2))
+                    .ok());
+    counted("result");
+    ASSERT_TRUE(repo.cancel(t.id, at(3)).ok());
+    counted("cancel");
+    auto g = repo.create_and_claim_gather("r1", 1, at(4), 10s);
+    ASSERT_TRUE(g.ok());
+    counted("gather");
+    ASSERT_TRUE(repo.create_and_claim_charging("r1", 1, at(4), 10s).ok());
+    counted("charging");
+    EXPECT_EQ(*repo.requeue_expired_leases(at(60)), 2);
+    counted("expired leases");
+    (void)repo.load_snapshot();
+    (void)repo.list({}, 10, "");
+    EXPECT_EQ(repo.changes(), n) << "reads";
+}
+
 }  // namespace
 }  // namespace roomwise::db::testing
