@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -164,6 +165,62 @@ ProcSample proc_sample(pid_t pid) {
     return s;
 }
 
+/// utime + stime of `pid` and all its descendants (e.g. the embedded postmaster's backends),
+/// seconds; processes that exited are no longer counted.
+double tree_cpu_s(pid_t root) {
+    std::vector<std::pair<pid_t, pid_t>> procs;  // (pid, ppid)
+    std::vector<std::pair<pid_t, double>> cpu;
+    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+        const std::string name = e.path().filename().string();
+        if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0]))) continue;
+        std::ifstream stat(e.path() / "stat");
+        std::string all((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+        const auto rp = all.rfind(')');
+        if (rp == std::string::npos) continue;
+        std::istringstream in(all.substr(rp + 2));
+        std::vector<std::string> f;
+        std::string x;
+        while (in >> x) f.push_back(x);
+        if (f.size() < 13) continue;
+        const pid_t pid = std::atoi(name.c_str());
+        procs.emplace_back(pid, std::atoi(f[1].c_str()));
+        cpu.emplace_back(pid, (std::atof(f[11].c_str()) + std::atof(f[12].c_str())) /
+                                  static_cast<double>(sysconf(_SC_CLK_TCK)));
+    }
+    std::vector<pid_t> tree{root};
+    for (std::size_t i = 0; i < tree.size(); ++i) {
+        for (const auto& [pid, ppid] : procs) {
+            if (ppid == tree[i]) tree.push_back(pid);
+        }
+    }
+    double sum = 0.0;
+    for (const auto& [pid, s] : cpu) {
+        if (std::find(tree.begin(), tree.end(), pid) != tree.end()) sum += s;
+    }
+    return sum;
+}
+
+/// The embedded cluster's postmaster pid (first line of postmaster.pid), or -1.
+pid_t postmaster_pid(const std::filesystem::path& pgdata) {
+    std::ifstream in(pgdata / "postmaster.pid");
+    pid_t pid = -1;
+    in >> pid;
+    return in ? pid : -1;
+}
+
+/// Busy and total jiffies of the whole machine (/proc/stat, first line).
+std::pair<double, double> machine_jiffies() {
+    std::ifstream in("/proc/stat");
+    std::string cpu;
+    in >> cpu;
+    double v[8] = {};
+    for (double& x : v) in >> x;
+    const double idle = v[3] + v[4];
+    double total = 0.0;
+    for (double x : v) total += x;
+    return {total - idle, total};
+}
+
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -304,6 +361,22 @@ int main(int argc, char** argv) {
                                "--count", std::to_string(robots), "--log-level", "warn"},
                               root / "agent.log");
     std::this_thread::sleep_for(std::chrono::seconds(5));  // let the streams open
+    const pid_t postmaster = postmaster_pid(root / "var" / "pgdata");
+    struct CpuMark {
+        double server, postgres, agents, sim, bench;
+        std::pair<double, double> machine;
+    };
+    // The server and the bench alone (their children are counted apart), the agents and the
+    // simulator alone (no children), the postmaster with all its backends.
+    const auto cpu_mark = [&] {
+        return CpuMark{proc_sample(server).cpu_s,
+                       postmaster > 0 ? tree_cpu_s(postmaster) : 0.0,
+                       proc_sample(agent).cpu_s,
+                       proc_sample(sim).cpu_s,
+                       proc_sample(getpid()).cpu_s,
+                       machine_jiffies()};
+    };
+    const CpuMark cpu_from = cpu_mark();
     phase = &loaded;
     struct Row {
         double t_s;
@@ -324,6 +397,7 @@ int main(int argc, char** argv) {
                         metric(body, "roomwise_connected_robots"),
                         metric_sum(body, "roomwise_tasks{status=\"Pending\"")});
     }
+    const CpuMark cpu_to = cpu_mark();
     phase = nullptr;
     stop_flag = true;
     for (auto& t : probes) t.join();
@@ -396,6 +470,19 @@ int main(int argc, char** argv) {
     std::printf(
         "server CPU over the run: %.0f %% of one core (server process only, not PostgreSQL)\n",
         cpu_pct);
+    {
+        const double wall = span_s;
+        const auto pct = [&](double a, double b) { return 100.0 * (b - a) / wall; };
+        const double busy = cpu_to.machine.first - cpu_from.machine.first;
+        const double total = cpu_to.machine.second - cpu_from.machine.second;
+        std::printf(
+            "CPU during the loaded phase, %% of one core: server %.0f, PostgreSQL %.0f, agents %.0f, "
+            "simulator %.0f, bench probes %.0f; whole machine %.0f %% of %ld cores busy\n",
+            pct(cpu_from.server, cpu_to.server), pct(cpu_from.postgres, cpu_to.postgres),
+            pct(cpu_from.agents, cpu_to.agents), pct(cpu_from.sim, cpu_to.sim),
+            pct(cpu_from.bench, cpu_to.bench), total > 0 ? 100.0 * busy / total : 0.0,
+            sysconf(_SC_NPROCESSORS_ONLN));
+    }
     std::printf(
         "measurements ingested: %.0f /s wall; streams at the last sample: %.0f "
         "(%d agents + %d probes)\n",

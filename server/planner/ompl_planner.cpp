@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <memory>
+#include <list>
 #include <mutex>
 #include <unordered_map>
 
@@ -213,9 +213,8 @@ private:
     mutable std::unordered_map<PointKey, std::vector<Attachment>, PointKeyHash> attach_cache_;
     mutable std::unordered_map<PairKey, std::optional<TravelCost>, PairKeyHash> pair_cache_;
 
-    static constexpr std::size_t kCachedSearches = 8;
     mutable std::mutex search_mu_;  // guards recent_searches_
-    mutable std::deque<std::pair<PointKey, std::shared_ptr<const Search>>> recent_searches_;
+    mutable std::list<std::pair<PointKey, std::shared_ptr<const Search>>> recent_searches_;  // LRU
 };
 
 Planner::Impl::Impl(const world::World& world, PlannerConfig config)
@@ -399,14 +398,19 @@ std::shared_ptr<const Planner::Impl::Search> Planner::Impl::search_cached(Point2
     const PointKey key = key_of(start);
     {
         std::lock_guard lock(search_mu_);
-        for (const auto& [k, search] : recent_searches_) {
-            if (k == key) return search;
+        for (auto it = recent_searches_.begin(); it != recent_searches_.end(); ++it) {
+            if (it->first == key) {
+                recent_searches_.splice(recent_searches_.begin(), recent_searches_, it);
+                return it->second;
+            }
         }
     }
     auto search = std::make_shared<const Search>(search_from(start));  // outside the lock
     std::lock_guard lock(search_mu_);
     recent_searches_.emplace_front(key, search);
-    if (recent_searches_.size() > kCachedSearches) recent_searches_.pop_back();
+    while (recent_searches_.size() > std::max<std::size_t>(config_.roadmap.max_cached_searches, 1)) {
+        recent_searches_.pop_back();
+    }
     return search;
 }
 

@@ -13,6 +13,10 @@ struct RoadmapConfig {
     double door_portal_depth_m = 0.6;   ///< portal vertex this far inside a room behind its door
     std::size_t max_cached_points = 50'000;  ///< attachment cache bound (cleared when full)
     std::size_t max_cached_pairs = 50'000;   ///< estimate(a, b) cache bound (cleared when full)
+    /// Shortest-path trees kept, least recently used first out: one per start pose, so a
+    /// fleet's idle robots asking again from where they stand reuse theirs (~20 KB each with
+    /// the default samples).
+    std::size_t max_cached_searches = 256;
 };
 
 /// Immutable planner configuration, given once to the constructor.
