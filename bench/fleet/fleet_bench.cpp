@@ -232,6 +232,8 @@ double percentile(std::vector<double> v, double p) {
 struct Phase {
     std::mutex mu;
     std::vector<double> ms;
+    std::vector<double> goal_ms;     ///< answers that were a TaskGoal (a claim and a plan)
+    std::vector<double> no_task_ms;  ///< answers that were a NoTask
     long goals = 0;
     long no_task = 0;
 };
@@ -275,6 +277,7 @@ void probe(int index, roomwise::domain::Point2 at, std::atomic<Phase*>& phase,
         if (Phase* p = phase.load(); p != nullptr) {
             std::lock_guard lock(p->mu);
             p->ms.push_back(ms);
+            (in.has_goal() ? p->goal_ms : p->no_task_ms).push_back(ms);
             (in.has_goal() ? p->goals : p->no_task) += 1;
         }
         if (in.has_goal()) {
@@ -437,6 +440,12 @@ int main(int argc, char** argv) {
     std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n", row, loaded.ms.size(),
                 percentile(loaded.ms, 0.5), p99, "<= 20",
                 p99 <= kLatencyTargetMs ? "PASS" : "MISS");
+    std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n", "  of which answered with a TaskGoal",
+                loaded.goal_ms.size(), percentile(loaded.goal_ms, 0.5),
+                percentile(loaded.goal_ms, 0.99), "-", "");
+    std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n", "  of which answered with a NoTask",
+                loaded.no_task_ms.size(), percentile(loaded.no_task_ms, 0.5),
+                percentile(loaded.no_task_ms, 0.99), "-", "");
     std::printf("%-52s %10.0f %10s %10s %8s %6s\n",
                 "server side, every robot's request (histogram bucket)",
                 metric(last_metrics, "roomwise_task_request_seconds_count"),
@@ -483,6 +492,9 @@ int main(int argc, char** argv) {
             pct(cpu_from.bench, cpu_to.bench), total > 0 ? 100.0 * busy / total : 0.0,
             sysconf(_SC_NPROCESSORS_ONLN));
     }
+    std::printf("snapshots: %.0f loaded from the database, %.0f decisions on a shared one\n",
+                metric(last_metrics, "roomwise_snapshot_loads_total"),
+                metric(last_metrics, "roomwise_snapshot_shared_total"));
     std::printf(
         "measurements ingested: %.0f /s wall; streams at the last sample: %.0f "
         "(%d agents + %d probes)\n",

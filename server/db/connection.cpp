@@ -20,6 +20,12 @@ bool is_connection_sqlstate(std::string_view s) {
     return s.starts_with("08") || s == "57P01" || s == "57P02" || s == "57P03";
 }
 
+bool is_transaction_control(std::string_view sql) {
+    return sql.starts_with("BEGIN") || sql.starts_with("COMMIT") || sql.starts_with("ROLLBACK");
+}
+
+constexpr std::string_view kUnknownPreparedStatement = "26000";  // invalid_sql_statement_name
+
 }  // namespace
 
 std::unique_ptr<Connection> Connection::connect(const std::string& url) {
@@ -37,15 +43,42 @@ std::unique_ptr<Connection> Connection::connect(const std::string& url) {
 
 void Connection::set_session() { exec(kSetSession); }
 
+const std::string* Connection::prepared_name(const Statement& stmt, int n_params) {
+    if (is_transaction_control(stmt.sql)) return nullptr;
+    std::string sql(stmt.sql);
+    if (auto it = prepared_.find(sql); it != prepared_.end()) return &it->second;
+    std::string name = "rw_" + std::to_string(++prepared_count_);  // never reused in a session
+    PGresult* r = PQprepare(conn_.get(), name.c_str(), sql.c_str(), n_params, nullptr);
+    if (!r || PQresultStatus(r) != PGRES_COMMAND_OK) throw_error(stmt.name, r);
+    PQclear(r);
+    return &prepared_.emplace(std::move(sql), std::move(name)).first->second;
+}
+
 Result Connection::exec_params(const Statement& stmt,
                                std::span<const std::optional<std::string>> params) {
     std::vector<const char*> values;
     values.reserve(params.size());
     for (const auto& p : params) values.push_back(p ? p->c_str() : nullptr);
-    const std::string sql(stmt.sql);
-    PGresult* r = PQexecParams(conn_.get(), sql.c_str(), static_cast<int>(values.size()), nullptr,
-                               values.data(), nullptr, nullptr, 0);
-    const auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
+    const int n = static_cast<int>(values.size());
+    const std::string* name = prepared_name(stmt, n);
+    PGresult* r = name ? PQexecPrepared(conn_.get(), name->c_str(), n, values.data(), nullptr,
+                                        nullptr, 0)
+                       : nullptr;
+    auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
+    if (name && status == PGRES_FATAL_ERROR && r &&
+        std::string_view(PQresultErrorField(r, PG_DIAG_SQLSTATE) ? PQresultErrorField(r, PG_DIAG_SQLSTATE)
+                                                                 : "") == kUnknownPreparedStatement) {
+        // The session forgot it (DISCARD ALL, a transaction-mode pooler): run it unprepared.
+        PQclear(r);
+        r = nullptr;
+        prepared_.clear();  // it has likely forgotten them all
+        name = nullptr;
+    }
+    if (!name) {
+        const std::string sql(stmt.sql);
+        r = PQexecParams(conn_.get(), sql.c_str(), n, nullptr, values.data(), nullptr, nullptr, 0);
+        status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
+    }
     if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) throw_error(stmt.name, r);
     return Result(PgResultPtr(r));
 }
@@ -78,6 +111,7 @@ bool Connection::in_transaction() const {
 }
 
 void Connection::reset() {
+    prepared_.clear();  // a new session knows none of them
     PQreset(conn_.get());
     if (PQstatus(conn_.get()) != CONNECTION_OK) {
         std::string msg = PQerrorMessage(conn_.get());

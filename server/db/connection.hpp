@@ -3,10 +3,12 @@
 #include <libpq-fe.h>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "db/pg_text.hpp"
@@ -29,8 +31,11 @@ public:
     /// Throws DatabaseUnavailable when the server cannot be reached.
     static std::unique_ptr<Connection> connect(const std::string& url);
 
-    /// Runs `stmt` with text parameters $1..$n (PQexecParams). Throws DatabaseUnavailable if the
-    /// connection is lost, DatabaseError if PostgreSQL rejects the statement.
+    /// Runs `stmt` with text parameters $1..$n. Throws DatabaseUnavailable if the connection is
+    /// lost, DatabaseError if PostgreSQL rejects the statement. Each statement is prepared once
+    /// per session (PQprepare, then PQexecPrepared), so PostgreSQL parses it once; transaction
+    /// control (BEGIN/COMMIT/ROLLBACK) runs unprepared, and so does a statement the session no
+    /// longer knows (e.g. behind a pooler in transaction mode).
     template <class... Args>
     Result exec(const Statement& stmt, const Args&... args) {
         std::array<std::optional<std::string>, sizeof...(Args)> params{to_param(args)...};
@@ -54,8 +59,12 @@ private:
     explicit Connection(PgConnPtr c) : conn_(std::move(c)) {}
     void set_session();
     [[noreturn]] void throw_error(std::string_view name, PGresult* r);
+    /// The session's name for `stmt`, preparing it on first use; nullptr: run it unprepared.
+    const std::string* prepared_name(const Statement& stmt, int n_params);
 
     PgConnPtr conn_;
+    std::unordered_map<std::string, std::string> prepared_;  ///< SQL text -> statement name
+    std::uint64_t prepared_count_ = 0;
 };
 
 }  // namespace roomwise::db

@@ -3,6 +3,7 @@ add_executable(roomwise_db_tests
   pg_fixture.cpp
   embedded_postgres_test.cpp
   connection_pool_test.cpp
+  connection_test.cpp
   fleet_recorder_test.cpp
   migrator_test.cpp
   building_repository_test.cpp
