@@ -143,6 +143,11 @@ std::vector<Setting> settings() {
                  double_setter("lease-seconds", &Config::lease_seconds, 1, 1e7)});
     s.push_back({"db-pool-size", "database connections",
                  int_setter("db-pool-size", &Config::db_pool_size, 1, 256)});
+    s.push_back({"snapshot-max-age-ms",
+                 "how old (wall ms) a task-request snapshot shared among robots may be for what "
+                 "this server does not count (door possibilities, stations, other servers' "
+                 "writes); 0 = one per request",
+                 int_setter("snapshot-max-age-ms", &Config::snapshot_max_age_ms, 0, 60000)});
     s.push_back({"robot-radius", "robot radius, metres",
                  double_setter("robot-radius", &Config::robot_radius_m, 0.01, 5)});
     s.push_back({"robot-speed", "robot speed, m/s",

@@ -38,6 +38,7 @@ struct Config {
     double prior_strength = 4.0;    ///< pseudo-count k of the learning formula
     double lease_seconds = 120.0;   ///< simulated seconds a held task survives without progress
     int db_pool_size = 8;
+    int snapshot_max_age_ms = 100;  ///< Dispatcher::Options::snapshot_max_age
 
     // The server's model of a robot (its estimate, which may differ from the robots' truth).
     double robot_radius_m = 0.25;

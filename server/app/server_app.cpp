@@ -512,6 +512,7 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         spdlog::info("lease {:.0f} simulated s ({:.0f} s wall at {}x)", lease_s, kMinLeaseWallS, speed);
     }
     dopt.lease = std::chrono::seconds(static_cast<long>(lease_s));
+    dopt.snapshot_max_age = std::chrono::milliseconds(config.snapshot_max_age_ms);
     p->dispatcher = std::make_unique<services::Dispatcher>(
         *p->tasks, *p->allocator, *p->planner, p->world.building, *p->clock,
         [parts] {
