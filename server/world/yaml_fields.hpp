@@ -1,7 +1,9 @@
 #pragma once
+
 // Internal to roomwise_world: typed access to YAML fields with errors that name the file, the
 // field and the offending value. yaml-cpp throws; these helpers turn that into values.
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -70,14 +72,22 @@ template <typename T>
     return n.IsDefined() && !n.IsNull();
 }
 
-/// Parses a YAML file; a missing file or a syntax error becomes an error naming the file.
+/// Parses a YAML file; a missing file, a directory, a read error or a syntax error becomes an
+/// error naming the file.
 [[nodiscard]] inline absl::StatusOr<YAML::Node> load_yaml_file(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        // yaml-cpp would open it and throw std::ios_failure from the first read.
+        return absl::InvalidArgumentError(absl::StrCat(path, ": is a directory, not a YAML file"));
+    }
     try {
         return YAML::LoadFile(path);
     } catch (const YAML::BadFile&) {
         return absl::NotFoundError(absl::StrCat(path, ": cannot open file"));
     } catch (const YAML::Exception& e) {
         return absl::InvalidArgumentError(absl::StrCat(path, ": malformed YAML: ", e.what()));
+    } catch (const std::exception& e) {  // e.g. std::ios_failure from a read error
+        return absl::InvalidArgumentError(absl::StrCat(path, ": cannot read: ", e.what()));
     }
 }
 

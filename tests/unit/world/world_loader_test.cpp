@@ -104,6 +104,9 @@ TEST(LoadWorldErrors, MissingAndMalformedFiles) {
     EXPECT_THAT(load_error("missing_map.yaml"), AllOf(HasSubstr("missing_map.yaml"), HasSubstr("map: missing")));
     EXPECT_THAT(load_error("missing_map_file.yaml"), AllOf(HasSubstr("no_such_map.yaml"), HasSubstr("cannot open")));
     EXPECT_THAT(load_error("malformed.yaml"), AllOf(HasSubstr("malformed.yaml"), HasSubstr("malformed YAML")));
+    // Found by the building_loader fuzzer: a map path naming a directory terminated the loader
+    // (yaml-cpp's read threw std::ios_failure).
+    EXPECT_THAT(load_error("map_is_directory.yaml"), HasSubstr("is a directory"));
     EXPECT_THAT(load_error("no_such_building.yaml"), HasSubstr("cannot open"));
     EXPECT_THAT(load_error("truncated_pgm.yaml"), AllOf(HasSubstr("truncated.pgm"), HasSubstr("truncated")));
     EXPECT_THAT(load_error("negative_resolution.yaml"),
