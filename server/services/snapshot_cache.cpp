@@ -1,5 +1,7 @@
 #include "services/snapshot_cache.hpp"
 
+#include <tuple>
+
 namespace roomwise::services {
 
 SnapshotCache::SnapshotCache(Sources sources, std::chrono::milliseconds max_age)
@@ -36,7 +38,11 @@ SnapshotCache::Loaded SnapshotCache::get(std::optional<Time> not_before) {
         Loaded loaded{std::make_shared<const domain::AllocationSnapshot>(sources_.load()), asked};
         promise.set_value(loaded);
         lock.lock();
-        if (!latest_ || latest_->started <= it->started) latest_ = *it;
+        // Newer means a later version, then a later start (versions grow in start order; a
+        // coarse clock can give two loads the same start).
+        if (!latest_ || std::tie(latest_->version, latest_->started) <= std::tie(it->version, it->started)) {
+            latest_ = *it;
+        }
         in_flight_.erase(it);
         return loaded;
     } catch (...) {
