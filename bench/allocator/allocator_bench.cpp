@@ -151,7 +151,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s\n", std::string(world.status().message()).c_str());
         return 1;
     }
-    const planner::PlannerConfig pconfig;
+    // Every decision from a pose the planner has no tree for yet (the harder case: a robot that
+    // moved since it last asked). The server keeps 256 trees, so the same 200 poses would be
+    // reused from the second row on; 8 still lets one decision's exact pass reuse the tree
+    // of its coarse pass, as in the server.
+    planner::PlannerConfig pconfig;
+    pconfig.roadmap.max_cached_searches = 8;
     const planner::Planner planner(*world, pconfig);
     allocator::OpenPossibilityTable table;
     table.set_priors(world->building);
@@ -235,8 +240,8 @@ int main(int argc, char** argv) {
         std::vector<Point2> targets = heads;
         for (const auto& d : world->building.doors) targets.push_back(d.position);
         for (const auto& st : world->building.stations) targets.push_back(st.position);
-        // Each timing includes its own search: the planner remembers the searches of its last
-        // 8 starts, and the 200 poses run through in order, so none is reused.
+        // Each timing includes its own search: this planner remembers the searches of its last
+        // 8 starts (above), and the 200 poses run through in order, so none is reused.
         for (const bool coarse : {false, true}) {
             std::vector<double> ms;
             for (int r = 0; r < kRequests; ++r) {
