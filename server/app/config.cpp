@@ -141,6 +141,11 @@ std::vector<Setting> settings() {
                  double_setter("prior-strength", &Config::prior_strength, 0, 1e6)});
     s.push_back({"lease-seconds", "simulated seconds a held task survives without progress",
                  double_setter("lease-seconds", &Config::lease_seconds, 1, 1e7)});
+    s.push_back({"idle-retry-floor-wall-s",
+                 "wall seconds an idle robot waits at least before asking again unless new work "
+                 "wakes it (0: only the allocator's retry; at --speed 360 the default 2 is 12 "
+                 "simulated minutes)",
+                 double_setter("idle-retry-floor-wall-s", &Config::idle_retry_floor_wall_s, 0, 3600)});
     s.push_back({"db-pool-size", "database connections",
                  int_setter("db-pool-size", &Config::db_pool_size, 1, 256)});
     s.push_back({"snapshot-max-age-ms",

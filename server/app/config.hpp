@@ -37,6 +37,9 @@ struct Config {
     int slot_minutes = 60;          ///< open-possibility slot length
     double prior_strength = 4.0;    ///< pseudo-count k of the learning formula
     double lease_seconds = 120.0;   ///< simulated seconds a held task survives without progress
+    /// An idle robot's NoTask retry is at least this much wall time (0: the allocator's own
+    /// retry, in simulated seconds, only); see RobotLinkService::Options.
+    double idle_retry_floor_wall_s = 2.0;
     int db_pool_size = 8;
     int snapshot_max_age_ms = 100;  ///< Dispatcher::Options::snapshot_max_age
 

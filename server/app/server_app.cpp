@@ -528,6 +528,7 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     auto clock_info = [parts] { return parts->clock_info; };
     api::RobotLinkService::Options ropt;
     ropt.lease_seconds = lease_s;
+    ropt.idle_retry_floor_wall_s = config.idle_retry_floor_wall_s;
     ropt.check_robot_id = [parts](const grpc::ServerContext& ctx, const std::string& robot_id) {
         return parts->guard->check_robot_id(ctx, robot_id);
     };

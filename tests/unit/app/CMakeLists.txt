@@ -1,5 +1,6 @@
 include(GoogleTest)
 add_executable(roomwise_app_tests
+  config_test.cpp
   metrics_test.cpp
 )
 target_link_libraries(roomwise_app_tests PRIVATE roomwise::server_app roomwise::warnings

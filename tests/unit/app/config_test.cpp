@@ -1,0 +1,57 @@
+#include "app/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace roomwise::app {
+namespace {
+
+absl::StatusOr<Config> parse(std::vector<const char*> args, std::vector<std::string> env = {}) {
+    args.insert(args.begin(), "roomwise-server");
+    return parse_config(static_cast<int>(args.size()), args.data(), env);
+}
+
+TEST(ConfigIdleRetryFloor, DefaultsToTwoWallSeconds) {
+    auto c = parse({});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->idle_retry_floor_wall_s, 2.0);
+}
+
+TEST(ConfigIdleRetryFloor, FlagSetsItIncludingZero) {
+    auto c = parse({"--idle-retry-floor-wall-s", "0.1"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->idle_retry_floor_wall_s, 0.1);
+    c = parse({"--idle-retry-floor-wall-s=0"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->idle_retry_floor_wall_s, 0.0);
+}
+
+TEST(ConfigIdleRetryFloor, FlagWinsOverEnvironment) {
+    auto c = parse({}, {"ROOMWISE_IDLE_RETRY_FLOOR_WALL_S=0.5"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->idle_retry_floor_wall_s, 0.5);
+    c = parse({"--idle-retry-floor-wall-s", "0.25"}, {"ROOMWISE_IDLE_RETRY_FLOOR_WALL_S=0.5"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->idle_retry_floor_wall_s, 0.25);
+}
+
+TEST(ConfigIdleRetryFloor, RejectsNegativeTooLargeAndNonNumbers) {
+    for (const char* v : {"-0.1", "3601", "abc", "1s", "nan", ""}) {
+        auto c = parse({"--idle-retry-floor-wall-s", v});
+        ASSERT_FALSE(c.ok()) << v;
+        EXPECT_EQ(c.status().code(), absl::StatusCode::kInvalidArgument) << v;
+        EXPECT_NE(std::string(c.status().message()).find("idle-retry-floor-wall-s"),
+                  std::string::npos)
+            << c.status();
+    }
+}
+
+TEST(ConfigIdleRetryFloor, ListedInUsage) {
+    EXPECT_NE(usage().find("--idle-retry-floor-wall-s"), std::string::npos);
+    EXPECT_NE(usage().find("ROOMWISE_IDLE_RETRY_FLOOR_WALL_S"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace roomwise::app
