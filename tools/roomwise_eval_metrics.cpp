@@ -8,10 +8,11 @@
 //       --mae-log mae.jsonl --mode real --out result.json
 //       metrics of one run (a strategy, a seed, D days) from the tasks table, including the
 //       robots' odometry, stored in exe_rs and in result.json.
-//   roomwise-eval-metrics report --results DIR --out-dir docs/evaluation [--timings timings.tsv]
-//       [--max-unsent 0.01]
+//   roomwise-eval-metrics report --results DIR[,DIR...] --out-dir docs/evaluation
+//       [--timings timings.tsv[,timings.tsv...]] [--max-unsent 0.01]
 //       the Markdown tables (mean and 95 % t-interval over seeds, paired differences, learning
-//       curve, runs) and SVG plots comparing the strategies.
+//       curve, day by day with --days >= 2, the ranked weight sweep, runs) and SVG plots
+//       comparing the strategies.
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
 
@@ -103,6 +104,10 @@ json learning(const std::map<std::string, std::string>& f) {
     if (!st.ok()) throw std::runtime_error("ListOpenPossibilities: " + st.error_message());
     double sum = 0, sum_w = 0, sum_prior_w = 0;
     long n = 0, n_w = 0, measured_w = 0, measurements_w = 0;
+    // The same per working weekday (Monday = index 0): a day's measurements only move the slots
+    // of its own weekday, so the error over all working days dilutes one day's learning by five.
+    std::vector<double> sum_wd(5, 0), sum_prior_wd(5, 0);
+    std::vector<long> n_wd(5, 0);
     for (const auto& row : resp.possibilities()) {
         const int hour = std::atoi(row.start_time().substr(0, 2).c_str());
         auto it = truth.find({row.door_id(), row.weekday(), hour});
@@ -114,13 +119,23 @@ json learning(const std::map<std::string, std::string>& f) {
             sum_w += std::abs(row.possibility() - it->second);
             sum_prior_w += std::abs(row.init_possibility() - it->second);
             ++n_w;
+            sum_wd[row.weekday() - 1] += std::abs(row.possibility() - it->second);
+            sum_prior_wd[row.weekday() - 1] += std::abs(row.init_possibility() - it->second);
+            ++n_wd[row.weekday() - 1];
             if (row.total() > 0) {
                 ++measured_w;
                 measurements_w += row.total();
             }
         }
     }
+    json by_wd = json::array(), prior_by_wd = json::array();
+    for (int d = 0; d < 5; ++d) {
+        by_wd.push_back(n_wd[d] ? sum_wd[d] / n_wd[d] : NAN);
+        prior_by_wd.push_back(n_wd[d] ? sum_prior_wd[d] / n_wd[d] : NAN);
+    }
     return {{"day", std::stoi(f.count("day") ? f.at("day") : "0")},
+            {"mae_working_hours_by_weekday", by_wd},
+            {"mae_prior_working_hours_by_weekday", prior_by_wd},
             {"mae_all_slots", n ? sum / n : NAN},
             {"mae_working_hours", n_w ? sum_w / n_w : NAN},
             {"mae_prior_working_hours", n_w ? sum_prior_w / n_w : NAN},
@@ -153,6 +168,11 @@ json collect(const std::map<std::string, std::string>& f) {
     long completed_with_odometry = 0, completed_with_distance = 0;
     double plugged_s = 0;  // charging tasks: time at the station (the task's time minus driving)
     std::vector<double> completion_s;
+    // Per measured day (the day the task was submitted): first-attempt success day by day.
+    struct DayCount {
+        long submitted = 0, attempted = 0, first_attempt = 0, completed = 0, failed_trips = 0;
+    };
+    std::vector<DayCount> per_day;
     std::map<std::string, std::vector<std::pair<double, double>>> busy;  // per robot intervals
     double first_created = INFINITY, last_finish = -INFINITY;
     // The run's clock: simulated seconds inside the measured days only, so a task carried over
@@ -170,6 +190,12 @@ json collect(const std::map<std::string, std::string>& f) {
         std::size_t i = 0;
         while (i + 1 < day_starts.size() && t >= day_starts[i + 1]) ++i;
         return static_cast<double>(i) * day_s + std::clamp(t - day_starts[i], 0.0, day_s);
+    };
+    per_day.resize(std::max<std::size_t>(1, day_starts.size()));
+    const auto day_of = [&](double t) {
+        std::size_t i = 0;
+        while (i + 1 < day_starts.size() && t >= day_starts[i + 1]) ++i;
+        return i;
     };
     for (const auto& t : tasks) {
         const bool done = t.status() == v1::TASK_STATUS_RAN_TO_COMPLETION;
@@ -193,6 +219,14 @@ json collect(const std::map<std::string, std::string>& f) {
             first_created = std::min(first_created, seconds_of(t.created_at()));
             failed_trips += t.attempts();
             if (done || t.attempts() > 0) ++attempted;
+            auto& pd = per_day[day_of(seconds_of(t.created_at()))];
+            ++pd.submitted;
+            pd.failed_trips += t.attempts();
+            if (done || t.attempts() > 0) ++pd.attempted;
+            if (done) {
+                ++pd.completed;
+                if (t.attempts() == 0) ++pd.first_attempt;
+            }
             if (done) {
                 ++completed;
                 if (t.attempts() == 0) ++first_attempt;
@@ -237,6 +271,28 @@ json collect(const std::map<std::string, std::string>& f) {
             if (!line.empty()) curve.push_back(json::parse(line));
         }
     }
+    // Day by day (by submission): the learning should show in later days' first attempts. The
+    // MAE of the day's own weekday slots (after the day) comes from the learning log.
+    json days_json = json::array();
+    for (std::size_t d = 0; d < per_day.size(); ++d) {
+        const auto& c = per_day[d];
+        json day = {{"day", d + 1},
+                    {"execute_submitted", c.submitted},
+                    {"execute_completed", c.completed},
+                    {"first_attempt_success", c.attempted ? double(c.first_attempt) / c.attempted : NAN},
+                    {"failed_trips_per_completed", c.completed ? double(c.failed_trips) / c.completed : NAN}};
+        if (d < day_starts.size()) {
+            // ISO weekday of the day's start (1970-01-01 was a Thursday).
+            const long days_since_epoch = static_cast<long>(std::floor(day_starts[d] / 86400.0));
+            const int weekday = static_cast<int>(((days_since_epoch + 3) % 7 + 7) % 7) + 1;
+            day["weekday"] = weekday;
+            if (d < curve.size() && weekday <= 5 && curve[d].contains("mae_working_hours_by_weekday")) {
+                day["mae_day_weekday"] = curve[d]["mae_working_hours_by_weekday"][weekday - 1];
+                day["mae_prior_day_weekday"] = curve[d]["mae_prior_working_hours_by_weekday"][weekday - 1];
+            }
+        }
+        days_json.push_back(day);
+    }
     const double fleet_distance = on_completed.distance_m + on_uncompleted.distance_m +
                                   on_gather.distance_m + on_charging.distance_m;
     const double fleet_energy = on_completed.energy_pct + on_uncompleted.energy_pct +
@@ -280,6 +336,7 @@ json collect(const std::map<std::string, std::string>& f) {
         {"idle_share", idle_h / hours},
         {"busy_union_share", busy_s / robot_s},
         {"learning_curve", curve},
+        {"per_day", days_json},
     };
     v1::Weights w;
     {
@@ -392,6 +449,17 @@ struct StrategyRuns {
             const auto& c = r["metrics"]["learning_curve"];
             if (d == 0 && !c.empty()) v.push_back(num(c[0], "mae_prior_working_hours"));
             if (d >= 1 && d <= c.size()) v.push_back(num(c[d - 1], "mae_working_hours"));
+        }
+        return stat_of(v);
+    }
+    /// A per-day metric (metrics.per_day[d - 1][key]) over the runs.
+    [[nodiscard]] Stat day_stat(std::size_t d, const char* key) const {
+        std::vector<double> v;
+        for (const auto& r : runs) {
+            const auto& m = r["metrics"];
+            if (m.contains("per_day") && d >= 1 && d <= m["per_day"].size()) {
+                v.push_back(num(m["per_day"][d - 1], key));
+            }
         }
         return stat_of(v);
     }
@@ -542,6 +610,40 @@ int strategy_rank(const std::string& s) {
     return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
 }
 
+/// Per-seed differences a - b of the per-day metric `key` on day `d`.
+Stat paired_day(const StrategyRuns& a, const StrategyRuns& b, std::size_t d, const char* key) {
+    std::vector<double> v;
+    const auto day_value = [&](const json& r) {
+        const auto& m = r["metrics"];
+        return m.contains("per_day") && d >= 1 && d <= m["per_day"].size()
+                   ? num(m["per_day"][d - 1], key)
+                   : NAN;
+    };
+    for (const auto& ra : a.runs) {
+        for (const auto& rb : b.runs) {
+            if (ra["seed"] == rb["seed"]) v.push_back(day_value(ra) - day_value(rb));
+        }
+    }
+    return stat_of(v);
+}
+
+/// The execute.possibility weight a run used (proto JSON leaves out zero values).
+double execute_possibility(const json& r) {
+    if (!r.contains("weights") || !r["weights"].contains("execute")) return NAN;
+    const auto& e = r["weights"]["execute"];
+    return e.contains("possibility") ? num(e, "possibility") : 0.0;
+}
+
+/// Comma-separated list of a flag's values ("a,b" -> {a, b}).
+std::vector<std::string> split_list(const std::string& v) {
+    std::vector<std::string> out;
+    std::stringstream list(v);
+    for (std::string item; std::getline(list, item, ',');) {
+        if (!item.empty()) out.push_back(item);
+    }
+    return out;
+}
+
 /// Per-seed differences a - b of `key` (runs matched on the seed: the same workload).
 Stat paired(const StrategyRuns& a, const StrategyRuns& b, const char* key, double scale) {
     std::vector<double> d;
@@ -554,17 +656,22 @@ Stat paired(const StrategyRuns& a, const StrategyRuns& b, const char* key, doubl
 }
 
 int report(const std::map<std::string, std::string>& f) {
+    // --results and --timings take one folder/file or several, comma-separated (e.g. one
+    // roomwise-eval invocation per seed).
     std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(f.at("results"))) {
-        if (e.path().extension() == ".json") files.push_back(e.path());
+    for (const auto& dir : split_list(f.at("results"))) {
+        for (const auto& e : std::filesystem::directory_iterator(dir)) {
+            if (e.path().extension() == ".json") files.push_back(e.path());
+        }
     }
     std::sort(files.begin(), files.end());
     // Runs whose simulator could not hand the server its workload in time (submissions still
     // queued at the end of the day, roomwise-eval's timings.tsv) did not get the same tasks as
     // the others: left out above --max-unsent (a share of the run's submitted tasks).
     std::map<std::pair<int, std::string>, long> unsent;
-    if (f.count("timings")) {
-        std::ifstream tin(f.at("timings"));
+    for (const auto& timings : f.count("timings") ? split_list(f.at("timings")) : std::vector<std::string>{}) {
+        std::ifstream tin(timings);
+        if (!tin) throw std::runtime_error("cannot read timings file " + timings);
         std::string line;
         std::getline(tin, line);  // header
         while (std::getline(tin, line)) {
@@ -606,7 +713,10 @@ int report(const std::map<std::string, std::string>& f) {
     std::vector<StrategyRuns> all;
     for (auto& [name, sr] : by_name) all.push_back(std::move(sr));
     std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
-        return strategy_rank(a.strategy) < strategy_rank(b.strategy);
+        if (strategy_rank(a.strategy) != strategy_rank(b.strategy)) {
+            return strategy_rank(a.strategy) < strategy_rank(b.strategy);
+        }
+        return execute_possibility(a.runs.front()) < execute_possibility(b.runs.front());
     });
     const std::filesystem::path out = f.at("out-dir");
     std::filesystem::create_directories(out);
@@ -693,6 +803,85 @@ int report(const std::map<std::string, std::string>& f) {
         md << "| " << d << " |";
         for (const auto& sr : all) md << " " << fmt(sr.mae_after(d)) << " |";
         md << "\n";
+    }
+    if (days >= 2) {
+        // Day by day: each day's tasks by the day they were submitted; the MAE of the day's own
+        // weekday slots after it (with --same-weekday every day is the same weekday, so day d
+        // allocates with d - 1 earlier days of history for its slots).
+        md << "\n**Day by day**: first-attempt success of the execute tasks submitted that day, and "
+              "the MAE of the learned possibilities of that day's weekday (working hours) after "
+              "the day; day 0: the prior\n\n| day | weekday |";
+        for (const auto& sr : all) md << " " << sr.strategy << " first-attempt |";
+        for (const auto& sr : all) md << " " << sr.strategy << " MAE |";
+        md << "\n|---|---|";
+        for (std::size_t i = 0; i < 2 * all.size(); ++i) md << "---|";
+        md << "\n| 0 | |";
+        for (std::size_t i = 0; i < all.size(); ++i) md << " |";
+        for (const auto& sr : all) md << " " << fmt(sr.day_stat(1, "mae_prior_day_weekday")) << " |";
+        md << "\n";
+        for (std::size_t d = 1; d <= days; ++d) {
+            const auto wd = all.empty() ? Stat{} : all.front().day_stat(d, "weekday");
+            static const char* kDays[] = {"", "Mon", "Tue", "Wed", "Thu", "Fri", "Sat", "Sun"};
+            md << "| " << d << " | "
+               << (wd.n && wd.mean >= 1 && wd.mean <= 7 && !(std::isfinite(wd.half) && wd.half > 0)
+                       ? kDays[static_cast<int>(wd.mean)]
+                       : "?")
+               << " |";
+            for (const auto& sr : all) md << " " << fmt(sr.day_stat(d, "first_attempt_success")) << " |";
+            for (const auto& sr : all) md << " " << fmt(sr.day_stat(d, "mae_day_weekday")) << " |";
+            md << "\n";
+        }
+        std::ostringstream dd;
+        for (const auto& [a, b] : pairs) {
+            const auto* ra = find(a);
+            const auto* rb = find(b);
+            if (!ra || !rb) continue;
+            dd << "| " << a << " − " << b << " |";
+            for (std::size_t d = 1; d <= days; ++d) {
+                dd << " " << fmt(paired_day(*ra, *rb, d, "first_attempt_success")) << " |";
+            }
+            for (std::size_t d = 1; d <= days; ++d) {
+                dd << " " << fmt(paired_day(*ra, *rb, d, "failed_trips_per_completed"), 2) << " |";
+            }
+            dd << "\n";
+        }
+        if (!dd.str().empty()) {
+            md << "\n**Paired differences day by day** (per seed; does the gap grow as the model "
+                  "learns?)\n\n| difference |";
+            for (std::size_t d = 1; d <= days; ++d) md << " first-attempt day " << d << " |";
+            for (std::size_t d = 1; d <= days; ++d) md << " failed trips per completed day " << d << " |";
+            md << "\n|---|";
+            for (std::size_t d = 0; d < 2 * days; ++d) md << "---|";
+            md << "\n" << dd.str();
+        }
+    }
+    // Weight sweep: every strategy ranked by first-attempt success, with its execute.possibility
+    // weight, so a user can pick the weight for a building.
+    const bool sweep = std::any_of(all.begin(), all.end(),
+                                   [](const auto& sr) { return sr.strategy.rfind("sweep-p", 0) == 0; });
+    if (sweep) {
+        std::vector<const StrategyRuns*> ranked;
+        for (const auto& sr : all) ranked.push_back(&sr);
+        std::stable_sort(ranked.begin(), ranked.end(), [](const auto* a, const auto* b) {
+            return a->stat("first_attempt_success").mean > b->stat("first_attempt_success").mean;
+        });
+        md << "\n**Weight sweep**, ranked by first-attempt success (mean over the runs; the other "
+              "columns to weigh it against)\n\n| rank | strategy | execute.possibility | gather | "
+              "runs | first-attempt success | failed trips per completed | completed | completion "
+              "mean (min) | distance per completed (m) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        int rank = 0;
+        for (const auto* sr : ranked) {
+            const auto& w = sr->runs.front()["weights"];
+            const bool gather = w.contains("gatherEnabled") && w["gatherEnabled"].is_boolean() &&
+                                w["gatherEnabled"].get<bool>();
+            md << "| " << ++rank << " | " << sr->strategy << " | "
+               << fmt(execute_possibility(sr->runs.front()), 1) << " | " << (gather ? "on" : "off")
+               << " | " << sr->runs.size() << " | " << fmt(sr->stat("first_attempt_success")) << " | "
+               << fmt(sr->stat("failed_trips_per_completed"), 2) << " | "
+               << fmt(sr->stat("execute_completed"), 0) << " | "
+               << fmt(sr->stat("completion_mean_s"), 1, 1 / 60.0) << " | "
+               << fmt(sr->stat("distance_per_completed_m"), 1) << " |\n";
+        }
     }
     md << "\n**Runs**\n\n| strategy | seed | submitted | completed | first-attempt success | failed "
           "trips per completed | completion mean (min) | distance per completed (m) | submissions "
