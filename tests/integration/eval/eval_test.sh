@@ -21,6 +21,8 @@ for s in aware blind nearest oracle; do
   [[ -s "$f" ]] || { echo "FAIL: no result for $s"; exit 1; }
   grep -q '"exe_rs_id": [1-9]' "$f" || { echo "FAIL: no exe_rs row for $s"; exit 1; }
   grep -qE "^\| $s( \(left out\))? \|" "$OUT/results.md" || { echo "FAIL: $s missing from the report"; exit 1; }
+  grep -q '"per_day"' "$f" && grep -q '"mae_working_hours_by_weekday"' "$f" \
+    || { echo "FAIL: $s: no per-day metrics or per-weekday MAE in the result"; exit 1; }
   # Odometry: every completed task carries what the robots reported driving for it.
   completed=$(num "$s" execute_completed) with_odometry=$(num "$s" completed_with_odometry)
   [[ "$completed" -gt 0 && "$with_odometry" == "$completed" ]] \
