@@ -200,7 +200,10 @@ json collect(const std::map<std::string, std::string>& f) {
     for (const auto& t : tasks) {
         const bool done = t.status() == v1::TASK_STATUS_RAN_TO_COMPLETION;
         const double start = seconds_of(t.start_time()), finish = seconds_of(t.finish_time());
-        if (done && t.has_start_time()) busy[t.robot_id()].push_back({start, finish});
+        // Durations on the run's clock: a task held at a day's end and ended when the server
+        // restarts for the next day (a lease expiry) does not count the night or the week.
+        const double run_start = run_clock(start), run_finish = run_clock(finish);
+        if (done && t.has_start_time()) busy[t.robot_id()].push_back({run_start, run_finish});
         if (done) last_finish = std::max(last_finish, finish);
         if (t.type() == v1::TASK_TYPE_EXECUTE) {
             (done ? on_completed : on_uncompleted).add(t);
@@ -209,7 +212,7 @@ json collect(const std::map<std::string, std::string>& f) {
         } else if (t.type() == v1::TASK_TYPE_CHARGING) {
             on_charging.add(t);
             if (t.has_start_time() && t.has_finish_time()) {
-                plugged_s += std::max(0.0, finish - start - t.drive_seconds());
+                plugged_s += std::max(0.0, run_finish - run_start - t.drive_seconds());
             }
         } else if (t.type() == v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO) {
             on_gather.add(t);
@@ -234,10 +237,10 @@ json collect(const std::map<std::string, std::string>& f) {
             }
         } else if (done && t.type() == v1::TASK_TYPE_CHARGING) {
             ++charging_done;
-            charging_s += finish - start;
+            charging_s += run_finish - run_start;
         } else if (done && t.type() == v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO) {
             ++gather_done;
-            gathering_s += finish - start;
+            gathering_s += run_finish - run_start;
         }
     }
     // Busy time: the union of each robot's task intervals (a chain's tasks share a start).
