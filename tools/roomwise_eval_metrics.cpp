@@ -466,6 +466,11 @@ struct StrategyRuns {
         }
         return stat_of(v);
     }
+    /// MAE of the slots of day `d`'s own weekday after it (d = 0: their prior); NaN when the
+    /// runs predate the per-weekday MAE.
+    [[nodiscard]] Stat mae_weekday_after(std::size_t d) const {
+        return d == 0 ? day_stat(1, "mae_prior_day_weekday") : day_stat(d, "mae_day_weekday");
+    }
     [[nodiscard]] std::size_t days() const {
         std::size_t d = 0;
         for (const auto& r : runs) d = std::max(d, r["metrics"]["learning_curve"].size());
@@ -575,13 +580,22 @@ std::string learning_chart(const std::vector<StrategyRuns>& all) {
     const int w = 560, h = 300, left = 60, bottom = 250, top = 40, right = 140;
     std::size_t days = 1;
     for (const auto& sr : all) days = std::max(days, sr.days());
+    // The day's own weekday slots when the runs have them (the all-weekdays error dilutes one
+    // weekday's learning by five).
+    const bool by_weekday = std::all_of(all.begin(), all.end(), [](const auto& sr) {
+        return sr.mae_weekday_after(1).n > 0;
+    });
+    const auto mae = [&](const StrategyRuns& sr, std::size_t d) {
+        return by_weekday ? sr.mae_weekday_after(d) : sr.mae_after(d);
+    };
     const double max_v = 0.5, scale = (bottom - top) / max_v;
     const double dx = double(w - left - right) / std::max<std::size_t>(1, days);
     std::ostringstream s;
     s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
       << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
       << "<text x='" << (w - right) / 2 + left / 2 << "' y='20' text-anchor='middle' font-size='14'>"
-      << "Learned vs true open possibility, MAE (working hours)</text>\n";
+      << "Learned vs true open possibility, MAE (working hours"
+      << (by_weekday ? " of the days' weekday" : "") << ")</text>\n";
     for (int i = 0; i <= 5; ++i) {
         const double v = max_v * i / 5, y = bottom - v * scale;
         s << "<line x1='" << left << "' x2='" << w - right << "' y1='" << y << "' y2='" << y
@@ -595,7 +609,7 @@ std::string learning_chart(const std::vector<StrategyRuns>& all) {
     for (std::size_t i = 0; i < all.size(); ++i) {
         std::ostringstream pts;
         for (std::size_t d = 0; d <= all[i].days(); ++d) {
-            const double v = all[i].mae_after(d).mean;
+            const double v = mae(all[i], d).mean;
             if (std::isfinite(v)) pts << left + d * dx << "," << bottom - v * scale << " ";
         }
         s << "<polyline fill='none' stroke-width='2' stroke='" << kColours[i % 6] << "' points='"
