@@ -15,7 +15,8 @@ scripts/roomwise-eval --build-dir "$BUILD" --days 1 --robots 3 --speed 600 --day
   --rate 120 --schedule tests/data/often_closed_schedule.yaml --out "$OUT" --base-port 52700 \
   > "$OUT/eval.log" 2>&1 || { tail -30 "$OUT/eval.log"; echo "FAIL: roomwise-eval failed"; exit 1; }
 tail -8 "$OUT/eval.log"
-num() { grep -o "\"$2\": [0-9.e+-]*" "$OUT/results/$1-s1.json" | grep -o '[0-9.e+-]*$'; }
+# The run's totals: the metrics object's own keys (indented 4 in the result), not per_day's.
+num() { grep -o "^    \"$2\": [0-9.e+-]*" "$OUT/results/$1-s1.json" | grep -o '[0-9.e+-]*$'; }
 for s in aware blind nearest oracle; do
   f=$OUT/results/$s-s1.json
   [[ -s "$f" ]] || { echo "FAIL: no result for $s"; exit 1; }
