@@ -889,8 +889,9 @@ int report(const std::map<std::string, std::string>& f) {
         int rank = 0;
         for (const auto* sr : ranked) {
             const auto& w = sr->runs.front()["weights"];
-            const bool gather = w.contains("gatherEnabled") && w["gatherEnabled"].is_boolean() &&
-                                w["gatherEnabled"].get<bool>();
+            const bool gather = w.contains("thresholds") && w["thresholds"].contains("gatherEnabled") &&
+                                w["thresholds"]["gatherEnabled"].is_boolean() &&
+                                w["thresholds"]["gatherEnabled"].get<bool>();
             md << "| " << ++rank << " | " << sr->strategy << " | "
                << fmt(execute_possibility(sr->runs.front()), 1) << " | " << (gather ? "on" : "off")
                << " | " << sr->runs.size() << " | " << fmt(sr->stat("first_attempt_success")) << " | "
