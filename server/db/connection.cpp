@@ -25,6 +25,12 @@ bool is_transaction_control(std::string_view sql) {
 }
 
 constexpr std::string_view kUnknownPreparedStatement = "26000";  // invalid_sql_statement_name
+constexpr std::string_view kDuplicatePreparedStatement = "42P05";  // duplicate_prepared_statement
+
+std::string_view sqlstate(const PGresult* r) {
+    const char* s = r ? PQresultErrorField(r, PG_DIAG_SQLSTATE) : nullptr;
+    return s ? std::string_view(s) : std::string_view();
+}
 
 }  // namespace
 
@@ -44,14 +50,26 @@ std::unique_ptr<Connection> Connection::connect(const std::string& url) {
 void Connection::set_session() { exec(kSetSession); }
 
 const std::string* Connection::prepared_name(const Statement& stmt, int n_params) {
-    if (is_transaction_control(stmt.sql)) return nullptr;
+    if (!prepare_ || is_transaction_control(stmt.sql)) return nullptr;
     std::string sql(stmt.sql);
     if (auto it = prepared_.find(sql); it != prepared_.end()) return &it->second;
     std::string name = "rw_" + std::to_string(++prepared_count_);  // never reused in a session
     PGresult* r = PQprepare(conn_.get(), name.c_str(), sql.c_str(), n_params, nullptr);
+    if (r && PQresultStatus(r) == PGRES_FATAL_ERROR && sqlstate(r) == kDuplicatePreparedStatement) {
+        // Another client's statement of that name on this backend: a pooler shares backends
+        // between connections. Names cannot be trusted here; run everything unprepared.
+        PQclear(r);
+        stop_preparing();
+        return nullptr;
+    }
     if (!r || PQresultStatus(r) != PGRES_COMMAND_OK) throw_error(stmt.name, r);
     PQclear(r);
     return &prepared_.emplace(std::move(sql), std::move(name)).first->second;
+}
+
+void Connection::stop_preparing() {
+    prepare_ = false;
+    prepared_.clear();
 }
 
 Result Connection::exec_params(const Statement& stmt,
@@ -65,13 +83,12 @@ Result Connection::exec_params(const Statement& stmt,
                                         nullptr, 0)
                        : nullptr;
     auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
-    if (name && status == PGRES_FATAL_ERROR && r &&
-        std::string_view(PQresultErrorField(r, PG_DIAG_SQLSTATE) ? PQresultErrorField(r, PG_DIAG_SQLSTATE)
-                                                                 : "") == kUnknownPreparedStatement) {
-        // The session forgot it (DISCARD ALL, a transaction-mode pooler): run it unprepared.
+    if (name && status == PGRES_FATAL_ERROR && r && sqlstate(r) == kUnknownPreparedStatement) {
+        // The session forgot it (DISCARD ALL, or a transaction-mode pooler that moved us to
+        // another backend): run it unprepared, and from now on everything.
         PQclear(r);
         r = nullptr;
-        prepared_.clear();  // it has likely forgotten them all
+        stop_preparing();
         name = nullptr;
     }
     if (!name) {
@@ -111,7 +128,8 @@ bool Connection::in_transaction() const {
 }
 
 void Connection::reset() {
-    prepared_.clear();  // a new session knows none of them
+    prepared_.clear();  // a new session knows none of them (and may prepare again)
+    prepare_ = true;
     PQreset(conn_.get());
     if (PQstatus(conn_.get()) != CONNECTION_OK) {
         std::string msg = PQerrorMessage(conn_.get());

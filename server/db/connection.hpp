@@ -34,8 +34,9 @@ public:
     /// Runs `stmt` with text parameters $1..$n. Throws DatabaseUnavailable if the connection is
     /// lost, DatabaseError if PostgreSQL rejects the statement. Each statement is prepared once
     /// per session (PQprepare, then PQexecPrepared), so PostgreSQL parses it once; transaction
-    /// control (BEGIN/COMMIT/ROLLBACK) runs unprepared, and so does a statement the session no
-    /// longer knows (e.g. behind a pooler in transaction mode).
+    /// control (BEGIN/COMMIT/ROLLBACK) runs unprepared. When the session turns out not to keep
+    /// our statements (one it no longer knows, or a name taken by someone else: a pooler such as
+    /// PgBouncer in transaction mode shares backends), it stops preparing until reset().
     template <class... Args>
     Result exec(const Statement& stmt, const Args&... args) {
         std::array<std::optional<std::string>, sizeof...(Args)> params{to_param(args)...};
@@ -61,10 +62,12 @@ private:
     [[noreturn]] void throw_error(std::string_view name, PGresult* r);
     /// The session's name for `stmt`, preparing it on first use; nullptr: run it unprepared.
     const std::string* prepared_name(const Statement& stmt, int n_params);
+    void stop_preparing();
 
     PgConnPtr conn_;
     std::unordered_map<std::string, std::string> prepared_;  ///< SQL text -> statement name
     std::uint64_t prepared_count_ = 0;
+    bool prepare_ = true;  ///< false once the session proved it does not keep them
 };
 
 }  // namespace roomwise::db

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "db/errors.hpp"
 #include "db/transaction.hpp"
 #include "pg_fixture.hpp"
@@ -32,14 +34,31 @@ TEST(ConnectionTest, StatementsArePreparedOncePerSessionAndKeyedByTheirText) {
     EXPECT_EQ(c->exec(kPreparedCount)[0].get<std::int64_t>(0), 2);
 }
 
-TEST(ConnectionTest, ASessionThatForgotItsStatementsStillRunsThem) {
+TEST(ConnectionTest, ASessionThatForgotItsStatementsStillRunsThemUnprepared) {
     auto c = connect();
     EXPECT_EQ(value(c->exec(kAddOne, 1)), 2);
     c->exec(kDeallocateAll);  // what a transaction-mode pooler's next backend looks like
     EXPECT_EQ(value(c->exec(kAddOne, 2)), 3);
-    EXPECT_EQ(value(c->exec(kAddOne, 3)), 4);  // and prepared again afterwards
-    EXPECT_EQ(value(c->exec(kAddOneAgain, 3)), 103);  // under a name not used before
-    EXPECT_EQ(c->exec(kPreparedCount)[0].get<std::int64_t>(0), 2);
+    EXPECT_EQ(value(c->exec(kAddOne, 3)), 4);
+    EXPECT_EQ(value(c->exec(kAddOneAgain, 3)), 103);
+    EXPECT_EQ(c->exec(kPreparedCount)[0].get<std::int64_t>(0), 0) << "it stopped preparing";
+    c->reset();  // a new session prepares again
+    EXPECT_EQ(value(c->exec(kAddOne, 4)), 5);
+    EXPECT_EQ(c->exec(kPreparedCount)[0].get<std::int64_t>(0), 1);
+}
+
+TEST(ConnectionTest, ANameTakenBySomeoneElseOnTheBackendMeansRunningUnprepared) {
+    // Behind a pooler that shares backends, another client's rw_1 may already be there.
+    auto c = connect();
+    // The session's own set-up statement is rw_1; the next names are taken, unprepared, as by
+    // another client on a shared backend.
+    std::string take;
+    for (int i = 2; i <= 10; ++i) take += "PREPARE rw_" + std::to_string(i) + " AS SELECT 7;";
+    c->exec_script("take_names", take);
+    EXPECT_EQ(value(c->exec(kAddOne, 1)), 2);  // its rw_2 is refused (42P05): unprepared
+    EXPECT_EQ(value(c->exec(kAddOne, 2)), 3);
+    EXPECT_EQ(value(c->exec(kAddOneAgain, 2)), 102);
+    EXPECT_EQ(c->exec(kPreparedCount)[0].get<std::int64_t>(0), 0) << "it stopped preparing";
 }
 
 TEST(ConnectionTest, AResetSessionPreparesAgain) {
