@@ -38,6 +38,20 @@ struct Fixture {
     }
 };
 
+/// Holds a load until opened, so a test can make requests arrive while it is out.
+struct Gate {
+    std::promise<void> open;
+    std::shared_future<void> opened = open.get_future().share();
+    std::atomic<bool> entered{false};
+    void pass() {
+        entered = true;
+        opened.wait();
+    }
+    void wait_entered() const {
+        while (!entered) std::this_thread::yield();
+    }
+};
+
 int which(const SnapshotCache::Loaded& l) { return static_cast<int>(l.snapshot->unfinished_ids.at(0)); }
 
 TEST(SnapshotCache, RequestsWithinTheAgeShareOneLoad) {
@@ -96,19 +110,14 @@ TEST(SnapshotCache, ZeroAgeStillSharesALoadThatStartedAtTheSameInstant) {
 TEST(SnapshotCache, ConcurrentRequestsWaitForTheLoadInFlight) {
     Fixture f;
     auto cache = f.cache(100ms);
-    std::promise<void> release;
-    auto released = release.get_future().share();
-    std::atomic<bool> loading{false};
-    f.during_load = [&] {
-        loading = true;
-        released.wait();
-    };
+    Gate gate;
+    f.during_load = [&] { gate.pass(); };
     auto first = std::async(std::launch::async, [&] { return cache.get(); });
-    while (!loading) std::this_thread::yield();
+    gate.wait_entered();
     // Arrives while the first load is out: it waits for it rather than loading again.
     auto second = std::async(std::launch::async, [&] { return cache.get(); });
     while (cache.shared() == 0) std::this_thread::yield();
-    release.set_value();
+    gate.open.set_value();
     EXPECT_EQ(which(first.get()), 1);
     EXPECT_EQ(which(second.get()), 1);
     EXPECT_EQ(cache.loads(), 1u);
@@ -117,17 +126,16 @@ TEST(SnapshotCache, ConcurrentRequestsWaitForTheLoadInFlight) {
 TEST(SnapshotCache, ARequestThatMustSeeANewerChangeDoesNotWaitForAnOlderLoad) {
     Fixture f;
     auto cache = f.cache(100ms);
-    std::promise<void> release;
-    auto released = release.get_future().share();
+    Gate gate;
     std::atomic<int> in_load{0};
     f.during_load = [&] {
-        if (++in_load == 1) released.wait();  // only the first load blocks
+        if (++in_load == 1) gate.pass();  // only the first load blocks
     };
     auto first = std::async(std::launch::async, [&] { return cache.get(); });
-    while (in_load == 0) std::this_thread::yield();
+    gate.wait_entered();
     f.version = 1;  // a submission committed after the first load started
     EXPECT_EQ(which(cache.get()), 2);  // loads on its own, while the first is still out
-    release.set_value();
+    gate.open.set_value();
     EXPECT_EQ(which(first.get()), 1);
     EXPECT_EQ(which(cache.get()), 2);  // the older load does not replace the newer one
 }
@@ -135,19 +143,16 @@ TEST(SnapshotCache, ARequestThatMustSeeANewerChangeDoesNotWaitForAnOlderLoad) {
 TEST(SnapshotCache, AFailedLoadFailsItsWaitersAndIsNotKept) {
     Fixture f;
     auto cache = f.cache(100ms);
-    std::promise<void> release;
-    auto released = release.get_future().share();
-    std::atomic<bool> loading{false};
+    Gate gate;
     f.during_load = [&] {
-        loading = true;
-        released.wait();
+        gate.pass();
         throw std::runtime_error("database away");
     };
     auto first = std::async(std::launch::async, [&] { return cache.get(); });
-    while (!loading) std::this_thread::yield();
+    gate.wait_entered();
     auto second = std::async(std::launch::async, [&] { return cache.get(); });
     while (cache.shared() == 0) std::this_thread::yield();
-    release.set_value();
+    gate.open.set_value();
     EXPECT_THROW(first.get(), std::runtime_error);
     EXPECT_THROW(second.get(), std::runtime_error);
     f.during_load = [] {};
