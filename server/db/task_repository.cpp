@@ -82,10 +82,13 @@ inline constexpr Statement kLockPendingExecute{
     "lock_pending_execute",
     "SELECT id FROM tasks WHERE id = ANY($1::bigint[]) AND type = 'Execute'"
     " AND status = 'Pending' FOR UPDATE SKIP LOCKED"};
+// One token for the whole chain: the robot gets one TaskGoal and sends one result with it.
+// (A bare nextval() in the SET list is evaluated per row, which gave each task its own token.)
 inline constexpr Statement kStartExecute{
     "start_execute",
-    "UPDATE tasks SET status = 'Running', robot_id = $2, start_time = $3, updated_at = $3,"
-    " lease_expires_at = $4, attempt_token = nextval('task_attempt_tokens')"
+    "WITH attempt AS MATERIALIZED (SELECT nextval('task_attempt_tokens') AS token)"
+    " UPDATE tasks SET status = 'Running', robot_id = $2, start_time = $3, updated_at = $3,"
+    " lease_expires_at = $4, attempt_token = (SELECT token FROM attempt)"
     " WHERE id = ANY($1::bigint[]) RETURNING " ROOMWISE_TASK_COLUMNS};
 
 inline constexpr Statement kUseDoor{

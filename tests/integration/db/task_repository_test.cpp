@@ -184,6 +184,32 @@ TEST_F(TaskRepositoryTest, ClaimOnlyIfAllStillPending) {
     EXPECT_EQ(repo.get(b.id)->status, TaskStatus::kPending);  // nothing changed
 }
 
+// A chain is one assignment: its tasks share one attempt token, so the robot's one result
+// (which carries that token) finishes every task of it. Before the fix each row drew its own
+// token and only the first task of a chain ever completed (issue 14).
+TEST_F(TaskRepositoryTest, AChainIsOneAttemptAndItsResultFinishesEveryTask) {
+    const auto a = create();
+    const auto b = create(3, a.id);
+    const auto c = create(3, b.id);
+    const domain::TaskId chain[] = {a.id, b.id, c.id};
+    auto claimed = repo.claim_execute("r1", chain, at(1), 60s);
+    ASSERT_TRUE(claimed.ok()) << claimed.status();
+    ASSERT_EQ(claimed->size(), 3u);
+    const auto token = claimed->front().attempt_token;
+    for (const auto& t : *claimed) EXPECT_EQ(t.attempt_token, token) << "task " << t.id;
+    for (auto id : chain) {
+        auto r = repo.record_result(id, token, TaskOutcome::kSucceeded, "", at(2));
+        ASSERT_TRUE(r.ok()) << "task " << id << ": " << r.status();
+        EXPECT_EQ(r->status, TaskStatus::kRanToCompletion);
+    }
+    // Two chains claimed one after the other get different tokens.
+    const auto d = create();
+    const domain::TaskId next[] = {d.id};
+    auto again = repo.claim_execute("r1", next, at(3), 60s);
+    ASSERT_TRUE(again.ok());
+    EXPECT_NE(again->front().attempt_token, token);
+}
+
 TEST_F(TaskRepositoryTest, EightThreadsNeverDoubleAssign) {
     constexpr int kTasks = 40;
     std::vector<domain::TaskId> ids;
