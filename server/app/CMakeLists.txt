@@ -3,6 +3,7 @@ add_library(roomwise_server_app
   ground_truth.cpp
   metrics.cpp
   server_app.cpp
+  sim_clock_start.cpp
 )
 target_include_directories(roomwise_server_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(roomwise_server_app PRIVATE

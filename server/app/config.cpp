@@ -127,6 +127,9 @@ std::vector<Setting> settings() {
                      c.sim_epoch = absl::ToChronoTime(t);
                      return absl::OkStatus();
                  }});
+    s.push_back({"reset-sim-clock",
+                 "true: start at --sim-epoch even when that turns the database's simulated clock back",
+                 bool_setter("reset-sim-clock", &Config::reset_sim_clock)});
     s.push_back({"speed", "simulated seconds per wall second (1 = real time)",
                  double_setter("speed", &Config::speed, 0.001, 100000)});
     s.push_back({"slot-minutes", "open-possibility slot length in minutes (divides 1440)",

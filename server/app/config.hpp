@@ -32,6 +32,8 @@ struct Config {
     /// Simulated clock: when `speed` != 1 or `sim_epoch` is set, time runs from `sim_epoch` at
     /// `speed` simulated seconds per wall second.
     std::optional<domain::Timestamp> sim_epoch;
+    /// Start at `sim_epoch` even if that turns a stored simulated clock back (logged).
+    bool reset_sim_clock = false;
     double speed = 1.0;
 
     int slot_minutes = 60;          ///< open-possibility slot length

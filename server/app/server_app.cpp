@@ -35,6 +35,7 @@
 #include "api/weights_service.hpp"
 #include "app/ground_truth.hpp"
 #include "app/metrics.hpp"
+#include "app/sim_clock_start.hpp"
 #include "db/building_repository.hpp"
 #include "db/connection_pool.hpp"
 #include "db/embedded_postgres.hpp"
@@ -66,16 +67,6 @@
 
 namespace roomwise::app {
 namespace {
-
-/// The next Monday 08:00 UTC after `t`: a simulation starts on a working-day morning.
-domain::Timestamp next_monday_morning(domain::Timestamp t) {
-    using namespace std::chrono;
-    auto day = floor<days>(t);
-    weekday wd{sys_days{day}};
-    auto ahead = (weekday(1) - wd).count();  // days until Monday, 0..6
-    if (ahead == 0) ahead = 7;
-    return sys_days{day} + days(ahead) + hours(8);
-}
 
 std::pair<std::string, int> split_host_port(const std::string& addr) {
     auto colon = addr.rfind(':');
@@ -409,24 +400,28 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         } catch (...) {
             return db::status_from_current_exception();
         }
-        db::SimClockRecord clock{config.sim_epoch.value_or(next_monday_morning(wall)), wall,
-                                 config.speed};
-        if (stored && !config.sim_epoch) {
-            if (stored->speed == config.speed) {
-                clock = *stored;
-            } else {
-                // New speed: continue from the stored clock's current time.
-                clock.epoch = domain::ScaledClock(stored->epoch, stored->speed, stored->wall_anchor).now();
-            }
+        std::optional<SimClockParams> previous;
+        if (stored) {
+            previous = SimClockParams{stored->epoch, stored->wall_anchor, stored->speed,
+                                      stored->requested_epoch};
         }
+        auto plan = plan_sim_clock_start(previous, config.sim_epoch, config.speed, wall,
+                                         config.reset_sim_clock);
+        if (!plan.ok()) return plan.status();
+        if (plan->turned_back) {
+            spdlog::warn("{}", plan->message);
+        } else {
+            spdlog::info("{}", plan->message);
+        }
+        const db::SimClockRecord clock{plan->clock.epoch, plan->clock.wall_anchor, plan->clock.speed,
+                                       plan->clock.requested_epoch};
         clocks.put(clock);
         auto scaled = std::make_unique<domain::ScaledClock>(clock.epoch, clock.speed, clock.wall_anchor);
         api::to_proto(scaled->epoch(), p->clock_info.mutable_epoch());
         api::to_proto(scaled->wall_anchor(), p->clock_info.mutable_wall_anchor());
         p->clock_info.set_speed(clock.speed);
         p->clock = std::move(scaled);
-        spdlog::info("simulated clock at {}x (epoch {}{})", clock.speed, p->clock_info.epoch().seconds(),
-                     stored && !config.sim_epoch ? ", continued from the database" : "");
+        spdlog::info("simulated clock at {}x (epoch {})", clock.speed, p->clock_info.epoch().seconds());
     } else {
         p->clock = std::make_unique<domain::SystemClock>();
         p->clock_info.set_speed(1.0);

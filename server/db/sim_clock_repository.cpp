@@ -6,12 +6,14 @@ namespace roomwise::db {
 namespace {
 
 inline constexpr Statement kSelectSimClock{
-    "select_sim_clock", "SELECT epoch, wall_anchor, speed FROM sim_clock WHERE id = 1"};
+    "select_sim_clock", "SELECT epoch, wall_anchor, speed, requested_epoch FROM sim_clock WHERE id = 1"};
 inline constexpr Statement kUpsertSimClock{
     "upsert_sim_clock",
-    "INSERT INTO sim_clock (id, epoch, wall_anchor, speed, updated_at) VALUES (1, $1, $2, $3, now())"
+    "INSERT INTO sim_clock (id, epoch, wall_anchor, speed, requested_epoch, updated_at)"
+    " VALUES (1, $1, $2, $3, $4, now())"
     " ON CONFLICT (id) DO UPDATE SET epoch = EXCLUDED.epoch, wall_anchor = EXCLUDED.wall_anchor,"
-    " speed = EXCLUDED.speed, updated_at = EXCLUDED.updated_at"};
+    " speed = EXCLUDED.speed, requested_epoch = EXCLUDED.requested_epoch,"
+    " updated_at = EXCLUDED.updated_at"};
 
 }  // namespace
 
@@ -20,12 +22,12 @@ std::optional<SimClockRecord> SimClockRepository::get() {
     auto r = conn->exec(kSelectSimClock);
     if (r.empty()) return std::nullopt;
     return SimClockRecord{r[0].get<domain::Timestamp>(0), r[0].get<domain::Timestamp>(1),
-                          r[0].get<double>(2)};
+                          r[0].get<double>(2), r[0].get<std::optional<domain::Timestamp>>(3)};
 }
 
 void SimClockRepository::put(const SimClockRecord& c) {
     auto conn = pool_.acquire();
-    conn->exec(kUpsertSimClock, c.epoch, c.wall_anchor, c.speed);
+    conn->exec(kUpsertSimClock, c.epoch, c.wall_anchor, c.speed, c.requested_epoch);
 }
 
 }  // namespace roomwise::db

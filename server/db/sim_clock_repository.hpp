@@ -12,6 +12,8 @@ struct SimClockRecord {
     domain::Timestamp epoch{};
     domain::Timestamp wall_anchor{};
     double speed = 1.0;
+    /// The --sim-epoch the clock was started with; nullopt: none (or stored before 0004).
+    std::optional<domain::Timestamp> requested_epoch;
 };
 
 /// The simulated clock in use, so a restarted server continues its simulated time.

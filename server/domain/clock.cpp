@@ -13,10 +13,12 @@ ScaledClock::ScaledClock(Timestamp epoch, double speed, Timestamp wall_anchor)
 
 ScaledClock::ScaledClock(Timestamp epoch, double speed) : ScaledClock(epoch, speed, wall_now()) {}
 
-Timestamp ScaledClock::now() const {
-    const auto wall = wall_now() - anchor_;
+Timestamp ScaledClock::now() const { return at(wall_now()); }
+
+Timestamp ScaledClock::at(Timestamp wall) const {
+    const auto since = wall - anchor_;
     const auto scaled = std::chrono::duration_cast<Duration>(
-        std::chrono::duration<double, Duration::period>(static_cast<double>(wall.count()) * speed_));
+        std::chrono::duration<double, Duration::period>(static_cast<double>(since.count()) * speed_));
     return epoch_ + scaled;
 }
 

@@ -33,6 +33,8 @@ public:
     ScaledClock(Timestamp epoch, double speed, Timestamp wall_anchor);
     ScaledClock(Timestamp epoch, double speed);
     [[nodiscard]] Timestamp now() const override;
+    /// The simulated time at wall time `wall`.
+    [[nodiscard]] Timestamp at(Timestamp wall) const;
     [[nodiscard]] double speed() const override { return speed_; }
     [[nodiscard]] Timestamp epoch() const { return epoch_; }
     [[nodiscard]] Timestamp wall_anchor() const { return anchor_; }
