@@ -94,10 +94,7 @@ grpc::Status EnvironmentServiceImpl::ListMeasurements(grpc::ServerContext*,
         if (auto st = validate(*req); !st.ok()) return to_grpc(st);
         db::MeasurementFilter f;
         if (req->door_id() != 0) f.door_id = req->door_id();
-        if (!req->robot_id().empty()) {
-            return grpc::Status(grpc::StatusCode::UNIMPLEMENTED,
-                                "filtering measurements by robot_id is not supported yet");
-        }
+        if (!req->robot_id().empty()) f.robot_id = req->robot_id();
         auto page = measurements_.list_measurements(f, req->page_size(), req->page_token());
         if (!page.ok()) return to_grpc(page.status());
         for (const auto& m : page->measurements) {

@@ -53,7 +53,8 @@ inline constexpr Statement kUpdateDoorStatus{
 inline constexpr Statement kListMeasurements{
     "list_measurements",
     "SELECT id, door_id, robot_id, measured_at, open, received_at FROM measurements"
-    " WHERE ($1::int IS NULL OR door_id = $1) AND id > $2 ORDER BY id LIMIT $3"};
+    " WHERE ($1::int IS NULL OR door_id = $1) AND ($4::text IS NULL OR robot_id = $4)"
+    " AND id > $2 ORDER BY id LIMIT $3"};
 
 constexpr int kDefaultPageSize = 100;
 constexpr int kMaxPageSize = 5000;
@@ -123,7 +124,7 @@ absl::StatusOr<MeasurementPage> MeasurementRepository::list_measurements(
         after_id = *id;
     }
     auto conn = pool_.acquire();
-    const auto r = conn->exec(kListMeasurements, filter.door_id, after_id, size + 1);
+    const auto r = conn->exec(kListMeasurements, filter.door_id, after_id, size + 1, filter.robot_id);
     MeasurementPage page;
     for (int i = 0; i < std::min(r.size(), size); ++i) {
         const auto row = r[i];

@@ -27,6 +27,7 @@ struct IngestReport {
 
 struct MeasurementFilter {
     std::optional<domain::DoorId> door_id;
+    std::optional<domain::RobotId> robot_id;  ///< the robot that relayed it
 };
 
 struct MeasurementPage {

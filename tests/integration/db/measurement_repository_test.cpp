@@ -74,5 +74,33 @@ TEST_F(MeasurementRepositoryTest, ListIsPaged) {
     EXPECT_EQ(repo.list_measurements({2}, 0, "")->measurements.size(), 3u);
 }
 
+// Issue 14: ListMeasurements with robot_id answered UNIMPLEMENTED.
+TEST_F(MeasurementRepositoryTest, ListFiltersByTheRelayingRobot) {
+    MeasurementRepository repo(pool());
+    std::vector<domain::Measurement> batch;
+    for (int i = 0; i < 6; ++i) {
+        auto x = m(1 + i % 2, i, true);
+        x.robot_id = i < 4 ? std::optional<std::string>("r" + std::to_string(i % 2)) : std::nullopt;
+        batch.push_back(x);
+    }
+    ASSERT_TRUE(repo.ingest(batch, at(10)).ok());
+    MeasurementFilter r0;
+    r0.robot_id = "r0";
+    auto page = repo.list_measurements(r0, 1, "");
+    ASSERT_TRUE(page.ok()) << page.status();
+    ASSERT_EQ(page->measurements.size(), 1u);
+    EXPECT_EQ(page->measurements[0].robot_id, "r0");
+    auto rest = repo.list_measurements(r0, 10, page->next_page_token);
+    ASSERT_TRUE(rest.ok());
+    ASSERT_EQ(rest->measurements.size(), 1u);
+    EXPECT_EQ(rest->measurements[0].robot_id, "r0");
+    EXPECT_EQ(rest->measurements[0].measured_at, at(2));
+    r0.door_id = 2;
+    EXPECT_TRUE(repo.list_measurements(r0, 10, "")->measurements.empty());
+    MeasurementFilter nobody;
+    nobody.robot_id = "nobody";
+    EXPECT_TRUE(repo.list_measurements(nobody, 10, "")->measurements.empty());
+}
+
 }  // namespace
 }  // namespace roomwise::db::testing
