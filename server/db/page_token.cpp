@@ -26,6 +26,9 @@ std::optional<std::string> payload(std::string_view token, std::string_view pref
         !raw.starts_with(prefix)) {
         return std::nullopt;
     }
+    // Only the exact text the server wrote: the decoder also takes padding and stray '='
+    // ("<token>=" or "===="), which must not name a page.
+    if (absl::WebSafeBase64Escape(raw) != token) return std::nullopt;
     return raw.substr(prefix.size());
 }
 

@@ -1,5 +1,7 @@
 #include "gateway/gateway.hpp"
 
+#include <algorithm>
+
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/dynamic_message.h>
 #include <google/protobuf/util/json_util.h>
@@ -385,6 +387,8 @@ std::optional<std::variant<Gateway::Call, HttpResponse>> Gateway::translate(
     }
     if (!path_known) return std::nullopt;
     auto r = error_response(12, "method " + req.method + " is not allowed on " + req.path, 405);
+    std::sort(allowed.begin(), allowed.end());
+    allowed.erase(std::unique(allowed.begin(), allowed.end()), allowed.end());
     std::string allow;
     for (const auto& a : allowed) allow += (allow.empty() ? "" : ", ") + a;
     r.headers["Allow"] = allow;

@@ -24,6 +24,7 @@ struct HttpRequest {
     std::string method;
     std::string path;
     std::multimap<std::string, std::string> query;
+    bool query_malformed = false;  ///< the URL's query had a bad percent-escape (400)
     std::string body;
     std::map<std::string, std::string> headers;  ///< lower-case names
     std::string remote_address;                  ///< the client's IP address

@@ -6,6 +6,8 @@
 #include <cctype>
 #include <memory>
 
+#include "gateway/query_string.hpp"
+
 namespace roomwise::gateway {
 namespace {
 
@@ -19,10 +21,13 @@ HttpRequest from_httplib(const httplib::Request& r) {
     out.path = r.path;
     // Query parameters come from the URL only: httplib also folds a form-encoded body into
     // `params`, and a JSON body sent with curl's default content type must not become one.
+    // Parsed here, not by httplib, which cuts a value at its second '=' ("a=b=c" gave "c").
     if (auto q = r.target.find('?'); q != std::string::npos) {
-        httplib::Params params;
-        httplib::detail::parse_query_text(r.target.substr(q + 1), params);
-        for (const auto& [k, v] : params) out.query.emplace(k, v);
+        if (auto params = parse_query_string(std::string_view(r.target).substr(q + 1))) {
+            out.query = std::move(*params);
+        } else {
+            out.query_malformed = true;
+        }
     }
     out.body = r.body;
     out.remote_address = r.remote_addr;
@@ -56,7 +61,15 @@ HttpServer::HttpServer(const Gateway& gateway, std::string static_dir, std::opti
     // Every verb under /v1/ goes to the gateway (which answers 404/405 itself). Registered as
     // routes rather than a pre-routing hook so httplib has read the body first.
     auto api = [this](const httplib::Request& req, httplib::Response& res) {
-        auto r = gateway_.handle(from_httplib(req));
+        const auto in = from_httplib(req);
+        if (in.query_malformed) {
+            to_httplib(error_response(3, "malformed query string: a '%' must be followed by two hex "
+                                         "digits",
+                                      400),
+                       res);
+            return;
+        }
+        auto r = gateway_.handle(in);
         if (!r) r = error_response(5, "no route for " + req.method + " " + req.path);
         to_httplib(*r, res);
     };
@@ -66,6 +79,7 @@ HttpServer::HttpServer(const Gateway& gateway, std::string static_dir, std::opti
     server_->Put(pattern, api);
     server_->Patch(pattern, api);
     server_->Delete(pattern, api);
+    server_->Options(pattern, api);  // 405 with Allow on a known path, as for any other verb
     server_->Get("/openapi.json", [this](const httplib::Request&, httplib::Response& res) {
         res.set_content(gateway_.openapi_json(), "application/json");
     });

@@ -227,8 +227,38 @@ TEST_F(GatewayTest, ErrorTable) {
     if (wrong.headers.count("Allow") == 1) {
         EXPECT_EQ(wrong.headers.find("Allow")->second, "GET");
     }
+    // OPTIONS is a wrong method too (issue 14: it answered 404).
+    auto options = reply(client_->Options("/v1/tasks"));
+    expect_error(options, 405, "UNIMPLEMENTED");
+    ASSERT_EQ(options.headers.count("Allow"), 1u);
+    EXPECT_EQ(options.headers.find("Allow")->second, "GET, POST");
     // A path that is no route.
     expect_error(get("/v1/nothing-here"), 404, "NOT_FOUND");
+}
+
+// Issue 14: httplib cut a query value at its second '=', so "robotId=zzz=r1" filtered as r1 and
+// a page token of "=====" read as no token (the first page).
+TEST_F(GatewayTest, AQueryValueIsEverythingAfterTheFirstEquals) {
+    auto robot = get("/v1/tasks?robotId=zzz%3Dr1");
+    ASSERT_EQ(robot.status, 200) << robot.raw;
+    auto raw = get("/v1/tasks?robotId=zzz=r1");
+    ASSERT_EQ(raw.status, 200) << raw.raw;
+    EXPECT_EQ(raw.body, robot.body);  // both filter by "zzz=r1": nothing
+    EXPECT_TRUE(!raw.body.contains("tasks") || raw.body["tasks"].empty()) << raw.raw;
+    expect_error(get("/v1/tasks?pageToken====="), 400, "INVALID_ARGUMENT", "====");
+    expect_error(get("/v1/tasks?pageToken=garbage="), 400, "INVALID_ARGUMENT", "garbage=");
+    expect_error(get("/v1/measurements?pageToken=bTE6MQ=="), 400, "INVALID_ARGUMENT");
+    expect_error(get("/v1/tasks?robotId=%zz"), 400, "INVALID_ARGUMENT", "malformed query");
+    // A token the server wrote still pages.
+    submit();
+    submit();
+    auto first = get("/v1/tasks?pageSize=1");
+    ASSERT_EQ(first.status, 200);
+    ASSERT_TRUE(first.body.contains("nextPageToken")) << first.raw;
+    EXPECT_EQ(get("/v1/tasks?pageSize=1&pageToken=" +
+                  first.body["nextPageToken"].get<std::string>())
+                  .status,
+              200);
 }
 
 TEST_F(GatewayTest, OpenApiListsEveryRoute) {
