@@ -303,6 +303,12 @@ private:
                 const auto& ack = m.ack();
                 if (!ack.ok()) spdlog::warn("{}: server rejected message {}: {}", robot_id_, ack.seq(), ack.error());
                 std::vector<uint64_t> ids(ack.measurement_ids().begin(), ack.measurement_ids().end());
+                // A rejected measurement is never stored, however often it is sent.
+                for (const auto& r : ack.rejected_measurements()) {
+                    spdlog::warn("{}: measurement {} rejected ({}): {}", robot_id_, r.measurement_id(),
+                                 r.reason(), r.message());
+                    ids.push_back(r.measurement_id());
+                }
                 {
                     std::lock_guard lock(core_mu_);
                     core_.outbox().acknowledge(ids);

@@ -104,6 +104,11 @@ void OpenPossibilityTable::record(domain::DoorId door, domain::Timestamp at, boo
     if (open) ++cell.opened;
 }
 
+bool OpenPossibilityTable::has_door(domain::DoorId door) const {
+    std::shared_lock lock(mu_);
+    return cells_.contains(door);
+}
+
 double OpenPossibilityTable::possibility(domain::DoorId door, domain::Timestamp at) const {
     const auto wt = domain::week_time_of(at);
     const int slot = slot_of(at);

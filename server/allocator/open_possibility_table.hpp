@@ -61,6 +61,9 @@ public:
     [[nodiscard]] std::optional<domain::OpenPossibility> row(domain::DoorId door,
                                                              domain::Timestamp at) const;
 
+    /// Whether the table has a prior for `door` (every door of the building once set_priors ran).
+    [[nodiscard]] bool has_door(domain::DoorId door) const;
+
     /// Slots per day (1440 min / slot_length).
     [[nodiscard]] int slots_per_day() const { return slots_per_day_; }
     /// Index of the slot containing `at` in its day, 0..slots_per_day()-1.

@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
 #include "api/robot_message_validation.hpp"
+#include "api/request_validation.hpp"
 #include "api/task_service.hpp"
 #include "db/errors.hpp"
 
@@ -17,6 +18,10 @@ namespace roomwise::api {
 
 struct RobotLinkService::Session {
     grpc::ServerReaderWriter<v1::ServerMessage, v1::RobotMessage>* stream = nullptr;
+    grpc::ServerContext* ctx = nullptr;
+    /// Steady time of the last message read (nanoseconds since the steady epoch).
+    std::atomic<std::int64_t> last_heard_ns{0};
+    std::atomic<bool> fenced{false};  ///< a newer stream of the same robot took over
     std::mutex write_mu;
     domain::RobotId robot_id;  ///< empty until Hello
     double battery = 100.0;
@@ -37,6 +42,14 @@ struct RobotLinkService::Session {
     void close() {
         std::lock_guard lock(write_mu);
         closed = true;
+    }
+    /// Ends the stream from another thread. `ctx` lives until Connect returns, which closes
+    /// the session first, so it is only touched while the session is open.
+    void fence() {
+        std::lock_guard lock(write_mu);
+        if (closed) return;
+        closed = true;
+        ctx->TryCancel();
     }
 };
 
@@ -131,10 +144,17 @@ grpc::Status RobotLinkService::Connect(
     }
     auto session = std::make_shared<Session>();
     session->stream = stream;
+    session->ctx = ctx;
     session->self = session;
     v1::RobotMessage msg;
     grpc::Status result = grpc::Status::OK;
     while (!ctx->IsCancelled() && stream->Read(&msg)) {
+        session->last_heard_ns = domain::steady_now().time_since_epoch().count();
+        if (session->fenced) {
+            result = {grpc::StatusCode::ABORTED,
+                      "a newer stream of robot '" + session->robot_id + "' took over this one"};
+            break;
+        }
         if (session->robot_id.empty() && !msg.has_hello()) {
             result = {grpc::StatusCode::FAILED_PRECONDITION,
                       "the first message on a robot stream must be Hello"};
@@ -156,6 +176,13 @@ grpc::Status RobotLinkService::Connect(
                 break;
             }
         }
+        if (msg.has_hello()) {
+            if (auto st = claim_identity(*session, msg.hello().robot_id()); !st.ok()) {
+                spdlog::warn("robot stream refused: {}", st.error_message());
+                result = st;
+                break;
+            }
+        }
         try {
             handle(*session, msg);
         } catch (...) {
@@ -169,17 +196,23 @@ grpc::Status RobotLinkService::Connect(
         }
     }
     if (!session->robot_id.empty()) {
+        bool current = false;
         {
             std::lock_guard lock(mu_);
             auto it = sessions_.find(session->robot_id);
-            if (it != sessions_.end() && it->second == session) sessions_.erase(it);
+            if (it != sessions_.end() && it->second == session) {
+                sessions_.erase(it);
+                current = true;
+            }
         }
-        try {
-            record_presence(*session, false, session->current_task, /*force=*/true);
-        } catch (...) {
-            // The database may be the reason the stream ended; the lease covers the rest.
+        if (current) {  // a fenced stream's robot is connected on its newer stream
+            try {
+                record_presence(*session, false, session->current_task, /*force=*/true);
+            } catch (...) {
+                // The database may be the reason the stream ended; the lease covers the rest.
+            }
+            spdlog::info("robot {} disconnected", session->robot_id);
         }
-        spdlog::info("robot {} disconnected", session->robot_id);
     }
     session->close();
     streams_.fetch_sub(1);
@@ -201,15 +234,45 @@ void RobotLinkService::handle(Session& s, const v1::RobotMessage& msg) {
     s.write(ack);
 }
 
-void RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
-    s.robot_id = hello.robot_id();
-    if (valid_battery(hello.battery())) s.battery = hello.battery();
-    if (valid_pose(hello.pose())) s.pose = from_proto_pose(hello.pose());
+grpc::Status RobotLinkService::claim_identity(Session& s, const domain::RobotId& robot_id) {
+    if (!s.robot_id.empty() && s.robot_id != robot_id) {
+        return {grpc::StatusCode::FAILED_PRECONDITION,
+                absl::StrCat("this stream is robot '", s.robot_id, "'; a second Hello may not say '",
+                             robot_id, "'")};
+    }
+    std::shared_ptr<Session> old;
     {
         std::lock_guard lock(mu_);
-        // A robot that reconnects replaces its older stream.
-        sessions_[s.robot_id] = s.self.lock();
+        auto& slot = sessions_[robot_id];
+        if (slot && slot.get() != &s) {
+            const auto quiet = domain::steady_now().time_since_epoch() -
+                               std::chrono::steady_clock::duration(slot->last_heard_ns.load());
+            if (quiet < options_.takeover_after_quiet) {
+                return {grpc::StatusCode::ALREADY_EXISTS,
+                        absl::StrCat("robot '", robot_id, "' is already connected on a live stream (",
+                                     "last message ",
+                                     std::chrono::duration_cast<std::chrono::milliseconds>(quiet).count(),
+                                     " ms ago); a second stream is accepted once the first has been "
+                                     "quiet for ", options_.takeover_after_quiet.count(), " ms")};
+            }
+            old = slot;
+            old->fenced = true;
+        }
+        slot = s.self.lock();
     }
+    if (old) {
+        // Its read loop ends on the cancel; its tasks are settled by this stream's Hello.
+        spdlog::warn("robot {}: a new stream takes over from one quiet for at least {} ms (fenced)",
+                     robot_id, options_.takeover_after_quiet.count());
+        old->fence();
+    }
+    s.robot_id = robot_id;
+    return grpc::Status::OK;
+}
+
+void RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
+    if (valid_battery(hello.battery())) s.battery = hello.battery();
+    if (valid_pose(hello.pose())) s.pose = from_proto_pose(hello.pose());
 
     // The server's word on what this robot holds: its Running tasks. Tasks the robot no longer
     // holds (it restarted) go back to the queue; tasks it holds that the server gave to someone
@@ -304,7 +367,18 @@ void RobotLinkService::on_feedback(Session& s, std::uint64_t seq, const v1::Task
     v1::ServerMessage m;
     auto* ack = m.mutable_ack();
     ack->set_seq(seq);
-    for (const auto& meas : fb.measurements()) {
+    for (int i = 0; i < fb.measurements_size(); ++i) {
+        const auto& meas = fb.measurements(i);
+        if (auto st = validate_timestamp(meas.measured_at(),
+                                         absl::StrCat("feedback.measurements[", i, "].measured_at"));
+            !st.ok()) {
+            auto* r = ack->add_rejected_measurements();
+            r->set_measurement_id(meas.measurement_id());
+            r->set_reason(std::string(services::to_string(services::MeasurementRejection::kBadTime)));
+            r->set_message(std::string(st.message()));
+            events_.count_rejected(services::MeasurementRejection::kBadTime);
+            continue;
+        }
         services::DoorObservation o;
         o.robot_id = s.robot_id;  // the stream's identity, not what the message claims
         o.door_id = meas.door_id();
@@ -316,15 +390,32 @@ void RobotLinkService::on_feedback(Session& s, std::uint64_t seq, const v1::Task
     if (valid_battery(fb.battery())) s.battery = fb.battery();
     if (fb.has_pose() && valid_pose(fb.pose())) s.pose = from_proto_pose(fb.pose());
     if (!batch.empty()) {
-        auto stored = events_.ingest(batch);
-        if (!stored.ok()) {
+        auto outcome = events_.ingest(batch);
+        if (!outcome.ok()) {
             ack->set_ok(false);
-            ack->set_error(std::string(stored.status().message()));
+            ack->set_error(std::string(outcome.status().message()));
             s.write(m);
             return;
         }
+        std::set<std::uint64_t> refused;
+        for (const auto& r : outcome->rejected) {
+            refused.insert(r.measurement_id);
+            auto* out = ack->add_rejected_measurements();
+            out->set_measurement_id(r.measurement_id);
+            out->set_reason(std::string(services::to_string(r.reason)));
+            out->set_message(r.message);
+        }
+        for (const auto& o : batch) {
+            if (!refused.contains(o.measurement_id)) ack->add_measurement_ids(o.measurement_id);
+        }
     }
-    for (const auto& o : batch) ack->add_measurement_ids(o.measurement_id);
+    if (ack->rejected_measurements_size() > 0) {
+        const auto& first = ack->rejected_measurements(0);
+        ack->set_error(absl::StrCat(ack->rejected_measurements_size(), " of ",
+                                    fb.measurements_size(), " measurements rejected; the first: ",
+                                    first.message()));
+        spdlog::warn("robot {}: {}", s.robot_id, ack->error());
+    }
     ack->set_ok(true);
     renew(s);
     s.write(m);

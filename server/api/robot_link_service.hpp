@@ -33,6 +33,11 @@ public:
         /// status the stream ends with (PERMISSION_DENIED). Empty: every id is accepted.
         std::function<grpc::Status(const grpc::ServerContext&, const std::string& robot_id)>
             check_robot_id;
+        /// A second stream saying Hello with the id of a live stream is refused
+        /// (ALREADY_EXISTS) unless the first has sent nothing for this long (wall); then the
+        /// first is fenced: cancelled, and its tasks are the new stream's to keep or release.
+        /// Robots send a state message every second.
+        std::chrono::milliseconds takeover_after_quiet{10000};
     };
 
     RobotLinkService(services::Dispatcher& dispatcher, db::TaskRepository& tasks,
@@ -60,6 +65,8 @@ public:
 private:
     struct Session;
     void handle(Session& s, const v1::RobotMessage& msg);
+    /// Makes `s` the stream of `robot_id` (see Options::takeover_after_quiet).
+    grpc::Status claim_identity(Session& s, const domain::RobotId& robot_id);
     void on_hello(Session& s, const v1::Hello& hello);
     void on_task_request(Session& s, std::uint64_t seq, const v1::TaskRequest& req);
     void on_feedback(Session& s, std::uint64_t seq, const v1::TaskFeedback& fb);

@@ -58,15 +58,8 @@ absl::Status check_feedback(const v1::TaskFeedback& f) {
         !st.ok()) {
         return st;
     }
-    for (int i = 0; i < f.measurements_size(); ++i) {
-        const auto& m = f.measurements(i);
-        const std::string at = absl::StrCat("feedback.measurements[", i, "]");
-        if (m.door_id() <= 0) {
-            return absl::InvalidArgumentError(
-                absl::StrCat(at, ".door_id must be a door id, got ", m.door_id()));
-        }
-        if (auto st = validate_timestamp(m.measured_at(), at + ".measured_at"); !st.ok()) return st;
-    }
+    // Each measurement is decided on its own (RobotLinkService::on_feedback): one bad reading
+    // must not keep the others out.
     return absl::OkStatus();
 }
 

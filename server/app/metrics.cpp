@@ -54,6 +54,16 @@ std::string Metrics::render(const MetricsSample& sample) const {
         "# TYPE roomwise_snapshot_shared_total counter\n"
         "roomwise_snapshot_shared_total ",
         sample.snapshot_shared, "\n");
+    if (!sample.measurements_rejected.empty()) {
+        absl::StrAppend(&out,
+                        "# HELP roomwise_measurements_rejected_total Door measurements refused "
+                        "since start, by reason.\n"
+                        "# TYPE roomwise_measurements_rejected_total counter\n");
+        for (const auto& [reason, n] : sample.measurements_rejected) {
+            absl::StrAppend(&out, "roomwise_measurements_rejected_total{reason=\"", reason, "\"} ",
+                            n, "\n");
+        }
+    }
     if (const auto* h = sample.task_request_latency) {
         absl::StrAppend(&out,
                         "# HELP roomwise_task_request_seconds Time to answer a robot's task request "

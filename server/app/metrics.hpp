@@ -20,6 +20,8 @@ struct TaskCountSample {
 struct MetricsSample {
     std::size_t connected_robots = 0;
     std::uint64_t measurements_ingested = 0;
+    /// Measurements refused since start, by reason label (services::to_string).
+    std::vector<std::pair<std::string, std::uint64_t>> measurements_rejected;
     std::size_t event_streams = 0;  ///< open dashboard streams (GET /events)
     bool tasks_known = false;       ///< false: the database could not be asked
     std::vector<TaskCountSample> tasks;

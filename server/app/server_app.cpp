@@ -602,6 +602,12 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             MetricsSample sample;
             sample.connected_robots = parts->robot_link->connected();
             sample.measurements_ingested = parts->recorder->ingested();
+            for (auto reason :
+                 {services::MeasurementRejection::kUnknownDoor, services::MeasurementRejection::kBadTime,
+                  services::MeasurementRejection::kInFuture, services::MeasurementRejection::kTooOld}) {
+                sample.measurements_rejected.emplace_back(std::string(services::to_string(reason)),
+                                                          parts->recorder->rejected(reason));
+            }
             sample.event_streams = parts->http->open_streams();
             sample.robot_streams = parts->robot_link->streams();
             sample.database_errors = db::infrastructure_errors_total();

@@ -2,12 +2,14 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <span>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "domain/fleet_state.hpp"
 #include "domain/task.hpp"
+#include "services/measurement_admission.hpp"
 
 namespace roomwise::services {
 
@@ -20,13 +22,31 @@ struct DoorObservation {
     std::uint64_t measurement_id = 0;  ///< robot-chosen; a resend is stored once
 };
 
+/// A measurement of a batch that was not stored, and why.
+struct RejectedObservation {
+    std::uint64_t measurement_id = 0;
+    MeasurementRejection reason = MeasurementRejection::kUnknownDoor;
+    std::string message;
+};
+
+/// What ingest() did with a batch: every observation is either accepted (stored now, or a
+/// resend of one stored before) or listed in `rejected`.
+struct IngestOutcome {
+    std::size_t stored = 0;  ///< new rows
+    std::vector<RejectedObservation> rejected;
+};
+
 /// What robots report besides task requests: measurements and their own state. Implemented
 /// over the database by the app (and by the open-possibility table it keeps in memory).
 class FleetEvents {
 public:
     virtual ~FleetEvents() = default;
-    /// Stores the measurements and updates the open possibilities; returns how many were new.
-    virtual absl::StatusOr<std::size_t> ingest(std::span<const DoorObservation> batch) = 0;
+    /// Decides on each measurement (services/measurement_admission.hpp), stores the admitted
+    /// ones and updates the open possibilities. An error status (database away) means none
+    /// of the admitted ones is stored; the rejected ones are never stored.
+    virtual absl::StatusOr<IngestOutcome> ingest(std::span<const DoorObservation> batch) = 0;
+    /// Counts a measurement the adapter refused before ingest (e.g. an unreadable timestamp).
+    virtual void count_rejected(MeasurementRejection reason) = 0;
     /// Notes a connected robot's latest battery and pose; stored later, in a batch with the
     /// other robots' (FleetRecorder::flush_heartbeats), so a large fleet does not commit once
     /// per robot and second.

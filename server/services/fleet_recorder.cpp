@@ -4,15 +4,25 @@ namespace roomwise::services {
 
 FleetRecorder::FleetRecorder(db::MeasurementRepository& measurements,
                              db::EnvironmentRepository& env, allocator::OpenPossibilityTable& table,
-                             const domain::Clock& clock)
-    : measurements_(measurements), env_(env), table_(table), clock_(clock) {}
+                             const domain::Clock& clock, MeasurementAdmissionConfig admission)
+    : measurements_(measurements), env_(env), table_(table), clock_(clock), admission_(admission) {}
 
-absl::StatusOr<std::size_t> FleetRecorder::ingest(std::span<const DoorObservation> batch) {
+absl::StatusOr<IngestOutcome> FleetRecorder::ingest(std::span<const DoorObservation> batch) {
+    IngestOutcome outcome;
     Pending me;
-    me.batch = batch;
+    const auto now = clock_.now();
+    for (const auto& o : batch) {
+        if (auto verdict = admit_measurement(o.door_id, table_.has_door(o.door_id), o.measured_at,
+                                             now, admission_)) {
+            count_rejected(verdict->reason);
+            outcome.rejected.push_back({o.measurement_id, verdict->reason, std::move(verdict->message)});
+            continue;
+        }
+        me.batch.push_back(o);
+    }
     {
         std::lock_guard lock(mu_);
-        for (const auto& o : batch) {
+        for (const auto& o : me.batch) {
             auto& seen = seen_[o.robot_id];
             if (o.measurement_id != 0 && seen.ids.contains(o.measurement_id)) continue;
             domain::Measurement m;
@@ -23,7 +33,7 @@ absl::StatusOr<std::size_t> FleetRecorder::ingest(std::span<const DoorObservatio
             me.fresh.push_back(m);
         }
     }
-    if (me.fresh.empty()) return std::size_t{0};
+    if (me.fresh.empty()) return outcome;
     // Group commit: queue, and whoever finds no transaction running takes the whole queue.
     std::unique_lock lock(group_mu_);
     queue_.push_back(&me);
@@ -44,7 +54,8 @@ absl::StatusOr<std::size_t> FleetRecorder::ingest(std::span<const DoorObservatio
     }
     if (me.error) std::rethrow_exception(me.error);  // e.g. db::DatabaseUnavailable
     if (!me.status.ok()) return me.status;
-    return me.fresh.size();
+    outcome.stored = me.fresh.size();
+    return outcome;
 }
 
 void FleetRecorder::commit_group(const std::vector<Pending*>& group) {
@@ -109,6 +120,14 @@ absl::Status FleetRecorder::robot_seen(const domain::RobotId& robot, double batt
         heartbeats_.erase(robot);
     }
     return env_.upsert_robot(robot, battery_pct, pose, connected, clock_.now());
+}
+
+void FleetRecorder::count_rejected(MeasurementRejection reason) {
+    rejected_[static_cast<std::size_t>(reason)].fetch_add(1);
+}
+
+std::uint64_t FleetRecorder::rejected(MeasurementRejection reason) const {
+    return rejected_[static_cast<std::size_t>(reason)].load();
 }
 
 std::uint64_t FleetRecorder::ingested() const {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -28,9 +30,11 @@ public:
     static constexpr std::size_t kRememberPerRobot = 1024;
 
     FleetRecorder(db::MeasurementRepository& measurements, db::EnvironmentRepository& env,
-                  allocator::OpenPossibilityTable& table, const domain::Clock& clock);
+                  allocator::OpenPossibilityTable& table, const domain::Clock& clock,
+                  MeasurementAdmissionConfig admission = {});
 
-    absl::StatusOr<std::size_t> ingest(std::span<const DoorObservation> batch) override;
+    absl::StatusOr<IngestOutcome> ingest(std::span<const DoorObservation> batch) override;
+    void count_rejected(MeasurementRejection reason) override;
     void robot_heartbeat(const domain::RobotId& robot, double battery_pct,
                          domain::Pose2 pose) override;
     absl::Status robot_seen(const domain::RobotId& robot, double battery_pct, domain::Pose2 pose,
@@ -41,6 +45,8 @@ public:
 
     /// Measurements stored since start.
     [[nodiscard]] std::uint64_t ingested() const;
+    /// Measurements rejected since start, by reason (index: MeasurementRejection).
+    [[nodiscard]] std::uint64_t rejected(MeasurementRejection reason) const;
 
 private:
     struct Seen {
@@ -51,9 +57,11 @@ private:
     db::EnvironmentRepository& env_;
     allocator::OpenPossibilityTable& table_;
     const domain::Clock& clock_;
+    MeasurementAdmissionConfig admission_;
+    std::array<std::atomic<std::uint64_t>, 4> rejected_{};
     /// One ingest() call waiting for a group commit.
     struct Pending {
-        std::span<const DoorObservation> batch;
+        std::vector<DoorObservation> batch;  ///< the admitted ones
         std::vector<domain::Measurement> fresh;
         bool done = false;
         absl::Status status;

@@ -403,19 +403,153 @@ TEST_F(RobotLinkTest, ResentMeasurementIsStoredOnceAndAnUnknownDoorIsDropped) {
         EXPECT_THAT(no->no_task().reason(), ::testing::HasSubstr("150"));
     }
 
-    // A door the building does not have: dropped by the repository (counted, not stored), and
-    // acknowledged so that the robot does not resend it forever.
+    // A door the building does not have: rejected by name (issue 14: it was acked as stored and
+    // silently dropped), so the robot forgets it instead of resending it forever.
     const auto seq = robot.send(feedback(999, 100));
     auto ack = robot.next(seq);
     ASSERT_TRUE(ack);
     EXPECT_TRUE(ack->ack().ok()) << ack->ack().error();
-    EXPECT_THAT(ack->ack().measurement_ids(), ::testing::ElementsAre(100u));
+    EXPECT_THAT(ack->ack().measurement_ids(), ::testing::IsEmpty());
+    ASSERT_EQ(ack->ack().rejected_measurements_size(), 1);
+    EXPECT_EQ(ack->ack().rejected_measurements(0).measurement_id(), 100u);
+    EXPECT_EQ(ack->ack().rejected_measurements(0).reason(), "unknown_door");
+    EXPECT_THAT(ack->ack().rejected_measurements(0).message(), ::testing::HasSubstr("999"));
     v1::ListMeasurementsRequest req;
     req.set_door_id(999);
     v1::ListMeasurementsResponse resp;
     ASSERT_TRUE(env_->ListMeasurements(context().get(), req, &resp).ok());
     EXPECT_EQ(resp.measurements_size(), 0);
     EXPECT_TRUE(robot.finish().ok());
+}
+
+// Issue 14: one bad reading made the server refuse the whole feedback, and since the robot forgets
+// only acked measurements, it blocked every later one. Each is now decided on its own.
+TEST_F(RobotLinkTest, EachMeasurementIsDecidedOnItsOwn) {
+    const double future_before = scrape(R"(roomwise_measurements_rejected_total{reason="future"})");
+    const double unknown_before =
+        scrape(R"(roomwise_measurements_rejected_total{reason="unknown_door"})");
+    ASSERT_GE(future_before, 0.0);
+    FakeRobot robot(*link_, "api-test-robot-mixed");
+    robot.send(hello(robot.id(), 80.0));
+    ASSERT_TRUE(robot.next());
+    v1::RobotMessage m;
+    m.mutable_feedback()->set_battery(80.0);
+    const auto now = google::protobuf::util::TimeUtil::GetCurrentTime();
+    auto add = [&](int door, std::uint64_t id, google::protobuf::Timestamp at) {
+        auto* x = m.mutable_feedback()->add_measurements();
+        x->set_door_id(door);
+        *x->mutable_measured_at() = at;
+        x->set_open(true);
+        x->set_measurement_id(id);
+    };
+    add(5, 301, now);
+    add(4242, 302, now);                                                         // unknown door
+    add(6, 303, now + google::protobuf::util::TimeUtil::SecondsToDuration(86400));  // tomorrow
+    google::protobuf::Timestamp broken;
+    broken.set_seconds(now.seconds());
+    broken.set_nanos(2000000000);  // no valid timestamp
+    add(7, 304, broken);
+    add(6, 305, now);
+    const auto seq = robot.send(m);
+    auto ack = robot.next(seq);
+    ASSERT_TRUE(ack);
+    EXPECT_TRUE(ack->ack().ok()) << ack->ack().error();
+    EXPECT_THAT(ack->ack().measurement_ids(), ::testing::UnorderedElementsAre(301u, 305u));
+    std::map<std::uint64_t, std::string> reasons;
+    for (const auto& r : ack->ack().rejected_measurements()) reasons[r.measurement_id()] = r.reason();
+    EXPECT_EQ(reasons, (std::map<std::uint64_t, std::string>{
+                           {302, "unknown_door"}, {303, "future"}, {304, "bad_time"}}));
+    EXPECT_THAT(ack->ack().error(), ::testing::HasSubstr("3 of 5"));
+
+    v1::ListMeasurementsRequest req;
+    req.set_robot_id(robot.id());
+    req.set_page_size(100);
+    v1::ListMeasurementsResponse resp;
+    ASSERT_TRUE(env_->ListMeasurements(context().get(), req, &resp).ok());
+    std::set<int> doors;
+    for (const auto& x : resp.measurements()) doors.insert(x.door_id());
+    EXPECT_EQ(doors, (std::set<int>{5, 6}));
+    EXPECT_EQ(resp.measurements_size(), 2);
+    EXPECT_EQ(scrape(R"(roomwise_measurements_rejected_total{reason="future"})"), future_before + 1);
+    EXPECT_EQ(scrape(R"(roomwise_measurements_rejected_total{reason="unknown_door"})"),
+              unknown_before + 1);
+    EXPECT_TRUE(robot.finish().ok());
+}
+
+// Issue 14: a second stream with a live robot's id silently took over its tasks.
+TEST_F(RobotLinkTest, ASecondLiveStreamForOneRobotIsRefused) {
+    FakeRobot first(*link_, "api-test-robot-twice");
+    first.send(hello(first.id(), 80.0));
+    ASSERT_TRUE(first.next());
+    FakeRobot second(*link_, "api-test-robot-twice");
+    second.send(hello(second.id(), 80.0));
+    const auto st = second.finish();
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::ALREADY_EXISTS) << st.error_message();
+    EXPECT_THAT(st.error_message(), ::testing::HasSubstr("api-test-robot-twice"));
+    // The first is untouched.
+    v1::RobotMessage state;
+    state.mutable_state()->set_battery(70.0);
+    const auto seq = first.send(state);
+    auto ack = first.next(seq);
+    ASSERT_TRUE(ack);
+    EXPECT_TRUE(ack->ack().ok());
+    // A stream may not change its robot id with a second Hello.
+    first.send(hello("api-test-robot-other", 80.0));
+    EXPECT_EQ(first.finish().error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+}
+
+// Issue 14: the chain's one result completed only its first task (each row had its own token).
+TEST_F(RobotLinkTest, AChainsResultFinishesEveryTaskAndAFailureHandsBackTheRest) {
+    auto submit_chain = [&] {
+        v1::SubmitChainRequest req;
+        for (double x : {9.4, 15.6, 21.9}) {
+            auto* p = req.add_points();
+            p->set_x(x);
+            p->set_y(12.0);
+        }
+        req.set_priority(4);
+        v1::SubmitChainResponse resp;
+        auto st = tasks_->SubmitChain(context().get(), req, &resp);
+        EXPECT_TRUE(st.ok()) << st.error_message();
+        std::vector<std::int64_t> ids;
+        for (const auto& t : resp.tasks()) ids.push_back(t.id());
+        return ids;
+    };
+    FakeRobot robot(*link_, "api-test-robot-chain");
+    robot.send(hello(robot.id(), 95.0));
+    ASSERT_TRUE(robot.next());
+
+    const auto ids = submit_chain();
+    ASSERT_EQ(ids.size(), 3u);
+    robot.send(task_request(robot.id(), 95.0));
+    auto msg = robot.next();
+    ASSERT_TRUE(msg && msg->has_goal()) << (msg ? msg->DebugString() : "closed");
+    ASSERT_THAT(msg->goal().task_ids(), ::testing::ElementsAreArray(ids));
+    auto seq = robot.send(result(msg->goal(), msg->goal().attempt_token(), true));
+    ASSERT_TRUE(robot.next(seq));
+    for (auto id : ids) EXPECT_EQ(get(id).status(), v1::TASK_STATUS_RAN_TO_COMPLETION) << id;
+
+    // Failing at the second goal: the first is done, the second and third go back to the queue.
+    const auto more = submit_chain();
+    ASSERT_EQ(more.size(), 3u);
+    robot.send(task_request(robot.id(), 95.0));
+    msg = robot.next();
+    ASSERT_TRUE(msg && msg->has_goal()) << (msg ? msg->DebugString() : "closed");
+    ASSERT_THAT(msg->goal().task_ids(), ::testing::ElementsAreArray(more));
+    auto failed = result(msg->goal(), msg->goal().attempt_token(), false);
+    failed.mutable_result()->set_goals_reached(1);
+    failed.mutable_result()->set_description("door closed");
+    seq = robot.send(failed);
+    ASSERT_TRUE(robot.next(seq));
+    EXPECT_EQ(get(more[0]).status(), v1::TASK_STATUS_RAN_TO_COMPLETION);
+    const auto second = get(more[1]);
+    EXPECT_EQ(second.status(), v1::TASK_STATUS_PENDING);
+    EXPECT_EQ(second.last_error(), "door closed");
+    const auto third = get(more[2]);
+    EXPECT_EQ(third.status(), v1::TASK_STATUS_PENDING);
+    EXPECT_THAT(third.last_error(), ::testing::HasSubstr("not attempted"));
+    EXPECT_TRUE(robot.finish().ok());
+    cancel_all_pending();
 }
 
 TEST_F(RobotLinkTest, CancelingARunningTaskTellsTheRobotAndAReconnectKeepsHeldTasks) {
