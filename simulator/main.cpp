@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
 #include <thread>
 
 #include "common/backoff.hpp"
@@ -91,7 +92,10 @@ void submit(v1::TaskService::Stub& tasks, const sim::Submission& s) {
         req.set_description("roomwise-sim workload");
         v1::Task t;
         status = tasks.SubmitTask(&ctx, req, &t);
-        if (status.ok()) spdlog::debug("workload: task {} at ({:.2f}, {:.2f})", t.id(), s.points[0].x_m, s.points[0].y_m);
+        if (status.ok()) {
+            spdlog::info("workload: submitted task(s) [{}] at ({:.2f}, {:.2f})", t.id(), s.points[0].x_m,
+                         s.points[0].y_m);
+        }
     } else {
         v1::SubmitChainRequest req;
         for (const auto& p : s.points) *req.add_points() = common::to_proto(p);
@@ -99,7 +103,11 @@ void submit(v1::TaskService::Stub& tasks, const sim::Submission& s) {
         req.set_description("roomwise-sim workload chain");
         v1::SubmitChainResponse r;
         status = tasks.SubmitChain(&ctx, req, &r);
-        if (status.ok()) spdlog::debug("workload: chain of {} tasks", r.tasks_size());
+        if (status.ok()) {
+            std::string ids;
+            for (const auto& t : r.tasks()) ids += (ids.empty() ? "" : " ") + std::to_string(t.id());
+            spdlog::info("workload: submitted task(s) [{}] (a chain)", ids);
+        }
     }
     if (status.error_code() == grpc::StatusCode::INVALID_ARGUMENT) {
         spdlog::info("workload: server refused a submission, skipped: {}", status.error_message());

@@ -100,64 +100,29 @@ submit() {
 }
 # Targets in rooms and corridors of the shipped office that the planner can reach.
 TARGETS=("5 10" "15 10" "25 10" "35 10" "45 10" "9.4 4" "15.6 4" "21.9 12" "9.4 12" "28 4")
-submit_batch() {  # submit_batch HTTP N: N tasks, returns how many were accepted in $ACCEPTED
+# submit_chain HTTP: a chain of three points (one assignment for one robot, run in order); its
+# ids go to $SUBMITTED. Returns non-zero when the server refused it.
+submit_chain() {
+  local out ids
+  out=$(curl -s --max-time 5 -XPOST -H Content-Type:application/json "http://$1/v1/tasks:chain" \
+        -d '{"points":[{"x":9.4,"y":12},{"x":15.6,"y":12},{"x":21.9,"y":12}],"priority":3,"description":"faults chain"}') || return 1
+  ids=$(echo "$out" | grep -o '"id":"[0-9]*"' | grep -o '[0-9]*')
+  [[ $(echo "$ids" | grep -c .) -eq 3 ]] || { echo "$out" >> "$WORK/submit-errors.log"; return 1; }
+  echo "$ids" >> "$SUBMITTED"
+}
+# submit_batch HTTP N: N tasks, the first of them a chain of three (counted as one), returns how
+# many submissions were accepted in $ACCEPTED.
+submit_batch() {
   local http=$1 n=$2 i t
   ACCEPTED=0
-  for ((i=0; i<n; i++)); do
+  submit_chain "$http" && ACCEPTED=$((ACCEPTED + 1))
+  for ((i=1; i<n; i++)); do
     t=${TARGETS[$(( (RANDOM + i) % ${#TARGETS[@]} ))]}
     submit "$http" ${t% *} ${t#* } $(( 2 + i % 3 )) && ACCEPTED=$((ACCEPTED + 1))
   done
 }
 
-# sample_invariants: the tasks table never has one robot on two assignments (two attempt
-# tokens Running at once), one door gathered twice, or one station reserved by two tasks.
-# Prints violations; empty output is good.
-sample_invariants() {
-  sql "SELECT 'robot '||robot_id||' runs '||count(DISTINCT attempt_token)||' assignments'
-         FROM tasks WHERE status='Running' GROUP BY robot_id HAVING count(DISTINCT attempt_token) > 1
-       UNION ALL
-       SELECT 'door '||door_id||' gathered by '||count(*)||' tasks' FROM tasks
-         WHERE status='Running' AND type='GatherEnvironmentInfo' GROUP BY door_id HAVING count(*) > 1
-       UNION ALL
-       SELECT 'station '||station_id||' held by '||count(*)||' tasks' FROM tasks
-         WHERE status='Running' AND type='Charging' GROUP BY station_id HAVING count(*) > 1
-       UNION ALL
-       SELECT 'attempt token '||attempt_token||' on tasks of two robots' FROM tasks
-         WHERE status='Running' GROUP BY attempt_token HAVING count(DISTINCT robot_id) > 1" 2>&1
-}
-
-# audit HTTP: every submitted task exists with a valid status, no invariant is broken, and
-# every Running task is held by a robot the API reports as connected. Sets AUDIT_* figures.
-audit() {
-  local http=$1 ids n_sub n_found bad v robots r
-  ids=$(paste -sd, "$SUBMITTED")
-  n_sub=$(wc -l < "$SUBMITTED")
-  [[ $n_sub -gt 0 ]] || fail "audit: no task was submitted"
-  n_found=$(sql "SELECT count(*) FROM tasks WHERE id IN ($ids)")
-  [[ $n_found -eq $n_sub ]] || fail "audit: $n_sub tasks submitted, $n_found found in the tasks table"
-  # The API agrees with the table: every submitted id is listed (one page holds them all).
-  api "$http" "/v1/tasks?type=TASK_TYPE_EXECUTE&pageSize=1000" | grep -o '"id":"[0-9]*"' \
-    | grep -o '[0-9]*' | sort > "$WORK/listed.txt"
-  missing=$(sort "$SUBMITTED" | comm -23 - "$WORK/listed.txt" | head -5 | paste -sd' ')
-  [[ -z $missing ]] || fail "audit: submitted tasks not listed by GET /v1/tasks: $missing"
-  bad=$(sql "SELECT id||' '||status FROM tasks WHERE id IN ($ids) AND status NOT IN
-              ('Pending','Running','RanToCompletion','Canceled','Error')")
-  [[ -z $bad ]] || fail "audit: invalid status: $bad"
-  dup=$(sql "SELECT count(*) FROM tasks WHERE type='Execute' AND id NOT IN ($ids)")
-  [[ $dup -eq 0 ]] || fail "audit: $dup execute tasks exist that the test did not submit (duplicates)"
-  v=$(sample_invariants)
-  [[ -z $v ]] || fail "audit: $v"
-  robots=$(api "$http" /v1/robots | sed 's/},{"id"/}\n{"id"/g')
-  for r in $(sql "SELECT DISTINCT robot_id FROM tasks WHERE status='Running'"); do
-    echo "$robots" | grep "\"id\":\"$r\"" | grep -q '"connected":true' \
-      || fail "audit: a Running task is held by $r, which is not connected"
-  done
-  AUDIT_SUBMITTED=$n_sub
-  AUDIT_DONE=$(sql "SELECT count(*) FROM tasks WHERE id IN ($ids) AND status='RanToCompletion'")
-  AUDIT_STATUS=$(sql "SELECT string_agg(status||'='||n, ' ' ORDER BY status) FROM
-                       (SELECT status, count(*) n FROM tasks WHERE id IN ($ids) GROUP BY status) s")
-  log "AUDIT ok: submitted $n_sub, found $n_found, $AUDIT_STATUS"
-}
+source "$SRC/tests/lib/audit.sh"
 
 source "$SRC/tests/lib/stop_pids.sh"
 cleanup() {
@@ -183,18 +148,3 @@ health() { "$HEALTH_PROBE" "$1" 2>&1; }  # health GRPC: SERVING / NOT_SERVING / 
 http_code() { curl -s -o "$WORK/body" -w '%{http_code}' --max-time 10 "http://$1$2"; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 
-# check_tokens: every attempt token the agents received went to exactly one robot, and a task
-# was handed out at most attempts + 1 times (each new hand-out follows a requeue, which counts
-# an attempt). Reads all agent logs; prints violations.
-check_tokens() {
-  cat "$WORK"/agent-*.log | sed -n 's/.*\] \([^ ]*\): task \[\([0-9, ]*\)\] received: .* token \([0-9]*\) .*/\1 \2 \3/p' \
-    | tr -d ',' > "$WORK/grants.txt"
-  awk '{ print $NF, $1 }' "$WORK/grants.txt" | sort -u \
-    | awk '{ n[$1]++ } END { for (t in n) if (n[t] > 1) print "attempt token " t " was given to " n[t] " robots" }'
-  awk '{ for (i = 2; i < NF; i++) print $i }' "$WORK/grants.txt" | sort -n | uniq -c \
-    | while read -r n id; do
-        [[ $n -le 1 ]] && continue
-        a=$(sql "SELECT attempts FROM tasks WHERE id = $id")
-        [[ $n -le $(( a + 1 )) ]] || echo "task $id handed out $n times with attempts $a"
-      done
-}

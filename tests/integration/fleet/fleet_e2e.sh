@@ -2,7 +2,8 @@
 # End-to-end: a real server (embedded PostgreSQL), simulator and 3 agents as separate processes
 # at 300x for about five simulated hours. Checks through the REST API that execute tasks
 # complete, chains run in order, measurements are stored, a robot starting at 12 % charges, an
-# agent killed and restarted comes back, and that no process is left over.
+# agent killed and restarted comes back, that no process is left over, and audits the end state
+# strictly (tests/lib/audit.sh).
 set -uo pipefail
 BUILD=$1
 SRC=$2
@@ -11,10 +12,16 @@ chmod 755 "$WORK"
 GRPC=127.0.0.1:50251 HTTP=127.0.0.1:18251 SIM=127.0.0.1:50261
 PIDS=()
 fail() { echo "FAIL: $*"; tail -30 "$WORK/server.log"; exit 1; }
+log() { echo "[$(date +%T)] $*"; }
+SUBMITTED="$WORK/submitted.txt"
+PG_BIN=${PG_BIN:-/usr/lib/postgresql/15/bin}
+# The server's embedded cluster (--data-dir "$WORK/data", --embedded-pg-port 54391).
+sql() { "$PG_BIN/psql" -X -qAt -h "$WORK/data/pgdata" -p 54391 -U roomwise -d roomwise -c "$1"; }
 source "$SRC/tests/lib/stop_pids.sh"
+source "$SRC/tests/lib/audit.sh"
 cleanup() {
   stop_pids
-  rm -rf "$WORK"
+  [[ ${KEEP_WORK:-0} -eq 1 ]] && echo "work dir kept: $WORK" || rm -rf "$WORK"
 }
 trap cleanup EXIT
 count() { grep -o "\"id\":\"[0-9]*\"" | wc -l; }
@@ -32,6 +39,7 @@ api /readyz >/dev/null || fail "server not ready"
   --truth-out "$WORK/truth.csv" \
   > "$WORK/sim.log" 2>&1 &
 PIDS+=($!)
+SIM_PID=$!
 # A chain of three points through rooms: it must run in order on one robot.
 chain=$(curl -sf -XPOST -H Content-Type:application/json "http://$HTTP/v1/tasks:chain" \
   -d '{"points":[{"x":9.4,"y":12},{"x":15.6,"y":12},{"x":21.9,"y":12}],"priority":4}') \
@@ -83,13 +91,15 @@ prior=$(echo "$status" | sed -n 's/.*measured slots \([0-9.]*\), their prior \([
 awk -v l="$learned" -v p="$prior" 'BEGIN { exit !(l < p) }' \
   || fail "learned MAE $learned is not below the prior's $prior"
 
-# The chain: its tasks finish in order (a robot that fails part-way hands the rest back, so the
-# remainder may be finished by another robot).
+# The chain submitted at the start: every one of its tasks finished, in order, within the five
+# simulated hours (a robot that fails part-way hands the rest back, so the remainder may be
+# finished by another robot). Nothing is skipped: an unfinished chain task fails the test.
 ids=$(echo "$chain" | grep -o '"id":"[0-9]*"' | grep -o '[0-9]*')
+[[ $(echo "$ids" | grep -c .) -eq 3 ]] || fail "the chain submission returned no three ids: $chain"
 prev="" robot=""
 for id in $ids; do
   t=$(api "/v1/tasks/$id")
-  echo "$t" | grep -q TASK_STATUS_RAN_TO_COMPLETION || { echo "chain task $id: $t"; continue; }
+  echo "$t" | grep -q TASK_STATUS_RAN_TO_COMPLETION || fail "chain task $id did not finish: $t"
   # As nanoseconds: proto JSON writes 0, 3, 6 or 9 fraction digits, so strings do not compare.
   fin=$(date -u -d "$(echo "$t" | grep -o '"finishTime":"[^"]*"' | cut -d'"' -f4)" +%s%N)
   r=$(echo "$t" | grep -o '"robotId":"[^"]*"')
@@ -99,14 +109,24 @@ for id in $ids; do
   prev=$fin
 done
 
-# Every Running task is held by one of the fleet's robots and that robot is connected (robot-2's
-# tasks from before its restart went back to the queue when it said Hello again).
-robots=$(api /v1/robots)
-for r in $(api "/v1/tasks?status=TASK_STATUS_RUNNING&pageSize=1000" | grep -o '"robotId":"[^"]*"' \
-           | sort -u | grep -o 'robot-[0-9]*'); do
-  echo "$robots" | sed 's/},{"id"/}\n{"id"/g' | grep "\"id\":\"$r\"" | grep -q '"connected":true' \
-    || fail "a Running task is held by $r, which is not connected: $robots"
-done
+# The strict end-state audit (tests/lib/audit.sh) over every task the test and the simulator's
+# workload submitted, chains included: all accounted for, no robot on two assignments, none
+# Running without a connected holder, chains in order. The database is the server's embedded
+# cluster, read through its socket.
+# The simulator stops first, so no submission is in flight between its log and the table.
+kill -TERM "$SIM_PID"
+for _ in $(seq 1 100); do kill -0 "$SIM_PID" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$SIM_PID" 2>/dev/null && fail "the simulator did not stop"
+echo "$ids" > "$SUBMITTED"
+sed -n 's/.*workload: submitted task(s) \[\([0-9 ]*\)\].*/\1/p' "$WORK/sim.log" | tr ' ' '\n' \
+  | grep . >> "$SUBMITTED"
+workload=$(grep -c "workload: submitted" "$WORK/sim.log")
+[[ $workload -ge 1 ]] || fail "the simulator logged no workload submission"
+AGENT_LOGS="$WORK/robot-*.log"
+audit "$HTTP"
+bad=$(check_tokens)
+[[ -z $bad ]] || fail "$bad"
+echo "audit: $AUDIT_SUBMITTED tasks ($workload workload submissions), $AUDIT_STATUS"
 
 cleanup
 trap - EXIT
