@@ -97,7 +97,9 @@ int main(int argc, char** argv) {
     parser.add("start-y", &f.start_y, "start y, m (default: a free corridor point)");
     parser.add("start-yaw", &f.start_yaw, "start heading, rad");
     parser.add("battery", &f.battery, "start battery, percent");
-    parser.add("speed", &f.speed, "driving speed, m/s");
+    // Not "speed": that is the server's clock speed (ROOMWISE_SPEED), and an agent started in a
+    // shell that exported it drove at 60 m/s (issue 14). The agent takes its clock from the server.
+    parser.add("drive-speed-mps", &f.speed, "driving speed, m/s");
     parser.add("turn-rate", &f.turn_rate, "turning speed, rad/s");
     parser.add("w-position", &f.w_position, "true battery drain per metre, percent (eq. 3.1)");
     parser.add("w-angle", &f.w_angle, "true battery drain per radian, percent (eq. 3.1)");
@@ -117,7 +119,7 @@ int main(int argc, char** argv) {
     }
     if (f.count < 1 || f.speed <= 0 || f.turn_rate <= 0 || f.tick < 1 || f.battery < 0 ||
         f.battery > 100 || f.sensor_range < 0 || f.w_position < 0 || f.w_angle < 0) {
-        std::cerr << "roomwise-agent: need --count >= 1 (got " << f.count << "), --speed > 0 (" << f.speed
+        std::cerr << "roomwise-agent: need --count >= 1 (got " << f.count << "), --drive-speed-mps > 0 (" << f.speed
                   << "), --turn-rate > 0 (" << f.turn_rate << "), --tick >= 1 (" << f.tick
                   << "), --battery in 0..100 (" << f.battery << "), non-negative --sensor-range and weights\n";
         return 2;

@@ -84,7 +84,9 @@ std::vector<Setting> settings() {
     s.push_back({"database-url",
                  "PostgreSQL URL (postgresql://...); empty runs the embedded cluster",
                  string_setter(&Config::database_url)});
-    s.push_back({"data-dir", "folder of the embedded cluster and other state",
+    s.push_back({"data-dir",
+                 "folder of the embedded cluster and other state (default $XDG_DATA_HOME/roomwise, "
+                 "else ~/.local/share/roomwise)",
                  string_setter(&Config::data_dir)});
     s.push_back({"embedded-pg-port", "port number of the embedded cluster's Unix socket",
                  int_setter("embedded-pg-port", &Config::embedded_pg_port, 1024, 65535)});
@@ -293,6 +295,22 @@ absl::StatusOr<Config> parse_config(int argc, const char* const* argv,
     for (const auto* source : {&from_file, &from_env, &from_flags}) {
         for (const auto& [name, value] : *source) {
             if (auto st = by_name.at(name)->set(config, value); !st.ok()) return st;
+        }
+    }
+    if (config.data_dir.empty()) {
+        // Not relative to where the command was typed (issue 14: "var" in another folder was a
+        // fresh, empty database): the XDG data folder of the user.
+        std::string xdg, home;
+        for (const auto& kv : environment) {
+            if (kv.rfind("XDG_DATA_HOME=", 0) == 0) xdg = kv.substr(14);
+            if (kv.rfind("HOME=", 0) == 0) home = kv.substr(5);
+        }
+        if (!xdg.empty() && xdg.front() == '/') {
+            config.data_dir = xdg + "/roomwise";
+        } else if (!home.empty()) {
+            config.data_dir = home + "/.local/share/roomwise";
+        } else {
+            config.data_dir = "/var/lib/roomwise";  // a service without a home
         }
     }
     if (config.tls_cert.empty() != config.tls_key.empty()) {

@@ -15,7 +15,9 @@ struct Config {
     std::string http_listen = "127.0.0.1:8080";
     /// Empty: run the embedded PostgreSQL cluster under `data_dir`.
     std::string database_url;
-    std::string data_dir = "var";
+    /// Folder of the embedded cluster; parse_config fills in the user's XDG data folder
+    /// when none is given (never a path relative to the working directory).
+    std::string data_dir;
     int embedded_pg_port = 54329;
     std::string building_path;  ///< building YAML; default: the shipped office
     std::string migrations_dir;  ///< default: the source tree's migrations/

@@ -358,7 +358,10 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         db::EmbeddedPostgresConfig pg;
         pg.data_dir = std::filesystem::absolute(std::filesystem::path(config.data_dir) / "pgdata");
         pg.port = config.embedded_pg_port;
-        spdlog::info("starting the embedded PostgreSQL cluster in {}", pg.data_dir.string());
+        const bool existing = std::filesystem::exists(pg.data_dir / "PG_VERSION");
+        spdlog::info("data directory {}: {} embedded PostgreSQL cluster in {}",
+                     std::filesystem::absolute(config.data_dir).string(),
+                     existing ? "starting the existing" : "creating a NEW, empty", pg.data_dir.string());
         auto embedded = db::EmbeddedPostgres::start(pg);
         if (!embedded.ok()) {
             return absl::Status(embedded.status().code(),

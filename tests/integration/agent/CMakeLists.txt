@@ -8,3 +8,8 @@ target_link_libraries(roomwise_agent_session_tests PRIVATE roomwise::agent_core 
   roomwise::proto spdlog::spdlog GTest::gtest_main Threads::Threads roomwise::warnings)
 add_test(NAME agent_session_e2e COMMAND roomwise_agent_session_tests)
 set_tests_properties(agent_session_e2e PROPERTIES LABELS e2e TIMEOUT 60)
+
+# The agent's flag names (no network): ROOMWISE_SPEED is not its driving speed.
+add_test(NAME agent_flags
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_flags.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(agent_flags PROPERTIES LABELS unit TIMEOUT 30)

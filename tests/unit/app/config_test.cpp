@@ -53,5 +53,22 @@ TEST(ConfigIdleRetryFloor, ListedInUsage) {
     EXPECT_NE(usage().find("ROOMWISE_IDLE_RETRY_FLOOR_WALL_S"), std::string::npos);
 }
 
+// Issue 14: the default "var" was relative to the working directory, so a server started in
+// another folder silently opened a fresh, empty database.
+TEST(ConfigDataDir, DefaultDoesNotDependOnTheWorkingDirectory) {
+    auto c = parse({}, {"HOME=/home/ada"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(c->data_dir, "/home/ada/.local/share/roomwise");
+    c = parse({}, {"HOME=/home/ada", "XDG_DATA_HOME=/data"});
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(c->data_dir, "/data/roomwise");
+    c = parse({}, {"XDG_DATA_HOME=relative"});  // not absolute: ignored, as the XDG spec says
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(c->data_dir, "/var/lib/roomwise");
+    c = parse({"--data-dir", "var"}, {"HOME=/home/ada"});
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(c->data_dir, "var");  // given: used as given (and logged as an absolute path)
+}
+
 }  // namespace
 }  // namespace roomwise::app
