@@ -1,0 +1,131 @@
+#include "prediction/pooled_model.hpp"
+
+#include <algorithm>
+
+#include "prediction/shrinkage.hpp"
+
+namespace roomwise::prediction {
+namespace {
+const std::string kNoGroup;
+}  // namespace
+
+PooledModel::PooledModel(const PredictorConfig& config)
+    : config_(config.pooled),
+      prior_(config.prior_open),
+      slots_per_day_(static_cast<int>(1440 / config.pooled.slot_length.count())),
+      forgetting_(std::chrono::duration_cast<std::chrono::seconds>(config.pooled.half_life)) {}
+
+void PooledModel::reset() {
+    groups_.clear();
+    doors_.clear();
+    forgetting_.reset();
+}
+
+PooledModel::Place PooledModel::place_of(domain::Timestamp at) const {
+    const auto wt = domain::week_time_of(at);
+    const auto slot_s = std::chrono::duration_cast<std::chrono::seconds>(config_.slot_length);
+    Place p;
+    p.weekday_index = wt.iso_weekday - 1;
+    p.cls = config_.working_days[static_cast<std::size_t>(p.weekday_index)] ? 0 : 1;
+    p.slot = static_cast<int>(wt.time_of_day / slot_s);
+    return p;
+}
+
+const std::string& PooledModel::group_of(domain::DoorId door) const {
+    const auto it = config_.door_group.find(door);
+    return it == config_.door_group.end() ? kNoGroup : it->second;
+}
+
+void PooledModel::rescale(double factor) {
+    auto scale_all = [factor](std::vector<Sums>& v) {
+        for (auto& s : v) {
+            s.opened *= factor;
+            s.total *= factor;
+        }
+    };
+    for (auto& [_, g] : groups_) {
+        scale_all(g.by_class);
+        for (auto& s : g.class_total) {
+            s.opened *= factor;
+            s.total *= factor;
+        }
+    }
+    for (auto& [_, d] : doors_) {
+        scale_all(d.by_class);
+        scale_all(d.by_weekday);
+    }
+}
+
+void PooledModel::observe(domain::DoorId door, domain::Timestamp at, bool open) {
+    const double t_s = unix_seconds(at);
+    const double w = forgetting_.weight(t_s, [this](double f) { rescale(f); });
+    const Place p = place_of(at);
+    const auto spd = static_cast<std::size_t>(slots_per_day_);
+    auto add = [w, open](Sums& s) {
+        s.total += w;
+        if (open) s.opened += w;
+    };
+
+    auto [git, g_new] = groups_.try_emplace(group_of(door));
+    GroupState& g = git->second;
+    if (g_new) {
+        g.by_class.resize(2 * spd);
+        g.latest_s = t_s;
+    }
+    g.latest_s = std::max(g.latest_s, t_s);
+    add(g.by_class[static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot)]);
+    add(g.class_total[p.cls]);
+
+    auto [dit, d_new] = doors_.try_emplace(door);
+    DoorState& d = dit->second;
+    if (d_new) {
+        d.by_class.resize(2 * spd);
+        d.by_weekday.resize(7 * spd);
+        d.latest_s = t_s;
+    }
+    d.latest_s = std::max(d.latest_s, t_s);
+    add(d.by_class[static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot)]);
+    add(d.by_weekday[static_cast<std::size_t>(p.weekday_index) * spd +
+                     static_cast<std::size_t>(p.slot)]);
+}
+
+PooledModel::Estimate PooledModel::estimate(domain::DoorId door, domain::Timestamp at) const {
+    const Place p = place_of(at);
+    const auto spd = static_cast<std::size_t>(slots_per_day_);
+    const auto class_cell = static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot);
+    Estimate e{prior_, 0.0};
+    const auto git = groups_.find(group_of(door));
+    if (git == groups_.end()) return e;
+    const GroupState& g = git->second;
+    const double sg = forgetting_.scale(g.latest_s);
+    const Sums& ct = g.class_total[p.cls];
+    const double class_mean = shrink(prior_, 1.0, sg * ct.opened, sg * ct.total);
+    const Sums& gs = g.by_class[class_cell];
+    e.p = shrink(class_mean, config_.group_pseudo_count, sg * gs.opened, sg * gs.total);
+    e.n_eff = std::min(config_.door_pseudo_count, sg * gs.total);
+
+    const auto dit = doors_.find(door);
+    if (dit == doors_.end()) return e;
+    const DoorState& d = dit->second;
+    const double sd = forgetting_.scale(d.latest_s);
+    const Sums& dc = d.by_class[class_cell];
+    const double p_class = shrink(e.p, config_.door_pseudo_count, sd * dc.opened, sd * dc.total);
+    const Sums& dw = d.by_weekday[static_cast<std::size_t>(p.weekday_index) * spd +
+                                  static_cast<std::size_t>(p.slot)];
+    e.p = shrink(p_class, config_.weekday_pseudo_count, sd * dw.opened, sd * dw.total);
+    // Evidence behind the estimate: the weekday's own measurements plus what the shared
+    // profile contributes, at most the weight the prior chain gives it.
+    e.n_eff = sd * dw.total + std::min(config_.weekday_pseudo_count, sd * dc.total + e.n_eff);
+    return e;
+}
+
+double PooledModel::p_open(domain::DoorId door, domain::Timestamp at) const {
+    return estimate(door, at).p;
+}
+
+double PooledModel::uncertainty(domain::DoorId door, domain::Timestamp at) const {
+    const Estimate e = estimate(door, at);
+    return estimate_sd(e.p, e.n_eff);
+}
+
+}  // namespace roomwise::prediction

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "prediction/forgetting.hpp"
+#include "prediction/predictor.hpp"
+#include "prediction/predictor_config.hpp"
+
+namespace roomwise::prediction {
+
+/// A door's time-of-day profile with partial pooling (docs/prediction.md, "pooled"):
+///
+///     group class mean  m_gc  = shrink(prior_open, 1,   all slots of class c of group g)
+///     group slot        p_gcs = shrink(m_gc,  group_pseudo_count,   group g, class c, slot s)
+///     door slot         p_dcs = shrink(p_gcs, door_pseudo_count,    door d, class c, slot s)
+///     door weekday slot p_dws = shrink(p_dcs, weekday_pseudo_count, door d, weekday w, slot s)
+///
+/// where class c is working day or rest day (config.working_days), shrink(prior, k, counts) =
+/// (k prior + opened) / (k + total), and every count is forgotten with the half-life relative to
+/// the latest measurement of the door (or group). So the weekdays share one profile, a weekday
+/// deviates from it only with evidence, a new door starts from its group, and an hour never
+/// measured falls back to the door's group mean instead of 0.5.
+class PooledModel final : public Predictor {
+public:
+    /// Precondition: validate(config).ok().
+    explicit PooledModel(const PredictorConfig& config);
+
+    [[nodiscard]] std::string_view name() const override { return "pooled"; }
+    void observe(domain::DoorId door, domain::Timestamp at, bool open) override;
+    void reset() override;
+    [[nodiscard]] double p_open(domain::DoorId door, domain::Timestamp at) const override;
+    [[nodiscard]] double uncertainty(domain::DoorId door, domain::Timestamp at) const override;
+
+private:
+    struct Sums {
+        double opened = 0.0;
+        double total = 0.0;
+    };
+    struct GroupState {
+        double latest_s = 0.0;
+        std::vector<Sums> by_class;  ///< 2 * slots_per_day_
+        Sums class_total[2];
+    };
+    struct DoorState {
+        double latest_s = 0.0;
+        std::vector<Sums> by_class;    ///< 2 * slots_per_day_
+        std::vector<Sums> by_weekday;  ///< 7 * slots_per_day_
+    };
+    struct Estimate {
+        double p = 0.5;
+        double n_eff = 0.0;
+    };
+    struct Place {
+        int cls = 0;
+        int weekday_index = 0;  ///< 0 = Monday
+        int slot = 0;
+    };
+    [[nodiscard]] Place place_of(domain::Timestamp at) const;
+    [[nodiscard]] const std::string& group_of(domain::DoorId door) const;
+    [[nodiscard]] Estimate estimate(domain::DoorId door, domain::Timestamp at) const;
+    void rescale(double factor);
+
+    PooledModelConfig config_;
+    double prior_;
+    int slots_per_day_;
+    Forgetting forgetting_;
+    std::unordered_map<std::string, GroupState> groups_;
+    std::unordered_map<domain::DoorId, DoorState> doors_;
+};
+
+}  // namespace roomwise::prediction
