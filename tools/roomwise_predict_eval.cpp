@@ -334,6 +334,15 @@ int main(int argc, char** argv) {
     print_scores(r, true);
     std::cout << "\n### all test rows\n\n";
     print_scores(r, false);
+    std::cout << "\n### what the models chose after training\n\n";
+    for (const auto& m : r.models) {
+        if (m.described.empty()) continue;
+        std::cout << "- " << m.model << ": ";
+        const std::size_t shown = std::min<std::size_t>(m.described.size(), 4);
+        for (std::size_t i = 0; i < shown; ++i) std::cout << (i ? "; " : "") << m.described[i];
+        if (m.described.size() > shown) std::cout << "; ... (" << m.described.size() << " doors)";
+        std::cout << "\n";
+    }
     if (f.calibration) {
         for (const auto& m : r.models) print_calibration(m);
     }

@@ -1,5 +1,7 @@
 #include "prediction/auto_model.hpp"
 
+#include <string>
+
 #include "prediction/periodic_model.hpp"
 #include "prediction/persistence_model.hpp"
 #include "prediction/pooled_model.hpp"
@@ -53,6 +55,12 @@ const Predictor& AutoModel::chosen(domain::DoorId door) const {
         if (b[i] < b[best]) best = i;
     }
     return *candidates_[best];
+}
+
+std::string AutoModel::describe(domain::DoorId door) const {
+    const auto& c = chosen(door);
+    const std::string inner = c.describe(door);
+    return std::string(c.name()) + (inner.empty() ? "" : ": " + inner);
 }
 
 double AutoModel::p_open(domain::DoorId door, domain::Timestamp at) const {

@@ -28,6 +28,7 @@ public:
 
     /// The candidate that answers for `door` now.
     [[nodiscard]] const Predictor& chosen(domain::DoorId door) const;
+    [[nodiscard]] std::string describe(domain::DoorId door) const override;
 
 private:
     struct DoorScore {

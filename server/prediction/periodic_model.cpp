@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "prediction/shrinkage.hpp"
 
@@ -68,6 +69,10 @@ int PeriodicModel::best_order(const DoorState& d) const {
 int PeriodicModel::order_of(domain::DoorId door) const {
     const auto it = doors_.find(door);
     return it == doors_.end() ? config_.default_order : best_order(it->second);
+}
+
+std::string PeriodicModel::describe(domain::DoorId door) const {
+    return "order " + std::to_string(order_of(door));
 }
 
 void PeriodicModel::observe(domain::DoorId door, domain::Timestamp at, bool open) {

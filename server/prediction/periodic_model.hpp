@@ -33,6 +33,7 @@ public:
 
     /// The order the door currently uses (default_order for an unknown door).
     [[nodiscard]] int order_of(domain::DoorId door) const;
+    [[nodiscard]] std::string describe(domain::DoorId door) const override;
 
 private:
     struct DoorState {

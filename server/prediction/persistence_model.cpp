@@ -1,6 +1,7 @@
 #include "prediction/persistence_model.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace roomwise::prediction {
 
@@ -12,12 +13,14 @@ const std::vector<double>& PersistenceModel::tau_grid_s() {
 
 PersistenceModel::PersistenceModel(const PredictorConfig& config)
     : config_(config.persistence),
-      profile_(config),
+      pooled_(config),
+      periodic_(config),
       score_forgetting_(
           std::chrono::duration_cast<std::chrono::seconds>(config.persistence.score_half_life)) {}
 
 void PersistenceModel::reset() {
-    profile_.reset();
+    pooled_.reset();
+    periodic_.reset();
     doors_.clear();
     score_forgetting_.reset();
 }
@@ -55,7 +58,7 @@ void PersistenceModel::observe(domain::DoorId door, domain::Timestamp at, bool o
     const double y = open ? 1.0 : 0.0;
     if (d.has_last && t_s >= d.last_s && t_s - d.last_s <= max_gap_s) {
         const double gap_s = t_s - d.last_s;
-        const double prof = profile_.p_open(door, at);
+        const double prof = profile(door).p_open(door, at);
         const double y0 = d.last_open ? 1.0 : 0.0;
         const int s = d.last_open ? 1 : 0;
         const auto& grid = tau_grid_s();
@@ -66,12 +69,40 @@ void PersistenceModel::observe(domain::DoorId door, domain::Timestamp at, bool o
         }
         ++d.pairs[s];
     }
-    profile_.observe(door, at, open);
+    if (d.profile_scored > 0 || d.has_last) {
+        const double e0 = pooled_.p_open(door, at) - y;
+        const double e1 = periodic_.p_open(door, at) - y;
+        d.profile_score[0] += w * e0 * e0;
+        d.profile_score[1] += w * e1 * e1;
+        ++d.profile_scored;
+    }
+    pooled_.observe(door, at, open);
+    periodic_.observe(door, at, open);
     if (!d.has_last || t_s >= d.last_s) {
         d.has_last = true;
         d.last_s = t_s;
         d.last_open = open;
     }
+}
+
+const Predictor& PersistenceModel::profile(domain::DoorId door) const {
+    const auto it = doors_.find(door);
+    if (it == doors_.end() || it->second.profile_scored < config_.profile_min_scored) {
+        return pooled_;
+    }
+    const auto& s = it->second.profile_score;
+    if (s[1] < s[0]) return periodic_;
+    return pooled_;
+}
+
+std::string PersistenceModel::describe(domain::DoorId door) const {
+    const auto& prof = profile(door);
+    std::string out = std::string("profile ") + std::string(prof.name());
+    const std::string inner = prof.describe(door);
+    if (!inner.empty()) out += " (" + inner + ")";
+    out += ", tau open " + std::to_string(static_cast<int>(tau_s(door, true) / 60)) +
+           " min, tau closed " + std::to_string(static_cast<int>(tau_s(door, false) / 60)) + " min";
+    return out;
 }
 
 double PersistenceModel::rho(domain::DoorId door, double t_s) const {
@@ -85,7 +116,7 @@ double PersistenceModel::rho(domain::DoorId door, double t_s) const {
 }
 
 double PersistenceModel::p_open(domain::DoorId door, domain::Timestamp at) const {
-    const double prof = profile_.p_open(door, at);
+    const double prof = profile(door).p_open(door, at);
     const double r = rho(door, unix_seconds(at));
     if (r <= 0.0) return prof;
     return r * (doors_.at(door).last_open ? 1.0 : 0.0) + (1.0 - r) * prof;
@@ -93,7 +124,7 @@ double PersistenceModel::p_open(domain::DoorId door, domain::Timestamp at) const
 
 double PersistenceModel::uncertainty(domain::DoorId door, domain::Timestamp at) const {
     // A fresh measurement is certain about now; the uncertainty returns with the profile's.
-    return (1.0 - rho(door, unix_seconds(at))) * profile_.uncertainty(door, at);
+    return (1.0 - rho(door, unix_seconds(at))) * profile(door).uncertainty(door, at);
 }
 
 }  // namespace roomwise::prediction

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "prediction/forgetting.hpp"
+#include "prediction/periodic_model.hpp"
 #include "prediction/pooled_model.hpp"
 #include "prediction/predictor.hpp"
 #include "prediction/predictor_config.hpp"
@@ -16,7 +17,10 @@ namespace roomwise::prediction {
 ///
 ///     p(t) = rho y0 + (1 - rho) p_profile(t),   rho = exp(-(t - t0) / tau_{y0})
 ///
-/// for t0 <= t <= t0 + max_gap (otherwise the profile alone). This is the two-state Markov
+/// for t0 <= t <= t0 + max_gap (otherwise the profile alone). The profile is, per door, the
+/// better on held-out data of the pooled and the periodic model: each measurement is first
+/// predicted by both, and the lower forgotten Brier score wins (pooled until
+/// profile_min_scored measurements). This is the two-state Markov
 /// chain's relaxation towards its (time-varying) stationary probability, with one time
 /// constant per state of the last measurement, i.e. learned open and closed dwell times.
 /// tau_open and tau_closed are learned per door on held-out data: every pair of consecutive
@@ -36,6 +40,9 @@ public:
 
     /// The learned time constant (seconds) after a measurement that saw the door `open`.
     [[nodiscard]] double tau_s(domain::DoorId door, bool open) const;
+    /// The long-term profile `door` uses now (the pooled or the periodic model).
+    [[nodiscard]] const Predictor& profile(domain::DoorId door) const;
+    [[nodiscard]] std::string describe(domain::DoorId door) const override;
 
     /// The tau grid, in seconds (0 first: no persistence).
     static const std::vector<double>& tau_grid_s();
@@ -47,12 +54,15 @@ private:
         bool last_open = false;
         std::array<std::vector<double>, 2> score;  ///< per state of the earlier measurement
         std::array<long, 2> pairs{0, 0};
+        std::array<double, 2> profile_score{0.0, 0.0};  ///< pooled, periodic
+        long profile_scored = 0;
     };
     /// rho of the latest measurement of `door` at `t_s` (0 when it says nothing).
     [[nodiscard]] double rho(domain::DoorId door, double t_s) const;
 
     PersistenceModelConfig config_;
-    PooledModel profile_;
+    PooledModel pooled_;
+    PeriodicModel periodic_;
     Forgetting score_forgetting_;
     std::unordered_map<domain::DoorId, DoorState> doors_;
 };

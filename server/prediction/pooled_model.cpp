@@ -45,10 +45,6 @@ void PooledModel::rescale(double factor) {
     };
     for (auto& [_, g] : groups_) {
         scale_all(g.by_class);
-        for (auto& s : g.class_total) {
-            s.opened *= factor;
-            s.total *= factor;
-        }
     }
     for (auto& [_, d] : doors_) {
         scale_all(d.by_class);
@@ -74,7 +70,6 @@ void PooledModel::observe(domain::DoorId door, domain::Timestamp at, bool open) 
     }
     g.latest_s = std::max(g.latest_s, t_s);
     add(g.by_class[static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot)]);
-    add(g.class_total[p.cls]);
 
     auto [dit, d_new] = doors_.try_emplace(door);
     DoorState& d = dit->second;
@@ -98,10 +93,16 @@ PooledModel::Estimate PooledModel::estimate(domain::DoorId door, domain::Timesta
     if (git == groups_.end()) return e;
     const GroupState& g = git->second;
     const double sg = forgetting_.scale(g.latest_s);
-    const Sums& ct = g.class_total[p.cls];
-    const double class_mean = shrink(prior_, 1.0, sg * ct.opened, sg * ct.total);
+    // The group slot's prior: its two neighbouring slots (half weight each), and prior_open
+    // where nothing near was measured. Not the class mean: a fleet that only measures 08-18
+    // knows nothing about 22:00, and the daytime mean is a bad guess for the night.
+    const auto cls0 = static_cast<std::size_t>(p.cls) * spd;
+    const Sums& before = g.by_class[cls0 + (static_cast<std::size_t>(p.slot) + spd - 1) % spd];
+    const Sums& after = g.by_class[cls0 + (static_cast<std::size_t>(p.slot) + 1) % spd];
+    const double near = shrink(prior_, 1.0, 0.5 * sg * (before.opened + after.opened),
+                               0.5 * sg * (before.total + after.total));
     const Sums& gs = g.by_class[class_cell];
-    e.p = shrink(class_mean, config_.group_pseudo_count, sg * gs.opened, sg * gs.total);
+    e.p = shrink(near, config_.group_pseudo_count, sg * gs.opened, sg * gs.total);
     e.n_eff = std::min(config_.door_pseudo_count, sg * gs.total);
 
     const auto dit = doors_.find(door);

@@ -12,8 +12,8 @@ namespace roomwise::prediction {
 
 /// A door's time-of-day profile with partial pooling (docs/prediction.md, "pooled"):
 ///
-///     group class mean  m_gc  = shrink(prior_open, 1,   all slots of class c of group g)
-///     group slot        p_gcs = shrink(m_gc,  group_pseudo_count,   group g, class c, slot s)
+///     near slots        m_gcs = shrink(prior_open, 1, half the counts of slots s-1 and s+1)
+///     group slot        p_gcs = shrink(m_gcs, group_pseudo_count,   group g, class c, slot s)
 ///     door slot         p_dcs = shrink(p_gcs, door_pseudo_count,    door d, class c, slot s)
 ///     door weekday slot p_dws = shrink(p_dcs, weekday_pseudo_count, door d, weekday w, slot s)
 ///
@@ -21,7 +21,7 @@ namespace roomwise::prediction {
 /// (k prior + opened) / (k + total), and every count is forgotten with the half-life relative to
 /// the latest measurement of the door (or group). So the weekdays share one profile, a weekday
 /// deviates from it only with evidence, a new door starts from its group, and an hour never
-/// measured falls back to the door's group mean instead of 0.5.
+/// measured falls back to its neighbouring slots, and to prior_open far from anything measured.
 class PooledModel final : public Predictor {
 public:
     /// Precondition: validate(config).ok().
@@ -41,7 +41,6 @@ private:
     struct GroupState {
         double latest_s = 0.0;
         std::vector<Sums> by_class;  ///< 2 * slots_per_day_
-        Sums class_total[2];
     };
     struct DoorState {
         double latest_s = 0.0;

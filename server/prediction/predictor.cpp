@@ -20,6 +20,8 @@ double Predictor::p_open_over(domain::DoorId door, domain::Timestamp window_begi
     return sum / static_cast<double>(steps);
 }
 
+std::string Predictor::describe(domain::DoorId) const { return {}; }
+
 void Predictor::rebuild(std::span<const domain::Measurement> measurements) {
     std::vector<const domain::Measurement*> sorted;
     sorted.reserve(measurements.size());

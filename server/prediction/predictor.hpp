@@ -1,6 +1,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "domain/building.hpp"
@@ -45,6 +46,10 @@ public:
     /// every minute (and at both ends). An empty or reversed window is the instant window_begin.
     [[nodiscard]] virtual double p_open_over(domain::DoorId door, domain::Timestamp window_begin,
                                              domain::Timestamp window_end) const;
+
+    /// What the model uses for `door` right now, in a few words (for reports and logs), e.g.
+    /// "order 2" or "tau open 30 min"; empty when there is nothing to say.
+    [[nodiscard]] virtual std::string describe(domain::DoorId door) const;
 
     /// Replaces the state by one built from `measurements` (any order; sorted by measured_at,
     /// then id, before they are observed).

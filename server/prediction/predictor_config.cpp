@@ -53,6 +53,8 @@ absl::Status validate(const PredictorConfig& c) {
                    check_min("persistence.max_gap", c.persistence.max_gap.count(), 1),
                    check_min("persistence.default_tau", c.persistence.default_tau.count(), 0),
                    check_min("persistence.min_pairs", c.persistence.min_pairs, 0),
+                   check_min("persistence.profile_min_scored",
+                             c.persistence.profile_min_scored, 0),
                    check_min("persistence.score_half_life",
                              c.persistence.score_half_life.count(), 0),
                    check_min("automatic.score_half_life", c.automatic.score_half_life.count(), 0),

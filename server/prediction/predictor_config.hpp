@@ -48,6 +48,8 @@ struct PersistenceModelConfig {
     /// Dwell constant used until a door has min_pairs scored pairs of measurements.
     std::chrono::minutes default_tau{10};
     int min_pairs = 10;
+    /// Measurements a door needs before the periodic profile may replace the pooled one.
+    int profile_min_scored = 50;
     std::chrono::hours score_half_life{7 * 24};
 };
 

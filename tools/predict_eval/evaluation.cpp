@@ -113,6 +113,10 @@ absl::StatusOr<EvalResult> evaluate(const std::vector<DoorTrace>& doors, const E
         for (const auto& e : train) model.observe(e.door, e.at, e.open);
         ModelResult mr;
         mr.model = name;
+        for (const auto& d : doors) {
+            const std::string what = model.describe(d.door);
+            if (!what.empty()) mr.described.push_back(absl::StrCat("door ", d.door, ": ", what));
+        }
         if (!slots.empty()) {
             double sum = 0;
             for (const auto& s : slots) sum += std::abs(model.p_open(s.door, s.at) - s.truth);

@@ -35,6 +35,8 @@ struct ModelResult {
     /// each predicted at the middle of its next occurrence after the training days, from the
     /// training measurements only.
     std::optional<double> mae_working;
+    /// Predictor::describe of each door right after training ("door N: ...").
+    std::vector<std::string> described;
 };
 
 struct EvalResult {
