@@ -33,8 +33,8 @@ struct PooledModelConfig {
 
 /// The FreMEn-family model, see periodic_model.hpp.
 struct PeriodicModelConfig {
-    int max_components = 28;  ///< candidate periods 1 week / k, k = 1..max_components
-    int max_order = 5;        ///< orders 0..max_order compete per door
+    int max_components = 42;  ///< candidate periods 1 week / k, k = 1..max_components (4 h)
+    int max_order = 30;       ///< orders 0..max_order compete per door
     int default_order = 2;    ///< used until a door has min_scored scored measurements
     int min_scored = 50;
     /// Half-life of the held-out (predict-then-observe) score that picks the order.
