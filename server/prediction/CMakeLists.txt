@@ -2,6 +2,7 @@
 # domain and Abseil only.
 add_library(roomwise_prediction
   auto_model.cpp
+  concentration_estimate.cpp
   constant_model.cpp
   forecast_score.cpp
   periodic_model.cpp
@@ -12,6 +13,7 @@ add_library(roomwise_prediction
   predictor_factory.cpp
   slot_model.cpp
   auto_model.hpp
+  concentration_estimate.hpp
   constant_model.hpp
   forecast_score.hpp
   forgetting.hpp

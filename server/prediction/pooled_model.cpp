@@ -1,13 +1,21 @@
 #include "prediction/pooled_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 
+#include "prediction/concentration_estimate.hpp"
 #include "prediction/shrinkage.hpp"
 
 namespace roomwise::prediction {
 namespace {
 const std::string kNoGroup;
 }  // namespace
+
+UnitCounts PooledModel::by_dates(const Sums& s, double scale) {
+    // One unit of evidence per date, with that date's share open.
+    if (s.total <= 0.0) return {};
+    return {scale * s.dates * (s.opened / s.total), scale * s.dates};
+}
 
 PooledModel::PooledModel(const PredictorConfig& config)
     : config_(config.pooled),
@@ -41,6 +49,7 @@ void PooledModel::rescale(double factor) {
         for (auto& s : v) {
             s.opened *= factor;
             s.total *= factor;
+            s.dates *= factor;
         }
     };
     for (auto& [_, g] : groups_) {
@@ -57,9 +66,14 @@ void PooledModel::observe(domain::DoorId door, domain::Timestamp at, bool open) 
     const double w = forgetting_.weight(t_s, [this](double f) { rescale(f); });
     const Place p = place_of(at);
     const auto spd = static_cast<std::size_t>(slots_per_day_);
-    auto add = [w, open](Sums& s) {
+    const long date = static_cast<long>(std::floor(t_s / 86400.0));
+    auto add = [w, open, date](Sums& s) {
         s.total += w;
         if (open) s.opened += w;
+        if (date != s.last_date) {
+            s.dates += w;
+            s.last_date = date;
+        }
     };
 
     auto [git, g_new] = groups_.try_emplace(group_of(door));
@@ -82,6 +96,36 @@ void PooledModel::observe(domain::DoorId door, domain::Timestamp at, bool open) 
     add(d.by_class[static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot)]);
     add(d.by_weekday[static_cast<std::size_t>(p.weekday_index) * spd +
                      static_cast<std::size_t>(p.slot)]);
+    if (d_new) g.doors.push_back(door);
+    if (config_.estimate_pseudo_counts) estimate_pseudo_counts(g, d, p.cls);
+}
+
+void PooledModel::estimate_pseudo_counts(GroupState& g, DoorState& d, int cls) {
+    const auto spd = static_cast<std::size_t>(slots_per_day_);
+    const auto cls0 = static_cast<std::size_t>(cls) * spd;
+    std::vector<std::vector<UnitCounts>> slots(spd);
+    for (const auto id : g.doors) {
+        const DoorState& other = doors_.at(id);
+        const double sc = forgetting_.scale(other.latest_s);
+        for (std::size_t s = 0; s < spd; ++s) {
+            const Sums& c = other.by_class[cls0 + s];
+            slots[s].push_back(by_dates(c, sc));
+        }
+    }
+    g.door_k[static_cast<std::size_t>(cls)] =
+        estimate_concentration(slots, config_.min_pseudo_count, config_.max_pseudo_count);
+
+    const double sd = forgetting_.scale(d.latest_s);
+    for (auto& v : slots) v.clear();
+    for (std::size_t w = 0; w < 7; ++w) {
+        if ((config_.working_days[w] ? 0 : 1) != cls) continue;
+        for (std::size_t s = 0; s < spd; ++s) {
+            const Sums& c = d.by_weekday[w * spd + s];
+            slots[s].push_back(by_dates(c, sd));
+        }
+    }
+    d.weekday_k[static_cast<std::size_t>(cls)] =
+        estimate_concentration(slots, config_.min_pseudo_count, config_.max_pseudo_count);
 }
 
 PooledModel::Estimate PooledModel::estimate(domain::DoorId door, domain::Timestamp at) const {
@@ -103,20 +147,24 @@ PooledModel::Estimate PooledModel::estimate(domain::DoorId door, domain::Timesta
                                0.5 * sg * (before.total + after.total));
     const Sums& gs = g.by_class[class_cell];
     e.p = shrink(near, config_.group_pseudo_count, sg * gs.opened, sg * gs.total);
-    e.n_eff = std::min(config_.door_pseudo_count, sg * gs.total);
+    const auto ci = static_cast<std::size_t>(p.cls);
+    const double k_door = g.door_k[ci].value_or(config_.door_pseudo_count);
+    // A door never seen knows its group only as well as the group's doors resemble each other.
+    e.n_eff = std::min(k_door, sg * gs.total);
 
     const auto dit = doors_.find(door);
     if (dit == doors_.end()) return e;
     const DoorState& d = dit->second;
     const double sd = forgetting_.scale(d.latest_s);
     const Sums& dc = d.by_class[class_cell];
-    const double p_class = shrink(e.p, config_.door_pseudo_count, sd * dc.opened, sd * dc.total);
+    const double k_weekday = d.weekday_k[ci].value_or(config_.weekday_pseudo_count);
+    const double p_class = shrink(e.p, k_door, sd * dc.opened, sd * dc.total);
     const Sums& dw = d.by_weekday[static_cast<std::size_t>(p.weekday_index) * spd +
                                   static_cast<std::size_t>(p.slot)];
-    e.p = shrink(p_class, config_.weekday_pseudo_count, sd * dw.opened, sd * dw.total);
+    e.p = shrink(p_class, k_weekday, sd * dw.opened, sd * dw.total);
     // Evidence behind the estimate: the weekday's own measurements plus what the shared
     // profile contributes, at most the weight the prior chain gives it.
-    e.n_eff = sd * dw.total + std::min(config_.weekday_pseudo_count, sd * dc.total + e.n_eff);
+    e.n_eff = sd * dw.total + std::min(k_weekday, sd * dc.total + e.n_eff);
     return e;
 }
 

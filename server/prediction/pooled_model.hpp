@@ -1,9 +1,12 @@
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "prediction/concentration_estimate.hpp"
 #include "prediction/forgetting.hpp"
 #include "prediction/predictor.hpp"
 #include "prediction/predictor_config.hpp"
@@ -21,6 +24,8 @@ namespace roomwise::prediction {
 /// (k prior + opened) / (k + total), and every count is forgotten with the half-life relative to
 /// the latest measurement of the door (or group). So the weekdays share one profile, a weekday
 /// deviates from it only with evidence, a new door starts from its group, and an hour never
+/// The two inner pseudo-counts are estimated by empirical Bayes unless switched off
+/// (config.estimate_pseudo_counts): doors of a group that differ little are pooled strongly.
 /// measured falls back to its neighbouring slots, and to prior_open far from anything measured.
 class PooledModel final : public Predictor {
 public:
@@ -37,15 +42,23 @@ private:
     struct Sums {
         double opened = 0.0;
         double total = 0.0;
+        /// Distinct UTC dates with measurements (forgotten like the counts): the independent
+        /// evidence the empirical Bayes step counts, since measurements of one slot on one
+        /// day are strongly correlated.
+        double dates = 0.0;
+        long last_date = -1;
     };
     struct GroupState {
         double latest_s = 0.0;
         std::vector<Sums> by_class;  ///< 2 * slots_per_day_
+        std::vector<domain::DoorId> doors;
+        std::array<std::optional<double>, 2> door_k;  ///< estimated, per class
     };
     struct DoorState {
         double latest_s = 0.0;
         std::vector<Sums> by_class;    ///< 2 * slots_per_day_
         std::vector<Sums> by_weekday;  ///< 7 * slots_per_day_
+        std::array<std::optional<double>, 2> weekday_k;  ///< estimated, per class
     };
     struct Estimate {
         double p = 0.5;
@@ -60,6 +73,9 @@ private:
     [[nodiscard]] const std::string& group_of(domain::DoorId door) const;
     [[nodiscard]] Estimate estimate(domain::DoorId door, domain::Timestamp at) const;
     void rescale(double factor);
+    [[nodiscard]] static UnitCounts by_dates(const Sums& s, double scale);
+    /// Re-estimates the group's door_k and the door's weekday_k for class `cls`.
+    void estimate_pseudo_counts(GroupState& g, DoorState& d, int cls);
 
     PooledModelConfig config_;
     double prior_;

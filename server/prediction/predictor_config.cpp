@@ -44,6 +44,8 @@ absl::Status validate(const PredictorConfig& c) {
                    check_count("pooled.group_pseudo_count", c.pooled.group_pseudo_count),
                    check_count("pooled.door_pseudo_count", c.pooled.door_pseudo_count),
                    check_count("pooled.weekday_pseudo_count", c.pooled.weekday_pseudo_count),
+                   check_count("pooled.min_pseudo_count", c.pooled.min_pseudo_count),
+                   check_count("pooled.max_pseudo_count", c.pooled.max_pseudo_count),
                    check_min("pooled.half_life", c.pooled.half_life.count(), 0),
                    check_min("periodic.max_components", c.periodic.max_components, 1),
                    check_min("periodic.max_order", c.periodic.max_order, 0),
@@ -61,6 +63,11 @@ absl::Status validate(const PredictorConfig& c) {
                    check_min("automatic.min_scored", c.automatic.min_scored, 0),
                    check_count("constant.pseudo_count", c.constant.pseudo_count)}) {
         if (!s.ok()) return s;
+    }
+    if (c.pooled.max_pseudo_count < c.pooled.min_pseudo_count) {
+        return bad("pooled.max_pseudo_count",
+                   absl::StrFormat(">= pooled.min_pseudo_count (%g)", c.pooled.min_pseudo_count),
+                   c.pooled.max_pseudo_count);
     }
     if (c.periodic.max_order > c.periodic.max_components) {
         return bad("periodic.max_order", absl::StrFormat("<= periodic.max_components (%d)",

@@ -1,5 +1,6 @@
 include(GoogleTest)
 add_executable(roomwise_prediction_tests
+  concentration_estimate_test.cpp
   forecast_score_test.cpp
   models_test.cpp
   predict_eval_test.cpp
