@@ -198,11 +198,27 @@ absl::Status validate(const AllocatorConfig& c) {
     if (c.refine_best < 1) {
         return absl::InvalidArgumentError("allocator refine_best must be at least 1, got 0");
     }
+    if (!(c.arrival_window_fraction >= 0.0) || !std::isfinite(c.arrival_window_fraction)) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator arrival_window_fraction must be >= 0, got %g", c.arrival_window_fraction));
+    }
+    if (!(c.arrival_window_min_s >= 0.0) || !std::isfinite(c.arrival_window_min_s)) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator arrival_window_min_s must be >= 0 seconds, got %g", c.arrival_window_min_s));
+    }
     if (c.idle_retry_after.count() <= 0) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator idle_retry_after must be positive, got %d s", c.idle_retry_after.count()));
     }
     return absl::OkStatus();
+}
+
+double Allocator::arrival_possibility(domain::DoorId door, Timestamp now, double eta_s) const {
+    const double half_s =
+        std::max(config_.arrival_window_min_s, config_.arrival_window_fraction * eta_s);
+    return lookup_.possibility_around(
+        door, after(now, eta_s),
+        std::chrono::duration_cast<domain::Duration>(std::chrono::duration<double>(half_s)));
 }
 
 Allocator::Allocator(const domain::Building& building, const domain::TravelCostEstimator& estimator,
@@ -291,7 +307,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
                 const double b = domain::distance_m(it->second, to);
                 if (a + b > 0.0) frac = a / (a + b);
             }
-            prod *= lookup_.possibility(id, after(now, depart_s + frac * duration_s));
+            prod *= arrival_possibility(id, now, depart_s + frac * duration_s);
         }
         return prod;
     };
@@ -445,7 +461,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
                     ? std::min(config_.door_staleness_cap_s,
                                std::max(0.0, domain::Seconds(now - *ds.last_update).count()))
                     : config_.door_staleness_cap_s;
-            in.possibility = lookup_.possibility(ds.door.id, after(now, leg.duration_s));
+            in.possibility = arrival_possibility(ds.door.id, now, leg.duration_s);
             in.is_used = ds.is_used;
             Scored sc{j, 0.0, ds.door.id, door_cost(in, model.door, config_.door_staleness_cap_s),
                       in};

@@ -37,6 +37,11 @@ struct AllocatorConfig {
     std::size_t refine_best = 16;
     /// Idle decisions: ask again after this long (sooner if a task becomes startable sooner).
     std::chrono::seconds idle_retry_after{30};
+    /// Arrival uncertainty: a door reached `t` seconds from now is looked up over the window
+    /// t +- max(arrival_window_min_s, arrival_window_fraction * t)
+    /// (OpenPossibilityLookup::possibility_around; the thesis's table ignores the window).
+    double arrival_window_fraction = 0.2;  ///< >= 0
+    double arrival_window_min_s = 30.0;    ///< >= 0
 };
 
 /// Checks `config`; the error names the field and its value.
@@ -79,6 +84,11 @@ public:
     [[nodiscard]] const AllocatorConfig& config() const { return config_; }
 
 private:
+    /// The lookup's possibility for `door` reached `eta_s` seconds after `now`, over the
+    /// arrival window of the config.
+    [[nodiscard]] double arrival_possibility(domain::DoorId door, domain::Timestamp now,
+                                             double eta_s) const;
+
     const domain::Building& building_;
     const domain::TravelCostEstimator& estimator_;
     const domain::OpenPossibilityLookup& lookup_;

@@ -25,6 +25,13 @@ public:
     virtual ~OpenPossibilityLookup() = default;
     /// The open possibility of `door` at time `at` (its weekday and slot).
     [[nodiscard]] virtual double possibility(DoorId door, Timestamp at) const = 0;
+    /// The probability that `door` is open when a robot expected at `at` arrives, the arrival
+    /// anywhere in [at - half_width, at + half_width]. By default the possibility at `at` (the
+    /// thesis's table has hour slots; a model that varies within minutes overrides it).
+    [[nodiscard]] virtual double possibility_around(DoorId door, Timestamp at,
+                                                    Duration /*half_width*/) const {
+        return possibility(door, at);
+    }
 };
 
 }  // namespace roomwise::domain

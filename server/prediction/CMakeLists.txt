@@ -11,6 +11,7 @@ add_library(roomwise_prediction
   predictor.cpp
   predictor_config.cpp
   predictor_factory.cpp
+  shared_predictor.cpp
   slot_model.cpp
   auto_model.hpp
   concentration_estimate.hpp
@@ -24,6 +25,7 @@ add_library(roomwise_prediction
   predictor_config.hpp
   predictor_factory.hpp
   shrinkage.hpp
+  shared_predictor.hpp
   slot_model.hpp
 )
 target_include_directories(roomwise_prediction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

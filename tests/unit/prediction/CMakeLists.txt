@@ -5,6 +5,7 @@ add_executable(roomwise_prediction_tests
   models_test.cpp
   predict_eval_test.cpp
   predictor_rebuild_test.cpp
+  shared_predictor_test.cpp
 )
 target_link_libraries(roomwise_prediction_tests PRIVATE roomwise::prediction
   roomwise::predict_eval_core roomwise::warnings GTest::gtest GTest::gtest_main)
