@@ -2,6 +2,7 @@ add_library(roomwise_server_app
   config.cpp
   ground_truth.cpp
   metrics.cpp
+  predictor_setup.cpp
   server_app.cpp
 )
 target_include_directories(roomwise_server_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -10,7 +11,7 @@ target_compile_definitions(roomwise_server_app PRIVATE
   ROOMWISE_WEB_DIR="${PROJECT_BINARY_DIR}/web/dist")
 target_link_libraries(roomwise_server_app
   PUBLIC roomwise::api roomwise::gateway roomwise::services roomwise::db roomwise::planner
-         roomwise::allocator roomwise::world roomwise::domain
+         roomwise::allocator roomwise::prediction roomwise::world roomwise::domain
          gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp spdlog::spdlog absl::time absl::strings
   PRIVATE roomwise::warnings)
 add_library(roomwise::server_app ALIAS roomwise_server_app)

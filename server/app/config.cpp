@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -9,7 +10,9 @@
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "absl/time/time.h"
+#include "prediction/predictor_factory.hpp"
 
 namespace roomwise::app {
 namespace {
@@ -139,6 +142,33 @@ std::vector<Setting> settings() {
                  }});
     s.push_back({"prior-strength", "pseudo-count k of the open-possibility prior",
                  double_setter("prior-strength", &Config::prior_strength, 0, 1e6)});
+    s.push_back({"predictor",
+                 "what the allocator reads: table (the thesis's table), or a prediction model: " +
+                     absl::StrJoin(prediction::predictor_names(), ", ") + " (docs/prediction.md)",
+                 [](Config& c, const std::string& v) {
+                     const auto& names = prediction::predictor_names();
+                     if (v != "table" && std::find(names.begin(), names.end(), v) == names.end()) {
+                         return bad("predictor", v,
+                                    "expected table or " + absl::StrJoin(names, ", "));
+                     }
+                     c.predictor = v;
+                     return absl::OkStatus();
+                 }});
+    s.push_back({"measurement-max-future-s",
+                 "refuse measurements dated more than this many seconds after the server's clock",
+                 int_setter("measurement-max-future-s", &Config::measurement_max_future_s, 0,
+                            86400)});
+    s.push_back({"measurement-horizon",
+                 "refuse measurements dated before this time, RFC 3339 (default 2000-01-01T00:00:00Z)",
+                 [](Config& c, const std::string& v) {
+                     absl::Time t;
+                     std::string err;
+                     if (!absl::ParseTime(absl::RFC3339_full, v, &t, &err)) {
+                         return bad("measurement-horizon", v, err);
+                     }
+                     c.measurement_horizon = absl::ToChronoTime(t);
+                     return absl::OkStatus();
+                 }});
     s.push_back({"lease-seconds", "simulated seconds a held task survives without progress",
                  double_setter("lease-seconds", &Config::lease_seconds, 1, 1e7)});
     s.push_back({"idle-retry-floor-wall-s",

@@ -36,6 +36,15 @@ struct Config {
 
     int slot_minutes = 60;          ///< open-possibility slot length
     double prior_strength = 4.0;    ///< pseudo-count k of the learning formula
+    /// What the allocator reads: "table" (the thesis's table from the database, as before), or
+    /// a model of server/prediction (docs/prediction.md: auto, slot, pooled, periodic,
+    /// persistence, constant), rebuilt from the stored measurements on start.
+    std::string predictor = "table";
+    /// Clock sanity of measurements (services::MeasurementClockPolicy): refused when dated
+    /// more than this after the server's clock, or before `measurement_horizon`.
+    int measurement_max_future_s = 300;
+    domain::Timestamp measurement_horizon =
+        std::chrono::sys_days{std::chrono::year{2000} / std::chrono::January / 1};
     double lease_seconds = 120.0;   ///< simulated seconds a held task survives without progress
     /// An idle robot's NoTask retry is at least this much wall time (0: the allocator's own
     /// retry, in simulated seconds, only); see RobotLinkService::Options.

@@ -29,6 +29,11 @@ std::string Metrics::render(const MetricsSample& sample) const {
         "# TYPE roomwise_measurements_ingested_total counter\n"
         "roomwise_measurements_ingested_total ",
         sample.measurements_ingested, "\n",
+        "# HELP roomwise_measurements_rejected_clock_total Measurement batches refused because a "
+        "measurement was dated too far after the server's clock or before the horizon.\n"
+        "# TYPE roomwise_measurements_rejected_clock_total counter\n"
+        "roomwise_measurements_rejected_clock_total ",
+        sample.measurements_rejected_clock, "\n",
         "# HELP roomwise_event_streams Open dashboard event streams (GET /events).\n"
         "# TYPE roomwise_event_streams gauge\n"
         "roomwise_event_streams ",

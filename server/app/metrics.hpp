@@ -20,6 +20,8 @@ struct TaskCountSample {
 struct MetricsSample {
     std::size_t connected_robots = 0;
     std::uint64_t measurements_ingested = 0;
+    /// Measurement batches refused for a time outside the clock policy (issue 16 item 6).
+    std::uint64_t measurements_rejected_clock = 0;
     std::size_t event_streams = 0;  ///< open dashboard streams (GET /events)
     bool tasks_known = false;       ///< false: the database could not be asked
     std::vector<TaskCountSample> tasks;

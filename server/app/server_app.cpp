@@ -35,6 +35,7 @@
 #include "api/weights_service.hpp"
 #include "app/ground_truth.hpp"
 #include "app/metrics.hpp"
+#include "app/predictor_setup.hpp"
 #include "db/building_repository.hpp"
 #include "db/connection_pool.hpp"
 #include "db/embedded_postgres.hpp"
@@ -194,6 +195,7 @@ struct ServerApp::Parts {
     world::World world;
     std::unique_ptr<planner::Planner> planner;
     std::unique_ptr<allocator::OpenPossibilityTable> table;
+    std::unique_ptr<prediction::SharedPredictor> predictor;  ///< null: the allocator reads table
     std::unique_ptr<allocator::Allocator> allocator;
 
     std::mutex model_mu;
@@ -497,7 +499,12 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         }
     }
     p->model = p->weights->get();
-    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, *p->table);
+    auto predictor = make_shared_predictor(config, p->world.building, *p->measurements);
+    if (!predictor.ok()) return predictor.status();
+    p->predictor = std::move(*predictor);
+    const domain::OpenPossibilityLookup& lookup =
+        p->predictor ? static_cast<const domain::OpenPossibilityLookup&>(*p->predictor) : *p->table;
+    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, lookup);
 
     auto* parts = p.get();
     services::Dispatcher::Options dopt;
@@ -522,8 +529,16 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         dopt);
     p->submission =
         std::make_unique<services::TaskSubmission>(*p->tasks, p->world, *p->planner, *p->clock);
+    services::FleetRecorder::Options recorder_options;
+    recorder_options.clock_policy.max_future = std::chrono::seconds(config.measurement_max_future_s);
+    recorder_options.clock_policy.horizon = config.measurement_horizon;
+    if (p->predictor) {
+        recorder_options.on_stored = [parts](std::span<const domain::Measurement> stored) {
+            parts->predictor->observe(stored);
+        };
+    }
     p->recorder = std::make_unique<services::FleetRecorder>(*p->measurements, *p->env, *p->table,
-                                                            *p->clock);
+                                                            *p->clock, recorder_options);
 
     auto clock_info = [parts] { return parts->clock_info; };
     api::RobotLinkService::Options ropt;
@@ -607,6 +622,7 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             MetricsSample sample;
             sample.connected_robots = parts->robot_link->connected();
             sample.measurements_ingested = parts->recorder->ingested();
+            sample.measurements_rejected_clock = parts->recorder->rejected_clock();
             sample.event_streams = parts->http->open_streams();
             sample.robot_streams = parts->robot_link->streams();
             sample.database_errors = db::infrastructure_errors_total();

@@ -1,13 +1,30 @@
 #include "services/fleet_recorder.hpp"
 
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+
 namespace roomwise::services {
 
 FleetRecorder::FleetRecorder(db::MeasurementRepository& measurements,
                              db::EnvironmentRepository& env, allocator::OpenPossibilityTable& table,
-                             const domain::Clock& clock)
-    : measurements_(measurements), env_(env), table_(table), clock_(clock) {}
+                             const domain::Clock& clock, Options options)
+    : measurements_(measurements),
+      env_(env),
+      table_(table),
+      clock_(clock),
+      options_(std::move(options)) {}
 
 absl::StatusOr<std::size_t> FleetRecorder::ingest(std::span<const DoorObservation> batch) {
+    const auto now = clock_.now();
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+        auto st = check_measured_at(batch[i].measured_at, now, options_.clock_policy,
+                                    absl::StrCat("measurements[", i, "].measured_at"));
+        if (!st.ok()) {
+            rejected_clock_.fetch_add(1, std::memory_order_relaxed);
+            return st;
+        }
+    }
     Pending me;
     me.batch = batch;
     {
@@ -66,6 +83,7 @@ void FleetRecorder::commit_group(const std::vector<Pending*>& group) {
     }
     std::lock_guard lock(mu_);
     for (const auto& m : all) table_.record(m.door_id, m.measured_at, m.open);
+    if (options_.on_stored) options_.on_stored(all);
     for (const auto* p : group) {
         for (const auto& o : p->batch) {
             if (o.measurement_id == 0) continue;
@@ -109,6 +127,10 @@ absl::Status FleetRecorder::robot_seen(const domain::RobotId& robot, double batt
         heartbeats_.erase(robot);
     }
     return env_.upsert_robot(robot, battery_pct, pose, connected, clock_.now());
+}
+
+std::uint64_t FleetRecorder::rejected_clock() const {
+    return rejected_clock_.load(std::memory_order_relaxed);
 }
 
 std::uint64_t FleetRecorder::ingested() const {

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
+#include <functional>
+#include <span>
 #include <deque>
 #include <exception>
 #include <map>
@@ -13,6 +16,7 @@
 #include "db/measurement_repository.hpp"
 #include "domain/clock.hpp"
 #include "services/fleet_events.hpp"
+#include "services/measurement_clock_check.hpp"
 
 namespace roomwise::services {
 
@@ -23,12 +27,23 @@ namespace roomwise::services {
 /// measurements are durable (or failed). A measurement id a robot resends (after a lost ack) is
 /// stored once while this process remembers it (the last kRememberPerRobot ids per robot).
 /// Heartbeats are kept in memory and written by flush_heartbeats(), one statement for all.
+/// A batch with a measurement dated more than clock_policy.max_future after the clock, or before
+/// its horizon, is refused whole with INVALID_ARGUMENT naming it (`measurements[i].measured_at`).
 class FleetRecorder final : public FleetEvents {
 public:
     static constexpr std::size_t kRememberPerRobot = 1024;
 
+    /// What else a recorder does besides storing and updating the table.
+    struct Options {
+        /// Measurements dated outside it are refused (nothing of their batch is stored).
+        MeasurementClockPolicy clock_policy;
+        /// Called with each stored batch, after the table (e.g. a prediction::SharedPredictor).
+        std::function<void(std::span<const domain::Measurement>)> on_stored;
+    };
+
     FleetRecorder(db::MeasurementRepository& measurements, db::EnvironmentRepository& env,
-                  allocator::OpenPossibilityTable& table, const domain::Clock& clock);
+                  allocator::OpenPossibilityTable& table, const domain::Clock& clock,
+                  Options options = {});
 
     absl::StatusOr<std::size_t> ingest(std::span<const DoorObservation> batch) override;
     void robot_heartbeat(const domain::RobotId& robot, double battery_pct,
@@ -41,6 +56,8 @@ public:
 
     /// Measurements stored since start.
     [[nodiscard]] std::uint64_t ingested() const;
+    /// Batches refused since start because a measurement's time was outside the clock policy.
+    [[nodiscard]] std::uint64_t rejected_clock() const;
 
 private:
     struct Seen {
@@ -51,6 +68,8 @@ private:
     db::EnvironmentRepository& env_;
     allocator::OpenPossibilityTable& table_;
     const domain::Clock& clock_;
+    Options options_;
+    std::atomic<std::uint64_t> rejected_clock_{0};
     /// One ingest() call waiting for a group commit.
     struct Pending {
         std::span<const DoorObservation> batch;

@@ -65,6 +65,40 @@ TEST_F(FleetRecorderTest, ConcurrentIngestsAreEachStoredOnce) {
     EXPECT_EQ(stored, static_cast<std::size_t>(kRobots * kPerRobot));
 }
 
+TEST_F(FleetRecorderTest, AFutureDatedMeasurementIsRefusedAndNothingOfItsBatchStored) {
+    std::vector<domain::Measurement> seen;
+    services::FleetRecorder::Options options;
+    options.on_stored = [&](std::span<const domain::Measurement> stored) {
+        seen.insert(seen.end(), stored.begin(), stored.end());
+    };
+    services::FleetRecorder recorder{measurements_, env_, table_, clock_, options};
+    std::vector<services::DoorObservation> batch{{"robot-1", 1, at(-60), true, 1},
+                                                 {"robot-1", 2, at(301), true, 2}};
+    auto refused = recorder.ingest(batch);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_NE(refused.status().message().find("measurements[1].measured_at"), std::string::npos)
+        << refused.status();
+    EXPECT_EQ(recorder.rejected_clock(), 1u);
+    auto page = measurements_.list_measurements({}, 100, "");
+    ASSERT_TRUE(page.ok()) << page.status();
+    EXPECT_TRUE(page->measurements.empty());
+    EXPECT_TRUE(seen.empty());
+
+    // Before the horizon (an unset robot clock) is refused the same way.
+    services::DoorObservation epoch{"robot-1", 1, domain::Timestamp{} + std::chrono::hours(1),
+                                    true, 3};
+    EXPECT_FALSE(recorder.ingest(std::span(&epoch, 1)).ok());
+    EXPECT_EQ(recorder.rejected_clock(), 2u);
+
+    // The rest of the batch on its own is stored, and handed on.
+    auto stored = recorder.ingest(std::span(batch.data(), 1));
+    ASSERT_TRUE(stored.ok()) << stored.status();
+    EXPECT_EQ(*stored, 1u);
+    ASSERT_EQ(seen.size(), 1u);
+    EXPECT_EQ(seen[0].door_id, 1);
+}
+
 TEST_F(FleetRecorderTest, HeartbeatsAreBatchedAndADisconnectWins) {
     ASSERT_TRUE(recorder_.robot_seen("a", 90.0, {1, 1, 0}, true, std::nullopt).ok());
     ASSERT_TRUE(recorder_.robot_seen("b", 80.0, {2, 2, 0}, true, std::nullopt).ok());

@@ -2,6 +2,7 @@ include(GoogleTest)
 add_executable(roomwise_app_tests
   config_test.cpp
   metrics_test.cpp
+  predictor_flag_test.cpp
 )
 target_link_libraries(roomwise_app_tests PRIVATE roomwise::server_app roomwise::warnings
   GTest::gtest GTest::gmock GTest::gtest_main)

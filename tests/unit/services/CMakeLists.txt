@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(roomwise_services_tests
   claim_reservations_test.cpp
+  measurement_clock_check_test.cpp
   snapshot_cache_test.cpp
 )
 target_link_libraries(roomwise_services_tests PRIVATE roomwise::services roomwise::warnings

@@ -1,0 +1,53 @@
+#include "app/predictor_setup.hpp"
+
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "prediction/predictor_factory.hpp"
+#include "spdlog/spdlog.h"
+
+namespace roomwise::app {
+
+prediction::PredictorConfig predictor_config_for(const Config& config,
+                                                 const domain::Building& building) {
+    prediction::PredictorConfig pc;
+    pc.slot.slot_length = std::chrono::minutes(config.slot_minutes);
+    pc.slot.pseudo_count = config.prior_strength;
+    double sum = 0.0;
+    for (const auto& d : building.doors) {
+        sum += d.init_open_possibility;
+        for (const auto& r : building.rooms) {
+            if (r.id == d.room_id && !r.kind.empty()) pc.pooled.door_group[d.id] = r.kind;
+        }
+    }
+    if (!building.doors.empty()) pc.prior_open = sum / static_cast<double>(building.doors.size());
+    return pc;
+}
+
+absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predictor(
+    const Config& config, const domain::Building& building,
+    db::MeasurementRepository& measurements) {
+    if (config.predictor == "table") return std::unique_ptr<prediction::SharedPredictor>{};
+    if (config.oracle) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "setting 'oracle' allocates with the ground truth through the table; it needs "
+            "predictor table, got '", config.predictor, "'"));
+    }
+    auto model = prediction::make_predictor(config.predictor, predictor_config_for(config, building));
+    if (!model.ok()) return model.status();
+    // The stored measurements are the source of truth; the model is rebuilt from all of them.
+    std::vector<domain::Measurement> all;
+    std::string token;
+    do {
+        auto page = measurements.list_measurements({}, 5000, token);
+        if (!page.ok()) return page.status();
+        all.insert(all.end(), page->measurements.begin(), page->measurements.end());
+        token = page->next_page_token;
+    } while (!token.empty());
+    auto shared = std::make_unique<prediction::SharedPredictor>(std::move(*model));
+    shared->rebuild(all);
+    spdlog::info("predictor {} rebuilt from {} measurements", shared->name(), all.size());
+    return shared;
+}
+
+}  // namespace roomwise::app

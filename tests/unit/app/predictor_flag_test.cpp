@@ -1,0 +1,60 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "app/config.hpp"
+#include "app/predictor_setup.hpp"
+
+namespace roomwise::app {
+namespace {
+
+absl::StatusOr<Config> parse(std::vector<const char*> args) {
+    args.insert(args.begin(), "roomwise-server");
+    return parse_config(static_cast<int>(args.size()), args.data(), {});
+}
+
+TEST(ConfigPredictor, DefaultsToTheTable) {
+    auto c = parse({});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(c->predictor, "table");
+    EXPECT_EQ(c->measurement_max_future_s, 300);
+}
+
+TEST(ConfigPredictor, AcceptsTheModelsAndRefusesOthers) {
+    for (const char* name : {"auto", "slot", "pooled", "periodic", "persistence", "table"}) {
+        auto c = parse({"--predictor", name});
+        ASSERT_TRUE(c.ok()) << name << ": " << c.status();
+        EXPECT_EQ(c->predictor, name);
+    }
+    auto bad = parse({"--predictor", "fremen"});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.status().message().find("'predictor'"), std::string::npos) << bad.status();
+    EXPECT_NE(bad.status().message().find("'fremen'"), std::string::npos) << bad.status();
+}
+
+TEST(ConfigPredictor, MeasurementClockSettings) {
+    auto c = parse({"--measurement-max-future-s", "60", "--measurement-horizon",
+                    "2026-01-01T00:00:00Z"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(c->measurement_max_future_s, 60);
+    EXPECT_EQ(c->measurement_horizon,
+              std::chrono::sys_days{std::chrono::year{2026} / std::chrono::January / 1});
+    EXPECT_FALSE(parse({"--measurement-horizon", "yesterday"}).ok());
+    EXPECT_FALSE(parse({"--measurement-max-future-s", "-1"}).ok());
+}
+
+TEST(PredictorSetup, GroupsDoorsByRoomKind) {
+    domain::Building b;
+    b.rooms.push_back({.id = 1, .name = "Office 1", .kind = "office"});
+    b.doors.push_back({.id = 7, .room_id = 1, .init_open_possibility = 0.3});
+    Config c;
+    c.slot_minutes = 30;
+    const auto pc = predictor_config_for(c, b);
+    EXPECT_EQ(pc.pooled.door_group.at(7), "office");
+    EXPECT_EQ(pc.slot.slot_length, std::chrono::minutes(30));
+    EXPECT_DOUBLE_EQ(pc.prior_open, 0.3);
+}
+
+}  // namespace
+}  // namespace roomwise::app
