@@ -102,7 +102,8 @@ absl::Status parse_flags(int argc, char** argv, Flags& f, bool& help) {
     auto num = [](auto* t, std::string name) {
         return [t, name](const std::string& v) {
             if (!absl::SimpleAtoi(v, t)) {
-                return absl::InvalidArgumentError(absl::StrCat("--", name, ": not an integer: '", v, "'"));
+                return absl::InvalidArgumentError(
+                    absl::StrCat("--", name, ": not an integer: '", v, "'"));
             }
             return absl::OkStatus();
         };
@@ -110,7 +111,8 @@ absl::Status parse_flags(int argc, char** argv, Flags& f, bool& help) {
     auto real = [](double* t, std::string name) {
         return [t, name](const std::string& v) {
             if (!absl::SimpleAtod(v, t)) {
-                return absl::InvalidArgumentError(absl::StrCat("--", name, ": not a number: '", v, "'"));
+                return absl::InvalidArgumentError(
+                    absl::StrCat("--", name, ": not a number: '", v, "'"));
             }
             return absl::OkStatus();
         };
@@ -119,7 +121,8 @@ absl::Status parse_flags(int argc, char** argv, Flags& f, bool& help) {
         return [t, name](const std::string& v) {
             double d = 0;
             if (!absl::SimpleAtod(v, &d)) {
-                return absl::InvalidArgumentError(absl::StrCat("--", name, ": not a number: '", v, "'"));
+                return absl::InvalidArgumentError(
+                    absl::StrCat("--", name, ": not a number: '", v, "'"));
             }
             *t = d;
             return absl::OkStatus();
@@ -162,17 +165,20 @@ absl::Status parse_flags(int argc, char** argv, Flags& f, bool& help) {
         }
         if (auto s = switches.find(name); s != switches.end()) {
             if (value && !absl::SimpleAtob(*value, s->second)) {
-                return absl::InvalidArgumentError(absl::StrCat("--", name, ": not a boolean: '", *value, "'"));
+                return absl::InvalidArgumentError(
+                    absl::StrCat("--", name, ": not a boolean: '", *value, "'"));
             }
             if (!value) *s->second = true;
             continue;
         }
         auto w = with_value.find(name);
         if (w == with_value.end()) {
-            return absl::InvalidArgumentError(absl::StrCat("unknown flag --", name, " (see --help)"));
+            return absl::InvalidArgumentError(
+                absl::StrCat("unknown flag --", name, " (see --help)"));
         }
         if (!value) {
-            if (i + 1 >= argc) return absl::InvalidArgumentError(absl::StrCat("--", name, " needs a value"));
+            if (i + 1 >= argc)
+                return absl::InvalidArgumentError(absl::StrCat("--", name, " needs a value"));
             value = argv[++i];
         }
         if (auto s = w->second(*value); !s.ok()) return s;
@@ -182,17 +188,23 @@ absl::Status parse_flags(int argc, char** argv, Flags& f, bool& help) {
         return absl::InvalidArgumentError("give exactly one of --trace and --truth");
     }
     if (f.sample != "dense" && f.sample != "robot") {
-        return absl::InvalidArgumentError(absl::StrCat("--sample must be dense or robot, got '", f.sample, "'"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("--sample must be dense or robot, got '", f.sample, "'"));
     }
-    if (f.every_min < 1) return absl::InvalidArgumentError(absl::StrCat("--every-min must be >= 1, got ", f.every_min));
+    if (f.every_min < 1)
+        return absl::InvalidArgumentError(
+            absl::StrCat("--every-min must be >= 1, got ", f.every_min));
     if (f.pass_min < 1 || f.pass_max < f.pass_min) {
         return absl::InvalidArgumentError(absl::StrCat("need 1 <= --pass-min <= --pass-max, got ",
                                                        f.pass_min, " and ", f.pass_max));
     }
-    if (f.truth_days < 1) return absl::InvalidArgumentError(absl::StrCat("--truth-days must be >= 1, got ", f.truth_days));
+    if (f.truth_days < 1)
+        return absl::InvalidArgumentError(
+            absl::StrCat("--truth-days must be >= 1, got ", f.truth_days));
     if (!(f.dwell_min_s > 0) || f.dwell_max_s < f.dwell_min_s) {
-        return absl::InvalidArgumentError(absl::StrCat("need 0 < --dwell-min-s <= --dwell-max-s, got ",
-                                                       f.dwell_min_s, " and ", f.dwell_max_s));
+        return absl::InvalidArgumentError(
+            absl::StrCat("need 0 < --dwell-min-s <= --dwell-max-s, got ", f.dwell_min_s, " and ",
+                         f.dwell_max_s));
     }
     return absl::OkStatus();
 }
@@ -221,8 +233,8 @@ void print_scores(const tools::EvalResult& r, bool working) {
         std::cout << "\n";
     }
     if (working && r.prior_mae_working) {
-        std::cout << "\nMAE of the prior (every slot " << "at prior_open): " << fmt(*r.prior_mae_working)
-                  << "\n";
+        std::cout << "\nMAE of the prior (every slot "
+                  << "at prior_open): " << fmt(*r.prior_mae_working) << "\n";
     }
 }
 
@@ -238,7 +250,8 @@ void print_calibration(const tools::ModelResult& m) {
             std::cout << "- | - |\n";
         } else {
             std::cout << fmt(b.sum_p / static_cast<double>(b.count)) << " | "
-                      << fmt(static_cast<double>(b.opened) / static_cast<double>(b.count)) << " |\n";
+                      << fmt(static_cast<double>(b.opened) / static_cast<double>(b.count))
+                      << " |\n";
         }
     }
 }
@@ -290,8 +303,8 @@ int main(int argc, char** argv) {
         }
         truth = std::move(*parsed);
         // A Monday, so that day 0 of the split is a Monday.
-        const domain::Timestamp start = std::chrono::sys_days{std::chrono::year{2026} /
-                                                              std::chrono::January / 5};
+        const domain::Timestamp start =
+            std::chrono::sys_days{std::chrono::year{2026} / std::chrono::January / 5};
         doors = truth->simulate(start, f.truth_days, f.dwell_min_s, f.dwell_max_s,
                                 static_cast<std::uint64_t>(f.truth_seed));
     }
@@ -307,8 +320,9 @@ int main(int argc, char** argv) {
     o.sampling.seed = static_cast<std::uint64_t>(f.seed);
     o.test_observe = f.test_observe;
     for (const auto& m : absl::StrSplit(f.models, ',', absl::SkipEmpty())) o.models.emplace_back(m);
-    const bool need_constant = f.assert_beats_constant &&
-                               std::find(o.models.begin(), o.models.end(), "constant") == o.models.end();
+    const bool need_constant =
+        f.assert_beats_constant &&
+        std::find(o.models.begin(), o.models.end(), "constant") == o.models.end();
     if (need_constant) o.models.emplace_back("constant");
 
     auto result = tools::evaluate(doors, o, truth ? &*truth : nullptr);
@@ -318,18 +332,18 @@ int main(int argc, char** argv) {
     }
     const auto& r = *result;
     const std::string sampling =
-        f.sample == "dense"
-            ? absl::StrCat("dense, every ", f.every_min, " min")
-            : absl::StrCat("robot-like, weekdays 08-18 UTC, a pass every ", f.pass_min, "-",
-                           f.pass_max, " min, seed ", f.seed);
+        f.sample == "dense" ? absl::StrCat("dense, every ", f.every_min, " min")
+                            : absl::StrCat("robot-like, weekdays 08-18 UTC, a pass every ",
+                                           f.pass_min, "-", f.pass_max, " min, seed ", f.seed);
     std::cout << "## " << (f.title.empty() ? (f.trace.empty() ? f.truth : f.trace) : f.title)
               << "\n\n"
               << doors.size() << " door(s); train days 0-" << f.train_days - 1 << ", test days "
               << f.train_days << "-" << f.train_days + f.test_days - 1 << "; sampling " << sampling
               << "; test days " << (f.test_observe ? "observed online" : "not observed (forecast)")
-              << ".\n" << r.train_measurements << " training measurements, "
-              << r.test_measurements << " test measurements; " << r.test_rows
-              << " test rows scored, " << r.test_rows_working << " of them in working hours.\n\n"
+              << ".\n"
+              << r.train_measurements << " training measurements, " << r.test_measurements
+              << " test measurements; " << r.test_rows << " test rows scored, "
+              << r.test_rows_working << " of them in working hours.\n\n"
               << "### working hours (weekdays 08:00-18:00 UTC)\n\n";
     print_scores(r, true);
     std::cout << "\n### all test rows\n\n";
@@ -366,8 +380,8 @@ int main(int argc, char** argv) {
         };
         if (f.assert_brier_max) {
             check(a->working.brier() <= *f.assert_brier_max,
-                  absl::StrCat(a->model, " Brier ", fmt(a->working.brier()), " <= ",
-                               *f.assert_brier_max));
+                  absl::StrCat(a->model, " Brier ", fmt(a->working.brier()),
+                               " <= ", *f.assert_brier_max));
         }
         if (f.assert_error_max) {
             check(a->working.binary_error() <= *f.assert_error_max,
@@ -376,8 +390,8 @@ int main(int argc, char** argv) {
         }
         if (f.assert_beats_constant && c != nullptr) {
             check(a->working.brier() <= c->working.brier(),
-                  absl::StrCat(a->model, " Brier ", fmt(a->working.brier()),
-                               " <= constant's ", fmt(c->working.brier()), " (working hours)"));
+                  absl::StrCat(a->model, " Brier ", fmt(a->working.brier()), " <= constant's ",
+                               fmt(c->working.brier()), " (working hours)"));
             check(a->all.brier() <= c->all.brier(),
                   absl::StrCat(a->model, " Brier ", fmt(a->all.brier()), " <= constant's ",
                                fmt(c->all.brier()), " (all test rows)"));

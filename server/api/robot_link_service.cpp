@@ -7,6 +7,7 @@
 #include <deque>
 #include <set>
 
+#include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
 #include "api/robot_message_validation.hpp"
@@ -320,6 +321,11 @@ void RobotLinkService::on_feedback(Session& s, std::uint64_t seq, const v1::Task
         if (!stored.ok()) {
             ack->set_ok(false);
             ack->set_error(std::string(stored.status().message()));
+            // Refused for good (a measurement's clock, INVALID_ARGUMENT): acknowledge the ids so
+            // the robot drops the batch instead of resending it for ever.
+            if (absl::IsInvalidArgument(stored.status())) {
+                for (const auto& o : batch) ack->add_measurement_ids(o.measurement_id);
+            }
             s.write(m);
             return;
         }

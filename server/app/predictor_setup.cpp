@@ -31,9 +31,11 @@ absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predict
     if (config.oracle) {
         return absl::InvalidArgumentError(absl::StrCat(
             "setting 'oracle' allocates with the ground truth through the table; it needs "
-            "predictor table, got '", config.predictor, "'"));
+            "predictor table, got '",
+            config.predictor, "'"));
     }
-    auto model = prediction::make_predictor(config.predictor, predictor_config_for(config, building));
+    auto model =
+        prediction::make_predictor(config.predictor, predictor_config_for(config, building));
     if (!model.ok()) return model.status();
     // The stored measurements are the source of truth; the model is rebuilt from all of them.
     std::vector<domain::Measurement> all;

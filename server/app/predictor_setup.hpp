@@ -21,6 +21,7 @@ namespace roomwise::app {
 /// (the allocator reads the thesis's table as before). Errors: an unknown name or a bad
 /// setting; --oracle with a predictor other than table; the database.
 [[nodiscard]] absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predictor(
-    const Config& config, const domain::Building& building, db::MeasurementRepository& measurements);
+    const Config& config, const domain::Building& building,
+    db::MeasurementRepository& measurements);
 
 }  // namespace roomwise::app

@@ -11,7 +11,8 @@ namespace roomwise::prediction {
 
 AutoModel::AutoModel(const PredictorConfig& config)
     : config_(config.automatic),
-      forgetting_(std::chrono::duration_cast<std::chrono::seconds>(config.automatic.score_half_life)) {
+      forgetting_(
+          std::chrono::duration_cast<std::chrono::seconds>(config.automatic.score_half_life)) {
     candidates_.push_back(std::make_unique<PersistenceModel>(config));
     candidates_.push_back(std::make_unique<PooledModel>(config));
     candidates_.push_back(std::make_unique<PeriodicModel>(config));

@@ -6,9 +6,9 @@ namespace roomwise::prediction {
 
 std::optional<double> estimate_concentration(const std::vector<std::vector<UnitCounts>>& slots,
                                              double min_k, double max_k) {
-    double scatter = 0.0;   // S
-    double chance = 0.0;    // the part of E[S] that does not depend on K
-    double per_share = 0.0; // the coefficient of 1 / (K + 1)
+    double scatter = 0.0;    // S
+    double chance = 0.0;     // the part of E[S] that does not depend on K
+    double per_share = 0.0;  // the coefficient of 1 / (K + 1)
     for (const auto& units : slots) {
         double opened = 0.0, total = 0.0;
         int with_data = 0;

@@ -21,7 +21,8 @@ void ForecastScore::add(double p, bool open) {
 }
 
 double ForecastScore::brier() const {
-    return n_ == 0 ? std::numeric_limits<double>::quiet_NaN() : brier_sum_ / static_cast<double>(n_);
+    return n_ == 0 ? std::numeric_limits<double>::quiet_NaN()
+                   : brier_sum_ / static_cast<double>(n_);
 }
 
 double ForecastScore::log_loss() const {

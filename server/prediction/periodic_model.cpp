@@ -61,7 +61,8 @@ int PeriodicModel::best_order(const DoorState& d) const {
     if (d.scored < config_.min_scored) return config_.default_order;
     int best = config_.default_order;
     for (int m = 0; m <= config_.max_order; ++m) {
-        if (d.score[static_cast<std::size_t>(m)] < d.score[static_cast<std::size_t>(best)]) best = m;
+        if (d.score[static_cast<std::size_t>(m)] < d.score[static_cast<std::size_t>(best)])
+            best = m;
     }
     return best;
 }

@@ -6,7 +6,7 @@
 namespace roomwise::prediction {
 
 const std::vector<double>& PersistenceModel::tau_grid_s() {
-    static const std::vector<double> grid = {0,    60,   120,  300,   600,   900,   1200, 1800,
+    static const std::vector<double> grid = {0,    60,   120,  300,  600,   900,   1200, 1800,
                                              2700, 3600, 5400, 7200, 10800, 14400, 28800};
     return grid;
 }

@@ -131,7 +131,8 @@ void PooledModel::estimate_pseudo_counts(GroupState& g, DoorState& d, int cls) {
 PooledModel::Estimate PooledModel::estimate(domain::DoorId door, domain::Timestamp at) const {
     const Place p = place_of(at);
     const auto spd = static_cast<std::size_t>(slots_per_day_);
-    const auto class_cell = static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot);
+    const auto class_cell =
+        static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot);
     Estimate e{prior_, 0.0};
     const auto git = groups_.find(group_of(door));
     if (git == groups_.end()) return e;

@@ -56,8 +56,8 @@ private:
     };
     struct DoorState {
         double latest_s = 0.0;
-        std::vector<Sums> by_class;    ///< 2 * slots_per_day_
-        std::vector<Sums> by_weekday;  ///< 7 * slots_per_day_
+        std::vector<Sums> by_class;                      ///< 2 * slots_per_day_
+        std::vector<Sums> by_weekday;                    ///< 7 * slots_per_day_
         std::array<std::optional<double>, 2> weekday_k;  ///< estimated, per class
     };
     struct Estimate {

@@ -22,15 +22,15 @@ struct PooledModelConfig {
     /// ISO weekdays (index 0 = Monday) that share the working-day profile; the others share
     /// the rest-day profile.
     std::array<bool, 7> working_days{true, true, true, true, true, false, false};
-    double group_pseudo_count = 2.0;    ///< weight of the group's class mean in a group slot
-    double door_pseudo_count = 4.0;     ///< weight of the group slot in the door's profile
-    double weekday_pseudo_count = 12.0; ///< weight of the door's profile in a weekday slot
+    double group_pseudo_count = 2.0;     ///< weight of the group's class mean in a group slot
+    double door_pseudo_count = 4.0;      ///< weight of the group slot in the door's profile
+    double weekday_pseudo_count = 12.0;  ///< weight of the door's profile in a weekday slot
     /// Empirical Bayes: estimate door_pseudo_count per group and class from how much the
     /// group's doors differ, and weekday_pseudo_count per door and class from how much its
     /// weekdays differ (concentration_estimate.hpp); the values above are used until there is
     /// something to estimate from.
     bool estimate_pseudo_counts = true;
-    double min_pseudo_count = 0.5;    ///< bounds of an estimated pseudo-count
+    double min_pseudo_count = 0.5;  ///< bounds of an estimated pseudo-count
     double max_pseudo_count = 200.0;
     /// Forgetting: a measurement this much older than the door's latest counts half. 0 = never.
     std::chrono::hours half_life{14 * 24};

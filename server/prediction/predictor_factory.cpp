@@ -24,9 +24,12 @@ Maker maker() {
 
 const std::vector<std::pair<std::string, Maker>>& makers() {
     static const std::vector<std::pair<std::string, Maker>> m = {
-        {"auto", maker<AutoModel>()},         {"slot", maker<SlotModel>()},
-        {"pooled", maker<PooledModel>()},     {"periodic", maker<PeriodicModel>()},
-        {"persistence", maker<PersistenceModel>()}, {"constant", maker<ConstantModel>()},
+        {"auto", maker<AutoModel>()},
+        {"slot", maker<SlotModel>()},
+        {"pooled", maker<PooledModel>()},
+        {"periodic", maker<PeriodicModel>()},
+        {"persistence", maker<PersistenceModel>()},
+        {"constant", maker<ConstantModel>()},
     };
     return m;
 }
@@ -48,8 +51,9 @@ absl::StatusOr<std::unique_ptr<Predictor>> make_predictor(std::string_view name,
     for (const auto& [n, make] : makers()) {
         if (n == name) return make(config);
     }
-    return absl::InvalidArgumentError(absl::StrCat("unknown predictor '", std::string(name), "'; known: ",
-                                                   absl::StrJoin(predictor_names(), ", ")));
+    return absl::InvalidArgumentError(
+        absl::StrCat("unknown predictor '", std::string(name),
+                     "'; known: ", absl::StrJoin(predictor_names(), ", ")));
 }
 
 }  // namespace roomwise::prediction

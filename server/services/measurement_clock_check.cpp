@@ -20,9 +20,9 @@ absl::Status check_measured_at(domain::Timestamp measured_at, domain::Timestamp 
             policy.max_future.count(), " s after the server's clock (", rfc3339(now), ")"));
     }
     if (measured_at < policy.horizon) {
-        return absl::InvalidArgumentError(absl::StrCat(std::string(field), " is ",
-                                                       rfc3339(measured_at), ", before the horizon ",
-                                                       rfc3339(policy.horizon)));
+        return absl::InvalidArgumentError(
+            absl::StrCat(std::string(field), " is ", rfc3339(measured_at), ", before the horizon ",
+                         rfc3339(policy.horizon)));
     }
     return absl::OkStatus();
 }

@@ -14,8 +14,8 @@ struct MeasurementClockPolicy {
     /// Accepted ahead of the server's clock (clock skew, in the clock's own time).
     std::chrono::seconds max_future{300};
     /// Nothing measured before this is accepted (the default, 2000-01-01, catches unset RTCs).
-    domain::Timestamp horizon = std::chrono::sys_days{std::chrono::year{2000} /
-                                                      std::chrono::January / 1};
+    domain::Timestamp horizon =
+        std::chrono::sys_days{std::chrono::year{2000} / std::chrono::January / 1};
 };
 
 /// OK, or INVALID_ARGUMENT naming `field` and the value, when `measured_at` is more than

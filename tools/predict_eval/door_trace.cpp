@@ -42,7 +42,8 @@ absl::StatusOr<std::vector<DoorTrace>> parse_trace(const std::string& text,
             std::vector<absl::string_view> f = absl::StrSplit(l, ',');
             if (f.size() != 3) return bad("want door_id,timestamp,open");
             if (!absl::SimpleAtoi(absl::StripAsciiWhitespace(f[0]), &id)) return bad("bad door_id");
-            if (!absl::SimpleAtoi(absl::StripAsciiWhitespace(f[1]), &t_s)) return bad("bad timestamp");
+            if (!absl::SimpleAtoi(absl::StripAsciiWhitespace(f[1]), &t_s))
+                return bad("bad timestamp");
             if (!absl::SimpleAtoi(absl::StripAsciiWhitespace(f[2]), &state)) return bad("bad open");
         } else {
             std::vector<absl::string_view> f =

@@ -41,8 +41,8 @@ absl::StatusOr<EvalResult> evaluate(const std::vector<DoorTrace>& doors, const E
                                     const TruthProfile* truth) {
     using namespace std::chrono;
     if (o.train_days < 1 || o.test_days < 1) {
-        return absl::InvalidArgumentError(absl::StrCat("need train days >= 1 and test days >= 1, got ",
-                                                       o.train_days, " and ", o.test_days));
+        return absl::InvalidArgumentError(absl::StrCat(
+            "need train days >= 1 and test days >= 1, got ", o.train_days, " and ", o.test_days));
     }
     domain::Timestamp first = domain::Timestamp::max();
     for (const auto& d : doors) {
@@ -65,9 +65,9 @@ absl::StatusOr<EvalResult> evaluate(const std::vector<DoorTrace>& doors, const E
     std::stable_sort(rows.begin(), rows.end(),
                      [](const Event& a, const Event& b) { return a.at < b.at; });
     if (rows.empty()) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "no recorded states in the test days ", o.train_days, "..",
-            o.train_days + o.test_days - 1, " (is the trace long enough?)"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("no recorded states in the test days ", o.train_days, "..",
+                         o.train_days + o.test_days - 1, " (is the trace long enough?)"));
     }
 
     prediction::PredictorConfig config = o.predictor;
@@ -93,11 +93,13 @@ absl::StatusOr<EvalResult> evaluate(const std::vector<DoorTrace>& doors, const E
         for (const auto& d : truth->doors) {
             for (int day = 0; day < 7; ++day) {
                 const auto date = train_end + days(day);
-                const int wd = static_cast<int>(weekday{sys_days{floor<days>(date)}}.iso_encoding());
+                const int wd =
+                    static_cast<int>(weekday{sys_days{floor<days>(date)}}.iso_encoding());
                 if (wd > 5) continue;
                 for (int h = 8; h < 18; ++h) {
-                    slots.push_back({d.id, date + hours(h) + minutes(30),
-                                     d.p[static_cast<std::size_t>(wd - 1)][static_cast<std::size_t>(h)]});
+                    slots.push_back(
+                        {d.id, date + hours(h) + minutes(30),
+                         d.p[static_cast<std::size_t>(wd - 1)][static_cast<std::size_t>(h)]});
                 }
             }
         }

@@ -19,8 +19,8 @@ std::vector<TraceRow> sample_trace(const DoorTrace& trace, domain::Timestamp beg
     std::mt19937_64 rng(config.seed * 0x9E3779B97F4A7C15ULL + salt);
     std::uniform_int_distribution<long> pass_s(duration_cast<seconds>(config.pass_min).count(),
                                                duration_cast<seconds>(config.pass_max).count());
-    std::uniform_int_distribution<long> first_s(0,
-                                                duration_cast<seconds>(config.pass_max).count() - 1);
+    std::uniform_int_distribution<long> first_s(
+        0, duration_cast<seconds>(config.pass_max).count() - 1);
     for (auto day = floor<days>(begin); day < end; day += days(1)) {
         const weekday wd{sys_days{day}};
         if (wd.iso_encoding() > 5) continue;

@@ -331,6 +331,30 @@ v1::RobotMessage feedback(int door_id, std::uint64_t measurement_id) {
     return m;
 }
 
+TEST_F(RobotLinkTest, AFutureDatedMeasurementIsRefusedNamingTheFieldAndNotStored) {
+    FakeRobot robot(*link_, "api-test-robot-clock");
+    robot.send(hello(robot.id(), 80.0));
+    ASSERT_TRUE(robot.next());  // Welcome
+    auto m = feedback(6, 7001);
+    auto* meas = m.mutable_feedback()->mutable_measurements(0);
+    meas->mutable_measured_at()->set_seconds(meas->measured_at().seconds() + 3600);
+    const auto seq = robot.send(m);
+    auto ack = robot.next(seq);
+    ASSERT_TRUE(ack && ack->has_ack());
+    EXPECT_FALSE(ack->ack().ok());
+    EXPECT_THAT(ack->ack().error(), ::testing::HasSubstr("measurements[0].measured_at"));
+    EXPECT_THAT(ack->ack().error(), ::testing::HasSubstr("after the server's clock"));
+    // Acknowledged, so the robot drops it instead of resending it for ever.
+    EXPECT_THAT(ack->ack().measurement_ids(), ::testing::ElementsAre(7001u));
+    v1::ListMeasurementsRequest req;
+    req.set_door_id(6);
+    req.set_page_size(1000);
+    v1::ListMeasurementsResponse resp;
+    ASSERT_TRUE(env_->ListMeasurements(context().get(), req, &resp).ok());
+    for (const auto& x : resp.measurements()) EXPECT_NE(x.robot_id(), robot.id());
+    EXPECT_TRUE(robot.finish().ok());
+}
+
 TEST_F(RobotLinkTest, ResentMeasurementIsStoredOnceAndAnUnknownDoorIsDropped) {
     FakeRobot robot(*link_, "api-test-robot-3");
     robot.send(hello(robot.id(), 80.0));

@@ -34,8 +34,8 @@ TEST(ConfigPredictor, AcceptsTheModelsAndRefusesOthers) {
 }
 
 TEST(ConfigPredictor, MeasurementClockSettings) {
-    auto c = parse({"--measurement-max-future-s", "60", "--measurement-horizon",
-                    "2026-01-01T00:00:00Z"});
+    auto c = parse(
+        {"--measurement-max-future-s", "60", "--measurement-horizon", "2026-01-01T00:00:00Z"});
     ASSERT_TRUE(c.ok()) << c.status();
     EXPECT_EQ(c->measurement_max_future_s, 60);
     EXPECT_EQ(c->measurement_horizon,

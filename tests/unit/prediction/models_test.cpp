@@ -30,8 +30,8 @@ TEST(SlotModel, IsTheThesisTable) {
 TEST(SlotModel, LearnsOnlyTheWeekdaysItSaw) {
     SlotModel m({});
     feed(m, 1, at(0, 0), at(3, 0), minutes(10), open_10_to_12_on_weekdays);  // Mon-Wed
-    EXPECT_DOUBLE_EQ(m.p_open(1, at(7, 11)), 0.8);    // next Monday 11:00: (2 + 6) / (4 + 6)
-    EXPECT_DOUBLE_EQ(m.p_open(1, at(3, 11)), 0.5);    // Thursday: never measured
+    EXPECT_DOUBLE_EQ(m.p_open(1, at(7, 11)), 0.8);  // next Monday 11:00: (2 + 6) / (4 + 6)
+    EXPECT_DOUBLE_EQ(m.p_open(1, at(3, 11)), 0.5);  // Thursday: never measured
 }
 
 TEST(PooledModel, LearnsTheWeekdayProfileFromAFewDays) {
@@ -53,7 +53,7 @@ TEST(PooledModel, ANewDoorStartsFromItsGroup) {
     c.pooled.door_group = {{1, "office"}, {2, "office"}, {3, "kitchen"}};
     PooledModel m(c);
     feed(m, 1, at(0, 0), at(5, 0), minutes(10), open_10_to_12_on_weekdays);
-    EXPECT_GT(m.p_open(2, at(7, 11)), 0.8);   // same kind, never measured
+    EXPECT_GT(m.p_open(2, at(7, 11)), 0.8);  // same kind, never measured
     EXPECT_LT(m.p_open(2, at(7, 15)), 0.2);
     EXPECT_NEAR(m.p_open(3, at(7, 11)), 0.5, 1e-9);  // another kind
 }
@@ -69,7 +69,7 @@ TEST(PooledModel, FollowsDriftWithinItsHalfLife) {
         c.pooled.half_life = forgetting ? hours(14 * 24) : hours(0);
         PooledModel m(c);
         feed(m, 1, at(0, 0), at(28, 0), minutes(10), open_10_to_12_on_weekdays);  // 4 weeks
-        feed(m, 1, at(28, 0), at(42, 0), minutes(10), open_14_to_16);  // one half-life
+        feed(m, 1, at(28, 0), at(42, 0), minutes(10), open_14_to_16);             // one half-life
         const double now_open = m.p_open(1, at(42, 15));
         const double was_open = m.p_open(1, at(42, 11));
         if (forgetting) {

@@ -38,7 +38,8 @@ TEST(SharedPredictor, ReadersAndAWriterAtOnce) {
     SharedPredictor shared(std::move(*model));
     std::thread writer([&] {
         for (auto t = at(0, 0); t < at(3, 0); t += minutes(10)) {
-            domain::Measurement m{.door_id = 1, .measured_at = t, .open = open_10_to_12_on_weekdays(t)};
+            domain::Measurement m{
+                .door_id = 1, .measured_at = t, .open = open_10_to_12_on_weekdays(t)};
             shared.observe({&m, 1});
         }
     });
