@@ -9,6 +9,8 @@
 namespace roomwise::prediction {
 namespace {
 const std::string kNoGroup;
+/// Groups of up to this many doors re-estimate their pseudo-count on every measurement.
+constexpr long kEveryMeasurementUpTo = 32;
 }  // namespace
 
 UnitCounts PooledModel::by_dates(const Sums& s, double scale) {
@@ -104,16 +106,22 @@ void PooledModel::estimate_pseudo_counts(GroupState& g, DoorState& d, int cls) {
     const auto spd = static_cast<std::size_t>(slots_per_day_);
     const auto cls0 = static_cast<std::size_t>(cls) * spd;
     std::vector<std::vector<UnitCounts>> slots(spd);
-    for (const auto id : g.doors) {
-        const DoorState& other = doors_.at(id);
-        const double sc = forgetting_.scale(other.latest_s);
-        for (std::size_t s = 0; s < spd; ++s) {
-            const Sums& c = other.by_class[cls0 + s];
-            slots[s].push_back(by_dates(c, sc));
+    // The group's estimate reads every door of the group: in a large group, only every
+    // doors-th measurement re-estimates it, so a measurement costs O(slots) on average.
+    const auto n_doors = static_cast<long>(g.doors.size());
+    const bool group_due = n_doors <= kEveryMeasurementUpTo || ++g.observations % n_doors == 0;
+    if (group_due) {
+        for (const auto id : g.doors) {
+            const DoorState& other = doors_.at(id);
+            const double sc = forgetting_.scale(other.latest_s);
+            for (std::size_t s = 0; s < spd; ++s) {
+                const Sums& c = other.by_class[cls0 + s];
+                slots[s].push_back(by_dates(c, sc));
+            }
         }
+        g.door_k[static_cast<std::size_t>(cls)] =
+            estimate_concentration(slots, config_.min_pseudo_count, config_.max_pseudo_count);
     }
-    g.door_k[static_cast<std::size_t>(cls)] =
-        estimate_concentration(slots, config_.min_pseudo_count, config_.max_pseudo_count);
 
     const double sd = forgetting_.scale(d.latest_s);
     for (auto& v : slots) v.clear();

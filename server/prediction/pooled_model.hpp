@@ -52,6 +52,7 @@ private:
         double latest_s = 0.0;
         std::vector<Sums> by_class;  ///< 2 * slots_per_day_
         std::vector<domain::DoorId> doors;
+        long observations = 0;
         std::array<std::optional<double>, 2> door_k;  ///< estimated, per class
     };
     struct DoorState {

@@ -14,9 +14,9 @@ namespace {
 
 using namespace testing;
 
-std::vector<domain::Measurement> random_sequence(std::mt19937_64& rng, int n) {
+std::vector<domain::Measurement> random_sequence(std::mt19937_64& rng, int n, int doors = 4) {
     std::vector<domain::Measurement> out;
-    std::uniform_int_distribution<int> door(1, 4);
+    std::uniform_int_distribution<int> door(1, doors);
     std::uniform_int_distribution<long> gap_s(1, 4 * 3600);
     std::bernoulli_distribution coin(0.2);
     std::map<domain::DoorId, bool> last_state;
@@ -70,6 +70,27 @@ TEST_P(RebuildEqualsIncremental, OnRandomSequences) {
                         1e-9);
         }
         EXPECT_EQ((*incremental)->describe(1), (*rebuilt)->describe(1));
+    }
+}
+
+TEST_P(RebuildEqualsIncremental, InALargeGroup) {
+    // More doors in one group than re-estimate their pooling on every measurement.
+    PredictorConfig config;
+    for (int d = 1; d <= 40; ++d) config.pooled.door_group[d] = "office";
+    std::mt19937_64 rng(99);
+    const auto seq = random_sequence(rng, 1500, 40);
+    auto incremental = make_predictor(GetParam(), config);
+    auto rebuilt = make_predictor(GetParam(), config);
+    ASSERT_TRUE(incremental.ok() && rebuilt.ok());
+    for (const auto& m : seq) (*incremental)->observe(m.door_id, m.measured_at, m.open);
+    auto shuffled = seq;
+    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    (*rebuilt)->rebuild(shuffled);
+    for (int q = 0; q < 200; ++q) {
+        const domain::DoorId door = 1 + q % 41;
+        const auto t = seq.back().measured_at + minutes(17 * q);
+        EXPECT_NEAR((*incremental)->p_open(door, t), (*rebuilt)->p_open(door, t), 1e-9)
+            << GetParam() << " door " << door;
     }
 }
 
