@@ -35,6 +35,7 @@
 #include "api/weights_service.hpp"
 #include "app/ground_truth.hpp"
 #include "app/metrics.hpp"
+#include "app/predictor_setup.hpp"
 #include "app/sim_clock_start.hpp"
 #include "db/building_repository.hpp"
 #include "db/connection_pool.hpp"
@@ -185,6 +186,7 @@ struct ServerApp::Parts {
     world::World world;
     std::unique_ptr<planner::Planner> planner;
     std::unique_ptr<allocator::OpenPossibilityTable> table;
+    std::unique_ptr<prediction::SharedPredictor> predictor;  ///< null: the allocator reads table
     std::unique_ptr<allocator::Allocator> allocator;
 
     std::mutex model_mu;
@@ -495,7 +497,12 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         }
     }
     p->model = p->weights->get();
-    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, *p->table);
+    auto predictor = make_shared_predictor(config, p->world.building, *p->measurements);
+    if (!predictor.ok()) return predictor.status();
+    p->predictor = std::move(*predictor);
+    const domain::OpenPossibilityLookup& lookup =
+        p->predictor ? static_cast<const domain::OpenPossibilityLookup&>(*p->predictor) : *p->table;
+    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, lookup);
 
     auto* parts = p.get();
     services::Dispatcher::Options dopt;
@@ -520,8 +527,16 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         dopt);
     p->submission =
         std::make_unique<services::TaskSubmission>(*p->tasks, p->world, *p->planner, *p->clock);
+    services::FleetRecorder::Options recorder_options;
+    recorder_options.admission.max_ahead = std::chrono::seconds(config.measurement_max_future_s);
+    recorder_options.admission.horizon = config.measurement_horizon;
+    if (p->predictor) {
+        recorder_options.on_stored = [parts](std::span<const domain::Measurement> stored) {
+            parts->predictor->observe(stored);
+        };
+    }
     p->recorder = std::make_unique<services::FleetRecorder>(*p->measurements, *p->env, *p->table,
-                                                            *p->clock);
+                                                            *p->clock, recorder_options);
 
     auto clock_info = [parts] { return parts->clock_info; };
     api::RobotLinkService::Options ropt;

@@ -1,11 +1,17 @@
 #include "services/fleet_recorder.hpp"
 
+#include <utility>
+
 namespace roomwise::services {
 
 FleetRecorder::FleetRecorder(db::MeasurementRepository& measurements,
                              db::EnvironmentRepository& env, allocator::OpenPossibilityTable& table,
-                             const domain::Clock& clock, MeasurementAdmissionConfig admission)
-    : measurements_(measurements), env_(env), table_(table), clock_(clock), admission_(admission) {}
+                             const domain::Clock& clock, Options options)
+    : measurements_(measurements),
+      env_(env),
+      table_(table),
+      clock_(clock),
+      options_(std::move(options)) {}
 
 absl::StatusOr<IngestOutcome> FleetRecorder::ingest(std::span<const DoorObservation> batch) {
     IngestOutcome outcome;
@@ -13,7 +19,7 @@ absl::StatusOr<IngestOutcome> FleetRecorder::ingest(std::span<const DoorObservat
     const auto now = clock_.now();
     for (const auto& o : batch) {
         if (auto verdict = admit_measurement(o.door_id, table_.has_door(o.door_id), o.measured_at,
-                                             now, admission_)) {
+                                             now, options_.admission)) {
             count_rejected(verdict->reason);
             outcome.rejected.push_back({o.measurement_id, verdict->reason, std::move(verdict->message)});
             continue;
@@ -77,6 +83,7 @@ void FleetRecorder::commit_group(const std::vector<Pending*>& group) {
     }
     std::lock_guard lock(mu_);
     for (const auto& m : all) table_.record(m.door_id, m.measured_at, m.open);
+    if (options_.on_stored) options_.on_stored(all);
     for (const auto* p : group) {
         for (const auto& o : p->batch) {
             if (o.measurement_id == 0) continue;

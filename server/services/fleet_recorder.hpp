@@ -5,6 +5,8 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <functional>
+#include <span>
 #include <map>
 #include <mutex>
 #include <set>
@@ -25,13 +27,22 @@ namespace roomwise::services {
 /// measurements are durable (or failed). A measurement id a robot resends (after a lost ack) is
 /// stored once while this process remembers it (the last kRememberPerRobot ids per robot).
 /// Heartbeats are kept in memory and written by flush_heartbeats(), one statement for all.
+/// Each measurement is admitted or refused on its own (services/measurement_admission.hpp).
 class FleetRecorder final : public FleetEvents {
 public:
     static constexpr std::size_t kRememberPerRobot = 1024;
 
+    /// What else a recorder does besides storing and updating the table.
+    struct Options {
+        /// Which measurements are refused (each on its own).
+        MeasurementAdmissionConfig admission;
+        /// Called with each stored batch, after the table (e.g. a prediction::SharedPredictor).
+        std::function<void(std::span<const domain::Measurement>)> on_stored;
+    };
+
     FleetRecorder(db::MeasurementRepository& measurements, db::EnvironmentRepository& env,
                   allocator::OpenPossibilityTable& table, const domain::Clock& clock,
-                  MeasurementAdmissionConfig admission = {});
+                  Options options = {});
 
     absl::StatusOr<IngestOutcome> ingest(std::span<const DoorObservation> batch) override;
     void count_rejected(MeasurementRejection reason) override;
@@ -57,7 +68,7 @@ private:
     db::EnvironmentRepository& env_;
     allocator::OpenPossibilityTable& table_;
     const domain::Clock& clock_;
-    MeasurementAdmissionConfig admission_;
+    Options options_;
     std::array<std::atomic<std::uint64_t>, 4> rejected_{};
     /// One ingest() call waiting for a group commit.
     struct Pending {

@@ -37,6 +37,12 @@ std::optional<MeasurementVerdict> admit_measurement(domain::DoorId door, bool do
                          config.max_ahead.count(), " s after the server's clock (", rfc3339(now),
                          "); check the robot's clock")};
     }
+    if (measured_at < config.horizon) {
+        return MeasurementVerdict{
+            MeasurementRejection::kTooOld,
+            absl::StrCat("measured_at ", rfc3339(measured_at), " is before the horizon ",
+                         rfc3339(config.horizon), " (--measurement-horizon); check the robot's clock")};
+    }
     if (measured_at < now - config.max_age) {
         return MeasurementVerdict{
             MeasurementRejection::kTooOld,

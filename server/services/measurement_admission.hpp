@@ -25,10 +25,15 @@ enum class MeasurementRejection {
 
 /// Limits on a measurement's time, relative to the server's clock. Immutable.
 struct MeasurementAdmissionConfig {
-    /// A sensor clock may run this far ahead of the server's (robots sync on Welcome).
+    /// A sensor clock may run this far ahead of the server's (robots sync on Welcome);
+    /// --measurement-max-future-s.
     std::chrono::seconds max_ahead{300};
     /// Older measurements are refused: no fleet buffers a reading for longer.
     std::chrono::hours max_age{24 * 31};
+    /// Nothing measured before this is accepted (the default, 2000-01-01, catches unset
+    /// real-time clocks); --measurement-horizon.
+    domain::Timestamp horizon =
+        std::chrono::sys_days{std::chrono::year{2000} / std::chrono::January / 1};
 };
 
 /// A rejection and the sentence that explains it (with the values), for the robot's Ack.

@@ -65,6 +65,35 @@ TEST_F(FleetRecorderTest, ConcurrentIngestsAreEachStoredOnce) {
     EXPECT_EQ(stored, static_cast<std::size_t>(kRobots * kPerRobot));
 }
 
+TEST_F(FleetRecorderTest, AFutureDatedMeasurementIsRefusedAndTheRestOfItsBatchStored) {
+    std::vector<domain::Measurement> seen;
+    services::FleetRecorder::Options options;
+    options.on_stored = [&](std::span<const domain::Measurement> stored) {
+        seen.insert(seen.end(), stored.begin(), stored.end());
+    };
+    services::FleetRecorder recorder{measurements_, env_, table_, clock_, options};
+    std::vector<services::DoorObservation> batch{
+        {"robot-1", 1, at(-60), true, 1},
+        {"robot-1", 2, at(301), true, 2},
+        {"robot-1", 1, domain::Timestamp{} + std::chrono::hours(1), true, 3}};  // unset clock
+    auto outcome = recorder.ingest(batch);
+    ASSERT_TRUE(outcome.ok()) << outcome.status();
+    EXPECT_EQ(outcome->stored, 1u);
+    ASSERT_EQ(outcome->rejected.size(), 2u);
+    EXPECT_EQ(outcome->rejected[0].measurement_id, 2u);
+    EXPECT_EQ(outcome->rejected[0].reason, services::MeasurementRejection::kInFuture);
+    EXPECT_EQ(outcome->rejected[1].measurement_id, 3u);
+    EXPECT_EQ(outcome->rejected[1].reason, services::MeasurementRejection::kTooOld);
+    EXPECT_EQ(recorder.rejected(services::MeasurementRejection::kInFuture), 1u);
+    EXPECT_EQ(recorder.rejected(services::MeasurementRejection::kTooOld), 1u);
+    auto page = measurements_.list_measurements({}, 100, "");
+    ASSERT_TRUE(page.ok()) << page.status();
+    ASSERT_EQ(page->measurements.size(), 1u);
+    EXPECT_EQ(page->measurements[0].door_id, 1);
+    ASSERT_EQ(seen.size(), 1u);  // handed on once stored
+    EXPECT_EQ(seen[0].door_id, 1);
+}
+
 TEST_F(FleetRecorderTest, HeartbeatsAreBatchedAndADisconnectWins) {
     ASSERT_TRUE(recorder_.robot_seen("a", 90.0, {1, 1, 0}, true, std::nullopt).ok());
     ASSERT_TRUE(recorder_.robot_seen("b", 80.0, {2, 2, 0}, true, std::nullopt).ok());

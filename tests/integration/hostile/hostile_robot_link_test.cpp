@@ -1,5 +1,6 @@
 // Hostile robots on the RobotLink stream: bad batteries and poses, forged and stale results,
 // unknown ids, floods.
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -80,17 +81,30 @@ TEST_F(HostileRobotLinkTest, BadMessagesAreRejectedWithAnAckAndNothingApplied) {
     fb.mutable_feedback()->set_battery(kNaN);
     expect_rejected(fb, "feedback.battery");
     fb.mutable_feedback()->set_battery(50.0);
+    // A bad measurement is refused on its own (named in rejected_measurements, the Ack ok):
+    // the rest of its message is applied.
+    auto expect_measurement_rejected = [&](v1::RobotMessage m, const std::string& reason,
+                                           const std::string& text) {
+        const auto seq = robot.send(std::move(m));
+        auto ack = robot.next(seq);
+        ASSERT_TRUE(ack && ack->has_ack()) << reason;
+        EXPECT_TRUE(ack->ack().ok()) << reason;
+        ASSERT_EQ(ack->ack().rejected_measurements_size(), 1) << reason;
+        EXPECT_EQ(ack->ack().rejected_measurements(0).reason(), reason);
+        EXPECT_THAT(ack->ack().rejected_measurements(0).message(), HasSubstr(text));
+        EXPECT_EQ(ack->ack().measurement_ids_size(), 0);
+    };
     auto* meas = fb.mutable_feedback()->add_measurements();
     meas->set_door_id(1);
     meas->set_measurement_id(1);
     meas->mutable_measured_at()->set_seconds(std::numeric_limits<std::int64_t>::max());
-    expect_rejected(fb, "measured_at");
+    expect_measurement_rejected(fb, "bad_time", "measured_at");
     meas->mutable_measured_at()->set_seconds(1'700'000'000);
     meas->mutable_measured_at()->set_nanos(-1);
-    expect_rejected(fb, "measured_at");
+    expect_measurement_rejected(fb, "bad_time", "measured_at");
     meas->mutable_measured_at()->set_nanos(0);
     meas->set_door_id(-1);
-    expect_rejected(fb, "door_id");
+    expect_measurement_rejected(fb, "unknown_door", "door_id -1");
     v1::RobotMessage res;
     res.mutable_result()->add_task_ids(task.id());
     res.mutable_result()->set_succeeded(true);
@@ -166,6 +180,9 @@ TEST_F(HostileRobotLinkTest, AFloodOfFeedbackIsAllAcknowledgedAndTheServerKeepsS
     RawRobot robot(*link_, "hostile-flood", 120);
     ASSERT_TRUE(robot.connect());
     constexpr int kMessages = 3000;
+    const auto now_s = std::chrono::duration_cast<std::chrono::seconds>(
+                           std::chrono::system_clock::now().time_since_epoch())
+                           .count();
     std::uint64_t last = 0;
     for (int i = 0; i < kMessages; ++i) {
         v1::RobotMessage m;
@@ -178,7 +195,8 @@ TEST_F(HostileRobotLinkTest, AFloodOfFeedbackIsAllAcknowledgedAndTheServerKeepsS
             meas->set_door_id(1);
             meas->set_open(i % 2 == 0);
             meas->set_measurement_id(static_cast<std::uint64_t>(i) + 1);
-            meas->mutable_measured_at()->set_seconds(1'700'000'000 + i);
+            // Within the last 31 days (older is refused as too_old).
+            meas->mutable_measured_at()->set_seconds(now_s - 3600 + i);
         }
         last = robot.send(std::move(m));
     }
