@@ -20,6 +20,6 @@ target_include_directories(roomwise_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(roomwise_db PUBLIC
   ROOMWISE_MIGRATIONS_DIR="${PROJECT_SOURCE_DIR}/migrations")
 target_link_libraries(roomwise_db
-  PUBLIC roomwise::domain PostgreSQL::PostgreSQL absl::status absl::statusor
+  PUBLIC roomwise::domain roomwise::service_ports PostgreSQL::PostgreSQL absl::status absl::statusor
   PRIVATE roomwise::warnings absl::strings)
 add_library(roomwise::db ALIAS roomwise_db)

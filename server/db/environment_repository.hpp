@@ -11,6 +11,7 @@
 #include "domain/building.hpp"
 #include "domain/fleet_state.hpp"
 #include "domain/open_possibility.hpp"
+#include "services/ports/environment_store.hpp"
 
 namespace roomwise::db {
 
@@ -30,7 +31,7 @@ struct OpenPossibilityFilter {
 
 /// Read access to the environment (rooms, doors, stations, robots, open possibilities) and the
 /// writes that follow robots and stations.
-class EnvironmentRepository {
+class EnvironmentRepository final : public services::EnvironmentStore {
 public:
     explicit EnvironmentRepository(ConnectionPool& pool) : pool_(pool) {}
 
@@ -51,16 +52,14 @@ public:
 
     /// Inserts or updates a robot's last known battery (percent) and pose.
     absl::Status upsert_robot(const domain::RobotId& id, double battery_pct,
-                              const domain::Pose2& pose, bool connected, domain::Timestamp now);
+                              const domain::Pose2& pose, bool connected,
+                              domain::Timestamp now) override;
     /// A connected robot's latest battery and pose, for update_heartbeats.
-    struct Heartbeat {
-        domain::RobotId id;
-        double battery_pct = 0.0;
-        domain::Pose2 pose;
-    };
+    using Heartbeat = services::RobotHeartbeat;
     /// Updates the rows of robots already known (connected = true, last_seen = now) in one
     /// statement and one asynchronous commit; returns how many rows changed.
-    absl::StatusOr<long> update_heartbeats(std::span<const Heartbeat> beats, domain::Timestamp now);
+    absl::StatusOr<long> update_heartbeats(std::span<const Heartbeat> beats,
+                                           domain::Timestamp now) override;
     /// Marks a robot disconnected (stream closed); NOT_FOUND if unknown.
     absl::Status set_robot_connected(const domain::RobotId& id, bool connected,
                                      domain::Timestamp now);

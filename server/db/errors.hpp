@@ -6,6 +6,7 @@
 #include <string>
 
 #include "absl/status/status.h"
+#include "services/ports/task_store.hpp"
 
 namespace roomwise::db {
 
@@ -50,7 +51,7 @@ private:
 [[nodiscard]] std::uint64_t infrastructure_errors_total();
 
 /// True for the status a claim returns when another server or thread took the task first
-/// (ABORTED); the caller re-reads the snapshot and decides again.
-[[nodiscard]] inline bool is_lost_race(const absl::Status& s) { return absl::IsAborted(s); }
+/// (ABORTED); the caller re-reads the snapshot and decides again (services::is_lost_race).
+using services::is_lost_race;
 
 }  // namespace roomwise::db

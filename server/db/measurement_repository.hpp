@@ -8,6 +8,7 @@
 #include "absl/status/statusor.h"
 #include "db/connection_pool.hpp"
 #include "domain/measurement.hpp"
+#include "services/ports/measurement_store.hpp"
 
 namespace roomwise::db {
 
@@ -18,12 +19,7 @@ struct MeasurementRepositoryConfig {
     double prior_pseudo_count = 4.0;
 };
 
-/// What an ingest stored.
-struct IngestReport {
-    long stored = 0;         ///< measurements inserted
-    long unknown_door = 0;   ///< dropped: door id not in the doors table
-    long slots_updated = 0;  ///< open_possibilities rows changed
-};
+using services::IngestReport;
 
 struct MeasurementFilter {
     std::optional<domain::DoorId> door_id;
@@ -36,7 +32,7 @@ struct MeasurementPage {
 };
 
 /// Measurement results and the open-possibility statistics they feed.
-class MeasurementRepository {
+class MeasurementRepository final : public services::MeasurementStore {
 public:
     explicit MeasurementRepository(ConnectionPool& pool, MeasurementRepositoryConfig config = {});
 
@@ -44,7 +40,7 @@ public:
     /// open_possibilities slot (door, ISO weekday, UTC time of day) of each measurement and each
     /// door's status/last_update to its newest measurement. Unknown doors are counted, not stored.
     absl::StatusOr<IngestReport> ingest(std::span<const domain::Measurement> batch,
-                                        domain::Timestamp received_at);
+                                        domain::Timestamp received_at) override;
     /// The slow path, one row and one commit (benchmark baseline); same effect as ingest.
     absl::StatusOr<IngestReport> ingest_one(const domain::Measurement& m,
                                             domain::Timestamp received_at);

@@ -124,7 +124,8 @@ inline constexpr Statement kRequeueTask{
     "UPDATE tasks SET status = 'Pending', attempts = attempts + 1, last_error = $3,"
     " robot_id = NULL, start_time = NULL, lease_expires_at = NULL, updated_at = $2,"
     // Retry back-off (docs/decisions.md): not offered again for 30 s x 2^attempts, at most 30
-    // min, so a robot is not sent straight back to a door it has just found closed.
+    // min, so a robot is not sent straight back to a door it has just found closed. The same
+    // rule as services::retry_backoff (the in-memory store); the contract suite checks both.
     " earliest_start = GREATEST(COALESCE(earliest_start, $2::timestamptz),"
     "   $2::timestamptz + make_interval(secs => LEAST(1800, 30 * power(2, attempts))))"
     " WHERE id = $1 RETURNING " ROOMWISE_TASK_COLUMNS};

@@ -12,18 +12,13 @@
 #include "db/connection_pool.hpp"
 #include "domain/fleet_state.hpp"
 #include "domain/task.hpp"
+#include "services/ports/task_store.hpp"
 
 namespace roomwise::db {
 
-/// A user's execute task before it is stored (thesis table 3.1: target any point, priority 2..4).
-struct NewExecuteTask {
-    domain::Point2 target;
-    std::optional<domain::RoomId> target_room;  ///< nullopt: corridor
-    int priority = domain::kMinExecutePriority;
-    std::optional<domain::Timestamp> earliest_start;
-    std::optional<domain::TaskId> dependency;  ///< an existing execute task
-    std::string description;
-};
+using services::CancelResult;
+using services::NewExecuteTask;
+using services::TaskOutcome;
 
 /// Filter of `list`; unset fields match everything. Time bounds: created_after inclusive,
 /// created_before exclusive.
@@ -41,12 +36,6 @@ struct TaskPage {
     std::string next_page_token;
 };
 
-/// Result of `cancel`: the task after the change, and the robot to tell when it was running.
-struct CancelResult {
-    domain::Task task;
-    std::optional<domain::RobotId> notify_robot;
-};
-
 /// One group of `count_by_status_and_type`.
 struct TaskCount {
     domain::TaskStatus status = domain::TaskStatus::kPending;
@@ -54,31 +43,25 @@ struct TaskCount {
     std::int64_t count = 0;
 };
 
-/// How a robot reports a task ended (thesis table 4.5).
-enum class TaskOutcome { kSucceeded, kFailed, kCanceled };
-
 /// Tasks in PostgreSQL. Every status change is one transaction; claims lock the task rows
 /// (`FOR UPDATE SKIP LOCKED`) so no two servers or threads hand out one task twice.
 /// Expected failures are statuses: NOT_FOUND (no such task/door/station), FAILED_PRECONDITION
 /// (wrong state, stale attempt token), INVALID_ARGUMENT (bad input or a CHECK constraint),
 /// ABORTED (lost race: re-read and decide again; `is_lost_race`). Connection loss throws
 /// DatabaseUnavailable.
-class TaskRepository {
+class TaskRepository final : public services::TaskStore {
 public:
     explicit TaskRepository(ConnectionPool& pool) : pool_(pool) {}
 
-    static constexpr int kDefaultPageSize = 50;
-    static constexpr int kMaxPageSize = 1000;
-
     /// Stores a custom point (position + room) and a Pending execute task on it.
     absl::StatusOr<domain::Task> create_execute_task(const NewExecuteTask& task,
-                                                     domain::Timestamp now);
+                                                     domain::Timestamp now) override;
     /// Stores the tasks in one transaction, each depending on the previous one (the first on
     /// its own `dependency`, if set; later `dependency` fields are ignored).
     absl::StatusOr<std::vector<domain::Task>> create_chain(std::span<const NewExecuteTask> tasks,
-                                                           domain::Timestamp now);
+                                                           domain::Timestamp now) override;
 
-    absl::StatusOr<domain::Task> get(domain::TaskId id);
+    absl::StatusOr<domain::Task> get(domain::TaskId id) override;
 
     /// Tasks ordered by (created_at, id), keyset-paginated: a walk sees every row that existed
     /// when it started exactly once, whatever is inserted meanwhile. `page_size` 0 means
@@ -92,10 +75,10 @@ public:
 
     /// Pending -> Canceled. Running -> Canceled with `notify_robot` set (its result will be
     /// stale); a gather/charging task frees its door/station. Finished -> FAILED_PRECONDITION.
-    absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now);
+    absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now) override;
 
     /// What the allocator decides on, read in one consistent (repeatable-read) snapshot.
-    domain::AllocationSnapshot load_snapshot();
+    domain::AllocationSnapshot load_snapshot() override;
 
     /// Hands the execute tasks `chain` (in order) to `robot`: all Pending -> Running with a
     /// fresh attempt token and `lease_expires_at = now + lease`. If any is no longer Pending or
@@ -103,18 +86,18 @@ public:
     absl::StatusOr<std::vector<domain::Task>> claim_execute(const domain::RobotId& robot,
                                                             std::span<const domain::TaskId> chain,
                                                             domain::Timestamp now,
-                                                            std::chrono::seconds lease);
+                                                            std::chrono::seconds lease) override;
     /// Creates a Running gather task for `door` and marks the door is_used. ABORTED when the door
     /// is already used, NOT_FOUND for an unknown door.
     absl::StatusOr<domain::Task> create_and_claim_gather(const domain::RobotId& robot,
                                                          domain::DoorId door, domain::Timestamp now,
-                                                         std::chrono::seconds lease);
+                                                         std::chrono::seconds lease) override;
     /// Creates a Running charging task and reserves the station (Free -> Reserved). ABORTED when
     /// the station is not free, NOT_FOUND for an unknown station.
     absl::StatusOr<domain::Task> create_and_claim_charging(const domain::RobotId& robot,
                                                            domain::StationId station,
                                                            domain::Timestamp now,
-                                                           std::chrono::seconds lease);
+                                                           std::chrono::seconds lease) override;
 
     /// A robot's result. Succeeded -> RanToCompletion. Failed execute -> Pending again with
     /// attempts + 1 and `reason` in last_error. Failed gather/charging -> Error; Canceled ->
@@ -125,19 +108,22 @@ public:
     absl::StatusOr<domain::Task> record_result(
         domain::TaskId id, std::int64_t attempt_token, TaskOutcome outcome,
         const std::string& reason, domain::Timestamp now,
-        const std::optional<domain::TaskOdometry>& odometry = std::nullopt);
+        const std::optional<domain::TaskOdometry>& odometry = std::nullopt) override;
 
     /// Running tasks whose lease ended before `now`: execute tasks go back to Pending
     /// (attempts + 1), gather/charging tasks become Error and free their door/station.
     /// Returns how many tasks changed.
-    absl::StatusOr<long> requeue_expired_leases(domain::Timestamp now);
+    absl::StatusOr<long> requeue_expired_leases(domain::Timestamp now) override;
     /// Extends the lease of every task `robot` runs to `until`; returns how many.
-    absl::StatusOr<long> renew_lease(const domain::RobotId& robot, domain::Timestamp until);
+    absl::StatusOr<long> renew_lease(const domain::RobotId& robot,
+                                     domain::Timestamp until) override;
 
     /// Counts this repository's writes that may change what load_snapshot returns (all but
     /// renew_lease), each counted once its transaction has ended, committed or not. A snapshot
     /// loaded after the counter reached n shows every such write counted up to n.
-    [[nodiscard]] std::uint64_t changes() const { return changes_.load(std::memory_order_acquire); }
+    [[nodiscard]] std::uint64_t changes() const override {
+        return changes_.load(std::memory_order_acquire);
+    }
 
 private:
     /// Counts a write when it goes out of scope, after the transaction's commit (or failure).

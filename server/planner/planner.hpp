@@ -11,6 +11,7 @@
 #include "domain/geometry.hpp"
 #include "domain/travel_cost_estimator.hpp"
 #include "planner/planner_config.hpp"
+#include "services/ports/path_planner.hpp"
 #include "world/collision_grid.hpp"
 #include "world/world.hpp"
 
@@ -29,7 +30,7 @@ struct RoadmapStats {
 /// vertices). Cost estimates are one Dijkstra over the roadmap per start; full trajectories are
 /// planned with OMPL only for goals actually handed out. All const members are safe to call
 /// concurrently. Design and figures: docs/planner.md.
-class Planner final : public domain::TravelCostEstimator {
+class Planner final : public domain::TravelCostEstimator, public services::PathPlanner {
 public:
     /// Builds the roadmap (tens of milliseconds on the default office). The world is copied.
     Planner(const world::World& world, PlannerConfig config);
@@ -64,7 +65,7 @@ public:
 
     /// plan() leg by leg from `from` through `goals`; each leg starts with the previous heading.
     [[nodiscard]] absl::StatusOr<std::vector<domain::Trajectory>> plan_chain(
-        domain::Pose2 from, std::span<const domain::Point2> goals) const;
+        domain::Pose2 from, std::span<const domain::Point2> goals) const override;
 
     /// The naive planner without the roadmap: OMPL RRTConnect (time budget `time_s`) and
     /// PathSimplifier::simplifyMax. The benchmark's baseline and the tests' reference.
@@ -73,7 +74,8 @@ public:
                                                                           double time_s) const;
 
     /// OK when a robot at `from` can reach `to`; INVALID_ARGUMENT / NOT_FOUND naming the point.
-    [[nodiscard]] absl::Status check_reachable(domain::Point2 from, domain::Point2 to) const;
+    [[nodiscard]] absl::Status check_reachable(domain::Point2 from,
+                                               domain::Point2 to) const override;
 
     /// The inflated grid the planner checks against.
     [[nodiscard]] const world::CollisionGrid& collision_grid() const;

@@ -8,6 +8,6 @@ add_library(roomwise_services
 )
 target_include_directories(roomwise_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_services
-  PUBLIC roomwise::allocator roomwise::planner roomwise::world roomwise::db roomwise::domain
+  PUBLIC roomwise::allocator roomwise::world roomwise::domain roomwise::service_ports
   PRIVATE spdlog::spdlog absl::strings absl::time absl::str_format roomwise::warnings)
 add_library(roomwise::services ALIAS roomwise_services)

@@ -4,12 +4,11 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "db/errors.hpp"
 
 namespace roomwise::services {
 
-Dispatcher::Dispatcher(db::TaskRepository& tasks, const allocator::Allocator& allocator,
-                       const planner::Planner& planner, const domain::Building& building,
+Dispatcher::Dispatcher(TaskStore& tasks, const allocator::Allocator& allocator,
+                       const PathPlanner& planner, const domain::Building& building,
                        const domain::Clock& clock, CostModelSource model, Options options)
     : tasks_(tasks), allocator_(allocator), planner_(planner), building_(building), clock_(clock),
       model_(std::move(model)), options_(options), reservations_(options.reservation_hold),
@@ -178,7 +177,7 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
     }
     stages_.claim.record(domain::steady_now() - claim_from);
     if (!claimed.ok()) {
-        if (db::is_lost_race(claimed.status())) return std::optional<Assignment>{};
+        if (is_lost_race(claimed.status())) return std::optional<Assignment>{};
         return claimed.status();
     }
     a.tasks = std::move(*claimed);

@@ -12,12 +12,12 @@
 #include "absl/status/statusor.h"
 #include "allocator/allocator.hpp"
 #include "allocator/open_possibility_table.hpp"
-#include "db/task_repository.hpp"
 #include "domain/clock.hpp"
 #include "domain/fleet_state.hpp"
-#include "planner/planner.hpp"
 #include "services/claim_reservations.hpp"
 #include "services/latency_histogram.hpp"
+#include "services/ports/path_planner.hpp"
+#include "services/ports/task_store.hpp"
 #include "services/snapshot_cache.hpp"
 
 namespace roomwise::services {
@@ -77,11 +77,12 @@ public:
         std::chrono::milliseconds snapshot_max_age{100};
     };
 
-    Dispatcher(db::TaskRepository& tasks, const allocator::Allocator& allocator,
-               const planner::Planner& planner, const domain::Building& building,
-               const domain::Clock& clock, CostModelSource model, Options options);
+    Dispatcher(TaskStore& tasks, const allocator::Allocator& allocator, const PathPlanner& planner,
+               const domain::Building& building, const domain::Clock& clock, CostModelSource model,
+               Options options);
 
-    /// Answers a robot's task request. Database loss surfaces as db::DatabaseUnavailable.
+    /// Answers a robot's task request. Store loss surfaces as the store's exception
+    /// (db::DatabaseUnavailable for PostgreSQL).
     absl::StatusOr<Assignment> request_task(const domain::TaskRequest& request);
 
     [[nodiscard]] const Options& options() const { return options_; }
@@ -113,9 +114,9 @@ private:
                                                         const domain::CostModel& model,
                                                         domain::Timestamp now);
 
-    db::TaskRepository& tasks_;
+    TaskStore& tasks_;
     const allocator::Allocator& allocator_;
-    const planner::Planner& planner_;
+    const PathPlanner& planner_;
     const domain::Building& building_;
     const domain::Clock& clock_;
     CostModelSource model_;

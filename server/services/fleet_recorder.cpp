@@ -4,9 +4,9 @@
 
 namespace roomwise::services {
 
-FleetRecorder::FleetRecorder(db::MeasurementRepository& measurements,
-                             db::EnvironmentRepository& env, allocator::OpenPossibilityTable& table,
-                             const domain::Clock& clock, Options options)
+FleetRecorder::FleetRecorder(MeasurementStore& measurements, EnvironmentStore& env,
+                             allocator::OpenPossibilityTable& table, const domain::Clock& clock,
+                             Options options)
     : measurements_(measurements),
       env_(env),
       table_(table),
@@ -67,7 +67,7 @@ absl::StatusOr<IngestOutcome> FleetRecorder::ingest(std::span<const DoorObservat
 void FleetRecorder::commit_group(const std::vector<Pending*>& group) {
     std::vector<domain::Measurement> all;
     for (const auto* p : group) all.insert(all.end(), p->fresh.begin(), p->fresh.end());
-    absl::StatusOr<db::IngestReport> report;
+    absl::StatusOr<IngestReport> report;
     std::exception_ptr error;
     try {
         report = measurements_.ingest(all, clock_.now());
@@ -107,7 +107,7 @@ void FleetRecorder::robot_heartbeat(const domain::RobotId& robot, double battery
 }
 
 absl::Status FleetRecorder::flush_heartbeats() {
-    std::vector<db::EnvironmentRepository::Heartbeat> beats;
+    std::vector<RobotHeartbeat> beats;
     {
         std::lock_guard lock(heartbeat_mu_);
         beats.reserve(heartbeats_.size());

@@ -13,15 +13,16 @@
 #include <vector>
 
 #include "allocator/open_possibility_table.hpp"
-#include "db/environment_repository.hpp"
-#include "db/measurement_repository.hpp"
 #include "domain/clock.hpp"
 #include "services/fleet_events.hpp"
+#include "services/ports/environment_store.hpp"
+#include "services/ports/measurement_store.hpp"
 
 namespace roomwise::services {
 
-/// FleetEvents over PostgreSQL: measurements are stored in batched transactions (which also
-/// update the open-possibility rows), then mirrored into the in-memory table the allocator reads.
+/// FleetEvents over a MeasurementStore and an EnvironmentStore (PostgreSQL in the server):
+/// measurements are stored in batched transactions (which also update the open-possibility rows),
+/// then mirrored into the in-memory table the allocator reads.
 /// Concurrent ingest() calls are group-committed: while one call's transaction runs, the others
 /// queue, and the next transaction stores all of them at once; each call returns once its own
 /// measurements are durable (or failed). A measurement id a robot resends (after a lost ack) is
@@ -40,7 +41,7 @@ public:
         std::function<void(std::span<const domain::Measurement>)> on_stored;
     };
 
-    FleetRecorder(db::MeasurementRepository& measurements, db::EnvironmentRepository& env,
+    FleetRecorder(MeasurementStore& measurements, EnvironmentStore& env,
                   allocator::OpenPossibilityTable& table, const domain::Clock& clock,
                   Options options = {});
 
@@ -64,8 +65,8 @@ private:
         std::set<std::uint64_t> ids;
         std::deque<std::uint64_t> order;
     };
-    db::MeasurementRepository& measurements_;
-    db::EnvironmentRepository& env_;
+    MeasurementStore& measurements_;
+    EnvironmentStore& env_;
     allocator::OpenPossibilityTable& table_;
     const domain::Clock& clock_;
     Options options_;
@@ -91,7 +92,7 @@ private:
     bool leader_ = false;  ///< a call is running a group transaction
 
     std::mutex heartbeat_mu_;
-    std::map<domain::RobotId, db::EnvironmentRepository::Heartbeat> heartbeats_;
+    std::map<domain::RobotId, RobotHeartbeat> heartbeats_;
 };
 
 }  // namespace roomwise::services

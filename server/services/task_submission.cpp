@@ -7,8 +7,8 @@
 
 namespace roomwise::services {
 
-TaskSubmission::TaskSubmission(db::TaskRepository& tasks, const world::World& world,
-                               const planner::Planner& planner, const domain::Clock& clock)
+TaskSubmission::TaskSubmission(TaskStore& tasks, const world::World& world,
+                               const PathPlanner& planner, const domain::Clock& clock)
     : tasks_(tasks), world_(world), planner_(planner), clock_(clock) {
     // Stations stand in the corridor, which connects every room: reachability from the first
     // one is reachability for the fleet. A building without stations falls back to door 1.
@@ -55,7 +55,7 @@ absl::Status TaskSubmission::validate_common(int priority, const std::string& de
 absl::StatusOr<domain::Task> TaskSubmission::submit(const ExecuteRequest& r) {
     if (auto st = validate_common(r.priority, r.description); !st.ok()) return st;
     if (auto st = validate_point(r.target, "target"); !st.ok()) return st;
-    db::NewExecuteTask t;
+    NewExecuteTask t;
     t.target = r.target;
     t.target_room = world_.building.room_at(r.target);
     t.priority = r.priority;
@@ -74,10 +74,10 @@ absl::StatusOr<std::vector<domain::Task>> TaskSubmission::submit_chain(
                                                        " points, got ", points.size()));
     }
     if (auto st = validate_common(priority, description); !st.ok()) return st;
-    std::vector<db::NewExecuteTask> tasks;
+    std::vector<NewExecuteTask> tasks;
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (auto st = validate_point(points[i], absl::StrCat("points[", i, "]")); !st.ok()) return st;
-        db::NewExecuteTask t;
+        NewExecuteTask t;
         t.target = points[i];
         t.target_room = world_.building.room_at(points[i]);
         t.priority = priority;

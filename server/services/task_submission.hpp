@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "db/task_repository.hpp"
 #include "domain/clock.hpp"
 #include "domain/task.hpp"
-#include "planner/planner.hpp"
+#include "services/ports/path_planner.hpp"
+#include "services/ports/task_store.hpp"
 #include "world/world.hpp"
 
 namespace roomwise::services {
@@ -32,8 +32,8 @@ public:
     static constexpr std::size_t kMaxDescriptionBytes = 4096;
     static constexpr std::size_t kMaxChainLength = 100;
 
-    TaskSubmission(db::TaskRepository& tasks, const world::World& world,
-                   const planner::Planner& planner, const domain::Clock& clock);
+    TaskSubmission(TaskStore& tasks, const world::World& world, const PathPlanner& planner,
+                   const domain::Clock& clock);
 
     absl::StatusOr<domain::Task> submit(const ExecuteRequest& request);
     absl::StatusOr<std::vector<domain::Task>> submit_chain(std::span<const domain::Point2> points,
@@ -47,9 +47,9 @@ public:
 private:
     [[nodiscard]] absl::Status validate_common(int priority, const std::string& description) const;
 
-    db::TaskRepository& tasks_;
+    TaskStore& tasks_;
     const world::World& world_;
-    const planner::Planner& planner_;
+    const PathPlanner& planner_;
     const domain::Clock& clock_;
     domain::Point2 reference_;  ///< a corridor point every target must be reachable from
 };
