@@ -1,0 +1,9 @@
+include(GoogleTest)
+# The TaskStore contract suite (tests/contract) on the in-memory store.
+add_executable(roomwise_memory_store_tests
+  memory_task_store_test.cpp
+)
+target_include_directories(roomwise_memory_store_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
+target_link_libraries(roomwise_memory_store_tests PRIVATE roomwise::memory_stores roomwise::warnings
+  GTest::gtest GTest::gtest_main Threads::Threads)
+gtest_discover_tests(roomwise_memory_store_tests PROPERTIES LABELS unit)
