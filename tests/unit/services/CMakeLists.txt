@@ -1,9 +1,12 @@
 include(GoogleTest)
 add_executable(roomwise_services_tests
   claim_reservations_test.cpp
+  dispatcher_test.cpp
   measurement_admission_test.cpp
   snapshot_cache_test.cpp
 )
-target_link_libraries(roomwise_services_tests PRIVATE roomwise::services roomwise::warnings
-  GTest::gtest GTest::gtest_main)
+target_include_directories(roomwise_services_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/allocator)
+target_link_libraries(roomwise_services_tests PRIVATE roomwise::services roomwise::memory_stores
+  roomwise::warnings
+  GTest::gtest GTest::gtest_main Threads::Threads)
 gtest_discover_tests(roomwise_services_tests PROPERTIES LABELS unit)

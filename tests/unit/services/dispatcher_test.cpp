@@ -1,0 +1,249 @@
+#include "services/dispatcher.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "allocator/allocator.hpp"
+#include "domain/clock.hpp"
+#include "fakes.hpp"
+#include "memory/memory_task_store.hpp"
+#include "services/ports/path_planner.hpp"
+
+namespace roomwise::services {
+namespace {
+
+using namespace std::chrono_literals;
+using allocator::DecisionKind;
+using allocator::testing::FakeEstimator;
+using allocator::testing::FakeLookup;
+using allocator::testing::monday_10am;
+using domain::Point2;
+using domain::TaskStatus;
+
+/// Straight legs from the start through every goal; counts calls and can fail.
+class FakePlanner final : public PathPlanner {
+public:
+    bool fail = false;
+    mutable int calls = 0;
+
+    absl::StatusOr<std::vector<domain::Trajectory>> plan_chain(
+        domain::Pose2 from, std::span<const Point2> goals) const override {
+        ++calls;
+        if (fail) return absl::NotFoundError("no path (fake)");
+        std::vector<domain::Trajectory> legs;
+        Point2 at{from.x_m, from.y_m};
+        for (const auto& g : goals) {
+            legs.push_back({domain::Waypoint{at, {}}, domain::Waypoint{g, {}}});
+            at = g;
+        }
+        return legs;
+    }
+    absl::Status check_reachable(Point2, Point2) const override { return absl::OkStatus(); }
+};
+
+/// A MemoryTaskStore where another server can win a claim: `before_claim` runs just before each
+/// claim_execute is passed on (e.g. to claim the same tasks for another robot first).
+class RacingTaskStore final : public TaskStore {
+public:
+    explicit RacingTaskStore(const domain::Building& b) : inner(b) {}
+    memory::MemoryTaskStore inner;
+    std::function<void(std::span<const domain::TaskId>)> before_claim;
+
+    absl::StatusOr<domain::Task> create_execute_task(const NewExecuteTask& t,
+                                                     domain::Timestamp now) override {
+        return inner.create_execute_task(t, now);
+    }
+    absl::StatusOr<std::vector<domain::Task>> create_chain(std::span<const NewExecuteTask> t,
+                                                           domain::Timestamp now) override {
+        return inner.create_chain(t, now);
+    }
+    absl::StatusOr<domain::Task> get(domain::TaskId id) override { return inner.get(id); }
+    absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now) override {
+        return inner.cancel(id, now);
+    }
+    domain::AllocationSnapshot load_snapshot() override { return inner.load_snapshot(); }
+    absl::StatusOr<std::vector<domain::Task>> claim_execute(const domain::RobotId& robot,
+                                                            std::span<const domain::TaskId> chain,
+                                                            domain::Timestamp now,
+                                                            std::chrono::seconds lease) override {
+        if (before_claim) before_claim(chain);
+        return inner.claim_execute(robot, chain, now, lease);
+    }
+    absl::StatusOr<domain::Task> create_and_claim_gather(const domain::RobotId& robot,
+                                                         domain::DoorId door, domain::Timestamp now,
+                                                         std::chrono::seconds lease) override {
+        return inner.create_and_claim_gather(robot, door, now, lease);
+    }
+    absl::StatusOr<domain::Task> create_and_claim_charging(const domain::RobotId& robot,
+                                                           domain::StationId station,
+                                                           domain::Timestamp now,
+                                                           std::chrono::seconds lease) override {
+        return inner.create_and_claim_charging(robot, station, now, lease);
+    }
+    absl::StatusOr<domain::Task> record_result(
+        domain::TaskId id, std::int64_t token, TaskOutcome outcome, const std::string& reason,
+        domain::Timestamp now, const std::optional<domain::TaskOdometry>& odometry) override {
+        return inner.record_result(id, token, outcome, reason, now, odometry);
+    }
+    absl::StatusOr<long> requeue_expired_leases(domain::Timestamp now) override {
+        return inner.requeue_expired_leases(now);
+    }
+    absl::StatusOr<long> renew_lease(const domain::RobotId& robot,
+                                     domain::Timestamp until) override {
+        return inner.renew_lease(robot, until);
+    }
+    [[nodiscard]] std::uint64_t changes() const override { return inner.changes(); }
+};
+
+/// A corridor with one station at the origin and no doors (so nothing but execute tasks and
+/// charging can be offered).
+domain::Building corridor() {
+    domain::Building b;
+    b.name = "corridor";
+    b.stations.push_back(domain::ChargingStation{1, "s1", Point2{0.0, 0.0}});
+    return b;
+}
+
+class DispatcherTest : public ::testing::Test {
+protected:
+    DispatcherTest() {
+        Dispatcher::Options options;
+        options.lease = 120s;
+        options.snapshot_max_age = 0ms;
+        dispatcher = std::make_unique<Dispatcher>(
+            store, allocator_, planner, building, clock, [] { return domain::CostModel{}; },
+            options);
+    }
+
+    domain::TaskId add_task(Point2 target, int priority = 3) {
+        auto t = store.create_execute_task({target, std::nullopt, priority, {}, {}, "t"},
+                                           clock.now() - 1min);
+        EXPECT_TRUE(t.ok()) << t.status();
+        return t.ok() ? t->id : 0;
+    }
+    static domain::TaskRequest request(const std::string& robot, Point2 at = {1.0, 0.0}) {
+        return domain::TaskRequest{robot, 80.0, domain::Pose2{at.x_m, at.y_m, 0.0}};
+    }
+
+    domain::Building building = corridor();
+    domain::ManualClock clock{monday_10am()};
+    FakeEstimator estimator;
+    FakeLookup lookup;
+    FakePlanner planner;
+    RacingTaskStore store{building};
+    allocator::Allocator allocator_{building, estimator, lookup};
+    std::unique_ptr<Dispatcher> dispatcher;
+};
+
+TEST_F(DispatcherTest, HandsOutTheBestTaskClaimedInTheStoreWithItsPath) {
+    const auto near = add_task({3.0, 0.0});
+    add_task({40.0, 0.0});
+    auto a = dispatcher->request_task(request("r1"));
+    ASSERT_TRUE(a.ok()) << a.status();
+    ASSERT_EQ(a->kind, DecisionKind::kExecute) << a->explanation;
+    ASSERT_FALSE(a->tasks.empty());
+    EXPECT_EQ(a->tasks.front().id, near);
+    const auto stored = store.get(near);
+    ASSERT_TRUE(stored.ok());
+    EXPECT_EQ(stored->status, TaskStatus::kRunning);
+    EXPECT_EQ(stored->robot_id, "r1");
+    EXPECT_EQ(a->attempt_token, stored->attempt_token);
+    EXPECT_EQ(store.inner.lease_expires_at(near), clock.now() + 120s);
+    EXPECT_EQ(planner.calls, 1);
+    EXPECT_FALSE(a->path.empty());
+    EXPECT_EQ(a->goals.size(), a->goal_doors.size());
+}
+
+TEST_F(DispatcherTest, APlanningFailureStillHandsTheTaskOut) {
+    const auto id = add_task({3.0, 0.0});
+    planner.fail = true;
+    auto a = dispatcher->request_task(request("r1"));
+    ASSERT_TRUE(a.ok()) << a.status();
+    ASSERT_EQ(a->kind, DecisionKind::kExecute) << a->explanation;
+    EXPECT_EQ(a->tasks.front().id, id);
+    EXPECT_TRUE(a->path.empty());  // the robot navigates goal to goal
+}
+
+TEST_F(DispatcherTest, ALostClaimRaceMovesToTheNextTask) {
+    const auto near = add_task({3.0, 0.0});
+    const auto far = add_task({20.0, 0.0});
+    int raced = 0;
+    store.before_claim = [&](std::span<const domain::TaskId> chain) {
+        if (raced++ > 0) return;
+        // Another server hands the first choice to its robot just before this claim.
+        auto other = store.inner.claim_execute("other", chain, clock.now(), 60s);
+        ASSERT_TRUE(other.ok()) << other.status();
+    };
+    auto a = dispatcher->request_task(request("r1"));
+    ASSERT_TRUE(a.ok()) << a.status();
+    ASSERT_EQ(a->kind, DecisionKind::kExecute) << a->explanation;
+    ASSERT_EQ(a->tasks.size(), 1u);
+    EXPECT_EQ(a->tasks.front().id, far);
+    EXPECT_EQ(store.get(near)->robot_id, "other");
+    EXPECT_EQ(store.get(far)->robot_id, "r1");
+    EXPECT_GE(raced, 2);
+}
+
+TEST_F(DispatcherTest, WhenEveryClaimIsLostTheRobotIdlesAndRetriesSoon) {
+    add_task({3.0, 0.0});
+    store.before_claim = [&](std::span<const domain::TaskId> chain) {
+        (void)store.inner.claim_execute("other", chain, clock.now(), 60s);
+    };
+    auto a = dispatcher->request_task(request("r1"));
+    ASSERT_TRUE(a.ok()) << a.status();
+    EXPECT_EQ(a->kind, DecisionKind::kIdle);
+    EXPECT_TRUE(a->tasks.empty());
+    EXPECT_LE(a->retry_after, 30s);
+    EXPECT_EQ(planner.calls, 0);
+}
+
+TEST_F(DispatcherTest, AnExpiredLeaseHandsTheTaskToTheNextRobot) {
+    const auto id = add_task({3.0, 0.0});
+    auto first = dispatcher->request_task(request("r1"));
+    ASSERT_TRUE(first.ok());
+    ASSERT_EQ(first->kind, DecisionKind::kExecute) << first->explanation;
+    // Nothing left for r2 while r1 holds it.
+    auto none = dispatcher->request_task(request("r2"));
+    ASSERT_TRUE(none.ok());
+    EXPECT_EQ(none->kind, DecisionKind::kIdle) << none->explanation;
+
+    clock.advance(121s);  // r1 went silent: its lease ended
+    ASSERT_EQ(*store.requeue_expired_leases(clock.now()), 1);
+    // Back-off: not before 30 s after the expiry.
+    auto early = dispatcher->request_task(request("r2"));
+    ASSERT_TRUE(early.ok());
+    EXPECT_EQ(early->kind, DecisionKind::kIdle) << early->explanation;
+    clock.advance(31s);
+    auto second = dispatcher->request_task(request("r2"));
+    ASSERT_TRUE(second.ok()) << second.status();
+    ASSERT_EQ(second->kind, DecisionKind::kExecute) << second->explanation;
+    EXPECT_EQ(second->tasks.front().id, id);
+    EXPECT_NE(second->attempt_token, first->attempt_token);
+    // r1's late result is stale.
+    EXPECT_TRUE(absl::IsFailedPrecondition(store
+                                               .record_result(id, first->attempt_token,
+                                                              TaskOutcome::kSucceeded, "",
+                                                              clock.now(), std::nullopt)
+                                               .status()));
+    EXPECT_EQ(store.get(id)->attempts, 1);
+}
+
+TEST_F(DispatcherTest, ALowBatteryClaimsTheStation) {
+    add_task({3.0, 0.0});
+    auto r = request("r1");
+    r.battery_pct = 5.0;
+    auto a = dispatcher->request_task(r);
+    ASSERT_TRUE(a.ok()) << a.status();
+    ASSERT_EQ(a->kind, DecisionKind::kCharging) << a->explanation;
+    EXPECT_EQ(a->station, 1);
+    const auto snap = store.load_snapshot();
+    EXPECT_EQ(snap.stations.front().status, domain::StationStatus::kReserved);
+    EXPECT_EQ(snap.stations.front().robot_id, "r1");
+}
+
+}  // namespace
+}  // namespace roomwise::services
