@@ -2,6 +2,7 @@ include(GoogleTest)
 add_executable(roomwise_services_tests
   claim_reservations_test.cpp
   dispatcher_test.cpp
+  fleet_recorder_test.cpp
   measurement_admission_test.cpp
   snapshot_cache_test.cpp
 )
