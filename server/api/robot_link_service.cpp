@@ -469,7 +469,11 @@ void RobotLinkService::apply_result(Session& s, const v1::TaskResult& result) {
             if (i < reached) {
                 outcome = db::TaskOutcome::kSucceeded;  // reached before the chain failed
             } else if (reason == "canceled") {
-                outcome = db::TaskOutcome::kCanceled;
+                // The robot stopped its assignment because the server canceled a task of it. The
+                // canceled ones have a new token (this result is stale for them); one still
+                // Running was not canceled: it goes back to the queue, not to Canceled.
+                outcome = db::TaskOutcome::kFailed;
+                reason = "not attempted: the robot's assignment was stopped by a cancel";
             } else {
                 outcome = db::TaskOutcome::kFailed;
                 if (i > reached) reason = absl::StrCat("not attempted: an earlier goal failed (", reason, ")");

@@ -93,7 +93,7 @@ grpc::Status TaskServiceImpl::CancelTask(grpc::ServerContext*, const v1::CancelT
         auto r = tasks_.cancel(req->id(), clock_.now());
         if (!r.ok()) return to_grpc(r.status());
         if (r->notify_robot && notify_) {
-            notify_(*r->notify_robot, {r->task.id},
+            notify_(*r->notify_robot, r->notify_task_ids,
                     req->reason().empty() ? "canceled by a user" : req->reason());
         }
         to_proto(r->task, out);

@@ -62,6 +62,24 @@ inline constexpr Statement kCancelTask{
     "  ELSE attempt_token END"
     " WHERE id = $1 RETURNING " ROOMWISE_TASK_COLUMNS};
 
+// The unfinished tasks that depend on $1, directly or through others (the rest of its chain).
+inline constexpr Statement kSelectUnfinishedDependents{
+    "select_unfinished_dependents",
+    "WITH RECURSIVE dependents(id) AS ("
+    "  SELECT id FROM tasks WHERE dependency = $1"
+    "  UNION SELECT t.id FROM tasks t JOIN dependents d ON t.dependency = d.id)"
+    " SELECT " ROOMWISE_TASK_COLUMNS " FROM tasks"
+    " WHERE id IN (SELECT id FROM dependents) AND status IN ('Pending', 'Running')"
+    " ORDER BY id FOR UPDATE"};
+// $3: why (the prerequisite that was canceled).
+inline constexpr Statement kCancelDependent{
+    "cancel_dependent",
+    "UPDATE tasks SET status = 'Canceled', finish_time = $2, updated_at = $2,"
+    " lease_expires_at = NULL, last_error = $3,"
+    " attempt_token = CASE WHEN status = 'Running' THEN nextval('task_attempt_tokens')"
+    "  ELSE attempt_token END"
+    " WHERE id = $1 RETURNING " ROOMWISE_TASK_COLUMNS};
+
 inline constexpr Statement kSelectPendingExecute{
     "select_pending_execute", "SELECT " ROOMWISE_TASK_COLUMNS
                               " FROM tasks WHERE type = 'Execute' AND status = 'Pending'"
@@ -294,10 +312,25 @@ absl::StatusOr<CancelResult> TaskRepository::cancel(domain::TaskId id, Timestamp
                                                  std::string(domain::to_string(before.status)) +
                                                  " and cannot be canceled");
         }
-        CancelResult out{detail::task_from_row(tx.exec(kCancelTask, id, now)[0]), std::nullopt};
+        CancelResult out{detail::task_from_row(tx.exec(kCancelTask, id, now)[0]), std::nullopt, {}, {}};
         if (before.status == TaskStatus::kRunning) {
             out.notify_robot = before.robot_id;
+            out.notify_task_ids.push_back(id);
             release_target(tx, before, now);
+        }
+        // The rest of its chain can never run in order without it: canceled with it, named.
+        const std::string why = "canceled: its prerequisite task " + std::to_string(id) +
+                                " was canceled";
+        std::vector<Task> dependents;
+        for (auto row : tx.exec(kSelectUnfinishedDependents, id)) {
+            dependents.push_back(detail::task_from_row(row));
+        }
+        for (const auto& d : dependents) {
+            out.dependents.push_back(detail::task_from_row(tx.exec(kCancelDependent, d.id, now, why)[0]));
+            if (d.status == TaskStatus::kRunning && d.robot_id) {
+                if (!out.notify_robot) out.notify_robot = d.robot_id;
+                if (out.notify_robot == d.robot_id) out.notify_task_ids.push_back(d.id);
+            }
         }
         return out;
     });

@@ -44,7 +44,12 @@ struct TaskPage {
 /// Result of `cancel`: the task after the change, and the robot to tell when it was running.
 struct CancelResult {
     domain::Task task;
+    /// The robot holding the task (or one of its canceled dependents), to be told.
     std::optional<domain::RobotId> notify_robot;
+    /// The canceled tasks that robot was running.
+    std::vector<domain::TaskId> notify_task_ids;
+    /// The unfinished tasks that depended on it (the rest of its chain), canceled with it.
+    std::vector<domain::Task> dependents;
 };
 
 /// One group of `count_by_status_and_type`.
@@ -92,6 +97,8 @@ public:
 
     /// Pending -> Canceled. Running -> Canceled with `notify_robot` set (its result will be
     /// stale); a gather/charging task frees its door/station. Finished -> FAILED_PRECONDITION.
+    /// Its unfinished dependents (the rest of a chain) are canceled too, with a last_error
+    /// naming it: they could never run in order without it.
     absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now);
 
     /// What the allocator decides on, read in one consistent (repeatable-read) snapshot.

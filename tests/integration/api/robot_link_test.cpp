@@ -578,6 +578,52 @@ TEST_F(RobotLinkTest, AChainsResultFinishesEveryTaskAndAFailureHandsBackTheRest)
     cancel_all_pending();
 }
 
+// Canceling the middle task of a chain a robot is running: the robot is told to stop both it
+// and the task after it (canceled with it), the first goes back to the queue when the robot
+// reports its stopped assignment (before, the robot's "canceled" ended every task of it).
+TEST_F(RobotLinkTest, CancelingAChainTaskStopsTheRestAndHandsBackTheUnreachedFirst) {
+    v1::SubmitChainRequest req;
+    for (double x : {9.4, 15.6, 21.9}) {
+        auto* p = req.add_points();
+        p->set_x(x);
+        p->set_y(12.0);
+    }
+    req.set_priority(4);
+    v1::SubmitChainResponse chain;
+    ASSERT_TRUE(tasks_->SubmitChain(context().get(), req, &chain).ok());
+    ASSERT_EQ(chain.tasks_size(), 3);
+    FakeRobot robot(*link_, "api-test-robot-chain-cancel");
+    robot.send(hello(robot.id(), 95.0));
+    ASSERT_TRUE(robot.next());
+    robot.send(task_request(robot.id(), 95.0));
+    auto msg = robot.next();
+    ASSERT_TRUE(msg && msg->has_goal()) << (msg ? msg->DebugString() : "closed");
+    ASSERT_EQ(msg->goal().task_ids_size(), 3);
+
+    v1::CancelTaskRequest cancel;
+    cancel.set_id(chain.tasks(1).id());
+    v1::Task out;
+    ASSERT_TRUE(tasks_->CancelTask(context().get(), cancel, &out).ok());
+    auto told = robot.next();
+    ASSERT_TRUE(told && told->has_cancel()) << (told ? told->DebugString() : "closed");
+    EXPECT_THAT(told->cancel().task_ids(),
+                ::testing::ElementsAre(chain.tasks(1).id(), chain.tasks(2).id()));
+    EXPECT_EQ(get(chain.tasks(2).id()).status(), v1::TASK_STATUS_CANCELED);
+
+    auto stopped = result(msg->goal(), msg->goal().attempt_token(), false);
+    stopped.mutable_result()->set_description("canceled");
+    stopped.mutable_result()->set_goals_reached(0);
+    const auto seq = robot.send(stopped);
+    ASSERT_TRUE(robot.next(seq));
+    const auto first = get(chain.tasks(0).id());
+    EXPECT_EQ(first.status(), v1::TASK_STATUS_PENDING);
+    EXPECT_THAT(first.last_error(), ::testing::HasSubstr("not attempted"));
+    EXPECT_EQ(get(chain.tasks(1).id()).status(), v1::TASK_STATUS_CANCELED);
+    EXPECT_EQ(get(chain.tasks(2).id()).status(), v1::TASK_STATUS_CANCELED);
+    EXPECT_TRUE(robot.finish().ok());
+    cancel_all_pending();
+}
+
 TEST_F(RobotLinkTest, CancelingARunningTaskTellsTheRobotAndAReconnectKeepsHeldTasks) {
     const auto task = submit(15.0, 15.0);  // room 11
     std::int64_t token = 0;

@@ -210,6 +210,35 @@ TEST_F(TaskRepositoryTest, AChainIsOneAttemptAndItsResultFinishesEveryTask) {
     EXPECT_NE(again->front().attempt_token, token);
 }
 
+// Canceling a task of a chain cancels the rest of the chain, which could never run in order
+// without it (before, the later tasks stayed Pending for ever behind a Canceled prerequisite).
+TEST_F(TaskRepositoryTest, CancelingAChainTaskCancelsItsDependentsAndNamesTheRunningOnes) {
+    const auto a = create();
+    const auto b = create(3, a.id);
+    const auto c = create(3, b.id);
+    const auto other = create();
+    const domain::TaskId chain[] = {a.id, b.id, c.id};
+    ASSERT_TRUE(repo.claim_execute("r1", chain, at(1), 60s).ok());
+    auto r = repo.cancel(b.id, at(2));
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_EQ(r->task.status, TaskStatus::kCanceled);
+    EXPECT_EQ(r->notify_robot, "r1");
+    EXPECT_EQ(r->notify_task_ids, (std::vector<domain::TaskId>{b.id, c.id}));
+    ASSERT_EQ(r->dependents.size(), 1u);
+    EXPECT_EQ(r->dependents[0].id, c.id);
+    EXPECT_EQ(repo.get(c.id)->status, TaskStatus::kCanceled);
+    EXPECT_NE(repo.get(c.id)->last_error.find(std::to_string(b.id)), std::string::npos);
+    EXPECT_EQ(repo.get(a.id)->status, TaskStatus::kRunning);  // its prerequisite is untouched
+    EXPECT_EQ(repo.get(other.id)->status, TaskStatus::kPending);
+    // A pending chain: the same, nobody to tell.
+    const auto p = create();
+    const auto q = create(3, p.id);
+    auto pending = repo.cancel(p.id, at(3));
+    ASSERT_TRUE(pending.ok());
+    EXPECT_FALSE(pending->notify_robot);
+    EXPECT_EQ(repo.get(q.id)->status, TaskStatus::kCanceled);
+}
+
 TEST_F(TaskRepositoryTest, EightThreadsNeverDoubleAssign) {
     constexpr int kTasks = 40;
     std::vector<domain::TaskId> ids;
