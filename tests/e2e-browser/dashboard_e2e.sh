@@ -35,7 +35,11 @@ cleanup() {
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; tail -30 "$WORK/server.log"; exit 1; }
+log() { echo "[$(date +%T)] $*"; }
 api() { curl -sf "http://$HTTP$1"; }
+SUBMITTED="$WORK/submitted.txt"
+source "$SRC/tests/lib/audit.sh"
+use_embedded_db "$WORK/data" 54393
 
 cd "$SRC"
 "$BUILD/server/app/roomwise-server" --data-dir "$WORK/data" --embedded-pg-port 54393 \
@@ -48,6 +52,7 @@ api /readyz >/dev/null || fail "server not ready"
   --schedule simulator/worlds/office/door_schedule.yaml --workload-rate 20 --seed 3 \
   --truth-out "$WORK/truth.csv" > "$WORK/sim.log" 2>&1 &
 PIDS+=($!)
+SIM_PID=$!
 sleep 1
 for i in 1 2; do
   "$BUILD/robot_agent/roomwise-agent" --server "$GRPC" --sim "$SIM" --robot-id "robot-$i" \
@@ -64,6 +69,10 @@ metrics=$(api /metrics) || fail "/metrics"
 echo "$metrics" | grep -E '^roomwise_(connected_robots|event_streams|tasks\{)' | head -20
 echo "$metrics" | grep -Eq '^roomwise_tasks\{status="[A-Za-z]+",type="Execute"\} [1-9]' \
   || fail "/metrics has no execute task counts"
+# The end state, strictly (tests/lib/audit.sh), over every task the workload submitted.
+: > "$SUBMITTED"
+stop_sim_and_collect "$SIM_PID" "$WORK/sim.log"
+audit "$HTTP"
 if [[ "${ROOMWISE_UPDATE_SCREENSHOT:-0}" == 1 ]]; then
   cp "$OUT/dashboard.png" "$SRC/docs/dashboard.png" && echo "updated docs/dashboard.png"
 fi

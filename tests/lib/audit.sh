@@ -107,3 +107,24 @@ check_tokens() {
         [[ $n -le $(( a + 1 )) ]] || echo "task $id handed out $n times with attempts $a"
       done
 }
+
+# use_embedded_db DATA_DIR PORT: sql() reads the server's embedded cluster through its socket
+# (roomwise-server --data-dir DATA_DIR --embedded-pg-port PORT).
+use_embedded_db() {
+  AUDIT_PG_SOCKET="$1/pgdata" AUDIT_PG_PORT=$2
+  sql() {
+    "${PG_BIN:-/usr/lib/postgresql/15/bin}/psql" -X -qAt -h "$AUDIT_PG_SOCKET" -p "$AUDIT_PG_PORT" \
+      -U roomwise -d roomwise -c "$1"
+  }
+}
+
+# stop_sim_and_collect PID SIM_LOG: stops the simulator (so no submission is in flight between
+# its log and the table) and appends the ids of every task its workload submitted to $SUBMITTED.
+stop_sim_and_collect() {
+  local pid=$1 simlog=$2
+  kill -TERM "$pid" 2>/dev/null
+  for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$pid" 2>/dev/null && fail "the simulator did not stop"
+  sed -n 's/.*workload: submitted task(s) \[\([0-9 ]*\)\].*/\1/p' "$simlog" | tr ' ' '\n' \
+    | grep . >> "$SUBMITTED"
+}

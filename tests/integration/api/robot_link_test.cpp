@@ -170,6 +170,23 @@ protected:
         return t;
     }
 
+    /// A chain of three points through rooms 10-12 (one assignment for one robot); its ids.
+    std::vector<std::int64_t> submit_chain() {
+        v1::SubmitChainRequest req;
+        for (double x : {9.4, 15.6, 21.9}) {
+            auto* p = req.add_points();
+            p->set_x(x);
+            p->set_y(12.0);
+        }
+        req.set_priority(4);
+        v1::SubmitChainResponse resp;
+        auto st = tasks_->SubmitChain(context().get(), req, &resp);
+        EXPECT_TRUE(st.ok()) << st.error_message();
+        std::vector<std::int64_t> ids;
+        for (const auto& t : resp.tasks()) ids.push_back(t.id());
+        return ids;
+    }
+
     v1::Task get(std::int64_t id) {
         v1::GetTaskRequest req;
         req.set_id(id);
@@ -526,21 +543,6 @@ TEST_F(RobotLinkTest, ASecondLiveStreamForOneRobotIsRefused) {
 
 // Issue 14: the chain's one result completed only its first task (each row had its own token).
 TEST_F(RobotLinkTest, AChainsResultFinishesEveryTaskAndAFailureHandsBackTheRest) {
-    auto submit_chain = [&] {
-        v1::SubmitChainRequest req;
-        for (double x : {9.4, 15.6, 21.9}) {
-            auto* p = req.add_points();
-            p->set_x(x);
-            p->set_y(12.0);
-        }
-        req.set_priority(4);
-        v1::SubmitChainResponse resp;
-        auto st = tasks_->SubmitChain(context().get(), req, &resp);
-        EXPECT_TRUE(st.ok()) << st.error_message();
-        std::vector<std::int64_t> ids;
-        for (const auto& t : resp.tasks()) ids.push_back(t.id());
-        return ids;
-    };
     FakeRobot robot(*link_, "api-test-robot-chain");
     robot.send(hello(robot.id(), 95.0));
     ASSERT_TRUE(robot.next());
@@ -582,16 +584,8 @@ TEST_F(RobotLinkTest, AChainsResultFinishesEveryTaskAndAFailureHandsBackTheRest)
 // and the task after it (canceled with it), the first goes back to the queue when the robot
 // reports its stopped assignment (before, the robot's "canceled" ended every task of it).
 TEST_F(RobotLinkTest, CancelingAChainTaskStopsTheRestAndHandsBackTheUnreachedFirst) {
-    v1::SubmitChainRequest req;
-    for (double x : {9.4, 15.6, 21.9}) {
-        auto* p = req.add_points();
-        p->set_x(x);
-        p->set_y(12.0);
-    }
-    req.set_priority(4);
-    v1::SubmitChainResponse chain;
-    ASSERT_TRUE(tasks_->SubmitChain(context().get(), req, &chain).ok());
-    ASSERT_EQ(chain.tasks_size(), 3);
+    const auto chain = submit_chain();
+    ASSERT_EQ(chain.size(), 3u);
     FakeRobot robot(*link_, "api-test-robot-chain-cancel");
     robot.send(hello(robot.id(), 95.0));
     ASSERT_TRUE(robot.next());
@@ -601,25 +595,25 @@ TEST_F(RobotLinkTest, CancelingAChainTaskStopsTheRestAndHandsBackTheUnreachedFir
     ASSERT_EQ(msg->goal().task_ids_size(), 3);
 
     v1::CancelTaskRequest cancel;
-    cancel.set_id(chain.tasks(1).id());
+    cancel.set_id(chain[1]);
     v1::Task out;
     ASSERT_TRUE(tasks_->CancelTask(context().get(), cancel, &out).ok());
     auto told = robot.next();
     ASSERT_TRUE(told && told->has_cancel()) << (told ? told->DebugString() : "closed");
     EXPECT_THAT(told->cancel().task_ids(),
-                ::testing::ElementsAre(chain.tasks(1).id(), chain.tasks(2).id()));
-    EXPECT_EQ(get(chain.tasks(2).id()).status(), v1::TASK_STATUS_CANCELED);
+                ::testing::ElementsAre(chain[1], chain[2]));
+    EXPECT_EQ(get(chain[2]).status(), v1::TASK_STATUS_CANCELED);
 
     auto stopped = result(msg->goal(), msg->goal().attempt_token(), false);
     stopped.mutable_result()->set_description("canceled");
     stopped.mutable_result()->set_goals_reached(0);
     const auto seq = robot.send(stopped);
     ASSERT_TRUE(robot.next(seq));
-    const auto first = get(chain.tasks(0).id());
+    const auto first = get(chain[0]);
     EXPECT_EQ(first.status(), v1::TASK_STATUS_PENDING);
     EXPECT_THAT(first.last_error(), ::testing::HasSubstr("not attempted"));
-    EXPECT_EQ(get(chain.tasks(1).id()).status(), v1::TASK_STATUS_CANCELED);
-    EXPECT_EQ(get(chain.tasks(2).id()).status(), v1::TASK_STATUS_CANCELED);
+    EXPECT_EQ(get(chain[1]).status(), v1::TASK_STATUS_CANCELED);
+    EXPECT_EQ(get(chain[2]).status(), v1::TASK_STATUS_CANCELED);
     EXPECT_TRUE(robot.finish().ok());
     cancel_all_pending();
 }

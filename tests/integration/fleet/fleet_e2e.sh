@@ -14,11 +14,9 @@ PIDS=()
 fail() { echo "FAIL: $*"; tail -30 "$WORK/server.log"; exit 1; }
 log() { echo "[$(date +%T)] $*"; }
 SUBMITTED="$WORK/submitted.txt"
-PG_BIN=${PG_BIN:-/usr/lib/postgresql/15/bin}
-# The server's embedded cluster (--data-dir "$WORK/data", --embedded-pg-port 54391).
-sql() { "$PG_BIN/psql" -X -qAt -h "$WORK/data/pgdata" -p 54391 -U roomwise -d roomwise -c "$1"; }
 source "$SRC/tests/lib/stop_pids.sh"
 source "$SRC/tests/lib/audit.sh"
+use_embedded_db "$WORK/data" 54391  # the server's embedded cluster
 cleanup() {
   stop_pids
   [[ ${KEEP_WORK:-0} -eq 1 ]] && echo "work dir kept: $WORK" || rm -rf "$WORK"
@@ -113,13 +111,8 @@ done
 # workload submitted, chains included: all accounted for, no robot on two assignments, none
 # Running without a connected holder, chains in order. The database is the server's embedded
 # cluster, read through its socket.
-# The simulator stops first, so no submission is in flight between its log and the table.
-kill -TERM "$SIM_PID"
-for _ in $(seq 1 100); do kill -0 "$SIM_PID" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$SIM_PID" 2>/dev/null && fail "the simulator did not stop"
 echo "$ids" > "$SUBMITTED"
-sed -n 's/.*workload: submitted task(s) \[\([0-9 ]*\)\].*/\1/p' "$WORK/sim.log" | tr ' ' '\n' \
-  | grep . >> "$SUBMITTED"
+stop_sim_and_collect "$SIM_PID" "$WORK/sim.log"
 workload=$(grep -c "workload: submitted" "$WORK/sim.log")
 [[ $workload -ge 1 ]] || fail "the simulator logged no workload submission"
 AGENT_LOGS="$WORK/robot-*.log"
