@@ -63,14 +63,16 @@ for _ in $(seq 1 100); do api /truth.json >/dev/null && break; sleep 0.1; done
 api /truth.json >/dev/null || fail "/truth.json not served"
 
 (cd "$OUT/npm" && CHROMIUM="$CHROMIUM" timeout 150 node dashboard_test.mjs "http://$HTTP" \
-  "$OUT/dashboard.png" "$WORK/chromium-profile") || fail "browser test"
+  "$OUT/dashboard.png" "$WORK/chromium-profile") | tee "$WORK/browser.log"
+[[ ${PIPESTATUS[0]} -eq 0 ]] || fail "browser test"
 
 metrics=$(api /metrics) || fail "/metrics"
 echo "$metrics" | grep -E '^roomwise_(connected_robots|event_streams|tasks\{)' | head -20
 echo "$metrics" | grep -Eq '^roomwise_tasks\{status="[A-Za-z]+",type="Execute"\} [1-9]' \
   || fail "/metrics has no execute task counts"
 # The end state, strictly (tests/lib/audit.sh), over every task the workload submitted.
-: > "$SUBMITTED"
+sed -n 's/^submitted task ids: //p' "$WORK/browser.log" | tr ' ' '\n' | grep . > "$SUBMITTED"
+[[ $(wc -l < "$SUBMITTED") -eq 2 ]] || fail "the browser test named no two submitted tasks"
 stop_sim_and_collect "$SIM_PID" "$WORK/sim.log"
 audit "$HTTP"
 if [[ "${ROOMWISE_UPDATE_SCREENSHOT:-0}" == 1 ]]; then

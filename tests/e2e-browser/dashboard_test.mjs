@@ -61,6 +61,7 @@ try {
   console.log(`form: ${message}`);
   const ids = (await page.getAttribute('#form-message', 'data-task-ids') || '').split(',').filter(Boolean);
   if (ids.length !== 2) throw new Error(`submission failed: ${message}`);
+  console.log(`submitted task ids: ${ids.join(' ')}`);  // read by dashboard_e2e.sh's audit
   await page.waitForSelector(`#tasks tr[data-task-id="${ids[1]}"]`, { timeout: 15000 });
   const row = await page.textContent(`#tasks tr[data-task-id="${ids[1]}"]`);
   console.log(`task table row: ${row}`);
