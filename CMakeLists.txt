@@ -42,7 +42,7 @@ if(ROOMWISE_BUILD_TESTS)
   enable_testing()
 endif()
 
-foreach(component proto server robot_agent simulator tools web)
+foreach(component proto server robot_agent simulator vda5050_bridge tools web)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

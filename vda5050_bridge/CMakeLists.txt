@@ -1,0 +1,36 @@
+# The VDA 5050 2.1.0 bridge (docs/vda5050.md): a pure library for the protocol mapping, the
+# roomwise-vda5050 bridge and the roomwise-vda5050-vehicle simulated vehicle.
+find_package(PahoMqttCpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
+
+set(schema_names order instantActions state visualization connection factsheet)
+set(schema_files)
+foreach(name ${schema_names})
+  list(APPEND schema_files ${CMAKE_CURRENT_SOURCE_DIR}/schemas/${name}.schema)
+endforeach()
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp)
+add_custom_command(OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} -DSCHEMA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/schemas -DOUT=${embedded}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  DEPENDS ${schema_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  COMMENT "Embedding the VDA 5050 schemas")
+
+add_library(roomwise_vda5050
+  door_actions.cpp
+  message_counter.cpp
+  message_decoder.cpp
+  messages.cpp
+  order_plan.cpp
+  order_tracker.cpp
+  schema_validator.cpp
+  topics.cpp
+  wire_time.cpp
+  ${embedded}
+)
+target_include_directories(roomwise_vda5050 PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(roomwise_vda5050 SYSTEM PRIVATE ${VALIJSON_INCLUDE_DIR})
+target_link_libraries(roomwise_vda5050
+  PUBLIC roomwise::agent_core nlohmann_json::nlohmann_json absl::status absl::statusor absl::strings absl::time
+  PRIVATE roomwise::warnings)
+add_library(roomwise::vda5050 ALIAS roomwise_vda5050)

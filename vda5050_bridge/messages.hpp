@@ -1,0 +1,183 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "common/time.hpp"
+#include "nlohmann/json.hpp"
+#include "vda5050_bridge/vehicle_id.hpp"
+
+namespace roomwise::vda5050 {
+
+// The subset of the VDA 5050 2.1.0 messages Roomwise reads and writes, as plain values. The
+// to_json functions write schema-valid messages (tests check that with SchemaValidator); the
+// parse functions expect a document that already passed validation and fail (never throw) on
+// anything they cannot use.
+
+/// The header every message starts with (section 6.5.1). headerId counts per topic and sender.
+struct Header {
+    uint32_t header_id = 0;
+    common::Timestamp timestamp;
+    VehicleId vehicle;  ///< manufacturer and serialNumber; interfaceName is not in the message
+};
+
+struct ActionParameter {
+    std::string key;
+    nlohmann::json value;  ///< string, number, boolean or array per the schema
+};
+
+/// Blocking types of section 6.6.
+enum class BlockingType { kNone, kSoft, kHard };
+
+struct Action {
+    std::string action_type;
+    std::string action_id;
+    BlockingType blocking_type = BlockingType::kHard;
+    std::vector<ActionParameter> parameters;
+    std::string description;
+
+    /// The parameter `key`, if present.
+    [[nodiscard]] const nlohmann::json* parameter(const std::string& key) const;
+};
+
+struct Node {
+    std::string node_id;
+    uint32_t sequence_id = 0;
+    bool released = true;
+    std::optional<double> x_m, y_m, theta_rad;
+    std::string map_id;
+    std::vector<Action> actions;
+};
+
+struct Edge {
+    std::string edge_id;
+    uint32_t sequence_id = 0;
+    bool released = true;
+    std::string start_node_id;
+    std::string end_node_id;
+    std::optional<double> max_speed_mps;
+    std::vector<Action> actions;
+};
+
+struct Order {
+    Header header;
+    std::string order_id;
+    uint32_t order_update_id = 0;
+    std::vector<Node> nodes;
+    std::vector<Edge> edges;
+};
+
+struct InstantActions {
+    Header header;
+    std::vector<Action> actions;
+};
+
+enum class ActionStatus { kWaiting, kInitializing, kRunning, kFinished, kFailed };
+enum class ErrorLevel { kWarning, kFatal };
+enum class ConnectionState { kOnline, kOffline, kConnectionBroken };
+
+struct ActionState {
+    std::string action_id;
+    std::string action_type;
+    ActionStatus status = ActionStatus::kWaiting;
+    std::string result_description;
+};
+
+struct Reference {
+    std::string key;
+    std::string value;
+};
+
+struct VehicleError {
+    std::string error_type;
+    ErrorLevel level = ErrorLevel::kWarning;
+    std::string description;
+    std::vector<Reference> references;
+};
+
+struct Information {
+    std::string info_type;
+    std::string description;
+    std::vector<Reference> references;
+    bool debug = false;  ///< infoLevel DEBUG (else INFO)
+};
+
+struct NodeState {
+    std::string node_id;
+    uint32_t sequence_id = 0;
+    bool released = true;
+};
+
+struct EdgeState {
+    std::string edge_id;
+    uint32_t sequence_id = 0;
+    bool released = true;
+};
+
+struct AgvPosition {
+    double x_m = 0;
+    double y_m = 0;
+    double theta_rad = 0;
+    std::string map_id;
+    bool initialized = true;
+};
+
+/// The state message (section 6.10), as far as Roomwise uses it.
+struct State {
+    Header header;
+    std::string order_id;
+    uint32_t order_update_id = 0;
+    std::string last_node_id;
+    uint32_t last_node_sequence_id = 0;
+    std::vector<NodeState> node_states;
+    std::vector<EdgeState> edge_states;
+    std::optional<AgvPosition> position;
+    bool driving = false;
+    bool paused = false;
+    std::vector<ActionState> action_states;
+    double battery_charge_pct = 0;  ///< batteryState.batteryCharge, percent 0..100
+    bool charging = false;
+    std::string operating_mode = "AUTOMATIC";
+    std::vector<VehicleError> errors;
+    std::vector<Information> information;
+    bool e_stop_none = true;  ///< safetyState.eStop == NONE
+};
+
+struct Connection {
+    Header header;
+    ConnectionState state = ConnectionState::kOnline;
+};
+
+/// The factsheet fields Roomwise shows (section 6.15).
+struct FactsheetSummary {
+    std::string series_name;
+    std::string agv_kinematic;
+    std::string agv_class;
+    double max_speed_mps = 0;
+    double max_load_mass_kg = 0;
+    std::vector<std::string> optional_actions;  ///< agvActions' actionTypes
+
+    /// One line for logs and the robot's description: "series X (DIFF, CARRIER), 1.5 m/s, ...".
+    [[nodiscard]] std::string text() const;
+};
+
+[[nodiscard]] const char* to_string(ActionStatus s);
+[[nodiscard]] const char* to_string(ConnectionState s);
+
+[[nodiscard]] nlohmann::json to_json(const Order& order);
+[[nodiscard]] nlohmann::json to_json(const InstantActions& actions);
+[[nodiscard]] nlohmann::json to_json(const State& state);
+[[nodiscard]] nlohmann::json to_json(const Connection& connection);
+/// A visualization message: header and position only.
+[[nodiscard]] nlohmann::json visualization_json(const Header& header, const std::optional<AgvPosition>& position);
+
+[[nodiscard]] absl::StatusOr<Order> parse_order(const nlohmann::json& j);
+[[nodiscard]] absl::StatusOr<InstantActions> parse_instant_actions(const nlohmann::json& j);
+[[nodiscard]] absl::StatusOr<State> parse_state(const nlohmann::json& j);
+[[nodiscard]] absl::StatusOr<Connection> parse_connection(const nlohmann::json& j);
+[[nodiscard]] absl::StatusOr<FactsheetSummary> parse_factsheet(const nlohmann::json& j);
+
+}  // namespace roomwise::vda5050
