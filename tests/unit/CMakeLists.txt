@@ -1,5 +1,5 @@
 # One folder per area; each registers its own GoogleTest executables with a CTest label.
-foreach(area domain world planner allocator services app db api gateway agent simulator fleet security)
+foreach(area domain world planner allocator services app db api gateway agent simulator fleet security vda5050)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,10 @@
+add_executable(roomwise_vda5050_tests
+  decoder_test.cpp
+  messages_test.cpp
+  order_plan_test.cpp
+  order_tracker_test.cpp
+  topics_test.cpp
+)
+target_link_libraries(roomwise_vda5050_tests PRIVATE roomwise::vda5050 GTest::gtest_main roomwise::warnings)
+include(GoogleTest)
+gtest_discover_tests(roomwise_vda5050_tests PROPERTIES LABELS unit)
