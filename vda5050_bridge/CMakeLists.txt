@@ -34,3 +34,19 @@ target_link_libraries(roomwise_vda5050
   PUBLIC roomwise::agent_core nlohmann_json::nlohmann_json absl::status absl::statusor absl::strings absl::time
   PRIVATE roomwise::warnings)
 add_library(roomwise::vda5050 ALIAS roomwise_vda5050)
+
+# The MQTT adapter (Paho), shared by the bridge and the simulated vehicle.
+add_library(roomwise_vda5050_mqtt broker_flags.cpp message_publisher.cpp mqtt_client.cpp)
+target_include_directories(roomwise_vda5050_mqtt PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(roomwise_vda5050_mqtt
+  PUBLIC roomwise::vda5050 roomwise::sim_common
+  PRIVATE PahoMqttCpp::paho-mqttpp3 spdlog::spdlog roomwise::warnings)
+add_library(roomwise::vda5050_mqtt ALIAS roomwise_vda5050_mqtt)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(VDA_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(OpenSSL REQUIRED)
+add_executable(roomwise_vda5050_bridge main.cpp vehicle_link.cpp)
+set_target_properties(roomwise_vda5050_bridge PROPERTIES OUTPUT_NAME roomwise-vda5050)
+target_link_libraries(roomwise_vda5050_bridge PRIVATE roomwise::vda5050_mqtt roomwise::vda5050 roomwise::sim_common
+  roomwise::proto PkgConfig::VDA_HTTPLIB OpenSSL::SSL spdlog::spdlog Threads::Threads roomwise::warnings)
