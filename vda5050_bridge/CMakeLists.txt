@@ -50,3 +50,14 @@ add_executable(roomwise_vda5050_bridge main.cpp vehicle_link.cpp)
 set_target_properties(roomwise_vda5050_bridge PROPERTIES OUTPUT_NAME roomwise-vda5050)
 target_link_libraries(roomwise_vda5050_bridge PRIVATE roomwise::vda5050_mqtt roomwise::vda5050 roomwise::sim_common
   roomwise::proto PkgConfig::VDA_HTTPLIB OpenSSL::SSL spdlog::spdlog Threads::Threads roomwise::warnings)
+
+# The simulated VDA 5050 vehicle: a pure core (unit-tested) and the binary.
+add_library(roomwise_vda5050_vehicle_core vehicle/simulated_vehicle.cpp)
+target_include_directories(roomwise_vda5050_vehicle_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(roomwise_vda5050_vehicle_core PUBLIC roomwise::vda5050 roomwise::agent_core PRIVATE roomwise::warnings)
+add_library(roomwise::vda5050_vehicle_core ALIAS roomwise_vda5050_vehicle_core)
+
+add_executable(roomwise_vda5050_vehicle vehicle/main.cpp)
+set_target_properties(roomwise_vda5050_vehicle PROPERTIES OUTPUT_NAME roomwise-vda5050-vehicle)
+target_link_libraries(roomwise_vda5050_vehicle PRIVATE roomwise::vda5050_vehicle_core roomwise::vda5050_mqtt
+  roomwise::sim_common roomwise::proto spdlog::spdlog Threads::Threads roomwise::warnings)
