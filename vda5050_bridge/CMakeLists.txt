@@ -61,3 +61,7 @@ add_executable(roomwise_vda5050_vehicle vehicle/main.cpp)
 set_target_properties(roomwise_vda5050_vehicle PROPERTIES OUTPUT_NAME roomwise-vda5050-vehicle)
 target_link_libraries(roomwise_vda5050_vehicle PRIVATE roomwise::vda5050_vehicle_core roomwise::vda5050_mqtt
   roomwise::sim_common roomwise::proto spdlog::spdlog Threads::Threads roomwise::warnings)
+
+add_executable(roomwise_vda5050_validate validate_capture.cpp)
+set_target_properties(roomwise_vda5050_validate PROPERTIES OUTPUT_NAME roomwise-vda5050-validate)
+target_link_libraries(roomwise_vda5050_validate PRIVATE roomwise::vda5050 roomwise::warnings)
