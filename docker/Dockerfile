@@ -5,6 +5,8 @@
 #   server     roomwise-server + migrations/ + the shipped office building
 #   simulator  roomwise-sim + the door schedule
 #   agent      roomwise-agent
+#   vda5050    roomwise-vda5050, the VDA 5050 bridge (and roomwise-vda5050-vehicle, the simulated
+#              vehicle), docs/vda5050.md
 #   db         Debian's postgresql-15 (initdb at first start, see docker/db-entrypoint.sh)
 #
 # The build context is the repository root (ignore list: docker/Dockerfile.dockerignore):
@@ -29,6 +31,7 @@ COPY proto proto
 COPY server server
 COPY robot_agent robot_agent
 COPY simulator simulator
+COPY vda5050_bridge vda5050_bridge
 COPY tools tools
 COPY migrations migrations
 ARG BUILD_JOBS=
@@ -36,10 +39,11 @@ ARG BUILD_JOBS=
 RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DROOMWISE_BUILD_TESTS=OFF -DROOMWISE_BUILD_BENCH=OFF -DCMAKE_CXX_COMPILER_LAUNCHER= \
  && cmake --build /build ${BUILD_JOBS:+-j ${BUILD_JOBS}} \
-      --target roomwise_server roomwise_sim roomwise_agent \
+      --target roomwise_server roomwise_sim roomwise_agent roomwise_vda5050_bridge roomwise_vda5050_vehicle \
  && mkdir -p /out \
  && cp /build/server/app/roomwise-server /build/simulator/roomwise-sim \
-       /build/robot_agent/roomwise-agent /out/ \
+       /build/robot_agent/roomwise-agent /build/vda5050_bridge/roomwise-vda5050 \
+       /build/vda5050_bridge/roomwise-vda5050-vehicle /out/ \
  && strip --strip-debug /out/*
 
 # ---------------------------------------------------------------------------------------------
@@ -89,6 +93,21 @@ COPY docker/agent-entrypoint.sh /usr/local/bin/agent-entrypoint.sh
 COPY --from=build /out/roomwise-agent /usr/local/bin/roomwise-agent
 USER roomwise
 ENTRYPOINT ["/usr/local/bin/agent-entrypoint.sh"]
+
+# ---------------------------------------------------------------------------------------------
+# The VDA 5050 bridge; configure it with ROOMWISE_SERVER, ROOMWISE_BROKER_HOST, ..._PORT,
+# ROOMWISE_MANUFACTURER, ROOMWISE_SERIAL_NUMBERS (and ROOMWISE_BROKER_PASSWORD etc.).
+FROM runtime AS vda5050
+RUN apt-get update -qq \
+ && apt-get install -y -qq --no-install-recommends libpaho-mqttpp3-1 libpaho-mqtt1.3 libcpp-httplib0.11 \
+ && rm -rf /var/lib/apt/lists/*
+COPY --from=build /out/roomwise-vda5050 /usr/local/bin/roomwise-vda5050
+COPY --from=build /out/roomwise-vda5050-vehicle /usr/local/bin/roomwise-vda5050-vehicle
+ENV ROOMWISE_METRICS_LISTEN=0.0.0.0:9105
+USER roomwise
+EXPOSE 9105
+STOPSIGNAL SIGTERM
+ENTRYPOINT ["/usr/local/bin/roomwise-vda5050"]
 
 # ---------------------------------------------------------------------------------------------
 # PostgreSQL 15 from Debian; no project code, so it does not wait for the build stage.

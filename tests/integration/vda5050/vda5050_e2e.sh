@@ -69,7 +69,7 @@ ST=uagv/v2/roomwise/vda-1/state
 pub() { mosquitto_pub -h 127.0.0.1 -p $MQTT_PORT -t "$ST" "$@"; }
 pub -m 'not json {'
 pub -m '{"headerId":1}'
-head -c 300000 /dev/zero | tr '\0' '[' > "$WORK/deep.json"
+{ head -c 300000 /dev/zero | tr '\0' '['; head -c 300000 /dev/zero | tr '\0' ']'; } > "$WORK/deep.json"
 pub -f "$WORK/deep.json"
 pub -m '{"headerId":1,"timestamp":"2026-12-18T00:00:00Z","version":"2.1.0","manufacturer":"roomwise","serialNumber":"vda-2","orderId":"","orderUpdateId":0,"lastNodeId":"","lastNodeSequenceId":0,"nodeStates":[],"edgeStates":[],"driving":false,"actionStates":[],"batteryState":{"batteryCharge":50,"charging":false},"operatingMode":"AUTOMATIC","errors":[],"safetyState":{"eStop":"NONE","fieldViolation":false}}'
 printf '\xff\xfe\x00\x01' > "$WORK/binary"
