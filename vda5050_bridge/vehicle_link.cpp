@@ -32,6 +32,7 @@ using Steady = std::chrono::steady_clock;
 
 constexpr std::size_t kMaxMeasurementsPerFeedback = 200;
 constexpr std::size_t kMaxRememberedObservations = 10000;
+constexpr std::chrono::seconds kCleanupEvery{5};
 
 agent::TaskKind kind_from_proto(v1::TaskType t) {
     switch (t) {
@@ -454,6 +455,7 @@ private:
         pending_result_ = r;
         result_sent_ = false;
         cancel_sent_.reset();
+        last_cleanup_ = common::steady_now();  // a cancelOrder may be on its way already
     }
 
     void send_feedback() {
@@ -484,8 +486,19 @@ private:
 
     void maybe_request_task(Steady::time_point steady) {
         if (tracker_ || pending_result_ || steady < next_request_ || !last_state_) return;
-        // VDA 5050: a new order only once the vehicle finished (or dropped) the last one.
-        if (!last_state_->node_states.empty() || last_state_->driving) return;
+        // VDA 5050: a new order only once the vehicle finished (or dropped) the last one. A
+        // vehicle still holding nodes of an order we are done with (a lost cancelOrder at QoS 0,
+        // or an order from before a bridge restart) is told again every few seconds.
+        if (!last_state_->node_states.empty()) {
+            if (steady - last_cleanup_ >= kCleanupEvery) {
+                last_cleanup_ = steady;
+                spdlog::info("{}: vehicle still holds order {} that no task needs: cancelOrder", id(),
+                             last_state_->order_id);
+                publish_instant("cancelOrder", absl::StrCat("cleanup-", last_state_->order_id, "-", ++cleanups_));
+            }
+            return;
+        }
+        if (last_state_->driving) return;
         if (awaiting_answer_ && steady - request_sent_ < config_.request_timeout) return;
         v1::RobotMessage m;
         auto* r = m.mutable_task_request();
@@ -531,6 +544,8 @@ private:
     std::optional<v1::TaskResult> pending_result_;
     bool result_sent_ = false;
     uint64_t pending_result_seq_ = 0;
+    Steady::time_point last_cleanup_;
+    int cleanups_ = 0;
 };
 
 const char* VehicleLink::Impl::kProtocolVersionText() { return kProtocolVersion; }
