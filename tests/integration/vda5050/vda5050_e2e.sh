@@ -46,7 +46,7 @@ persistence false
 CONF
 mosquitto -c "$WORK/mosquitto.conf" > "$WORK/mosquitto.log" 2>&1 &
 PIDS+=($!)
-wait_for 10 mosquitto_pub -h 127.0.0.1 -p $MQTT_PORT -t roomwise/ping -m up || fail "mosquitto not up"
+wait_for 10 mosquitto_pub -h 127.0.0.1 -p $MQTT_PORT -t roomwise/ping -m up 2>/dev/null || fail "mosquitto not up"
 
 "$BUILD/server/app/roomwise-server" --data-dir "$WORK/data" --embedded-pg-port $PG_PORT \
   --grpc-listen "$GRPC" --http-listen "$HTTP" --speed 1 --lease-seconds 15 > "$WORK/server.log" 2>&1 &
@@ -102,7 +102,7 @@ wait_for 30 connected || fail "the three vehicles did not connect: $(api /v1/rob
 echo "robots: $(api /v1/robots | grep -o '"id":"vda-[0-9]"' | tr '\n' ' ')"
 
 # Execute tasks into offices (doors open) and one into a meeting room (door 3 closed).
-t1=$(submit 3.2 4.0) t2=$(submit 21.9 4.0) t3=$(submit 34.4 16.0)
+t1=$(submit 3.2 4.0) t2=$(submit 21.9 4.0) t3=$(submit 40.6 16.0)
 closed=$(submit 15.6 4.0 4)
 [[ -n "$t1" && -n "$t2" && -n "$t3" && -n "$closed" ]] || fail "task submission"
 completed() {
@@ -129,6 +129,7 @@ held_by() { task_field "$far" robotId | grep -q 'vda-'; }
 wait_for 60 held_by || fail "task $far was not handed out: $(api /v1/tasks/$far)"
 victim=$(task_field "$far" robotId)
 kill -KILL "${VEHICLE_PID[$victim]}"
+wait "${VEHICLE_PID[$victim]}" 2>/dev/null
 echo "killed $victim while it held task $far"
 broken() { grep -q "vehicle $victim is CONNECTIONBROKEN" "$WORK/bridge.log"; }
 wait_for 20 broken || fail "no CONNECTIONBROKEN (last will) for $victim"
