@@ -18,6 +18,7 @@ add_custom_command(OUTPUT ${embedded}
 
 add_library(roomwise_vda5050
   door_actions.cpp
+  door_sensor_map.cpp
   message_counter.cpp
   message_decoder.cpp
   messages.cpp
@@ -32,7 +33,7 @@ target_include_directories(roomwise_vda5050 PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(roomwise_vda5050 SYSTEM PRIVATE ${VALIJSON_INCLUDE_DIR})
 target_link_libraries(roomwise_vda5050
   PUBLIC roomwise::agent_core nlohmann_json::nlohmann_json absl::status absl::statusor absl::strings absl::time
-  PRIVATE roomwise::warnings)
+  PRIVATE yaml-cpp roomwise::warnings)
 add_library(roomwise::vda5050 ALIAS roomwise_vda5050)
 
 # The MQTT adapter (Paho), shared by the bridge and the simulated vehicle.
@@ -46,7 +47,7 @@ add_library(roomwise::vda5050_mqtt ALIAS roomwise_vda5050_mqtt)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VDA_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(OpenSSL REQUIRED)
-add_executable(roomwise_vda5050_bridge main.cpp vehicle_link.cpp)
+add_executable(roomwise_vda5050_bridge main.cpp sensor_link.cpp vehicle_link.cpp)
 set_target_properties(roomwise_vda5050_bridge PROPERTIES OUTPUT_NAME roomwise-vda5050)
 target_link_libraries(roomwise_vda5050_bridge PRIVATE roomwise::vda5050_mqtt roomwise::vda5050 roomwise::sim_common
   roomwise::proto PkgConfig::VDA_HTTPLIB OpenSSL::SSL spdlog::spdlog Threads::Threads roomwise::warnings)

@@ -4,7 +4,11 @@
 #include <grpcpp/grpcpp.h>
 #include <httplib.h>
 
+#include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <set>
+#include <sstream>
 #include <map>
 #include <thread>
 
@@ -18,6 +22,8 @@
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "spdlog/spdlog.h"
 #include "vda5050_bridge/broker_flags.hpp"
+#include "vda5050_bridge/door_sensor_map.hpp"
+#include "vda5050_bridge/sensor_link.hpp"
 #include "vda5050_bridge/message_counter.hpp"
 #include "vda5050_bridge/message_decoder.hpp"
 #include "vda5050_bridge/message_publisher.hpp"
@@ -40,6 +46,9 @@ struct BridgeFlags {
     int release_nodes = 0;
     bool sense_doors = true;
     std::string metrics_listen;
+    std::string door_sensor_map;
+    std::string door_sensors_robot_id = "door-sensors";
+    int door_sensor_remeasure_s = 60;
     int keep_alive_s = 15;
     std::string log_level = "info";
 };
@@ -85,6 +94,11 @@ int main(int argc, char** argv) {
     parser.add("release-nodes", &f.release_nodes, "nodes released per order (update); 0: the whole route at once");
     parser.add("sense-doors", &f.sense_doors, "put roomwise.senseDoor actions on door nodes");
     parser.add("metrics-listen", &f.metrics_listen, "host:port to serve /metrics on (empty: none)");
+    parser.add("door-sensor-map", &f.door_sensor_map,
+               "YAML file mapping door contact sensor topics to doors (docs/vda5050.md; empty: none)");
+    parser.add("door-sensors-robot-id", &f.door_sensors_robot_id, "the id the door sensors' measurements carry");
+    parser.add("door-sensor-remeasure-s", &f.door_sensor_remeasure_s,
+               "an unchanged sensor state becomes a measurement again after this many seconds");
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
     common::ServerConnection connection;
     common::add_connection_flags(parser, &connection);
@@ -134,6 +148,28 @@ int main(int argc, char** argv) {
     const auto building = fetch_building(f.server, *channel);
     if (!building) return common::Shutdown::requested() ? 0 : 1;
 
+    std::optional<DoorSensorReader> sensors;
+    std::unique_ptr<SensorLink> sensor_link;
+    if (!f.door_sensor_map.empty()) {
+        std::ifstream in(f.door_sensor_map);
+        if (!in) {
+            spdlog::error("cannot read --door-sensor-map {}", f.door_sensor_map);
+            return 2;
+        }
+        std::stringstream text;
+        text << in.rdbuf();
+        std::set<int> doors;
+        for (const auto& d : building->doors) doors.insert(d.id);
+        auto mappings = parse_door_sensor_map(text.str(), doors);
+        if (!mappings.ok()) {
+            spdlog::error("--door-sensor-map {}: {}", f.door_sensor_map, std::string(mappings.status().message()));
+            return 2;
+        }
+        spdlog::info("{} door contact sensor(s) from {}", mappings->size(), f.door_sensor_map);
+        sensors.emplace(std::move(*mappings), std::chrono::seconds(std::max(1, f.door_sensor_remeasure_s)));
+        sensor_link = std::make_unique<SensorLink>(f.door_sensors_robot_id, *channel);
+    }
+
     MessageCounter counter;
     MessageDecoder decoder(*validator);
     MqttClient mqtt(broker, std::nullopt);
@@ -151,7 +187,28 @@ int main(int argc, char** argv) {
         for (auto t : {Topic::kState, Topic::kConnection, Topic::kFactsheet}) filters.push_back(topic_name(vc.vehicle, t));
         links.emplace(serial, std::make_unique<VehicleLink>(vc, *channel, publisher));
     }
+    if (sensors) {
+        for (const auto& t : sensors->topics()) filters.push_back(t);
+    }
     mqtt.on_message([&](const std::string& topic, const std::string& payload) {
+        if (sensors) {
+            auto reading = sensors->on_message(topic, payload, common::wall_now());
+            if (auto* rej = std::get_if<Rejection>(&reading)) {
+                counter.sensor_rejected(rej->reason);
+                spdlog::warn("rejected a door sensor message: {}", rej->message);
+                return;
+            }
+            if (const auto& o = std::get<std::optional<agent::DoorObservation>>(reading)) {
+                counter.sensor_reading(true);
+                sensor_link->add(*o);
+                return;
+            }
+            const auto t = sensors->topics();
+            if (std::find(t.begin(), t.end(), topic) != t.end()) {
+                counter.sensor_reading(false);
+                return;
+            }
+        }
         const auto parsed = parse_topic(topic);
         if (!parsed) return;
         auto it = links.find(parsed->vehicle.serial_number);
@@ -202,6 +259,7 @@ int main(int argc, char** argv) {
 
     std::vector<std::thread> threads;
     for (auto& [serial, link] : links) threads.emplace_back([&l = *link] { l.run(); });
+    if (sensor_link) threads.emplace_back([&] { sensor_link->run(); });
     for (auto& t : threads) t.join();
     if (metrics_thread.joinable()) {
         metrics.stop();

@@ -19,6 +19,16 @@ void MessageCounter::refused_to_publish(Topic topic) {
     ++refused_[topic_suffix(topic)];
 }
 
+void MessageCounter::sensor_reading(bool measured) {
+    std::lock_guard lock(mu_);
+    ++(measured ? sensor_measured_ : sensor_repeated_);
+}
+
+void MessageCounter::sensor_rejected(RejectReason reason) {
+    std::lock_guard lock(mu_);
+    ++sensor_rejected_[to_string(reason)];
+}
+
 uint64_t MessageCounter::rejected_total() const {
     std::lock_guard lock(mu_);
     uint64_t n = 0;
@@ -52,6 +62,15 @@ std::string MessageCounter::exposition() const {
                     "# TYPE roomwise_vda5050_publish_refused_total counter\n");
     for (const auto& [topic, n] : refused_) {
         absl::StrAppend(&out, "roomwise_vda5050_publish_refused_total{topic=\"", topic, "\"} ", n, "\n");
+    }
+    absl::StrAppend(&out,
+                    "# HELP roomwise_vda5050_door_sensor_readings_total Door contact sensor messages, by outcome.\n"
+                    "# TYPE roomwise_vda5050_door_sensor_readings_total counter\n",
+                    "roomwise_vda5050_door_sensor_readings_total{outcome=\"measured\"} ", sensor_measured_, "\n",
+                    "roomwise_vda5050_door_sensor_readings_total{outcome=\"repeated\"} ", sensor_repeated_, "\n");
+    for (const auto& [reason, n] : sensor_rejected_) {
+        absl::StrAppend(&out, "roomwise_vda5050_door_sensor_readings_total{outcome=\"rejected\",reason=\"", reason,
+                        "\"} ", n, "\n");
     }
     return out;
 }
