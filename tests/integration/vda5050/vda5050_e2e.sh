@@ -39,6 +39,10 @@ submit() {
 task_field() { api "/v1/tasks/$1" | grep -o "\"$2\":[^,}]*" | head -1 | cut -d: -f2- | tr -d '"'; }
 
 cd "$SRC"
+cat > "$WORK/door_sensors.yaml" <<MAP
+sensors:
+  - {topic: zigbee2mqtt/kitchen_door, door_id: 5, field: contact, open_when: false}
+MAP
 cat > "$WORK/mosquitto.conf" <<CONF
 listener $MQTT_PORT 127.0.0.1
 allow_anonymous true
@@ -59,7 +63,7 @@ PIDS+=($!)
 
 "$BUILD/vda5050_bridge/roomwise-vda5050" --server "$GRPC" --broker-port $MQTT_PORT \
   --manufacturer roomwise --serial-numbers vda-1,vda-2,vda-3 --release-nodes 4 \
-  --metrics-listen "$METRICS" > "$WORK/bridge.log" 2>&1 &
+  --metrics-listen "$METRICS" --door-sensor-map "$WORK/door_sensors.yaml" > "$WORK/bridge.log" 2>&1 &
 PIDS+=($!)
 wait_for 20 curl -sf "http://$METRICS/metrics" -o /dev/null || fail "bridge /metrics not up"
 
@@ -80,6 +84,23 @@ for reason in not_json schema too_deep wrong_vehicle; do
 done
 kill -0 "${PIDS[-1]}" || fail "the bridge died on hostile input"
 echo "hostile messages rejected: $(curl -sf "http://$METRICS/metrics" | grep -c 'rejected_total{topic="state"') reasons"
+
+# A building door contact sensor (Zigbee2MQTT style): open, the same again (a repeat, dropped),
+# closed, and a malformed reading (rejected): two measurements of door 5 by door-sensors.
+zpub() { mosquitto_pub -h 127.0.0.1 -p $MQTT_PORT -t zigbee2mqtt/kitchen_door -m "$1"; }
+zpub '{"contact":false,"battery":97,"linkquality":120}'
+zpub '{"contact":false,"battery":97,"linkquality":118}'
+sleep 0.3
+zpub '{"contact":true,"battery":97,"linkquality":118}'
+zpub '{"contact":"maybe"}'
+sensor_count() { api "/v1/measurements?doorId=5&pageSize=1000" | grep -o '"robotId":"door-sensors"' | wc -l; }
+sensor_measured() { [[ $(sensor_count) -ge 2 ]]; }
+wait_for 20 sensor_measured || fail "door sensor readings not stored: $(api '/v1/measurements?doorId=5')"
+[[ $(sensor_count) -eq 2 ]] || fail "door sensor repeat not de-duplicated: $(api '/v1/measurements?doorId=5')"
+metrics=$(curl -sf "http://$METRICS/metrics")
+echo "$metrics" | grep -q 'door_sensor_readings_total{outcome="repeated"} 1' || fail "no repeat counted: $metrics"
+echo "$metrics" | grep -q 'door_sensor_readings_total{outcome="rejected",reason="schema"} 1' || fail "no rejection counted: $metrics"
+echo "door sensor: 2 measurements of door 5 stored, 1 repeat dropped, 1 malformed reading rejected"
 
 # Capture everything on the VDA 5050 topics from here on.
 mosquitto_sub -h 127.0.0.1 -p $MQTT_PORT -q 1 -t 'uagv/#' -F '%t %q %r %p' > "$WORK/capture.txt" 2>"$WORK/capture.err" &
