@@ -11,8 +11,10 @@ void add_broker_flags(common::FlagParser& parser, BrokerConfig* c, int* keep_ali
     parser.add("broker-ca", &c->tls_ca_file, "PEM CA to verify the broker's certificate");
     parser.add("broker-cert", &c->tls_cert_file, "PEM client certificate for the broker");
     parser.add("broker-key", &c->tls_key_file, "PEM key of --broker-cert");
-    parser.add("broker-tls-insecure", &c->tls_insecure, "do not verify the broker's certificate (tests only)");
-    parser.add("broker-keep-alive-s", keep_alive_s, "MQTT keep-alive, seconds (the broker sends the last will after 1.5x)");
+    parser.add("broker-tls-insecure", &c->tls_insecure,
+               "do not verify the broker's certificate (tests only)");
+    parser.add("broker-keep-alive-s", keep_alive_s,
+               "MQTT keep-alive, seconds (the broker sends the last will after 1.5x)");
 }
 
 }  // namespace roomwise::vda5050

@@ -22,7 +22,8 @@ std::optional<int> sensed_door(const Action& action) {
     const auto* v = action.parameter("doorId");
     if (v == nullptr || !v->is_number()) return std::nullopt;
     const double d = v->get<double>();
-    if (!std::isfinite(d) || d < 1 || d > std::numeric_limits<int>::max() || d != std::floor(d)) return std::nullopt;
+    if (!std::isfinite(d) || d < 1 || d > std::numeric_limits<int>::max() || d != std::floor(d))
+        return std::nullopt;
     return static_cast<int>(d);
 }
 
@@ -50,7 +51,8 @@ std::vector<agent::DoorObservation> door_observations(const State& state) {
         for (const auto& r : info.references) {
             int id = 0;
             if (r.key == "doorId" && absl::SimpleAtoi(r.value, &id) && id > 0) door = id;
-            if (r.key == "open" && (r.value == "true" || r.value == "false")) open = r.value == "true";
+            if (r.key == "open" && (r.value == "true" || r.value == "false"))
+                open = r.value == "true";
             if (r.key == "measuredAt") at = parse_wire_time(r.value);
         }
         if (door && open && at) out.push_back({*door, *at, *open});

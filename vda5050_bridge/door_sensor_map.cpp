@@ -29,13 +29,14 @@ bool same_value(const nlohmann::json& a, const nlohmann::json& b) {
 }
 
 bool same_kind(const nlohmann::json& a, const nlohmann::json& b) {
-    return (a.is_boolean() && b.is_boolean()) || (a.is_number() && b.is_number()) || (a.is_string() && b.is_string());
+    return (a.is_boolean() && b.is_boolean()) || (a.is_number() && b.is_number()) ||
+           (a.is_string() && b.is_string());
 }
 
 }  // namespace
 
-absl::StatusOr<std::vector<DoorSensorMapping>> parse_door_sensor_map(const std::string& yaml_text,
-                                                                     const std::set<int>& known_doors) {
+absl::StatusOr<std::vector<DoorSensorMapping>> parse_door_sensor_map(
+    const std::string& yaml_text, const std::set<int>& known_doors) {
     YAML::Node root;
     try {
         root = YAML::Load(yaml_text);
@@ -53,7 +54,8 @@ absl::StatusOr<std::vector<DoorSensorMapping>> parse_door_sensor_map(const std::
         if (!e.IsMap()) return absl::InvalidArgumentError(absl::StrCat(where, " is not a map"));
         DoorSensorMapping m;
         try {
-            if (!e["topic"] || !e["door_id"]) return absl::InvalidArgumentError(absl::StrCat(where, " needs topic and door_id"));
+            if (!e["topic"] || !e["door_id"])
+                return absl::InvalidArgumentError(absl::StrCat(where, " needs topic and door_id"));
             m.topic = e["topic"].as<std::string>();
             m.door_id = e["door_id"].as<int>();
             if (e["field"]) m.field = e["field"].as<std::string>();
@@ -62,22 +64,26 @@ absl::StatusOr<std::vector<DoorSensorMapping>> parse_door_sensor_map(const std::
             return absl::InvalidArgumentError(absl::StrCat(where, ": ", ex.what()));
         }
         if (m.topic.empty() || m.topic.find_first_of("+#") != std::string::npos) {
-            return absl::InvalidArgumentError(absl::StrCat(where, ".topic '", m.topic, "' must be one topic, no wildcards"));
+            return absl::InvalidArgumentError(
+                absl::StrCat(where, ".topic '", m.topic, "' must be one topic, no wildcards"));
         }
         if (known_doors.count(m.door_id) == 0) {
-            return absl::InvalidArgumentError(absl::StrCat(where, ".door_id ", m.door_id, " is no door of the building"));
+            return absl::InvalidArgumentError(
+                absl::StrCat(where, ".door_id ", m.door_id, " is no door of the building"));
         }
-        if (m.field.empty()) return absl::InvalidArgumentError(absl::StrCat(where, ".field is empty"));
+        if (m.field.empty())
+            return absl::InvalidArgumentError(absl::StrCat(where, ".field is empty"));
         if (!topics.insert(m.topic).second) {
-            return absl::InvalidArgumentError(absl::StrCat(where, ".topic '", m.topic, "' is mapped twice"));
+            return absl::InvalidArgumentError(
+                absl::StrCat(where, ".topic '", m.topic, "' is mapped twice"));
         }
         out.push_back(std::move(m));
     }
     return out;
 }
 
-DoorSensorReader::DoorSensorReader(std::vector<DoorSensorMapping> mappings, std::chrono::seconds remeasure_after,
-                                   DecoderLimits limits)
+DoorSensorReader::DoorSensorReader(std::vector<DoorSensorMapping> mappings,
+                                   std::chrono::seconds remeasure_after, DecoderLimits limits)
     : remeasure_after_(remeasure_after), limits_(limits) {
     for (auto& m : mappings) by_topic_.emplace(m.topic, std::move(m));
 }
@@ -94,33 +100,38 @@ std::variant<std::optional<agent::DoorObservation>, Rejection> DoorSensorReader:
     if (it == by_topic_.end()) return std::optional<agent::DoorObservation>{};
     const auto& m = it->second;
     if (payload.size() > limits_.max_payload_bytes) {
-        return Rejection{RejectReason::kTooLarge, absl::StrCat(topic, ": payload of ", payload.size(), " bytes")};
+        return Rejection{RejectReason::kTooLarge,
+                         absl::StrCat(topic, ": payload of ", payload.size(), " bytes")};
     }
     bool too_deep = false;
     const int max_depth = limits_.max_depth;
-    nlohmann::json::parser_callback_t guard = [&too_deep, max_depth](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-        if (depth > max_depth) too_deep = true;
-        return !too_deep;
-    };
+    nlohmann::json::parser_callback_t guard =
+        [&too_deep, max_depth](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+            if (depth > max_depth) too_deep = true;
+            return !too_deep;
+        };
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(payload.begin(), payload.end(), guard);
     } catch (const nlohmann::json::exception& e) {
         return Rejection{RejectReason::kNotJson, absl::StrCat(topic, ": not JSON: ", e.what())};
     }
-    if (too_deep) return Rejection{RejectReason::kTooDeep, absl::StrCat(topic, ": nested too deep")};
+    if (too_deep)
+        return Rejection{RejectReason::kTooDeep, absl::StrCat(topic, ": nested too deep")};
     if (!doc.is_object() || !doc.contains(m.field)) {
         return Rejection{RejectReason::kSchema, absl::StrCat(topic, ": no field '", m.field, "'")};
     }
     const auto& value = doc[m.field];
     if (!same_kind(value, m.open_when)) {
-        return Rejection{RejectReason::kSchema, absl::StrCat(topic, ": field '", m.field, "' is ", value.dump(),
-                                                             ", not of the type of ", m.open_when.dump())};
+        return Rejection{RejectReason::kSchema,
+                         absl::StrCat(topic, ": field '", m.field, "' is ", value.dump(),
+                                      ", not of the type of ", m.open_when.dump())};
     }
     const bool open = same_value(value, m.open_when);
     auto& last = last_[topic];
     const bool first = last.at == common::Timestamp{};
-    if (!first && last.open == open && now - last.at < remeasure_after_) return std::optional<agent::DoorObservation>{};
+    if (!first && last.open == open && now - last.at < remeasure_after_)
+        return std::optional<agent::DoorObservation>{};
     last = Last{open, now};
     return std::optional<agent::DoorObservation>{agent::DoorObservation{m.door_id, now, open}};
 }

@@ -30,8 +30,8 @@ struct DoorSensorMapping {
 ///   sensors:
 ///     - {topic: zigbee2mqtt/door_3, door_id: 3, field: contact, open_when: false}
 /// Errors name the entry and the field. `known_doors` (the building's) must contain every door.
-[[nodiscard]] absl::StatusOr<std::vector<DoorSensorMapping>> parse_door_sensor_map(const std::string& yaml_text,
-                                                                                  const std::set<int>& known_doors);
+[[nodiscard]] absl::StatusOr<std::vector<DoorSensorMapping>> parse_door_sensor_map(
+    const std::string& yaml_text, const std::set<int>& known_doors);
 
 /// Turns sensor messages into door observations, de-duplicated: a reading becomes a measurement
 /// when the door's state changed or `remeasure_after` passed since the last one (sensors repeat

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
-#include <map>
 #include <thread>
 
 #include "absl/strings/str_split.h"
@@ -23,11 +23,11 @@
 #include "spdlog/spdlog.h"
 #include "vda5050_bridge/broker_flags.hpp"
 #include "vda5050_bridge/door_sensor_map.hpp"
-#include "vda5050_bridge/sensor_link.hpp"
 #include "vda5050_bridge/message_counter.hpp"
 #include "vda5050_bridge/message_decoder.hpp"
 #include "vda5050_bridge/message_publisher.hpp"
 #include "vda5050_bridge/mqtt_client.hpp"
+#include "vda5050_bridge/sensor_link.hpp"
 #include "vda5050_bridge/vehicle_link.hpp"
 #include "vda5050_bridge/version.hpp"
 
@@ -53,7 +53,8 @@ struct BridgeFlags {
     std::string log_level = "info";
 };
 
-std::optional<common::Building> fetch_building(const std::string& address, const std::shared_ptr<grpc::Channel>& channel) {
+std::optional<common::Building> fetch_building(const std::string& address,
+                                               const std::shared_ptr<grpc::Channel>& channel) {
     auto stub = v1::EnvironmentService::NewStub(channel);
     common::Backoff backoff(std::chrono::milliseconds(200), std::chrono::milliseconds(5000), 11);
     bool warned = false;
@@ -65,7 +66,8 @@ std::optional<common::Building> fetch_building(const std::string& address, const
         if (status.ok()) {
             auto building = common::from_proto(b);
             if (building.ok()) return std::move(*building);
-            spdlog::error("the server's building is unusable: {}", std::string(building.status().message()));
+            spdlog::error("the server's building is unusable: {}",
+                          std::string(building.status().message()));
             return std::nullopt;
         }
         if (!warned) {
@@ -88,15 +90,21 @@ int main(int argc, char** argv) {
     add_broker_flags(parser, &broker, &f.keep_alive_s);
     parser.add("broker-client-id", &broker.client_id, "MQTT client id of the bridge");
     parser.add("interface-name", &f.interface_name, "VDA 5050 interfaceName (first topic level)");
-    parser.add("manufacturer", &f.manufacturer, "the vehicles' manufacturer (topic level and header field)");
-    parser.add("serial-numbers", &f.serial_numbers, "comma-separated serial numbers of the vehicles to bridge");
-    parser.add("robot-id-prefix", &f.robot_id_prefix, "robot id at the server: this prefix + serial number");
-    parser.add("release-nodes", &f.release_nodes, "nodes released per order (update); 0: the whole route at once");
+    parser.add("manufacturer", &f.manufacturer,
+               "the vehicles' manufacturer (topic level and header field)");
+    parser.add("serial-numbers", &f.serial_numbers,
+               "comma-separated serial numbers of the vehicles to bridge");
+    parser.add("robot-id-prefix", &f.robot_id_prefix,
+               "robot id at the server: this prefix + serial number");
+    parser.add("release-nodes", &f.release_nodes,
+               "nodes released per order (update); 0: the whole route at once");
     parser.add("sense-doors", &f.sense_doors, "put roomwise.senseDoor actions on door nodes");
     parser.add("metrics-listen", &f.metrics_listen, "host:port to serve /metrics on (empty: none)");
-    parser.add("door-sensor-map", &f.door_sensor_map,
-               "YAML file mapping door contact sensor topics to doors (docs/vda5050.md; empty: none)");
-    parser.add("door-sensors-robot-id", &f.door_sensors_robot_id, "the id the door sensors' measurements carry");
+    parser.add(
+        "door-sensor-map", &f.door_sensor_map,
+        "YAML file mapping door contact sensor topics to doors (docs/vda5050.md; empty: none)");
+    parser.add("door-sensors-robot-id", &f.door_sensors_robot_id,
+               "the id the door sensors' measurements carry");
     parser.add("door-sensor-remeasure-s", &f.door_sensor_remeasure_s,
                "an unchanged sensor state becomes a measurement again after this many seconds");
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
@@ -112,7 +120,8 @@ int main(int argc, char** argv) {
     }
     broker.keep_alive = std::chrono::seconds(f.keep_alive_s);
     std::vector<std::string> serials;
-    for (auto s : absl::StrSplit(f.serial_numbers, ',', absl::SkipWhitespace())) serials.emplace_back(s);
+    for (auto s : absl::StrSplit(f.serial_numbers, ',', absl::SkipWhitespace()))
+        serials.emplace_back(s);
     for (const auto& [field, value] : std::vector<std::pair<std::string, std::string>>{
              {"--interface-name", f.interface_name}, {"--manufacturer", f.manufacturer}}) {
         if (auto st = check_topic_level(field, value); !st.ok()) {
@@ -126,10 +135,12 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if (serials.empty() || f.release_nodes < 0 || f.keep_alive_s < 1 || broker.port < 1 || broker.port > 65535) {
-        std::cerr << "roomwise-vda5050: need --serial-numbers (got '" << f.serial_numbers << "'), --release-nodes >= 0 ("
-                  << f.release_nodes << "), --broker-keep-alive-s >= 1 (" << f.keep_alive_s << "), --broker-port 1..65535 ("
-                  << broker.port << ")\n";
+    if (serials.empty() || f.release_nodes < 0 || f.keep_alive_s < 1 || broker.port < 1 ||
+        broker.port > 65535) {
+        std::cerr << "roomwise-vda5050: need --serial-numbers (got '" << f.serial_numbers
+                  << "'), --release-nodes >= 0 (" << f.release_nodes
+                  << "), --broker-keep-alive-s >= 1 (" << f.keep_alive_s
+                  << "), --broker-port 1..65535 (" << broker.port << ")\n";
         return 2;
     }
     spdlog::set_level(spdlog::level::from_str(f.log_level));
@@ -162,11 +173,13 @@ int main(int argc, char** argv) {
         for (const auto& d : building->doors) doors.insert(d.id);
         auto mappings = parse_door_sensor_map(text.str(), doors);
         if (!mappings.ok()) {
-            spdlog::error("--door-sensor-map {}: {}", f.door_sensor_map, std::string(mappings.status().message()));
+            spdlog::error("--door-sensor-map {}: {}", f.door_sensor_map,
+                          std::string(mappings.status().message()));
             return 2;
         }
         spdlog::info("{} door contact sensor(s) from {}", mappings->size(), f.door_sensor_map);
-        sensors.emplace(std::move(*mappings), std::chrono::seconds(std::max(1, f.door_sensor_remeasure_s)));
+        sensors.emplace(std::move(*mappings),
+                        std::chrono::seconds(std::max(1, f.door_sensor_remeasure_s)));
         sensor_link = std::make_unique<SensorLink>(f.door_sensors_robot_id, *channel);
     }
 
@@ -184,7 +197,8 @@ int main(int argc, char** argv) {
         for (const auto& d : building->doors) vc.orders.door_points[d.id] = d.position;
         vc.orders.release_nodes = static_cast<std::size_t>(f.release_nodes);
         vc.orders.sense_doors = f.sense_doors;
-        for (auto t : {Topic::kState, Topic::kConnection, Topic::kFactsheet}) filters.push_back(topic_name(vc.vehicle, t));
+        for (auto t : {Topic::kState, Topic::kConnection, Topic::kFactsheet})
+            filters.push_back(topic_name(vc.vehicle, t));
         links.emplace(serial, std::make_unique<VehicleLink>(vc, *channel, publisher));
     }
     if (sensors) {
@@ -222,10 +236,11 @@ int main(int argc, char** argv) {
         auto& doc = std::get<nlohmann::json>(result);
         // The header must name the vehicle of the topic (a misconfigured or spoofing sender).
         if (parsed->topic != Topic::kVisualization &&
-            (doc.value("manufacturer", "") != f.manufacturer || doc.value("serialNumber", "") != parsed->vehicle.serial_number)) {
+            (doc.value("manufacturer", "") != f.manufacturer ||
+             doc.value("serialNumber", "") != parsed->vehicle.serial_number)) {
             counter.rejected(parsed->topic, RejectReason::kWrongVehicle);
-            spdlog::warn("rejected a message on {}: header names {}/{}", topic, doc.value("manufacturer", ""),
-                         doc.value("serialNumber", ""));
+            spdlog::warn("rejected a message on {}: header names {}/{}", topic,
+                         doc.value("manufacturer", ""), doc.value("serialNumber", ""));
             return;
         }
         counter.accepted(parsed->topic);
@@ -244,7 +259,8 @@ int main(int argc, char** argv) {
     if (!f.metrics_listen.empty()) {
         const auto colon = f.metrics_listen.rfind(':');
         const std::string host = f.metrics_listen.substr(0, colon);
-        const int port = colon == std::string::npos ? 0 : std::atoi(f.metrics_listen.c_str() + colon + 1);
+        const int port =
+            colon == std::string::npos ? 0 : std::atoi(f.metrics_listen.c_str() + colon + 1);
         metrics.Get("/metrics", [&](const httplib::Request&, httplib::Response& res) {
             res.set_content(counter.exposition(), "text/plain; version=0.0.4");
         });
@@ -254,8 +270,8 @@ int main(int argc, char** argv) {
         }
         metrics_thread = std::thread([&] { metrics.listen_after_bind(); });
     }
-    spdlog::info("roomwise-vda5050 (VDA 5050 {}) bridging {} vehicle(s) of {} on {}:{}", kProtocolVersion, links.size(),
-                 f.manufacturer, broker.host, broker.port);
+    spdlog::info("roomwise-vda5050 (VDA 5050 {}) bridging {} vehicle(s) of {} on {}:{}",
+                 kProtocolVersion, links.size(), f.manufacturer, broker.host, broker.port);
 
     std::vector<std::thread> threads;
     for (auto& [serial, link] : links) threads.emplace_back([&l = *link] { l.run(); });

@@ -45,32 +45,41 @@ uint64_t MessageCounter::accepted_count(Topic topic) const {
 std::string MessageCounter::exposition() const {
     std::lock_guard lock(mu_);
     std::string out =
-        "# HELP roomwise_vda5050_messages_accepted_total VDA 5050 messages received that passed validation.\n"
+        "# HELP roomwise_vda5050_messages_accepted_total VDA 5050 messages received that passed "
+        "validation.\n"
         "# TYPE roomwise_vda5050_messages_accepted_total counter\n";
     for (const auto& [topic, n] : accepted_) {
-        absl::StrAppend(&out, "roomwise_vda5050_messages_accepted_total{topic=\"", topic, "\"} ", n, "\n");
+        absl::StrAppend(&out, "roomwise_vda5050_messages_accepted_total{topic=\"", topic, "\"} ", n,
+                        "\n");
     }
     absl::StrAppend(&out,
-                    "# HELP roomwise_vda5050_messages_rejected_total VDA 5050 messages received and rejected, by reason.\n"
+                    "# HELP roomwise_vda5050_messages_rejected_total VDA 5050 messages received "
+                    "and rejected, by reason.\n"
                     "# TYPE roomwise_vda5050_messages_rejected_total counter\n");
     for (const auto& [key, n] : rejected_) {
-        absl::StrAppend(&out, "roomwise_vda5050_messages_rejected_total{topic=\"", key.first, "\",reason=\"",
-                        key.second, "\"} ", n, "\n");
+        absl::StrAppend(&out, "roomwise_vda5050_messages_rejected_total{topic=\"", key.first,
+                        "\",reason=\"", key.second, "\"} ", n, "\n");
     }
     absl::StrAppend(&out,
-                    "# HELP roomwise_vda5050_publish_refused_total Messages of ours that failed validation and were not sent.\n"
+                    "# HELP roomwise_vda5050_publish_refused_total Messages of ours that failed "
+                    "validation and were not sent.\n"
                     "# TYPE roomwise_vda5050_publish_refused_total counter\n");
     for (const auto& [topic, n] : refused_) {
-        absl::StrAppend(&out, "roomwise_vda5050_publish_refused_total{topic=\"", topic, "\"} ", n, "\n");
+        absl::StrAppend(&out, "roomwise_vda5050_publish_refused_total{topic=\"", topic, "\"} ", n,
+                        "\n");
     }
     absl::StrAppend(&out,
-                    "# HELP roomwise_vda5050_door_sensor_readings_total Door contact sensor messages, by outcome.\n"
+                    "# HELP roomwise_vda5050_door_sensor_readings_total Door contact sensor "
+                    "messages, by outcome.\n"
                     "# TYPE roomwise_vda5050_door_sensor_readings_total counter\n",
-                    "roomwise_vda5050_door_sensor_readings_total{outcome=\"measured\"} ", sensor_measured_, "\n",
-                    "roomwise_vda5050_door_sensor_readings_total{outcome=\"repeated\"} ", sensor_repeated_, "\n");
+                    "roomwise_vda5050_door_sensor_readings_total{outcome=\"measured\"} ",
+                    sensor_measured_, "\n",
+                    "roomwise_vda5050_door_sensor_readings_total{outcome=\"repeated\"} ",
+                    sensor_repeated_, "\n");
     for (const auto& [reason, n] : sensor_rejected_) {
-        absl::StrAppend(&out, "roomwise_vda5050_door_sensor_readings_total{outcome=\"rejected\",reason=\"", reason,
-                        "\"} ", n, "\n");
+        absl::StrAppend(
+            &out, "roomwise_vda5050_door_sensor_readings_total{outcome=\"rejected\",reason=\"",
+            reason, "\"} ", n, "\n");
     }
     return out;
 }

@@ -35,7 +35,8 @@ public:
         : validator_(std::move(validator)), limits_(limits) {}
 
     /// Decode and validate `payload` as a message of `topic`.
-    [[nodiscard]] std::variant<nlohmann::json, Rejection> decode(Topic topic, std::string_view payload) const;
+    [[nodiscard]] std::variant<nlohmann::json, Rejection> decode(Topic topic,
+                                                                 std::string_view payload) const;
 
 private:
     std::shared_ptr<const SchemaValidator> validator_;

@@ -13,15 +13,18 @@ absl::StatusOr<OutgoingMessage> MessagePublisher::prepare(const VehicleId& vehic
                                                           const nlohmann::json& message) {
     if (auto st = validator_->validate(topic, message); !st.ok()) {
         counter_.refused_to_publish(topic);
-        spdlog::error("not publishing an invalid {} for {}: {}", topic_suffix(topic), vehicle.serial_number,
-                      std::string(st.message()));
+        spdlog::error("not publishing an invalid {} for {}: {}", topic_suffix(topic),
+                      vehicle.serial_number, std::string(st.message()));
         return st;
     }
     const auto rules = topic_rules(topic);
-    return OutgoingMessage{topic_name(vehicle, topic), message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), rules.qos, rules.retained};
+    return OutgoingMessage{topic_name(vehicle, topic),
+                           message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+                           rules.qos, rules.retained};
 }
 
-absl::Status MessagePublisher::publish(const VehicleId& vehicle, Topic topic, const nlohmann::json& message) {
+absl::Status MessagePublisher::publish(const VehicleId& vehicle, Topic topic,
+                                       const nlohmann::json& message) {
     auto m = prepare(vehicle, topic, message);
     if (!m.ok()) return m.status();
     return client_.publish(*m);

@@ -20,7 +20,8 @@ namespace roomwise::vda5050 {
 /// QoS and retained flag. Hands out the per-topic headerIds. Thread-safe.
 class MessagePublisher {
 public:
-    MessagePublisher(MqttClient& client, std::shared_ptr<const SchemaValidator> validator, MessageCounter& counter)
+    MessagePublisher(MqttClient& client, std::shared_ptr<const SchemaValidator> validator,
+                     MessageCounter& counter)
         : client_(client), validator_(std::move(validator)), counter_(counter) {}
 
     /// The next headerId of `topic` for `vehicle` (0, 1, 2, ...).

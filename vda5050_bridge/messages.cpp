@@ -21,9 +21,12 @@ json header_json(const Header& h) {
 
 const char* to_string(BlockingType b) {
     switch (b) {
-        case BlockingType::kNone: return "NONE";
-        case BlockingType::kSoft: return "SOFT";
-        case BlockingType::kHard: return "HARD";
+        case BlockingType::kNone:
+            return "NONE";
+        case BlockingType::kSoft:
+            return "SOFT";
+        case BlockingType::kHard:
+            return "HARD";
     }
     return "HARD";
 }
@@ -47,7 +50,8 @@ json actions_json(const std::vector<Action>& actions) {
 
 json references_json(const std::vector<Reference>& refs) {
     json out = json::array();
-    for (const auto& r : refs) out.push_back({{"referenceKey", r.key}, {"referenceValue", r.value}});
+    for (const auto& r : refs)
+        out.push_back({{"referenceKey", r.key}, {"referenceValue", r.value}});
     return out;
 }
 
@@ -86,7 +90,9 @@ absl::StatusOr<Header> parse_header(const json& j) {
     Header h;
     h.header_id = uint(j, "headerId");
     const auto ts = parse_wire_time(str(j, "timestamp"));
-    if (!ts) return absl::InvalidArgumentError(absl::StrCat("timestamp '", str(j, "timestamp"), "' is not ISO 8601"));
+    if (!ts)
+        return absl::InvalidArgumentError(
+            absl::StrCat("timestamp '", str(j, "timestamp"), "' is not ISO 8601"));
     h.timestamp = *ts;
     h.vehicle.manufacturer = str(j, "manufacturer");
     h.vehicle.serial_number = str(j, "serialNumber");
@@ -103,10 +109,14 @@ std::vector<Action> parse_actions(const json& list) {
     std::vector<Action> out;
     for (const auto& a : list) {
         if (!a.is_object()) continue;
-        Action action{str(a, "actionType"), str(a, "actionId"), parse_blocking(str(a, "blockingType")), {},
+        Action action{str(a, "actionType"),
+                      str(a, "actionId"),
+                      parse_blocking(str(a, "blockingType")),
+                      {},
                       str(a, "actionDescription")};
         for (const auto& p : arr(a, "actionParameters")) {
-            if (p.is_object() && p.contains("value")) action.parameters.push_back({str(p, "key"), p["value"]});
+            if (p.is_object() && p.contains("value"))
+                action.parameters.push_back({str(p, "key"), p["value"]});
         }
         out.push_back(std::move(action));
     }
@@ -140,27 +150,35 @@ const json* Action::parameter(const std::string& key) const {
 
 const char* to_string(ActionStatus s) {
     switch (s) {
-        case ActionStatus::kWaiting: return "WAITING";
-        case ActionStatus::kInitializing: return "INITIALIZING";
-        case ActionStatus::kRunning: return "RUNNING";
-        case ActionStatus::kFinished: return "FINISHED";
-        case ActionStatus::kFailed: return "FAILED";
+        case ActionStatus::kWaiting:
+            return "WAITING";
+        case ActionStatus::kInitializing:
+            return "INITIALIZING";
+        case ActionStatus::kRunning:
+            return "RUNNING";
+        case ActionStatus::kFinished:
+            return "FINISHED";
+        case ActionStatus::kFailed:
+            return "FAILED";
     }
     return "WAITING";
 }
 
 const char* to_string(ConnectionState s) {
     switch (s) {
-        case ConnectionState::kOnline: return "ONLINE";
-        case ConnectionState::kOffline: return "OFFLINE";
-        case ConnectionState::kConnectionBroken: return "CONNECTIONBROKEN";
+        case ConnectionState::kOnline:
+            return "ONLINE";
+        case ConnectionState::kOffline:
+            return "OFFLINE";
+        case ConnectionState::kConnectionBroken:
+            return "CONNECTIONBROKEN";
     }
     return "OFFLINE";
 }
 
 std::string FactsheetSummary::text() const {
-    return absl::StrFormat("series %s (%s, %s), max %.2f m/s, max load %.1f kg, actions [%s]", series_name,
-                           agv_kinematic, agv_class, max_speed_mps, max_load_mass_kg,
+    return absl::StrFormat("series %s (%s, %s), max %.2f m/s, max load %.1f kg, actions [%s]",
+                           series_name, agv_kinematic, agv_class, max_speed_mps, max_load_mass_kg,
                            absl::StrJoin(optional_actions, ","));
 }
 
@@ -183,12 +201,9 @@ json to_json(const Order& o) {
     }
     json edges = json::array();
     for (const auto& e : o.edges) {
-        json edge = {{"edgeId", e.edge_id},
-                     {"sequenceId", e.sequence_id},
-                     {"released", e.released},
-                     {"startNodeId", e.start_node_id},
-                     {"endNodeId", e.end_node_id},
-                     {"actions", actions_json(e.actions)}};
+        json edge = {{"edgeId", e.edge_id},        {"sequenceId", e.sequence_id},
+                     {"released", e.released},     {"startNodeId", e.start_node_id},
+                     {"endNodeId", e.end_node_id}, {"actions", actions_json(e.actions)}};
         if (e.max_speed_mps) edge["maxSpeed"] = *e.max_speed_mps;
         edges.push_back(edge);
     }
@@ -211,11 +226,13 @@ json to_json(const State& s) {
     j["lastNodeSequenceId"] = s.last_node_sequence_id;
     json nodes = json::array();
     for (const auto& n : s.node_states) {
-        nodes.push_back({{"nodeId", n.node_id}, {"sequenceId", n.sequence_id}, {"released", n.released}});
+        nodes.push_back(
+            {{"nodeId", n.node_id}, {"sequenceId", n.sequence_id}, {"released", n.released}});
     }
     json edges = json::array();
     for (const auto& e : s.edge_states) {
-        edges.push_back({{"edgeId", e.edge_id}, {"sequenceId", e.sequence_id}, {"released", e.released}});
+        edges.push_back(
+            {{"edgeId", e.edge_id}, {"sequenceId", e.sequence_id}, {"released", e.released}});
     }
     j["nodeStates"] = nodes;
     j["edgeStates"] = edges;
@@ -287,7 +304,13 @@ absl::StatusOr<Order> parse_order(const json& j) {
     o.order_update_id = uint(j, "orderUpdateId");
     if (o.order_id.empty()) return absl::InvalidArgumentError("order without an orderId");
     for (const auto& n : arr(j, "nodes")) {
-        Node node{str(n, "nodeId"), uint(n, "sequenceId"), boolean(n, "released", false), {}, {}, {}, {},
+        Node node{str(n, "nodeId"),
+                  uint(n, "sequenceId"),
+                  boolean(n, "released", false),
+                  {},
+                  {},
+                  {},
+                  {},
                   parse_actions(arr(n, "actions"))};
         if (auto p = n.find("nodePosition"); p != n.end() && p->is_object()) {
             node.x_m = num(*p, "x");
@@ -298,12 +321,18 @@ absl::StatusOr<Order> parse_order(const json& j) {
         o.nodes.push_back(std::move(node));
     }
     for (const auto& e : arr(j, "edges")) {
-        Edge edge{str(e, "edgeId"), uint(e, "sequenceId"), boolean(e, "released", false), str(e, "startNodeId"),
-                  str(e, "endNodeId"), {}, parse_actions(arr(e, "actions"))};
+        Edge edge{str(e, "edgeId"),
+                  uint(e, "sequenceId"),
+                  boolean(e, "released", false),
+                  str(e, "startNodeId"),
+                  str(e, "endNodeId"),
+                  {},
+                  parse_actions(arr(e, "actions"))};
         if (e.contains("maxSpeed")) edge.max_speed_mps = num(e, "maxSpeed");
         o.edges.push_back(std::move(edge));
     }
-    if (o.nodes.empty()) return absl::InvalidArgumentError(absl::StrCat("order ", o.order_id, " has no nodes"));
+    if (o.nodes.empty())
+        return absl::InvalidArgumentError(absl::StrCat("order ", o.order_id, " has no nodes"));
     return o;
 }
 
@@ -323,10 +352,12 @@ absl::StatusOr<State> parse_state(const json& j) {
     s.last_node_id = str(j, "lastNodeId");
     s.last_node_sequence_id = uint(j, "lastNodeSequenceId");
     for (const auto& n : arr(j, "nodeStates")) {
-        s.node_states.push_back({str(n, "nodeId"), uint(n, "sequenceId"), boolean(n, "released", false)});
+        s.node_states.push_back(
+            {str(n, "nodeId"), uint(n, "sequenceId"), boolean(n, "released", false)});
     }
     for (const auto& e : arr(j, "edgeStates")) {
-        s.edge_states.push_back({str(e, "edgeId"), uint(e, "sequenceId"), boolean(e, "released", false)});
+        s.edge_states.push_back(
+            {str(e, "edgeId"), uint(e, "sequenceId"), boolean(e, "released", false)});
     }
     if (auto p = j.find("agvPosition"); p != j.end() && p->is_object()) {
         s.position = AgvPosition{num(*p, "x"), num(*p, "y"), num(*p, "theta"), str(*p, "mapId"),
@@ -336,7 +367,8 @@ absl::StatusOr<State> parse_state(const json& j) {
     s.paused = boolean(j, "paused");
     for (const auto& a : arr(j, "actionStates")) {
         s.action_states.push_back({str(a, "actionId"), str(a, "actionType"),
-                                   parse_action_status(str(a, "actionStatus")), str(a, "resultDescription")});
+                                   parse_action_status(str(a, "actionStatus")),
+                                   str(a, "resultDescription")});
     }
     if (auto b = j.find("batteryState"); b != j.end() && b->is_object()) {
         s.battery_charge_pct = num(*b, "batteryCharge");
@@ -344,12 +376,15 @@ absl::StatusOr<State> parse_state(const json& j) {
     }
     s.operating_mode = str(j, "operatingMode", "AUTOMATIC");
     for (const auto& e : arr(j, "errors")) {
-        s.errors.push_back({str(e, "errorType"), str(e, "errorLevel") == "FATAL" ? ErrorLevel::kFatal : ErrorLevel::kWarning,
-                            str(e, "errorDescription"), parse_references(arr(e, "errorReferences"))});
+        s.errors.push_back(
+            {str(e, "errorType"),
+             str(e, "errorLevel") == "FATAL" ? ErrorLevel::kFatal : ErrorLevel::kWarning,
+             str(e, "errorDescription"), parse_references(arr(e, "errorReferences"))});
     }
     for (const auto& i : arr(j, "information")) {
         s.information.push_back({str(i, "infoType"), str(i, "infoDescription"),
-                                 parse_references(arr(i, "infoReferences")), str(i, "infoLevel") == "DEBUG"});
+                                 parse_references(arr(i, "infoReferences")),
+                                 str(i, "infoLevel") == "DEBUG"});
     }
     if (auto safety = j.find("safetyState"); safety != j.end() && safety->is_object()) {
         s.e_stop_none = str(*safety, "eStop", "NONE") == "NONE";
@@ -367,7 +402,8 @@ absl::StatusOr<Connection> parse_connection(const json& j) {
     } else if (state == "CONNECTIONBROKEN") {
         c.state = ConnectionState::kConnectionBroken;
     } else if (state != "OFFLINE") {
-        return absl::InvalidArgumentError(absl::StrCat("connectionState '", state, "' is not ONLINE, OFFLINE or CONNECTIONBROKEN"));
+        return absl::InvalidArgumentError(absl::StrCat(
+            "connectionState '", state, "' is not ONLINE, OFFLINE or CONNECTIONBROKEN"));
     }
     return c;
 }
@@ -381,7 +417,8 @@ absl::StatusOr<FactsheetSummary> parse_factsheet(const json& j) {
         f.agv_class = str(*t, "agvClass");
         f.max_load_mass_kg = num(*t, "maxLoadMass");
     }
-    if (auto p = j.find("physicalParameters"); p != j.end() && p->is_object()) f.max_speed_mps = num(*p, "speedMax");
+    if (auto p = j.find("physicalParameters"); p != j.end() && p->is_object())
+        f.max_speed_mps = num(*p, "speedMax");
     if (auto p = j.find("protocolFeatures"); p != j.end() && p->is_object()) {
         for (const auto& a : arr(*p, "agvActions")) {
             if (a.is_object()) f.optional_actions.push_back(str(a, "actionType"));

@@ -172,7 +172,8 @@ struct FactsheetSummary {
 [[nodiscard]] nlohmann::json to_json(const State& state);
 [[nodiscard]] nlohmann::json to_json(const Connection& connection);
 /// A visualization message: header and position only.
-[[nodiscard]] nlohmann::json visualization_json(const Header& header, const std::optional<AgvPosition>& position);
+[[nodiscard]] nlohmann::json visualization_json(const Header& header,
+                                                const std::optional<AgvPosition>& position);
 
 [[nodiscard]] absl::StatusOr<Order> parse_order(const nlohmann::json& j);
 [[nodiscard]] absl::StatusOr<InstantActions> parse_instant_actions(const nlohmann::json& j);

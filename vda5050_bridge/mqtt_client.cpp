@@ -13,8 +13,8 @@ struct MqttClient::Impl {
     Impl(BrokerConfig c, std::optional<OutgoingMessage> w)
         : config(std::move(c)),
           will(std::move(w)),
-          client(absl::StrCat(config.tls ? "ssl://" : "tcp://", config.host, ":", config.port), config.client_id,
-                 mqtt::create_options(MQTTVERSION_3_1_1)) {}
+          client(absl::StrCat(config.tls ? "ssl://" : "tcp://", config.host, ":", config.port),
+                 config.client_id, mqtt::create_options(MQTTVERSION_3_1_1)) {}
 
     void resubscribe() {
         std::vector<std::pair<std::vector<std::string>, int>> subs;
@@ -53,7 +53,8 @@ MqttClient::MqttClient(BrokerConfig config, std::optional<OutgoingMessage> will)
         if (h) h(msg->get_topic(), msg->to_string());
     });
     impl_->client.set_connected_handler([this](const std::string&) {
-        spdlog::info("mqtt: connected to {}:{} as {}", impl_->config.host, impl_->config.port, impl_->config.client_id);
+        spdlog::info("mqtt: connected to {}:{} as {}", impl_->config.host, impl_->config.port,
+                     impl_->config.client_id);
         impl_->resubscribe();
         ConnectedHandler h;
         {
@@ -63,13 +64,15 @@ MqttClient::MqttClient(BrokerConfig config, std::optional<OutgoingMessage> will)
         if (h) h();
     });
     impl_->client.set_connection_lost_handler([this](const std::string& cause) {
-        spdlog::warn("mqtt: connection to {}:{} lost ({}), reconnecting", impl_->config.host, impl_->config.port, cause);
+        spdlog::warn("mqtt: connection to {}:{} lost ({}), reconnecting", impl_->config.host,
+                     impl_->config.port, cause);
     });
 }
 
 MqttClient::~MqttClient() {
     try {
-        if (impl_->client.is_connected()) impl_->client.disconnect()->wait_for(std::chrono::seconds(2));
+        if (impl_->client.is_connected())
+            impl_->client.disconnect()->wait_for(std::chrono::seconds(2));
     } catch (const mqtt::exception&) {
         // Shutting down anyway.
     }
@@ -102,14 +105,16 @@ void MqttClient::subscribe(std::vector<std::string> topic_filters, int qos) {
 
 absl::Status MqttClient::connect(std::chrono::milliseconds timeout) {
     const auto& c = impl_->config;
-    auto builder = mqtt::connect_options_builder()
-                       .clean_session(true)
-                       .keep_alive_interval(c.keep_alive)
-                       .connect_timeout(std::chrono::duration_cast<std::chrono::seconds>(timeout))
-                       .automatic_reconnect(std::chrono::milliseconds(250), std::chrono::seconds(5));
+    auto builder =
+        mqtt::connect_options_builder()
+            .clean_session(true)
+            .keep_alive_interval(c.keep_alive)
+            .connect_timeout(std::chrono::duration_cast<std::chrono::seconds>(timeout))
+            .automatic_reconnect(std::chrono::milliseconds(250), std::chrono::seconds(5));
     if (!c.username.empty()) builder.user_name(c.username).password(c.password);
     if (impl_->will) {
-        builder.will(mqtt::message(impl_->will->topic, impl_->will->payload, impl_->will->qos, impl_->will->retained));
+        builder.will(mqtt::message(impl_->will->topic, impl_->will->payload, impl_->will->qos,
+                                   impl_->will->retained));
     }
     if (c.tls) {
         auto ssl = mqtt::ssl_options_builder();
@@ -122,18 +127,20 @@ absl::Status MqttClient::connect(std::chrono::milliseconds timeout) {
     try {
         auto tok = impl_->client.connect(builder.finalize());
         if (!tok->wait_for(timeout)) {
-            return absl::UnavailableError(absl::StrCat("broker ", c.host, ":", c.port, " did not answer within ",
-                                                       timeout.count(), " ms"));
+            return absl::UnavailableError(absl::StrCat(
+                "broker ", c.host, ":", c.port, " did not answer within ", timeout.count(), " ms"));
         }
     } catch (const mqtt::exception& e) {
-        return absl::UnavailableError(absl::StrCat("cannot connect to broker ", c.host, ":", c.port, ": ", e.what()));
+        return absl::UnavailableError(
+            absl::StrCat("cannot connect to broker ", c.host, ":", c.port, ": ", e.what()));
     }
     return absl::OkStatus();
 }
 
 absl::Status MqttClient::publish(const OutgoingMessage& m) {
     if (!impl_->client.is_connected()) {
-        return absl::UnavailableError(absl::StrCat("not connected to the broker; ", m.topic, " not published"));
+        return absl::UnavailableError(
+            absl::StrCat("not connected to the broker; ", m.topic, " not published"));
     }
     try {
         impl_->client.publish(m.topic, m.payload.data(), m.payload.size(), m.qos, m.retained);
@@ -146,10 +153,13 @@ absl::Status MqttClient::publish(const OutgoingMessage& m) {
 void MqttClient::disconnect(const std::optional<OutgoingMessage>& before) {
     try {
         if (before && impl_->client.is_connected()) {
-            impl_->client.publish(before->topic, before->payload.data(), before->payload.size(), before->qos,
-                                  before->retained)->wait_for(std::chrono::seconds(2));
+            impl_->client
+                .publish(before->topic, before->payload.data(), before->payload.size(), before->qos,
+                         before->retained)
+                ->wait_for(std::chrono::seconds(2));
         }
-        if (impl_->client.is_connected()) impl_->client.disconnect()->wait_for(std::chrono::seconds(2));
+        if (impl_->client.is_connected())
+            impl_->client.disconnect()->wait_for(std::chrono::seconds(2));
     } catch (const mqtt::exception& e) {
         spdlog::warn("mqtt: disconnect: {}", e.what());
     }

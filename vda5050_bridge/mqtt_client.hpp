@@ -16,13 +16,13 @@ struct BrokerConfig {
     std::string host = "127.0.0.1";
     int port = 1883;
     std::string client_id;
-    std::string username;        ///< empty: no authentication
+    std::string username;  ///< empty: no authentication
     std::string password;
-    bool tls = false;            ///< ssl://host:port instead of tcp://
-    std::string tls_ca_file;     ///< PEM CA to verify the broker (TLS)
-    std::string tls_cert_file;   ///< PEM client certificate (optional, TLS)
-    std::string tls_key_file;    ///< PEM key of the client certificate
-    bool tls_insecure = false;   ///< do not verify the broker's certificate (tests only)
+    bool tls = false;                     ///< ssl://host:port instead of tcp://
+    std::string tls_ca_file;              ///< PEM CA to verify the broker (TLS)
+    std::string tls_cert_file;            ///< PEM client certificate (optional, TLS)
+    std::string tls_key_file;             ///< PEM key of the client certificate
+    bool tls_insecure = false;            ///< do not verify the broker's certificate (tests only)
     std::chrono::seconds keep_alive{15};  ///< the spec suggests about 15 s
 };
 
@@ -39,7 +39,8 @@ struct OutgoingMessage {
 /// received message (called on Paho's thread; keep it short).
 class MqttClient {
 public:
-    using MessageHandler = std::function<void(const std::string& topic, const std::string& payload)>;
+    using MessageHandler =
+        std::function<void(const std::string& topic, const std::string& payload)>;
     using ConnectedHandler = std::function<void()>;
 
     /// `will`: the last will the broker publishes when this client vanishes (nullopt: none).

@@ -66,18 +66,22 @@ const PlannedNode* OrderPlan::node_of_action(const std::string& action_id) const
     return nullptr;
 }
 
-uint32_t OrderPlan::last_sequence_id() const { return nodes.empty() ? 0 : nodes.back().node.sequence_id; }
+uint32_t OrderPlan::last_sequence_id() const {
+    return nodes.empty() ? 0 : nodes.back().node.sequence_id;
+}
 
 uint32_t OrderPlan::last_released_sequence_id() const {
     if (nodes.empty() || released == 0) return 0;
     return nodes[std::min(released, nodes.size()) - 1].node.sequence_id;
 }
 
-OrderPlan plan_order(const agent::TaskAssignment& task, common::Pose start, const OrderOptions& options) {
+OrderPlan plan_order(const agent::TaskAssignment& task, common::Pose start,
+                     const OrderOptions& options) {
     OrderPlan plan;
     plan.task = task;
     plan.order_id = absl::StrCat("roomwise-", task.attempt_token);
-    const auto route = agent::build_route(task, start, options.door_points, options.door_pass_radius_m);
+    const auto route =
+        agent::build_route(task, start, options.door_points, options.door_pass_radius_m);
     uint32_t seq = 0;
     PlannedNode first{make_node("start", seq, start.position(), options.map_id), -1, 0};
     first.node.theta_rad = start.yaw_rad;
@@ -95,8 +99,8 @@ OrderPlan plan_order(const agent::TaskAssignment& task, common::Pose start, cons
         }
         PlannedNode n{make_node(id, seq, r.point, options.map_id), r.goal_index, r.door_check};
         if (r.door_check != 0 && options.sense_doors) {
-            n.node.actions.push_back(
-                sense_door_action(absl::StrCat(plan.order_id, "-door", r.door_check, "-s", seq), r.door_check, true));
+            n.node.actions.push_back(sense_door_action(
+                absl::StrCat(plan.order_id, "-door", r.door_check, "-s", seq), r.door_check, true));
         }
         plan.nodes.push_back(std::move(n));
     }
@@ -109,8 +113,11 @@ OrderPlan plan_order(const agent::TaskAssignment& task, common::Pose start, cons
                                            {},
                                            absl::StrCat("charge at station ", task.station_id)});
     } else if (task.kind == agent::TaskKind::kGather && options.sense_doors) {
-        const int door = task.door_id != 0 ? task.door_id : (task.goals.empty() ? 0 : task.goals.back().door_id);
-        if (door != 0) last.node.actions.push_back(sense_door_action(absl::StrCat(plan.order_id, "-gather"), door, false));
+        const int door =
+            task.door_id != 0 ? task.door_id : (task.goals.empty() ? 0 : task.goals.back().door_id);
+        if (door != 0)
+            last.node.actions.push_back(
+                sense_door_action(absl::StrCat(plan.order_id, "-gather"), door, false));
     }
     return plan;
 }
@@ -125,7 +132,8 @@ std::optional<Order> release_more(OrderPlan& plan, const OrderOptions& options, 
     if (plan.fully_released()) return std::nullopt;
     const std::size_t stitch = plan.released - 1;
     // The stitching node counts again: a chunk of N releases N - 1 new nodes.
-    plan.released = std::min(plan.released + chunk(options, plan.nodes.size()) - 1, plan.nodes.size());
+    plan.released =
+        std::min(plan.released + chunk(options, plan.nodes.size()) - 1, plan.nodes.size());
     ++plan.update_id;
     return build(plan, stitch, std::move(header));
 }

@@ -31,8 +31,8 @@ struct OrderOptions {
 /// One node of a planned order and what reaching it means for the task.
 struct PlannedNode {
     Node node;
-    int goal_index = -1;   ///< traversing it completes this goal of the task
-    int door_id = 0;       ///< a door node (its senseDoor action, if any, is node.actions[0])
+    int goal_index = -1;  ///< traversing it completes this goal of the task
+    int door_id = 0;      ///< a door node (its senseDoor action, if any, is node.actions[0])
 };
 
 /// A TaskGoal turned into the nodes of one VDA 5050 order (orderId per attempt token).
@@ -57,13 +57,15 @@ struct OrderPlan {
 /// at each goal, a door node where the route enters a goal's room (with a senseDoor action),
 /// a charging task's last node with startCharging, a gather task's with a non-failing senseDoor.
 /// The order id is "roomwise-<attempt token>".
-[[nodiscard]] OrderPlan plan_order(const agent::TaskAssignment& task, common::Pose start, const OrderOptions& options);
+[[nodiscard]] OrderPlan plan_order(const agent::TaskAssignment& task, common::Pose start,
+                                   const OrderOptions& options);
 
 /// The first order message of `plan` (orderUpdateId 0): all nodes, the first `released` as base.
 [[nodiscard]] Order first_order(OrderPlan& plan, const OrderOptions& options, Header header);
 
 /// Release the next chunk and build the order update (orderUpdateId + 1) that starts at the
 /// last base node of the previous message (the stitching node). nullopt when all is released.
-[[nodiscard]] std::optional<Order> release_more(OrderPlan& plan, const OrderOptions& options, Header header);
+[[nodiscard]] std::optional<Order> release_more(OrderPlan& plan, const OrderOptions& options,
+                                                Header header);
 
 }  // namespace roomwise::vda5050

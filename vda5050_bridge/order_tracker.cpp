@@ -24,8 +24,9 @@ const Action* find_action(const PlannedNode& n, const std::string& id) {
 
 agent::TaskOutcome OrderTracker::finish(bool succeeded, std::string description) {
     done_ = true;
-    return agent::TaskOutcome{plan_.task.task_ids, plan_.task.kind, succeeded, std::move(description),
-                              plan_.task.attempt_token, goals_reached_, {}};
+    return agent::TaskOutcome{
+        plan_.task.task_ids,      plan_.task.kind, succeeded, std::move(description),
+        plan_.task.attempt_token, goals_reached_,  {}};
 }
 
 agent::TaskOutcome OrderTracker::give_up(const std::string& why) { return finish(false, why); }
@@ -35,7 +36,8 @@ void OrderTracker::cancel(std::string action_id) { cancel_action_id_ = std::move
 int64_t OrderTracker::current_task_id() const {
     const auto& goals = plan_.task.goals;
     if (goals.empty()) return plan_.task.task_ids.empty() ? 0 : plan_.task.task_ids.front();
-    const auto i = std::min<std::size_t>(static_cast<std::size_t>(goals_reached_), goals.size() - 1);
+    const auto i =
+        std::min<std::size_t>(static_cast<std::size_t>(goals_reached_), goals.size() - 1);
     return goals[i].task_id;
 }
 
@@ -58,8 +60,9 @@ TrackStep OrderTracker::on_state(const State& state) {
         // validation error naming our order means it refused it.
         for (const auto& e : state.errors) {
             if (refers_to(e, "orderId", plan_.order_id)) {
-                step.outcome = finish(false, absl::StrCat("vehicle refused the order: ", e.error_type,
-                                                          e.description.empty() ? "" : ": ", e.description));
+                step.outcome =
+                    finish(false, absl::StrCat("vehicle refused the order: ", e.error_type,
+                                               e.description.empty() ? "" : ": ", e.description));
                 return step;
             }
         }
@@ -90,28 +93,35 @@ TrackStep OrderTracker::on_state(const State& state) {
         if (node == nullptr) continue;  // an instant action or another order's
         const Action* action = find_action(*node, as.action_id);
         if (as.status != ActionStatus::kFinished) all_finished = false;
-        if (action->action_type == "startCharging" && as.status == ActionStatus::kFinished) charging_started = true;
+        if (action->action_type == "startCharging" && as.status == ActionStatus::kFinished)
+            charging_started = true;
         if (const auto door = sensed_door(*action)) {
-            const bool terminal = as.status == ActionStatus::kFinished || as.status == ActionStatus::kFailed;
-            if (terminal && (as.result_description == "open" || as.result_description == "closed") &&
+            const bool terminal =
+                as.status == ActionStatus::kFinished || as.status == ActionStatus::kFailed;
+            if (terminal &&
+                (as.result_description == "open" || as.result_description == "closed") &&
                 reported_actions_.insert(as.action_id).second) {
-                step.observations.push_back({*door, state.header.timestamp, as.result_description == "open"});
+                step.observations.push_back(
+                    {*door, state.header.timestamp, as.result_description == "open"});
             }
             if (as.status == ActionStatus::kFailed && !failure) {
-                failure = as.result_description == "closed" || as.result_description.empty()
-                              ? std::string("door closed")
-                              : absl::StrCat("door ", *door, " not sensed: ", as.result_description);
+                failure =
+                    as.result_description == "closed" || as.result_description.empty()
+                        ? std::string("door closed")
+                        : absl::StrCat("door ", *door, " not sensed: ", as.result_description);
             }
         } else if (as.status == ActionStatus::kFailed && !failure) {
-            failure = absl::StrCat("action ", action->action_type, " failed",
-                                   as.result_description.empty() ? "" : ": ", as.result_description);
+            failure =
+                absl::StrCat("action ", action->action_type, " failed",
+                             as.result_description.empty() ? "" : ": ", as.result_description);
         }
     }
     // Actions of ours the vehicle does not list yet count as not finished.
     for (const auto& n : plan_.nodes) {
         for (const auto& a : n.node.actions) {
-            const bool listed = std::any_of(state.action_states.begin(), state.action_states.end(),
-                                            [&](const ActionState& s) { return s.action_id == a.action_id; });
+            const bool listed =
+                std::any_of(state.action_states.begin(), state.action_states.end(),
+                            [&](const ActionState& s) { return s.action_id == a.action_id; });
             if (!listed) all_finished = false;
         }
     }
@@ -120,7 +130,8 @@ TrackStep OrderTracker::on_state(const State& state) {
             if (e.level != ErrorLevel::kFatal) continue;
             failure = e.error_type == kDoorClosedError
                           ? std::string("door closed")
-                          : absl::StrCat("vehicle error ", e.error_type, e.description.empty() ? "" : ": ", e.description);
+                          : absl::StrCat("vehicle error ", e.error_type,
+                                         e.description.empty() ? "" : ": ", e.description);
             break;
         }
     }
@@ -131,7 +142,8 @@ TrackStep OrderTracker::on_state(const State& state) {
     }
     if (!cancel_action_id_.empty()) return step;  // waiting for the cancel's confirmation
 
-    const bool route_done = state.node_states.empty() && state.last_node_sequence_id == plan_.last_sequence_id();
+    const bool route_done =
+        state.node_states.empty() && state.last_node_sequence_id == plan_.last_sequence_id();
     if (route_done && all_finished) {
         if (plan_.task.kind != agent::TaskKind::kCharging) {
             goals_reached_ = static_cast<int>(plan_.task.goals.size());

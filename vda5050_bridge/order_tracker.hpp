@@ -56,7 +56,8 @@ private:
     bool done_ = false;
     int goals_reached_ = 0;
     std::string cancel_action_id_;
-    std::set<std::string> reported_actions_;  ///< senseDoor results already turned into observations
+    std::set<std::string>
+        reported_actions_;  ///< senseDoor results already turned into observations
 };
 
 }  // namespace roomwise::vda5050

@@ -21,12 +21,18 @@ std::size_t index_of(Topic t) { return static_cast<std::size_t>(t); }
 
 const char* schema_text(Topic t) {
     switch (t) {
-        case Topic::kOrder: return kSchema_order;
-        case Topic::kInstantActions: return kSchema_instantActions;
-        case Topic::kState: return kSchema_state;
-        case Topic::kVisualization: return kSchema_visualization;
-        case Topic::kConnection: return kSchema_connection;
-        case Topic::kFactsheet: return kSchema_factsheet;
+        case Topic::kOrder:
+            return kSchema_order;
+        case Topic::kInstantActions:
+            return kSchema_instantActions;
+        case Topic::kState:
+            return kSchema_state;
+        case Topic::kVisualization:
+            return kSchema_visualization;
+        case Topic::kConnection:
+            return kSchema_connection;
+        case Topic::kFactsheet:
+            return kSchema_factsheet;
     }
     return "{}";
 }
@@ -53,7 +59,8 @@ absl::StatusOr<std::shared_ptr<const SchemaValidator>> SchemaValidator::create()
             valijson::adapters::NlohmannJsonAdapter adapter(doc);
             parser.populateSchema(adapter, v->impl_->schemas[index_of(t)]);
         } catch (const std::exception& e) {
-            return absl::InternalError(absl::StrCat("schema ", topic_suffix(t), " does not parse: ", e.what()));
+            return absl::InternalError(
+                absl::StrCat("schema ", topic_suffix(t), " does not parse: ", e.what()));
         }
     }
     return std::shared_ptr<const SchemaValidator>(std::move(v));
@@ -63,7 +70,8 @@ absl::Status SchemaValidator::validate(Topic topic, const nlohmann::json& messag
     valijson::Validator validator(valijson::Validator::kStrongTypes);
     valijson::ValidationResults results;
     valijson::adapters::NlohmannJsonAdapter adapter(message);
-    if (validator.validate(impl_->schemas[index_of(topic)], adapter, &results)) return absl::OkStatus();
+    if (validator.validate(impl_->schemas[index_of(topic)], adapter, &results))
+        return absl::OkStatus();
     std::string text = absl::StrCat(topic_suffix(topic), " violates the VDA 5050 ", "schema:");
     valijson::ValidationResults::Error error;
     std::size_t n = 0;

@@ -19,8 +19,8 @@ public:
     SchemaValidator(const SchemaValidator&) = delete;
     SchemaValidator& operator=(const SchemaValidator&) = delete;
 
-    /// Ok, or InvalidArgument naming the topic and the first violations ("state: <root>[batteryState]:
-    /// Missing required property 'charging'.").
+    /// Ok, or InvalidArgument naming the topic and the first violations ("state:
+    /// <root>[batteryState]: Missing required property 'charging'.").
     [[nodiscard]] absl::Status validate(Topic topic, const nlohmann::json& message) const;
 
 private:

@@ -28,7 +28,8 @@ public:
         : robot_id_(std::move(robot_id)),
           stub_(v1::RobotLink::NewStub(server)),
           outbox_(static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                            common::wall_now().time_since_epoch()).count()),
+                                            common::wall_now().time_since_epoch())
+                                            .count()),
                   std::chrono::milliseconds(3000)),
           backoff_(std::chrono::milliseconds(200), std::chrono::milliseconds(5000), 17) {
         const auto now = common::wall_now();
@@ -58,7 +59,8 @@ private:
         reader_done_ = false;
         v1::RobotMessage m;
         m.mutable_hello()->set_robot_id(robot_id_);
-        m.mutable_hello()->set_battery(100.0);  // a sensor network has no battery the server should plan with
+        m.mutable_hello()->set_battery(
+            100.0);  // a sensor network has no battery the server should plan with
         m.mutable_hello()->set_agent_version("roomwise-vda5050 door sensors");
         if (!send(std::move(m))) return;
         reader_ = std::thread([this] {
@@ -76,7 +78,8 @@ private:
         if (!reader_done_) ctx_->TryCancel();
         if (reader_.joinable()) reader_.join();
         const auto st = stream_->Finish();
-        if (why != "shutdown") spdlog::warn("{}: stream closed ({}; {})", robot_id_, why, st.error_message());
+        if (why != "shutdown")
+            spdlog::warn("{}: stream closed ({}; {})", robot_id_, why, st.error_message());
         stream_.reset();
         ctx_.reset();
         welcomed_ = false;
@@ -116,13 +119,17 @@ private:
                 backoff_.reset();
                 if (m.welcome().has_clock()) {
                     const auto& c = m.welcome().clock();
-                    server_time_ = ServerTime{common::from_proto(c.epoch()), common::from_proto(c.wall_anchor()),
+                    server_time_ = ServerTime{common::from_proto(c.epoch()),
+                                              common::from_proto(c.wall_anchor()),
                                               c.speed() > 0 ? c.speed() : 1.0};
                 }
                 spdlog::info("{}: door sensors connected to the server", robot_id_);
             } else if (m.has_ack()) {
-                if (!m.ack().ok()) spdlog::warn("{}: server rejected message {}: {}", robot_id_, m.ack().seq(), m.ack().error());
-                outbox_.acknowledge(std::vector<uint64_t>(m.ack().measurement_ids().begin(), m.ack().measurement_ids().end()));
+                if (!m.ack().ok())
+                    spdlog::warn("{}: server rejected message {}: {}", robot_id_, m.ack().seq(),
+                                 m.ack().error());
+                outbox_.acknowledge(std::vector<uint64_t>(m.ack().measurement_ids().begin(),
+                                                          m.ack().measurement_ids().end()));
             }
         }
         if (reader_done_) {

@@ -36,17 +36,23 @@ constexpr std::chrono::seconds kCleanupEvery{5};
 
 agent::TaskKind kind_from_proto(v1::TaskType t) {
     switch (t) {
-        case v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO: return agent::TaskKind::kGather;
-        case v1::TASK_TYPE_CHARGING: return agent::TaskKind::kCharging;
-        default: return agent::TaskKind::kExecute;
+        case v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO:
+            return agent::TaskKind::kGather;
+        case v1::TASK_TYPE_CHARGING:
+            return agent::TaskKind::kCharging;
+        default:
+            return agent::TaskKind::kExecute;
     }
 }
 
 v1::TaskType kind_to_proto(agent::TaskKind k) {
     switch (k) {
-        case agent::TaskKind::kGather: return v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO;
-        case agent::TaskKind::kCharging: return v1::TASK_TYPE_CHARGING;
-        case agent::TaskKind::kExecute: return v1::TASK_TYPE_EXECUTE;
+        case agent::TaskKind::kGather:
+            return v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO;
+        case agent::TaskKind::kCharging:
+            return v1::TASK_TYPE_CHARGING;
+        case agent::TaskKind::kExecute:
+            return v1::TASK_TYPE_EXECUTE;
     }
     return v1::TASK_TYPE_UNSPECIFIED;
 }
@@ -60,7 +66,8 @@ agent::TaskAssignment from_proto(const v1::TaskGoal& g) {
         agent::TaskGoalPoint p;
         p.task_id = goal.task_id();
         p.point = common::from_proto(goal.point());
-        if (goal.has_expected_arrival()) p.expected_arrival = common::from_proto(goal.expected_arrival());
+        if (goal.has_expected_arrival())
+            p.expected_arrival = common::from_proto(goal.expected_arrival());
         p.door_id = goal.door_id();
         t.goals.push_back(p);
     }
@@ -82,14 +89,16 @@ std::string ids_text(const std::vector<int64_t>& ids) {
 }
 
 bool overlaps(const std::vector<int64_t>& a, const std::vector<int64_t>& b) {
-    return std::any_of(a.begin(), a.end(), [&](int64_t x) { return std::find(b.begin(), b.end(), x) != b.end(); });
+    return std::any_of(a.begin(), a.end(),
+                       [&](int64_t x) { return std::find(b.begin(), b.end(), x) != b.end(); });
 }
 
 }  // namespace
 
 class VehicleLink::Impl {
 public:
-    Impl(VehicleLinkConfig config, std::shared_ptr<grpc::Channel> server, MessagePublisher& publisher)
+    Impl(VehicleLinkConfig config, std::shared_ptr<grpc::Channel> server,
+         MessagePublisher& publisher)
         : config_(std::move(config)),
           publisher_(publisher),
           stub_(v1::RobotLink::NewStub(server)),
@@ -112,15 +121,17 @@ public:
             next_tick += config_.tick;
             const auto now = common::steady_now();
             if (next_tick < now) next_tick = now;
-            common::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - now));
+            common::Shutdown::wait_for(
+                std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - now));
         }
         disconnect("shutdown");
     }
 
 private:
     static uint64_t first_measurement_id() {
-        return static_cast<uint64_t>(
-            std::chrono::duration_cast<std::chrono::microseconds>(common::wall_now().time_since_epoch()).count());
+        return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                         common::wall_now().time_since_epoch())
+                                         .count());
     }
 
     const std::string& id() const { return config_.robot_id; }
@@ -128,12 +139,15 @@ private:
     // ---- VDA 5050 side ----
 
     Header header(Topic t) {
-        return Header{publisher_.next_header_id(config_.vehicle, t), common::wall_now(), config_.vehicle};
+        return Header{publisher_.next_header_id(config_.vehicle, t), common::wall_now(),
+                      config_.vehicle};
     }
 
     void publish_instant(const std::string& type, const std::string& action_id) {
-        InstantActions ia{header(Topic::kInstantActions), {Action{type, action_id, BlockingType::kNone, {}, ""}}};
-        if (auto st = publisher_.publish(config_.vehicle, Topic::kInstantActions, to_json(ia)); !st.ok()) {
+        InstantActions ia{header(Topic::kInstantActions),
+                          {Action{type, action_id, BlockingType::kNone, {}, ""}}};
+        if (auto st = publisher_.publish(config_.vehicle, Topic::kInstantActions, to_json(ia));
+            !st.ok()) {
             spdlog::warn("{}: {}", id(), std::string(st.message()));
         }
     }
@@ -145,13 +159,15 @@ private:
                 if (!c.ok()) break;
                 const bool online = c->state == ConnectionState::kOnline;
                 if (online != vehicle_online_) {
-                    spdlog::info("{}: vehicle {} is {}", id(), config_.vehicle.serial_number, to_string(c->state));
+                    spdlog::info("{}: vehicle {} is {}", id(), config_.vehicle.serial_number,
+                                 to_string(c->state));
                 }
                 vehicle_online_ = online;
                 if (!online) {
                     if (tracker_) {
-                        spdlog::warn("{}: vehicle went {} during task {}; the server requeues it", id(),
-                                     to_string(c->state), ids_text(tracker_->plan().task.task_ids));
+                        spdlog::warn("{}: vehicle went {} during task {}; the server requeues it",
+                                     id(), to_string(c->state),
+                                     ids_text(tracker_->plan().task.task_ids));
                     }
                     tracker_.reset();
                     last_state_.reset();
@@ -162,7 +178,8 @@ private:
             case Topic::kState: {
                 auto s = parse_state(j);
                 if (!s.ok()) {
-                    spdlog::warn("{}: state not usable: {}", id(), std::string(s.status().message()));
+                    spdlog::warn("{}: state not usable: {}", id(),
+                                 std::string(s.status().message()));
                     break;
                 }
                 on_state(*s);
@@ -176,7 +193,8 @@ private:
                 }
                 break;
             }
-            default: break;
+            default:
+                break;
         }
     }
 
@@ -193,16 +211,20 @@ private:
         auto step = tracker_->on_state(s);
         for (const auto& o : step.observations) add_measurement(o);
         if (step.release_more) {
-            if (auto update = release_more(tracker_->plan(), config_.orders, header(Topic::kOrder))) {
-                spdlog::info("{}: order {} update {} releases up to node {}", id(), update->order_id,
-                             update->order_update_id, tracker_->plan().last_released_sequence_id());
+            if (auto update =
+                    release_more(tracker_->plan(), config_.orders, header(Topic::kOrder))) {
+                spdlog::info("{}: order {} update {} releases up to node {}", id(),
+                             update->order_id, update->order_update_id,
+                             tracker_->plan().last_released_sequence_id());
                 publish_order(*update);
             }
         }
-        if (step.cancel_vehicle_order) publish_instant("cancelOrder", absl::StrCat("cancel-", tracker_->plan().order_id));
+        if (step.cancel_vehicle_order)
+            publish_instant("cancelOrder", absl::StrCat("cancel-", tracker_->plan().order_id));
         if (step.outcome) {
             if (step.outcome->succeeded && step.outcome->kind == agent::TaskKind::kCharging) {
-                publish_instant("stopCharging", absl::StrCat("stop-charging-", tracker_->plan().order_id));
+                publish_instant("stopCharging",
+                                absl::StrCat("stop-charging-", tracker_->plan().order_id));
             }
             on_outcome(*step.outcome);
             tracker_.reset();
@@ -215,8 +237,10 @@ private:
     }
 
     void publish_order(const Order& order) {
-        if (auto st = publisher_.publish(config_.vehicle, Topic::kOrder, to_json(order)); !st.ok()) {
-            spdlog::warn("{}: order {} not published: {}", id(), order.order_id, std::string(st.message()));
+        if (auto st = publisher_.publish(config_.vehicle, Topic::kOrder, to_json(order));
+            !st.ok()) {
+            spdlog::warn("{}: order {} not published: {}", id(), order.order_id,
+                         std::string(st.message()));
         }
     }
 
@@ -241,9 +265,10 @@ private:
         }
         // The server has no field for a VDA 5050 factsheet yet (docs/vda5050.md): the agent
         // version carries the protocol and the factsheet's summary.
-        hello->set_agent_version(absl::StrCat(config_.bridge_version, " (VDA 5050 ", kProtocolVersionText(), " ",
-                                              config_.vehicle.manufacturer, "/", config_.vehicle.serial_number,
-                                              factsheet_.empty() ? "" : "; " + factsheet_, ")"));
+        hello->set_agent_version(
+            absl::StrCat(config_.bridge_version, " (VDA 5050 ", kProtocolVersionText(), " ",
+                         config_.vehicle.manufacturer, "/", config_.vehicle.serial_number,
+                         factsheet_.empty() ? "" : "; " + factsheet_, ")"));
         if (!send(std::move(m))) return;
         reader_ = std::thread([this] {
             v1::ServerMessage msg;
@@ -262,8 +287,9 @@ private:
         if (!last_state_) return;
         set_battery(std::clamp(last_state_->battery_charge_pct, 0.0, 100.0));
         if (last_state_->position) {
-            *pose = common::to_proto(
-                common::Pose{last_state_->position->x_m, last_state_->position->y_m, last_state_->position->theta_rad});
+            *pose = common::to_proto(common::Pose{last_state_->position->x_m,
+                                                  last_state_->position->y_m,
+                                                  last_state_->position->theta_rad});
         }
     }
 
@@ -304,7 +330,8 @@ private:
         for (const auto& [topic, j] : vehicle_messages) on_vehicle_message(topic, j);
 
         // The stream is open while the vehicle is online and has told us where it is.
-        if (!stream_ && vehicle_online_ && last_state_ && common::steady_now() >= next_connect_) connect();
+        if (!stream_ && vehicle_online_ && last_state_ && common::steady_now() >= next_connect_)
+            connect();
         if (stream_) {
             std::deque<v1::ServerMessage> messages;
             {
@@ -317,7 +344,8 @@ private:
             }
             if (stream_ && reader_done_) {
                 disconnect("stream ended");
-            } else if (stream_ && !welcomed_ && common::steady_now() - connect_started_ > config_.welcome_timeout) {
+            } else if (stream_ && !welcomed_ &&
+                       common::steady_now() - connect_started_ > config_.welcome_timeout) {
                 disconnect("no Welcome");
             }
         }
@@ -348,7 +376,8 @@ private:
         if (!tracker_) return;
         const auto now = common::steady_now();
         if (!tracker_->accepted() && now - order_sent_ > config_.accept_timeout) {
-            on_outcome(tracker_->give_up(absl::StrCat("vehicle did not take order ", tracker_->plan().order_id, " within ",
+            on_outcome(tracker_->give_up(absl::StrCat("vehicle did not take order ",
+                                                      tracker_->plan().order_id, " within ",
                                                       config_.accept_timeout.count(), " ms")));
             tracker_.reset();
         } else if (cancel_sent_ && now - *cancel_sent_ > config_.accept_timeout) {
@@ -359,21 +388,30 @@ private:
 
     void handle(const v1::ServerMessage& m) {
         switch (m.body_case()) {
-            case v1::ServerMessage::kWelcome: on_welcome(m.welcome()); break;
-            case v1::ServerMessage::kGoal: on_goal(m.goal()); break;
+            case v1::ServerMessage::kWelcome:
+                on_welcome(m.welcome());
+                break;
+            case v1::ServerMessage::kGoal:
+                on_goal(m.goal());
+                break;
             case v1::ServerMessage::kNoTask: {
                 if (m.no_task().reply_to_seq() == 0 && awaiting_answer_) break;
                 awaiting_answer_ = false;
-                const double wall_s = m.no_task().retry_after_seconds() / std::max(1e-9, server_time_.speed);
-                next_request_ = common::steady_now() +
-                                std::max(std::chrono::milliseconds(200),
-                                         std::chrono::milliseconds(static_cast<int64_t>(std::min(wall_s, 3600.0) * 1000)));
+                const double wall_s =
+                    m.no_task().retry_after_seconds() / std::max(1e-9, server_time_.speed);
+                next_request_ =
+                    common::steady_now() + std::max(std::chrono::milliseconds(200),
+                                                    std::chrono::milliseconds(static_cast<int64_t>(
+                                                        std::min(wall_s, 3600.0) * 1000)));
                 break;
             }
             case v1::ServerMessage::kAck: {
                 const auto& ack = m.ack();
-                if (!ack.ok()) spdlog::warn("{}: server rejected message {}: {}", id(), ack.seq(), ack.error());
-                outbox_.acknowledge(std::vector<uint64_t>(ack.measurement_ids().begin(), ack.measurement_ids().end()));
+                if (!ack.ok())
+                    spdlog::warn("{}: server rejected message {}: {}", id(), ack.seq(),
+                                 ack.error());
+                outbox_.acknowledge(std::vector<uint64_t>(ack.measurement_ids().begin(),
+                                                          ack.measurement_ids().end()));
                 if (pending_result_ && result_sent_ && ack.seq() == pending_result_seq_) {
                     result_sent_ = false;
                     if (ack.ok()) pending_result_.reset();
@@ -381,18 +419,20 @@ private:
                 break;
             }
             case v1::ServerMessage::kCancel: {
-                const std::vector<int64_t> ids(m.cancel().task_ids().begin(), m.cancel().task_ids().end());
+                const std::vector<int64_t> ids(m.cancel().task_ids().begin(),
+                                               m.cancel().task_ids().end());
                 if (tracker_ && overlaps(ids, tracker_->plan().task.task_ids) && !cancel_sent_) {
                     const auto action_id = absl::StrCat("cancel-", tracker_->plan().order_id);
-                    spdlog::info("{}: task {} canceled by the server ({}): cancelOrder", id(), ids_text(ids),
-                                 m.cancel().reason());
+                    spdlog::info("{}: task {} canceled by the server ({}): cancelOrder", id(),
+                                 ids_text(ids), m.cancel().reason());
                     publish_instant("cancelOrder", action_id);
                     tracker_->cancel(action_id);
                     cancel_sent_ = common::steady_now();
                 }
                 break;
             }
-            case v1::ServerMessage::BODY_NOT_SET: break;
+            case v1::ServerMessage::BODY_NOT_SET:
+                break;
         }
     }
 
@@ -400,7 +440,8 @@ private:
         welcomed_ = true;
         backoff_.reset();
         if (w.has_clock()) {
-            server_time_ = ServerTime{common::from_proto(w.clock().epoch()), common::from_proto(w.clock().wall_anchor()),
+            server_time_ = ServerTime{common::from_proto(w.clock().epoch()),
+                                      common::from_proto(w.clock().wall_anchor()),
                                       w.clock().speed() > 0 ? w.clock().speed() : 1.0};
         }
         const std::vector<int64_t> listed(w.held_task_ids().begin(), w.held_task_ids().end());
@@ -411,30 +452,36 @@ private:
             tracker_.reset();
         }
         if (pending_result_) {
-            const std::vector<int64_t> ids(pending_result_->task_ids().begin(), pending_result_->task_ids().end());
+            const std::vector<int64_t> ids(pending_result_->task_ids().begin(),
+                                           pending_result_->task_ids().end());
             if (!overlaps(ids, listed)) pending_result_.reset();
             result_sent_ = false;
         }
         spdlog::info("{}: connected to the server for vehicle {}/{} (speed {:.1f}x, {} held)", id(),
-                     config_.vehicle.manufacturer, config_.vehicle.serial_number, server_time_.speed, listed.size());
+                     config_.vehicle.manufacturer, config_.vehicle.serial_number,
+                     server_time_.speed, listed.size());
     }
 
     void on_goal(const v1::TaskGoal& g) {
         awaiting_answer_ = false;
         auto task = from_proto(g);
         if (tracker_ || task.goals.empty() || !last_state_ || !last_state_->position) {
-            const std::string why = tracker_ ? absl::StrCat("vehicle is already running task ", ids_text(tracker_->plan().task.task_ids))
-                                    : task.goals.empty() ? std::string("task goal has no goals")
-                                                         : std::string("vehicle has not reported its position");
+            const std::string why =
+                tracker_             ? absl::StrCat("vehicle is already running task ",
+                                                    ids_text(tracker_->plan().task.task_ids))
+                : task.goals.empty() ? std::string("task goal has no goals")
+                                     : std::string("vehicle has not reported its position");
             spdlog::warn("{}: rejecting task {}: {}", id(), ids_text(task.task_ids), why);
-            on_outcome(agent::TaskOutcome{task.task_ids, task.kind, false, why, task.attempt_token, 0, {}});
+            on_outcome(agent::TaskOutcome{
+                task.task_ids, task.kind, false, why, task.attempt_token, 0, {}});
             return;
         }
         const auto& p = *last_state_->position;
         auto plan = plan_order(task, common::Pose{p.x_m, p.y_m, p.theta_rad}, config_.orders);
         const auto order = first_order(plan, config_.orders, header(Topic::kOrder));
-        spdlog::info("{}: task {} ({}, token {}) -> order {} with {} nodes ({} released)", id(), ids_text(task.task_ids),
-                     agent::to_string(task.kind), task.attempt_token, order.order_id, order.nodes.size(), plan.released);
+        spdlog::info("{}: task {} ({}, token {}) -> order {} with {} nodes ({} released)", id(),
+                     ids_text(task.task_ids), agent::to_string(task.kind), task.attempt_token,
+                     order.order_id, order.nodes.size(), plan.released);
         tracker_.emplace(std::move(plan));
         order_sent_ = common::steady_now();
         cancel_sent_.reset();
@@ -450,8 +497,9 @@ private:
         r.set_attempt_token(o.attempt_token);
         r.set_goals_reached(o.goals_reached);
         fill_battery_pose(r.mutable_pose(), [&](double b) { r.set_battery(b); });
-        spdlog::info("{}: task {} finished: {} ({}), {} goal(s) reached", id(), ids_text(o.task_ids),
-                     o.succeeded ? "succeeded" : "failed", o.description, o.goals_reached);
+        spdlog::info("{}: task {} finished: {} ({}), {} goal(s) reached", id(),
+                     ids_text(o.task_ids), o.succeeded ? "succeeded" : "failed", o.description,
+                     o.goals_reached);
         pending_result_ = r;
         result_sent_ = false;
         cancel_sent_.reset();
@@ -492,9 +540,10 @@ private:
         if (!last_state_->node_states.empty()) {
             if (steady - last_cleanup_ >= kCleanupEvery) {
                 last_cleanup_ = steady;
-                spdlog::info("{}: vehicle still holds order {} that no task needs: cancelOrder", id(),
-                             last_state_->order_id);
-                publish_instant("cancelOrder", absl::StrCat("cleanup-", last_state_->order_id, "-", ++cleanups_));
+                spdlog::info("{}: vehicle still holds order {} that no task needs: cancelOrder",
+                             id(), last_state_->order_id);
+                publish_instant("cancelOrder",
+                                absl::StrCat("cleanup-", last_state_->order_id, "-", ++cleanups_));
             }
             return;
         }
@@ -550,12 +599,15 @@ private:
 
 const char* VehicleLink::Impl::kProtocolVersionText() { return kProtocolVersion; }
 
-VehicleLink::VehicleLink(VehicleLinkConfig config, std::shared_ptr<grpc::Channel> server, MessagePublisher& publisher)
+VehicleLink::VehicleLink(VehicleLinkConfig config, std::shared_ptr<grpc::Channel> server,
+                         MessagePublisher& publisher)
     : impl_(std::make_unique<Impl>(std::move(config), std::move(server), publisher)) {}
 
 VehicleLink::~VehicleLink() = default;
 
-void VehicleLink::deliver(Topic topic, nlohmann::json message) { impl_->deliver(topic, std::move(message)); }
+void VehicleLink::deliver(Topic topic, nlohmann::json message) {
+    impl_->deliver(topic, std::move(message));
+}
 
 void VehicleLink::run() { impl_->run(); }
 

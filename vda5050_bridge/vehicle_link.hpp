@@ -18,10 +18,10 @@ namespace roomwise::vda5050 {
 /// How the bridge represents one VDA 5050 vehicle to the server.
 struct VehicleLinkConfig {
     VehicleId vehicle;
-    std::string robot_id;                        ///< the vehicle's id at the server
+    std::string robot_id;  ///< the vehicle's id at the server
     OrderOptions orders;
     std::chrono::milliseconds tick{50};
-    std::chrono::milliseconds state_every{1000};  ///< RobotState to the server (lease renewal)
+    std::chrono::milliseconds state_every{1000};      ///< RobotState to the server (lease renewal)
     std::chrono::milliseconds accept_timeout{10000};  ///< the vehicle must take an order by then
     std::chrono::milliseconds welcome_timeout{10000};
     std::chrono::milliseconds request_timeout{10000};
@@ -34,7 +34,8 @@ struct VehicleLinkConfig {
 /// run() blocks until common::Shutdown is requested.
 class VehicleLink {
 public:
-    VehicleLink(VehicleLinkConfig config, std::shared_ptr<grpc::Channel> server, MessagePublisher& publisher);
+    VehicleLink(VehicleLinkConfig config, std::shared_ptr<grpc::Channel> server,
+                MessagePublisher& publisher);
     ~VehicleLink();
     VehicleLink(const VehicleLink&) = delete;
     VehicleLink& operator=(const VehicleLink&) = delete;

@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
     parser.add("speed", &f.speed, "driving speed, m/s");
     parser.add("turn-rate", &f.turn_rate, "turning speed, rad/s");
     parser.add("sensor-range", &f.sensor_range, "door sensor range, m");
-    parser.add("state-every-ms", &f.state_every_ms, "state message at least this often (VDA 5050: on events, and at least every 30 s)");
+    parser.add("state-every-ms", &f.state_every_ms,
+               "state message at least this often (VDA 5050: on events, and at least every 30 s)");
     parser.add("tick", &f.tick, "control step, wall ms");
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
     if (auto s = parser.parse(argc, argv); !s.ok()) {
@@ -90,18 +91,22 @@ int main(int argc, char** argv) {
         std::cout << parser.usage();
         return 0;
     }
-    for (const auto& [field, value] : std::vector<std::pair<std::string, std::string>>{
-             {"--interface-name", f.interface_name}, {"--manufacturer", f.manufacturer}, {"--serial-number", f.serial_number}}) {
+    for (const auto& [field, value] :
+         std::vector<std::pair<std::string, std::string>>{{"--interface-name", f.interface_name},
+                                                          {"--manufacturer", f.manufacturer},
+                                                          {"--serial-number", f.serial_number}}) {
         if (auto st = check_topic_level(field, value); !st.ok()) {
             std::cerr << "roomwise-vda5050-vehicle: " << st.message() << "\n";
             return 2;
         }
     }
-    if (f.speed <= 0 || f.turn_rate <= 0 || f.tick < 1 || f.battery < 0 || f.battery > 100 || f.state_every_ms < 1 ||
-        f.state_every_ms > 30000 || f.keep_alive_s < 1) {
-        std::cerr << "roomwise-vda5050-vehicle: need --speed > 0 (" << f.speed << "), --turn-rate > 0 (" << f.turn_rate
-                  << "), --tick >= 1 (" << f.tick << "), --battery 0..100 (" << f.battery << "), --state-every-ms 1..30000 ("
-                  << f.state_every_ms << "), --broker-keep-alive-s >= 1 (" << f.keep_alive_s << ")\n";
+    if (f.speed <= 0 || f.turn_rate <= 0 || f.tick < 1 || f.battery < 0 || f.battery > 100 ||
+        f.state_every_ms < 1 || f.state_every_ms > 30000 || f.keep_alive_s < 1) {
+        std::cerr << "roomwise-vda5050-vehicle: need --speed > 0 (" << f.speed
+                  << "), --turn-rate > 0 (" << f.turn_rate << "), --tick >= 1 (" << f.tick
+                  << "), --battery 0..100 (" << f.battery << "), --state-every-ms 1..30000 ("
+                  << f.state_every_ms << "), --broker-keep-alive-s >= 1 (" << f.keep_alive_s
+                  << ")\n";
         return 2;
     }
     spdlog::set_level(spdlog::level::from_str(f.log_level));
@@ -126,15 +131,19 @@ int main(int argc, char** argv) {
     MessageDecoder decoder(*validator);
     // The last will needs a client; the publisher needs the client: build the will first with a
     // validator-only check, then the client.
-    nlohmann::json will_json = to_json(Connection{Header{0, common::wall_now(), id}, ConnectionState::kConnectionBroken});
+    nlohmann::json will_json =
+        to_json(Connection{Header{0, common::wall_now(), id}, ConnectionState::kConnectionBroken});
     if (auto st = (*validator)->validate(Topic::kConnection, will_json); !st.ok()) {
         spdlog::error("{}", std::string(st.message()));
         return 1;
     }
     const auto rules = topic_rules(Topic::kConnection);
-    MqttClient mqtt(broker, OutgoingMessage{topic_name(id, Topic::kConnection), will_json.dump(), rules.qos, rules.retained});
+    MqttClient mqtt(broker, OutgoingMessage{topic_name(id, Topic::kConnection), will_json.dump(),
+                                            rules.qos, rules.retained});
     MessagePublisher publisher(mqtt, *validator, counter);
-    auto header = [&](Topic t) { return Header{publisher.next_header_id(id, t), common::wall_now(), id}; };
+    auto header = [&](Topic t) {
+        return Header{publisher.next_header_id(id, t), common::wall_now(), id};
+    };
 
     mqtt.on_message([&](const std::string& topic, const std::string& payload) {
         const auto parsed = parse_topic(topic);
@@ -151,20 +160,23 @@ int main(int argc, char** argv) {
         std::lock_guard lock(mu);
         if (parsed->topic == Topic::kOrder) {
             if (auto o = parse_order(doc); o.ok()) {
-                spdlog::info("{}: order {} update {} with {} nodes", f.serial_number, o->order_id, o->order_update_id,
-                             o->nodes.size());
+                spdlog::info("{}: order {} update {} with {} nodes", f.serial_number, o->order_id,
+                             o->order_update_id, o->nodes.size());
                 vehicle.on_order(*o, now);
             }
         } else if (parsed->topic == Topic::kInstantActions) {
             if (auto a = parse_instant_actions(doc); a.ok()) {
-                for (const auto& action : a->actions) spdlog::info("{}: instant action {}", f.serial_number, action.action_type);
+                for (const auto& action : a->actions)
+                    spdlog::info("{}: instant action {}", f.serial_number, action.action_type);
                 vehicle.on_instant_actions(*a, now);
             }
         }
     });
     mqtt.on_connected([&] {
         // After every (re)connect: ONLINE (retained) and the factsheet (retained).
-        (void)publisher.publish(id, Topic::kConnection, to_json(Connection{header(Topic::kConnection), ConnectionState::kOnline}));
+        (void)publisher.publish(
+            id, Topic::kConnection,
+            to_json(Connection{header(Topic::kConnection), ConnectionState::kOnline}));
         nlohmann::json fs;
         {
             std::lock_guard lock(mu);
@@ -196,7 +208,8 @@ int main(int argc, char** argv) {
             while (reader->Read(&b)) {
                 std::vector<agent::DoorReading> readings;
                 for (const auto& d : b.doors()) {
-                    readings.push_back({d.door_id(), common::from_proto(d.position()), d.open(), common::from_proto(d.timestamp())});
+                    readings.push_back({d.door_id(), common::from_proto(d.position()), d.open(),
+                                        common::from_proto(d.timestamp())});
                 }
                 std::lock_guard lock(mu);
                 vehicle.set_doors(std::move(readings));
@@ -211,8 +224,8 @@ int main(int argc, char** argv) {
         }
     });
 
-    spdlog::info("{}: VDA 5050 {} vehicle at ({:.2f}, {:.2f}) on {}:{}", f.serial_number, kProtocolVersion, f.start_x,
-                 f.start_y, broker.host, broker.port);
+    spdlog::info("{}: VDA 5050 {} vehicle at ({:.2f}, {:.2f}) on {}:{}", f.serial_number,
+                 kProtocolVersion, f.start_x, f.start_y, broker.host, broker.port);
     const auto tick = std::chrono::milliseconds(f.tick);
     const auto state_every = std::chrono::milliseconds(f.state_every_ms);
     auto last_wall = common::wall_now();
@@ -232,11 +245,13 @@ int main(int argc, char** argv) {
             if (event || steady - last_state >= state_every) {
                 state = vehicle.state(header(Topic::kState));
                 if (steady - last_state >= state_every) {
-                    visualization = visualization_json(header(Topic::kVisualization), state->position);
+                    visualization =
+                        visualization_json(header(Topic::kVisualization), state->position);
                 }
                 last_state = steady;
             }
-            if (vehicle.take_factsheet_request()) factsheet = vehicle.factsheet(header(Topic::kFactsheet));
+            if (vehicle.take_factsheet_request())
+                factsheet = vehicle.factsheet(header(Topic::kFactsheet));
         }
         if (state) (void)publisher.publish(id, Topic::kState, to_json(*state));
         if (visualization) (void)publisher.publish(id, Topic::kVisualization, *visualization);
@@ -244,13 +259,15 @@ int main(int argc, char** argv) {
         next_tick += tick;
         const auto steady = common::steady_now();
         if (next_tick < steady) next_tick = steady;
-        common::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - steady));
+        common::Shutdown::wait_for(
+            std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - steady));
     }
     doors_cancel.cancel();
     doors.join();
     // Going offline in a coordinated way: OFFLINE, then a clean disconnect (no last will).
-    auto offline = publisher.prepare(id, Topic::kConnection,
-                                     to_json(Connection{header(Topic::kConnection), ConnectionState::kOffline}));
+    auto offline = publisher.prepare(
+        id, Topic::kConnection,
+        to_json(Connection{header(Topic::kConnection), ConnectionState::kOffline}));
     mqtt.disconnect(offline.ok() ? std::optional<OutgoingMessage>(*offline) : std::nullopt);
     spdlog::info("{}: stopped", f.serial_number);
     return 0;

@@ -9,7 +9,8 @@
 
 namespace roomwise::vda5050 {
 
-SimulatedVehicle::SimulatedVehicle(SimulatedVehicleConfig config, common::Pose start, double battery_pct)
+SimulatedVehicle::SimulatedVehicle(SimulatedVehicleConfig config, common::Pose start,
+                                   double battery_pct)
     : config_(std::move(config)),
       follower_(config_.motion, start),
       battery_pct_(std::clamp(battery_pct, 0.0, 100.0)),
@@ -28,16 +29,18 @@ std::size_t SimulatedVehicle::released_end() const {
     return end;
 }
 
-void SimulatedVehicle::reject(const std::string& error_type, const std::string& description, const Order& order) {
-    errors_.push_back({error_type,
-                       ErrorLevel::kWarning,
-                       description,
-                       {{"orderId", order.order_id}, {"orderUpdateId", std::to_string(order.order_update_id)}}});
+void SimulatedVehicle::reject(const std::string& error_type, const std::string& description,
+                              const Order& order) {
+    errors_.push_back(
+        {error_type,
+         ErrorLevel::kWarning,
+         description,
+         {{"orderId", order.order_id}, {"orderUpdateId", std::to_string(order.order_update_id)}}});
     event_ = true;
 }
 
-void SimulatedVehicle::set_action(const std::string& action_id, const std::string& type, ActionStatus status,
-                                  const std::string& result) {
+void SimulatedVehicle::set_action(const std::string& action_id, const std::string& type,
+                                  ActionStatus status, const std::string& result) {
     for (auto& a : action_states_) {
         if (a.action_id == action_id) {
             if (a.status != status || a.result_description != result) event_ = true;
@@ -55,7 +58,8 @@ void SimulatedVehicle::replan_route() {
     const auto end = released_end();
     for (std::size_t i = next_node_; i < end; ++i) {
         const auto& n = nodes_[i];
-        points.push_back(n.x_m && n.y_m ? common::Point{*n.x_m, *n.y_m} : follower_.pose().position());
+        points.push_back(n.x_m && n.y_m ? common::Point{*n.x_m, *n.y_m}
+                                        : follower_.pose().position());
     }
     route_base_ = next_node_;
     follower_.set_route(std::move(points));
@@ -65,8 +69,10 @@ void SimulatedVehicle::on_order(const Order& order, common::Timestamp now) {
     if (order.order_id == order_id_ && !order_id_.empty()) {
         if (order.order_update_id <= order_update_id_) {
             if (order.order_update_id < order_update_id_) {
-                reject("orderUpdateError", absl::StrCat("orderUpdateId ", order.order_update_id, " is older than ",
-                                                        order_update_id_), order);
+                reject("orderUpdateError",
+                       absl::StrCat("orderUpdateId ", order.order_update_id, " is older than ",
+                                    order_update_id_),
+                       order);
             }
             return;  // the same update again: discarded (6.6.1)
         }
@@ -78,13 +84,15 @@ void SimulatedVehicle::on_order(const Order& order, common::Timestamp now) {
             return;
         }
         nodes_.resize(end);
-        edges_.erase(std::remove_if(edges_.begin(), edges_.end(),
-                                    [&](const Edge& e) { return e.sequence_id > nodes_.back().sequence_id; }),
+        edges_.erase(std::remove_if(
+                         edges_.begin(), edges_.end(),
+                         [&](const Edge& e) { return e.sequence_id > nodes_.back().sequence_id; }),
                      edges_.end());
         nodes_.insert(nodes_.end(), order.nodes.begin() + 1, order.nodes.end());
         edges_.insert(edges_.end(), order.edges.begin(), order.edges.end());
         for (auto it = order.nodes.begin() + 1; it != order.nodes.end(); ++it) {
-            for (const auto& a : it->actions) set_action(a.action_id, a.action_type, ActionStatus::kWaiting);
+            for (const auto& a : it->actions)
+                set_action(a.action_id, a.action_type, ActionStatus::kWaiting);
         }
         order_update_id_ = order.order_update_id;
         event_ = true;
@@ -97,9 +105,12 @@ void SimulatedVehicle::on_order(const Order& order, common::Timestamp now) {
     }
     const auto& first = order.nodes.front();
     if (first.x_m && first.y_m &&
-        common::distance_m({*first.x_m, *first.y_m}, follower_.pose().position()) > config_.accept_distance_m) {
-        reject("noRouteError", absl::StrCat("the first node ", first.node_id, " is more than ", config_.accept_distance_m,
-                                            " m away"), order);
+        common::distance_m({*first.x_m, *first.y_m}, follower_.pose().position()) >
+            config_.accept_distance_m) {
+        reject("noRouteError",
+               absl::StrCat("the first node ", first.node_id, " is more than ",
+                            config_.accept_distance_m, " m away"),
+               order);
         return;
     }
     order_id_ = order.order_id;
@@ -110,7 +121,8 @@ void SimulatedVehicle::on_order(const Order& order, common::Timestamp now) {
     errors_.clear();
     stopped_ = false;
     for (const auto& n : nodes_) {
-        for (const auto& a : n.actions) set_action(a.action_id, a.action_type, ActionStatus::kWaiting);
+        for (const auto& a : n.actions)
+            set_action(a.action_id, a.action_type, ActionStatus::kWaiting);
     }
     next_node_ = 0;
     event_ = true;
@@ -118,12 +130,14 @@ void SimulatedVehicle::on_order(const Order& order, common::Timestamp now) {
     if (!stopped_) replan_route();
 }
 
-void SimulatedVehicle::on_instant_actions(const InstantActions& actions, common::Timestamp /*now*/) {
+void SimulatedVehicle::on_instant_actions(const InstantActions& actions,
+                                          common::Timestamp /*now*/) {
     for (const auto& a : actions.actions) {
         if (a.action_type == "cancelOrder") {
             follower_.stop();
             for (auto& s : action_states_) {
-                if (s.status != ActionStatus::kFinished && s.status != ActionStatus::kFailed) s.status = ActionStatus::kFailed;
+                if (s.status != ActionStatus::kFinished && s.status != ActionStatus::kFailed)
+                    s.status = ActionStatus::kFailed;
             }
             nodes_.resize(std::min(next_node_, nodes_.size()));
             edges_.clear();
@@ -141,7 +155,8 @@ void SimulatedVehicle::on_instant_actions(const InstantActions& actions, common:
             paused_ = a.action_type == "startPause";
             set_action(a.action_id, a.action_type, ActionStatus::kFinished);
         } else {
-            set_action(a.action_id, a.action_type, ActionStatus::kFailed, "unsupported instant action");
+            set_action(a.action_id, a.action_type, ActionStatus::kFailed,
+                       "unsupported instant action");
         }
     }
 }
@@ -169,14 +184,16 @@ void SimulatedVehicle::run_action(const Action& action, const Node& node, common
         // Without a broadcast the vehicle cannot see the door: like the agent, it goes in.
         const bool open = it == doors_.end() || it->second.open;
         if (open || !fails_if_closed(action)) {
-            set_action(action.action_id, action.action_type, ActionStatus::kFinished, open ? "open" : "closed");
+            set_action(action.action_id, action.action_type, ActionStatus::kFinished,
+                       open ? "open" : "closed");
             return;
         }
         set_action(action.action_id, action.action_type, ActionStatus::kFailed, "closed");
-        errors_.push_back({kDoorClosedError,
-                           ErrorLevel::kFatal,
-                           absl::StrCat("door ", *door, " is closed"),
-                           {{"nodeId", node.node_id}, {"actionId", action.action_id}, {"orderId", order_id_}}});
+        errors_.push_back(
+            {kDoorClosedError,
+             ErrorLevel::kFatal,
+             absl::StrCat("door ", *door, " is closed"),
+             {{"nodeId", node.node_id}, {"actionId", action.action_id}, {"orderId", order_id_}}});
         follower_.stop();
         stopped_ = true;
         return;
@@ -203,20 +220,25 @@ void SimulatedVehicle::step(common::Seconds dt, common::Timestamp now) {
         const common::Seconds sub = std::min(left, config_.max_substep);
         left -= sub;
         const auto at = common::add(now, -left);
-        if (charging_) battery_pct_ = std::min(100.0, battery_pct_ + config_.charge_pct_per_s * sub.count());
+        if (charging_)
+            battery_pct_ = std::min(100.0, battery_pct_ + config_.charge_pct_per_s * sub.count());
         common::Seconds move_left = sub;
         while (driving() && battery_pct_ > 0.0 && move_left.count() > 1e-12) {
             const auto before = follower_.next_index();
             const auto moved = follower_.step(move_left);
             move_left -= moved.used;
-            battery_pct_ = std::max(0.0, battery_pct_ - config_.battery.drain_pct(moved.distance_m, moved.rotation_rad));
-            for (auto i = before; i < follower_.next_index() && !stopped_; ++i) traverse(route_base_ + i, at);
+            battery_pct_ = std::max(0.0, battery_pct_ - config_.battery.drain_pct(
+                                                            moved.distance_m, moved.rotation_rad));
+            for (auto i = before; i < follower_.next_index() && !stopped_; ++i)
+                traverse(route_base_ + i, at);
             if (moved.used.count() <= 0.0 && !moved.reached_waypoint) break;
         }
         sense(at);
     }
     const auto was = seen_.size();
-    seen_.erase(std::remove_if(seen_.begin(), seen_.end(), [&](const Seen& s) { return s.until < now; }), seen_.end());
+    seen_.erase(
+        std::remove_if(seen_.begin(), seen_.end(), [&](const Seen& s) { return s.until < now; }),
+        seen_.end());
     if (seen_.size() != was) event_ = true;
 }
 
@@ -231,7 +253,8 @@ State SimulatedVehicle::state(Header header) const {
         s.node_states.push_back({nodes_[i].node_id, nodes_[i].sequence_id, nodes_[i].released});
     }
     for (const auto& e : edges_) {
-        if (e.sequence_id > last_node_sequence_id_) s.edge_states.push_back({e.edge_id, e.sequence_id, e.released});
+        if (e.sequence_id > last_node_sequence_id_)
+            s.edge_states.push_back({e.edge_id, e.sequence_id, e.released});
     }
     const auto& p = follower_.pose();
     s.position = AgvPosition{p.x_m, p.y_m, p.yaw_rad, config_.map_id, true};
@@ -248,7 +271,9 @@ State SimulatedVehicle::state(Header header) const {
 nlohmann::json SimulatedVehicle::factsheet(Header header) const {
     using nlohmann::json;
     const auto action = [](const char* type, const char* description, json scopes, json params) {
-        return json{{"actionType", type}, {"actionDescription", description}, {"actionScopes", scopes},
+        return json{{"actionType", type},
+                    {"actionDescription", description},
+                    {"actionScopes", scopes},
                     {"actionParameters", params}};
     };
     return json{
@@ -276,7 +301,8 @@ nlohmann::json SimulatedVehicle::factsheet(Header header) const {
         {"protocolLimits",
          {{"maxStringLens", json::object()},
           {"maxArrayLens", json::object()},
-          {"timing", {{"minOrderInterval", 0.1}, {"minStateInterval", 0.1}, {"defaultStateInterval", 1.0}}}}},
+          {"timing",
+           {{"minOrderInterval", 0.1}, {"minStateInterval", 0.1}, {"defaultStateInterval", 1.0}}}}},
         {"protocolFeatures",
          {{"optionalParameters", json::array()},
           {"agvActions",

@@ -81,11 +81,11 @@ private:
     uint32_t order_update_id_ = 0;
     std::vector<Node> nodes_;
     std::vector<Edge> edges_;
-    std::size_t next_node_ = 0;  ///< index into nodes_ of the next node to reach
-    std::size_t route_base_ = 0; ///< nodes_ index of the follower's first waypoint
+    std::size_t next_node_ = 0;   ///< index into nodes_ of the next node to reach
+    std::size_t route_base_ = 0;  ///< nodes_ index of the follower's first waypoint
     std::string last_node_id_;
     uint32_t last_node_sequence_id_ = 0;
-    bool stopped_ = false;       ///< a blocking failure: waits for cancelOrder
+    bool stopped_ = false;  ///< a blocking failure: waits for cancelOrder
     bool paused_ = false;
     bool charging_ = false;
     std::vector<ActionState> action_states_;

@@ -1,9 +1,8 @@
-#include "vda5050_bridge/message_decoder.hpp"
-
 #include <gtest/gtest.h>
 
 #include "fixtures.hpp"
 #include "vda5050_bridge/message_counter.hpp"
+#include "vda5050_bridge/message_decoder.hpp"
 
 namespace roomwise::vda5050 {
 namespace {
@@ -34,10 +33,13 @@ protected:
 
 std::string good_state() { return to_json(state_of("o", 0)).dump(); }
 
-TEST_F(Decoder, AcceptsAValidState) { EXPECT_EQ(reason(Topic::kState, good_state()), std::nullopt); }
+TEST_F(Decoder, AcceptsAValidState) {
+    EXPECT_EQ(reason(Topic::kState, good_state()), std::nullopt);
+}
 
 TEST_F(Decoder, RejectsWhatIsNotJson) {
-    for (std::string_view bad : {"", "{", "}", "nul", "{\"a\":}", "\xff\xfe\x00", "[1,2", "{\"headerId\":1,}", "\"\\ud800\""}) {
+    for (std::string_view bad : {"", "{", "}", "nul", "{\"a\":}", "\xff\xfe\x00", "[1,2",
+                                 "{\"headerId\":1,}", "\"\\ud800\""}) {
         EXPECT_EQ(reason(Topic::kState, bad), RejectReason::kNotJson) << bad;
     }
 }
@@ -50,12 +52,14 @@ TEST_F(Decoder, RejectsDeepNestingWithoutRecursingIntoIt) {
     auto r = d.decode(Topic::kState, deep);
     ASSERT_TRUE(std::holds_alternative<Rejection>(r));
     EXPECT_EQ(std::get<Rejection>(r).reason, RejectReason::kTooDeep);
-    const std::string deep_obj = "{\"information\":" + std::string(100, '[') + std::string(100, ']') + "}";
+    const std::string deep_obj =
+        "{\"information\":" + std::string(100, '[') + std::string(100, ']') + "}";
     EXPECT_EQ(reason(Topic::kState, deep_obj), RejectReason::kTooDeep);
 }
 
 TEST_F(Decoder, RejectsOversizedPayloads) {
-    EXPECT_EQ(reason(Topic::kState, std::string(5000, ' ') + good_state()), RejectReason::kTooLarge);
+    EXPECT_EQ(reason(Topic::kState, std::string(5000, ' ') + good_state()),
+              RejectReason::kTooLarge);
 }
 
 TEST_F(Decoder, RejectsSchemaViolations) {
@@ -78,8 +82,11 @@ TEST_F(Decoder, RejectsSchemaViolations) {
     EXPECT_EQ(reason(Topic::kState, "[]"), RejectReason::kSchema);
     EXPECT_EQ(reason(Topic::kState, "42"), RejectReason::kSchema);
     EXPECT_EQ(reason(Topic::kState, "null"), RejectReason::kSchema);
-    EXPECT_EQ(reason(Topic::kConnection, R"({"headerId":1,"timestamp":"2027-01-15T08:00:00Z","version":"2.1.0","manufacturer":"a","serialNumber":"b","connectionState":"MAYBE"})"),
-              RejectReason::kSchema);
+    EXPECT_EQ(
+        reason(
+            Topic::kConnection,
+            R"({"headerId":1,"timestamp":"2027-01-15T08:00:00Z","version":"2.1.0","manufacturer":"a","serialNumber":"b","connectionState":"MAYBE"})"),
+        RejectReason::kSchema);
     // A valid state is not a valid order.
     EXPECT_EQ(reason(Topic::kOrder, good_state()), RejectReason::kSchema);
 }
@@ -113,8 +120,16 @@ TEST_F(Decoder, CountsRejectionsByTopicAndReason) {
     EXPECT_EQ(counter_.rejected_total(), 3u);
     EXPECT_EQ(counter_.accepted_count(Topic::kState), 1u);
     const auto text = counter_.exposition();
-    EXPECT_NE(text.find("roomwise_vda5050_messages_rejected_total{topic=\"state\",reason=\"not_json\"} 2"), std::string::npos) << text;
-    EXPECT_NE(text.find("roomwise_vda5050_messages_rejected_total{topic=\"connection\",reason=\"schema\"} 1"), std::string::npos) << text;
+    EXPECT_NE(
+        text.find(
+            "roomwise_vda5050_messages_rejected_total{topic=\"state\",reason=\"not_json\"} 2"),
+        std::string::npos)
+        << text;
+    EXPECT_NE(
+        text.find(
+            "roomwise_vda5050_messages_rejected_total{topic=\"connection\",reason=\"schema\"} 1"),
+        std::string::npos)
+        << text;
 }
 
 }  // namespace

@@ -32,14 +32,18 @@ TEST(DoorSensorMap, RejectsBadFiles) {
     EXPECT_FALSE(parse_door_sensor_map("sensors: [{topic: a, door_id: x}]", {3}).ok());
     const auto unknown = parse_door_sensor_map("sensors: [{topic: a, door_id: 99}]", {3});
     ASSERT_FALSE(unknown.ok());
-    EXPECT_NE(std::string(unknown.status().message()).find("door_id 99"), std::string::npos) << unknown.status();
-    EXPECT_FALSE(parse_door_sensor_map("sensors: [{topic: a, door_id: 3}, {topic: a, door_id: 3}]", {3}).ok());
+    EXPECT_NE(std::string(unknown.status().message()).find("door_id 99"), std::string::npos)
+        << unknown.status();
+    EXPECT_FALSE(
+        parse_door_sensor_map("sensors: [{topic: a, door_id: 3}, {topic: a, door_id: 3}]", {3})
+            .ok());
 }
 
 class Reader : public ::testing::Test {
 protected:
     Reader() : reader_(*parse_door_sensor_map(kMap, {3, 7}), std::chrono::seconds(60)) {}
-    std::optional<agent::DoorObservation> read(const std::string& topic, const std::string& payload, int at_s) {
+    std::optional<agent::DoorObservation> read(const std::string& topic, const std::string& payload,
+                                               int at_s) {
         auto r = reader_.on_message(topic, payload, t0() + std::chrono::seconds(at_s));
         EXPECT_TRUE(std::holds_alternative<std::optional<agent::DoorObservation>>(r)) << payload;
         return std::holds_alternative<Rejection>(r) ? std::nullopt : std::get<0>(r);
@@ -75,7 +79,9 @@ TEST_F(Reader, StringValues) {
     EXPECT_FALSE(o->open);
 }
 
-TEST_F(Reader, OtherTopicsAreNoReading) { EXPECT_FALSE(read("zigbee2mqtt/lamp", R"({"contact":true})", 0)); }
+TEST_F(Reader, OtherTopicsAreNoReading) {
+    EXPECT_FALSE(read("zigbee2mqtt/lamp", R"({"contact":true})", 0));
+}
 
 TEST_F(Reader, RejectsMalformedReadings) {
     EXPECT_EQ(rejected("{"), RejectReason::kNotJson);

@@ -34,7 +34,8 @@ inline OrderOptions options() {
 inline common::Pose start() { return {8.0, 10.0, 0.0}; }
 
 /// A minimal state of the vehicle for `order_id`, with the remaining node states.
-inline State state_of(const std::string& order_id, uint32_t last_seq, std::vector<NodeState> remaining = {}) {
+inline State state_of(const std::string& order_id, uint32_t last_seq,
+                      std::vector<NodeState> remaining = {}) {
     State s;
     s.header = header();
     s.order_id = order_id;

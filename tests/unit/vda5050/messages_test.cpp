@@ -34,7 +34,8 @@ TEST_F(Messages, BuiltMessagesValidateAgainstTheOfficialSchemas) {
     auto plan = plan_order(execute_into_room(), start(), options());
     const auto order = first_order(plan, options(), header());
     EXPECT_TRUE(validator_->validate(Topic::kOrder, to_json(order)).ok())
-        << validator_->validate(Topic::kOrder, to_json(order)) << "\n" << to_json(order).dump(2);
+        << validator_->validate(Topic::kOrder, to_json(order)) << "\n"
+        << to_json(order).dump(2);
 
     InstantActions ia{header(), {Action{"cancelOrder", "c-1", BlockingType::kNone, {}, ""}}};
     EXPECT_TRUE(validator_->validate(Topic::kInstantActions, to_json(ia)).ok());
@@ -44,10 +45,15 @@ TEST_F(Messages, BuiltMessagesValidateAgainstTheOfficialSchemas) {
     s.action_states = {{"a", kSenseDoorAction, ActionStatus::kFailed, "closed"}};
     s.errors = {{kDoorClosedError, ErrorLevel::kFatal, "door 1 closed", {{"nodeId", "door-1-s2"}}}};
     s.information = {door_state_info({1, t0(), true})};
-    EXPECT_TRUE(validator_->validate(Topic::kState, to_json(s)).ok()) << validator_->validate(Topic::kState, to_json(s));
+    EXPECT_TRUE(validator_->validate(Topic::kState, to_json(s)).ok())
+        << validator_->validate(Topic::kState, to_json(s));
 
-    EXPECT_TRUE(validator_->validate(Topic::kConnection, to_json(Connection{header(), ConnectionState::kConnectionBroken})).ok());
-    EXPECT_TRUE(validator_->validate(Topic::kVisualization, visualization_json(header(), s.position)).ok());
+    EXPECT_TRUE(validator_
+                    ->validate(Topic::kConnection,
+                               to_json(Connection{header(), ConnectionState::kConnectionBroken}))
+                    .ok());
+    EXPECT_TRUE(
+        validator_->validate(Topic::kVisualization, visualization_json(header(), s.position)).ok());
 }
 
 TEST_F(Messages, StateRoundTrips) {
@@ -86,10 +92,17 @@ TEST_F(Messages, OrderRoundTripsWithActions) {
 
 TEST_F(Messages, DoorInformationParsesAndSkipsMalformed) {
     State s = state_of("", 0);
-    s.information = {door_state_info({3, t0(), false}),
-                     Information{kDoorStateInfo, "", {{"doorId", "x"}, {"open", "true"}, {"measuredAt", "2027-01-15T08:00:00Z"}}, false},
-                     Information{kDoorStateInfo, "", {{"doorId", "4"}, {"open", "maybe"}, {"measuredAt", "2027-01-15T08:00:00Z"}}, false},
-                     Information{"other", "", {}, false}};
+    s.information = {
+        door_state_info({3, t0(), false}),
+        Information{kDoorStateInfo,
+                    "",
+                    {{"doorId", "x"}, {"open", "true"}, {"measuredAt", "2027-01-15T08:00:00Z"}},
+                    false},
+        Information{kDoorStateInfo,
+                    "",
+                    {{"doorId", "4"}, {"open", "maybe"}, {"measuredAt", "2027-01-15T08:00:00Z"}},
+                    false},
+        Information{"other", "", {}, false}};
     const auto obs = door_observations(s);
     ASSERT_EQ(obs.size(), 1u);
     EXPECT_EQ(obs[0].door_id, 3);
@@ -101,9 +114,14 @@ TEST_F(Messages, ConnectionAndFactsheet) {
     const auto c = parse_connection(to_json(Connection{header(), ConnectionState::kOffline}));
     ASSERT_TRUE(c.ok());
     EXPECT_EQ(c->state, ConnectionState::kOffline);
-    nlohmann::json f = {{"typeSpecification", {{"seriesName", "S1"}, {"agvKinematic", "DIFF"}, {"agvClass", "CARRIER"}, {"maxLoadMass", 20}}},
-                        {"physicalParameters", {{"speedMax", 1.5}}},
-                        {"protocolFeatures", {{"agvActions", {{{"actionType", kSenseDoorAction}}}}}}};
+    nlohmann::json f = {
+        {"typeSpecification",
+         {{"seriesName", "S1"},
+          {"agvKinematic", "DIFF"},
+          {"agvClass", "CARRIER"},
+          {"maxLoadMass", 20}}},
+        {"physicalParameters", {{"speedMax", 1.5}}},
+        {"protocolFeatures", {{"agvActions", {{{"actionType", kSenseDoorAction}}}}}}};
     const auto s = parse_factsheet(f);
     ASSERT_TRUE(s.ok());
     EXPECT_EQ(s->series_name, "S1");

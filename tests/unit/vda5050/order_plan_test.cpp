@@ -18,7 +18,8 @@ TEST(OrderPlan, StartsAtTheVehicleAndEndsAtTheGoal) {
     EXPECT_DOUBLE_EQ(*plan.nodes.front().node.x_m, 8.0);
     EXPECT_EQ(plan.nodes.back().goal_index, 0);
     EXPECT_DOUBLE_EQ(*plan.nodes.back().node.y_m, 5.0);
-    for (std::size_t i = 0; i < plan.nodes.size(); ++i) EXPECT_EQ(plan.nodes[i].node.sequence_id, 2 * i);
+    for (std::size_t i = 0; i < plan.nodes.size(); ++i)
+        EXPECT_EQ(plan.nodes[i].node.sequence_id, 2 * i);
 }
 
 TEST(OrderPlan, TheDoorIsANodeWithASenseDoorAction) {
@@ -36,7 +37,8 @@ TEST(OrderPlan, TheDoorIsANodeWithASenseDoorAction) {
     EXPECT_EQ(doors, 1);
     auto no_sensing = options();
     no_sensing.sense_doors = false;
-    for (const auto& n : plan_order(execute_into_room(), start(), no_sensing).nodes) EXPECT_TRUE(n.node.actions.empty());
+    for (const auto& n : plan_order(execute_into_room(), start(), no_sensing).nodes)
+        EXPECT_TRUE(n.node.actions.empty());
 }
 
 TEST(OrderPlan, WholeRouteReleasedByDefault) {

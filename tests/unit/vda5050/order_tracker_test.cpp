@@ -19,10 +19,12 @@ std::vector<NodeState> ahead(const OrderPlan& plan, std::size_t from) {
     return out;
 }
 
-std::vector<ActionState> actions_of(const OrderPlan& plan, ActionStatus status, const std::string& result = "") {
+std::vector<ActionState> actions_of(const OrderPlan& plan, ActionStatus status,
+                                    const std::string& result = "") {
     std::vector<ActionState> out;
     for (const auto& n : plan.nodes) {
-        for (const auto& a : n.node.actions) out.push_back({a.action_id, a.action_type, status, result});
+        for (const auto& a : n.node.actions)
+            out.push_back({a.action_id, a.action_type, status, result});
     }
     return out;
 }
@@ -80,7 +82,10 @@ TEST_F(Tracker, ADoorClosedFailsTheAttemptWithAMeasurement) {
     const auto d = door_index(plan());
     auto s = state_of(plan().order_id, plan().nodes[d].node.sequence_id, ahead(plan(), d + 1));
     s.action_states = actions_of(plan(), ActionStatus::kFailed, "closed");
-    s.errors = {{kDoorClosedError, ErrorLevel::kFatal, "door 1 is closed", {{"nodeId", plan().nodes[d].node.node_id}}}};
+    s.errors = {{kDoorClosedError,
+                 ErrorLevel::kFatal,
+                 "door 1 is closed",
+                 {{"nodeId", plan().nodes[d].node.node_id}}}};
     const auto step = tracker_.on_state(s);
     ASSERT_TRUE(step.outcome);
     EXPECT_FALSE(step.outcome->succeeded);
@@ -105,7 +110,8 @@ TEST_F(Tracker, AFatalErrorFailsTheAttempt) {
 
 TEST_F(Tracker, ARefusedOrderFails) {
     auto s = state_of("", 0);
-    s.errors = {{"validationError", ErrorLevel::kWarning, "unknown map", {{"orderId", plan().order_id}}}};
+    s.errors = {
+        {"validationError", ErrorLevel::kWarning, "unknown map", {{"orderId", plan().order_id}}}};
     const auto step = tracker_.on_state(s);
     ASSERT_TRUE(step.outcome);
     EXPECT_EQ(step.outcome->description, "vehicle refused the order: validationError: unknown map");
@@ -135,7 +141,8 @@ TEST(TrackerChain, GoalsReachedCountsTraversedGoalNodes) {
     for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
         if (plan.nodes[i].goal_index == 0) first_goal = i;
     }
-    auto s = state_of(plan.order_id, plan.nodes[first_goal].node.sequence_id, ahead(plan, first_goal + 1));
+    auto s = state_of(plan.order_id, plan.nodes[first_goal].node.sequence_id,
+                      ahead(plan, first_goal + 1));
     EXPECT_FALSE(tracker.on_state(s).outcome);
     EXPECT_EQ(tracker.goals_reached(), 1);
     EXPECT_EQ(tracker.current_task_id(), 8);

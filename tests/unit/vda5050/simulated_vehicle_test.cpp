@@ -25,7 +25,8 @@ protected:
         vehicle_.set_doors({{1, {3.175, 9.2}, door1_open, t0()}, {2, {9.375, 9.2}, true, t0()}});
     }
     /// Drive for up to `s` simulated seconds, feeding each state into `tracker`; the outcome.
-    std::optional<agent::TaskOutcome> run(OrderTracker& tracker, OrderOptions opts, double s = 120) {
+    std::optional<agent::TaskOutcome> run(OrderTracker& tracker, OrderOptions opts,
+                                          double s = 120) {
         for (int i = 0; i < static_cast<int>(s * 10); ++i) {
             now_ = now_ + std::chrono::milliseconds(100);
             vehicle_.step(common::Seconds(0.1), now_);
@@ -34,7 +35,8 @@ protected:
             auto step = tracker.on_state(state);
             for (const auto& o : step.observations) observations_.push_back(o);
             if (step.release_more) {
-                if (auto u = release_more(tracker.plan(), opts, header())) vehicle_.on_order(*u, now_);
+                if (auto u = release_more(tracker.plan(), opts, header()))
+                    vehicle_.on_order(*u, now_);
             }
             if (step.outcome) return step.outcome;
         }
@@ -81,7 +83,8 @@ TEST_F(Vehicle, StopsAtAClosedDoor) {
     EXPECT_FALSE(s.node_states.empty());
     EXPECT_FALSE(s.driving);
     // cancelOrder clears it; a new order is then accepted.
-    vehicle_.on_instant_actions(InstantActions{header(), {Action{"cancelOrder", "c1", BlockingType::kNone, {}, ""}}}, now_);
+    vehicle_.on_instant_actions(
+        InstantActions{header(), {Action{"cancelOrder", "c1", BlockingType::kNone, {}, ""}}}, now_);
     s = vehicle_.state(header());
     EXPECT_TRUE(s.node_states.empty());
     EXPECT_TRUE(s.errors.empty());
