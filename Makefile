@@ -4,6 +4,7 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
 ROBOTS ?= 4
 SPEED ?= 60
+VDA5050 ?= 0
 CMAKE_FLAGS ?=
 FUZZ_TIME ?= 300
 FUZZ_DIR ?= $(BUILD_DIR)/fuzz
@@ -47,7 +48,8 @@ test-containers:
 	docker/test.sh
 
 run: build
-	scripts/run-fleet --build-dir $(BUILD_DIR) --robots $(ROBOTS) --speed $(SPEED)
+	scripts/run-fleet --build-dir $(BUILD_DIR) --robots $(ROBOTS) --speed $(SPEED) \
+	  $(if $(filter-out 0,$(VDA5050)),--vda5050 $(if $(filter 1,$(VDA5050)),3,$(VDA5050)))
 
 bench: build
 	cmake --build $(BUILD_DIR) --target bench
