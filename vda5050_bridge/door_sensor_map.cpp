@@ -114,7 +114,8 @@ std::variant<std::optional<agent::DoorObservation>, Rejection> DoorSensorReader:
     try {
         doc = nlohmann::json::parse(payload.begin(), payload.end(), guard);
     } catch (const nlohmann::json::exception& e) {
-        return Rejection{RejectReason::kNotJson, absl::StrCat(topic, ": not JSON: ", e.what())};
+        return Rejection{RejectReason::kNotJson,
+                         absl::StrCat(printable(topic), ": not JSON: ", printable(e.what()))};
     }
     if (too_deep)
         return Rejection{RejectReason::kTooDeep, absl::StrCat(topic, ": nested too deep")};
@@ -123,9 +124,12 @@ std::variant<std::optional<agent::DoorObservation>, Rejection> DoorSensorReader:
     }
     const auto& value = doc[m.field];
     if (!same_kind(value, m.open_when)) {
-        return Rejection{RejectReason::kSchema,
-                         absl::StrCat(topic, ": field '", m.field, "' is ", value.dump(),
-                                      ", not of the type of ", m.open_when.dump())};
+        return Rejection{
+            RejectReason::kSchema,
+            absl::StrCat(
+                topic, ": field '", m.field, "' is ",
+                printable(value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)),
+                ", not of the type of ", m.open_when.dump())};
     }
     const bool open = same_value(value, m.open_when);
     auto& last = last_[topic];

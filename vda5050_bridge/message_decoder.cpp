@@ -4,6 +4,20 @@
 
 namespace roomwise::vda5050 {
 
+std::string printable(std::string_view text, std::size_t max_bytes) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size() && i < max_bytes; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            out.push_back(static_cast<char>(c));
+        } else {
+            absl::StrAppend(&out, "\\x", absl::Hex(c, absl::kZeroPad2));
+        }
+    }
+    if (text.size() > max_bytes) out += "...";
+    return out;
+}
+
 const char* to_string(RejectReason r) {
     switch (r) {
         case RejectReason::kTooLarge:
@@ -43,7 +57,7 @@ std::variant<nlohmann::json, Rejection> MessageDecoder::decode(Topic topic,
                                   /*ignore_comments=*/false);
     } catch (const nlohmann::json::exception& e) {
         return Rejection{RejectReason::kNotJson,
-                         absl::StrCat(topic_suffix(topic), ": not JSON: ", e.what())};
+                         absl::StrCat(topic_suffix(topic), ": not JSON: ", printable(e.what()))};
     }
     if (too_deep) {
         return Rejection{

@@ -17,6 +17,10 @@ struct DecoderLimits {
     int max_depth = 32;                       ///< the schemas nest at most 6 deep
 };
 
+/// `text` safe for a log line: bytes outside printable ASCII as \xNN, at most `max_bytes` kept
+/// (hostile payloads end up in parser messages).
+[[nodiscard]] std::string printable(std::string_view text, std::size_t max_bytes = 300);
+
 /// Why a message was rejected, for the metric's label.
 enum class RejectReason { kTooLarge, kNotJson, kTooDeep, kSchema, kWrongVehicle };
 [[nodiscard]] const char* to_string(RejectReason r);

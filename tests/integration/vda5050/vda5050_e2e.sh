@@ -23,6 +23,8 @@ fail() {
 source "$SRC/tests/lib/stop_pids.sh"
 cleanup() {
   stop_pids
+  # VDA5050_E2E_KEEP=<dir>: keep the logs and the capture there.
+  if [[ -n "${VDA5050_E2E_KEEP:-}" ]]; then mkdir -p "$VDA5050_E2E_KEEP" && cp "$WORK"/*.log "$WORK"/*.txt "$VDA5050_E2E_KEEP"/ 2>/dev/null; fi
   rm -rf "$WORK"
 }
 trap cleanup EXIT

@@ -134,3 +134,15 @@ TEST_F(Decoder, CountsRejectionsByTopicAndReason) {
 
 }  // namespace
 }  // namespace roomwise::vda5050
+
+namespace roomwise::vda5050 {
+namespace {
+
+TEST(Printable, EscapesWhatALogLineShouldNotHold) {
+    EXPECT_EQ(printable("ok"), "ok");
+    EXPECT_EQ(printable(std::string_view("a\xff\n\0b", 5)), "a\\xff\\x0a\\x00b");
+    EXPECT_EQ(printable(std::string(400, 'x')).size(), 303u);
+}
+
+}  // namespace
+}  // namespace roomwise::vda5050
