@@ -240,7 +240,8 @@ int main(int argc, char** argv) {
              doc.value("serialNumber", "") != parsed->vehicle.serial_number)) {
             counter.rejected(parsed->topic, RejectReason::kWrongVehicle);
             spdlog::warn("rejected a message on {}: header names {}/{}", topic,
-                         doc.value("manufacturer", ""), doc.value("serialNumber", ""));
+                         printable(doc.value("manufacturer", "")),
+                         printable(doc.value("serialNumber", "")));
             return;
         }
         counter.accepted(parsed->topic);
