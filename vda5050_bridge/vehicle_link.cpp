@@ -33,6 +33,7 @@ using Steady = std::chrono::steady_clock;
 constexpr std::size_t kMaxMeasurementsPerFeedback = 200;
 constexpr std::size_t kMaxRememberedObservations = 10000;
 constexpr std::chrono::seconds kCleanupEvery{5};
+constexpr std::chrono::seconds kResendAfter{3};
 
 agent::TaskKind kind_from_proto(v1::TaskType t) {
     switch (t) {
@@ -217,6 +218,8 @@ private:
                              update->order_id, update->order_update_id,
                              tracker_->plan().last_released_sequence_id());
                 publish_order(*update);
+                last_order_ = *update;
+                last_order_published_ = common::steady_now();
             }
         }
         if (step.cancel_vehicle_order)
@@ -375,6 +378,20 @@ private:
     void check_timeouts() {
         if (!tracker_) return;
         const auto now = common::steady_now();
+        // order is QoS 0: an order (update) the vehicle does not show after kResendAfter is
+        // sent again (a vehicle discards a repeat of an update it has, VDA 5050 6.6.1).
+        const bool missing_order = !tracker_->accepted();
+        const bool missing_update = tracker_->accepted() && last_state_ &&
+                                    last_state_->order_id == tracker_->plan().order_id &&
+                                    last_state_->order_update_id < tracker_->plan().update_id;
+        if (last_order_ && (missing_order || missing_update) &&
+            now - last_order_published_ > kResendAfter) {
+            last_order_->header = header(Topic::kOrder);
+            spdlog::info("{}: vehicle does not show order {} update {} yet: sending it again", id(),
+                         last_order_->order_id, last_order_->order_update_id);
+            publish_order(*last_order_);
+            last_order_published_ = now;
+        }
         if (!tracker_->accepted() && now - order_sent_ > config_.accept_timeout) {
             on_outcome(tracker_->give_up(absl::StrCat("vehicle did not take order ",
                                                       tracker_->plan().order_id, " within ",
@@ -486,6 +503,8 @@ private:
         order_sent_ = common::steady_now();
         cancel_sent_.reset();
         publish_order(order);
+        last_order_ = order;
+        last_order_published_ = order_sent_;
     }
 
     void on_outcome(const agent::TaskOutcome& o) {
@@ -574,6 +593,8 @@ private:
     std::set<std::pair<int, common::Timestamp>> seen_observations_;
     std::optional<OrderTracker> tracker_;
     Steady::time_point order_sent_;
+    std::optional<Order> last_order_;  ///< the last order (update) published, for resending
+    Steady::time_point last_order_published_;
     std::optional<Steady::time_point> cancel_sent_;
 
     std::unique_ptr<grpc::ClientContext> ctx_;
