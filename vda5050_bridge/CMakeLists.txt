@@ -50,7 +50,7 @@ find_package(OpenSSL REQUIRED)
 add_executable(roomwise_vda5050_bridge main.cpp sensor_link.cpp vehicle_link.cpp)
 set_target_properties(roomwise_vda5050_bridge PROPERTIES OUTPUT_NAME roomwise-vda5050)
 target_link_libraries(roomwise_vda5050_bridge PRIVATE roomwise::vda5050_mqtt roomwise::vda5050 roomwise::sim_common
-  roomwise::proto PkgConfig::VDA_HTTPLIB OpenSSL::SSL spdlog::spdlog Threads::Threads roomwise::warnings)
+  roomwise::proto PkgConfig::VDA_HTTPLIB OpenSSL::SSL yaml-cpp spdlog::spdlog Threads::Threads roomwise::warnings)
 
 # The simulated VDA 5050 vehicle: a pure core (unit-tested) and the binary.
 add_library(roomwise_vda5050_vehicle_core vehicle/simulated_vehicle.cpp)

@@ -3,8 +3,10 @@
 
 #include <grpcpp/grpcpp.h>
 #include <httplib.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -12,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "common/backoff.hpp"
 #include "common/building.hpp"
@@ -79,6 +82,51 @@ std::optional<common::Building> fetch_building(const std::string& address,
     return std::nullopt;
 }
 
+// The value of --config in argv (either form), or empty.
+std::string config_path(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--config" && i + 1 < argc) return argv[i + 1];
+        if (a.rfind("--config=", 0) == 0) return a.substr(9);
+    }
+    return {};
+}
+
+// The config file layer: each key of the YAML map is a flag name; its value becomes the flag's
+// ROOMWISE_* variable unless that is set already, so flags win over the environment and the
+// environment over the file. A list (serial-numbers: [a, b]) becomes "a,b". Unknown keys are
+// an error naming the key.
+absl::Status apply_config_file(const std::string& path, const common::FlagParser& parser) {
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(path);
+    } catch (const YAML::Exception& e) {
+        return absl::InvalidArgumentError(absl::StrCat("--config ", path, ": ", e.what()));
+    }
+    if (!root.IsMap())
+        return absl::InvalidArgumentError(absl::StrCat("--config ", path, " is not a YAML map"));
+    const auto usage = parser.usage();
+    for (const auto& kv : root) {
+        const auto key = kv.first.as<std::string>();
+        if (key == "config" || usage.find("  --" + key + "  ") == std::string::npos) {
+            return absl::InvalidArgumentError(
+                absl::StrCat("--config ", path, ": unknown setting '", key, "'"));
+        }
+        std::string value;
+        if (kv.second.IsSequence()) {
+            for (const auto& v : kv.second)
+                absl::StrAppend(&value, value.empty() ? "" : ",", v.as<std::string>());
+        } else if (kv.second.IsScalar()) {
+            value = kv.second.as<std::string>();
+        } else {
+            return absl::InvalidArgumentError(
+                absl::StrCat("--config ", path, ": '", key, "' must be a value or a list"));
+        }
+        ::setenv(common::FlagParser::env_name(key).c_str(), value.c_str(), /*overwrite=*/0);
+    }
+    return absl::OkStatus();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,6 +158,15 @@ int main(int argc, char** argv) {
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
     common::ServerConnection connection;
     common::add_connection_flags(parser, &connection);
+    std::string config_file;
+    parser.add("config", &config_file,
+               "YAML file of settings (keys: these flag names; flags and env win)");
+    if (const auto path = config_path(argc, argv); !path.empty()) {
+        if (auto st = apply_config_file(path, parser); !st.ok()) {
+            std::cerr << "roomwise-vda5050: " << st.message() << "\n";
+            return 2;
+        }
+    }
     if (auto s = parser.parse(argc, argv); !s.ok()) {
         std::cerr << "roomwise-vda5050: " << s.message() << "\n";
         return 2;
