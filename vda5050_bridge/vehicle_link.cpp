@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -34,6 +35,7 @@ constexpr std::size_t kMaxMeasurementsPerFeedback = 200;
 constexpr std::size_t kMaxRememberedObservations = 10000;
 constexpr std::chrono::seconds kCleanupEvery{5};
 constexpr std::chrono::seconds kResendAfter{3};
+constexpr std::chrono::seconds kSameReading{2};
 
 agent::TaskKind kind_from_proto(v1::TaskType t) {
     switch (t) {
@@ -205,12 +207,22 @@ private:
         for (const auto& o : door_observations(s)) {
             const auto key = std::make_pair(o.door_id, o.measured_at);
             if (!seen_observations_.insert(key).second) continue;
+            last_seen_[o.door_id] = o;
             add_measurement(o);
         }
         if (seen_observations_.size() > kMaxRememberedObservations) seen_observations_.clear();
         if (!tracker_) return;
         auto step = tracker_->on_state(s);
-        for (const auto& o : step.observations) add_measurement(o);
+        for (const auto& o : step.observations) {
+            // A vehicle that reports the doors it passes has usually reported this one at the
+            // same moment: one measurement, not two.
+            auto seen = last_seen_.find(o.door_id);
+            if (seen != last_seen_.end() && seen->second.open == o.open &&
+                std::chrono::abs(seen->second.measured_at - o.measured_at) < kSameReading) {
+                continue;
+            }
+            add_measurement(o);
+        }
         if (step.release_more) {
             if (auto update =
                     release_more(tracker_->plan(), config_.orders, header(Topic::kOrder))) {
@@ -591,6 +603,7 @@ private:
     std::optional<State> last_state_;
     std::string factsheet_;
     std::set<std::pair<int, common::Timestamp>> seen_observations_;
+    std::map<int, agent::DoorObservation> last_seen_;  ///< latest doorState information per door
     std::optional<OrderTracker> tracker_;
     Steady::time_point order_sent_;
     std::optional<Order> last_order_;  ///< the last order (update) published, for resending
