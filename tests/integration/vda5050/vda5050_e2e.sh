@@ -6,7 +6,8 @@
 # at its closed door ("door closed") with a measurement of that door, a vehicle killed with
 # SIGKILL is reported CONNECTIONBROKEN by the broker's last will, marked disconnected and its
 # task requeued, and that every captured MQTT message validates against the official schemas
-# (and the QoS/retained rules). Every wait is bounded; all processes are stopped at the end.
+# (and the QoS/retained rules); also door contact sensor readings and a server-side cancel
+# (cancelOrder). Every wait is bounded; all processes are stopped at the end.
 set -uo pipefail
 BUILD=$1
 SRC=$2
@@ -163,6 +164,18 @@ wait_for 20 disconnected || fail "$victim still connected: $(api /v1/robots)"
 requeued() { [[ "$(task_field "$far" robotId)" != "$victim" ]] || ! task_field "$far" status | grep -q RUNNING; }
 wait_for 60 requeued || fail "task $far still held by $victim: $(api /v1/tasks/$far)"
 echo "$victim disconnected; task $far requeued: $(task_field "$far" status) $(task_field "$far" robotId)"
+
+# The server cancels a running task: the bridge sends instantActions cancelOrder.
+cancel_me=$(submit 3.2 16.0 4)
+running() { task_field "$cancel_me" status | grep -q RUNNING; }
+wait_for 60 running || fail "task $cancel_me never ran: $(api /v1/tasks/$cancel_me)"
+holder=$(task_field "$cancel_me" robotId)
+curl -sf -XPOST -H Content-Type:application/json "http://$HTTP/v1/tasks/$cancel_me:cancel" -d '{"reason":"e2e"}' \
+  >/dev/null || fail "cancel of task $cancel_me"
+canceled() { grep -q "$holder: task \[$cancel_me\] canceled by the server" "$WORK/bridge.log" \
+             && grep -q "instant action cancelOrder" "$WORK/$holder.log"; }
+wait_for 20 canceled || fail "no cancelOrder for task $cancel_me on $holder"
+echo "task $cancel_me canceled on $holder: $(task_field "$cancel_me" status)"
 
 # The retained store: connection and factsheet of every vehicle, nothing else.
 timeout 5 mosquitto_sub -h 127.0.0.1 -p $MQTT_PORT -q 1 -t 'uagv/#' --retained-only -W 2 \
