@@ -133,6 +133,36 @@ TEST_F(Vehicle, RefusesAnOrderFarAwayOrWhileBusy) {
     EXPECT_EQ(s.errors.back().error_type, "orderError");
 }
 
+TEST_F(Vehicle, ChargesAtTheStationUntilChargeTo) {
+    auto task = execute_into_room(11);
+    task.kind = agent::TaskKind::kCharging;
+    task.station_id = 1;
+    task.charge_to_pct = 95;
+    task.goals = {{7, {1.0, 10.0}, std::nullopt, 0}};
+    task.path = {};
+    auto plan = plan_order(task, start(), options());
+    const auto order = first_order(plan, options(), header());
+    OrderTracker tracker(std::move(plan));
+    vehicle_.on_order(order, now_);
+    const auto outcome = run(tracker, options(), 300);
+    ASSERT_TRUE(outcome);
+    EXPECT_TRUE(outcome->succeeded) << outcome->description;
+    EXPECT_GE(vehicle_.battery_pct(), 94.5);
+    EXPECT_TRUE(vehicle_.state(header()).charging);
+    vehicle_.on_instant_actions(
+        InstantActions{header(), {Action{"stopCharging", "s1", BlockingType::kNone, {}, ""}}},
+        now_);
+    EXPECT_FALSE(vehicle_.state(header()).charging);
+}
+
+TEST_F(Vehicle, UnknownInstantActionsFail) {
+    vehicle_.on_instant_actions(
+        InstantActions{header(), {Action{"liftForks", "x1", BlockingType::kHard, {}, ""}}}, now_);
+    const auto s = vehicle_.state(header());
+    ASSERT_EQ(s.action_states.size(), 1u);
+    EXPECT_EQ(s.action_states[0].status, ActionStatus::kFailed);
+}
+
 TEST_F(Vehicle, FactsheetValidates) {
     EXPECT_TRUE(validator().validate(Topic::kFactsheet, vehicle_.factsheet(header())).ok())
         << validator().validate(Topic::kFactsheet, vehicle_.factsheet(header()));
