@@ -281,7 +281,7 @@ private:
         // The server has no field for a VDA 5050 factsheet yet (docs/vda5050.md): the agent
         // version carries the protocol and the factsheet's summary.
         hello->set_agent_version(
-            absl::StrCat(config_.bridge_version, " (VDA 5050 ", kProtocolVersionText(), " ",
+            absl::StrCat(config_.bridge_version, " (VDA 5050 ", kProtocolVersion, " ",
                          config_.vehicle.manufacturer, "/", config_.vehicle.serial_number,
                          factsheet_.empty() ? "" : "; " + factsheet_, ")"));
         if (!send(std::move(m))) return;
@@ -295,7 +295,6 @@ private:
         });
     }
 
-    static const char* kProtocolVersionText();
 
     template <typename SetBattery>
     void fill_battery_pose(v1::Pose* pose, SetBattery set_battery) const {
@@ -631,7 +630,6 @@ private:
     int cleanups_ = 0;
 };
 
-const char* VehicleLink::Impl::kProtocolVersionText() { return kProtocolVersion; }
 
 VehicleLink::VehicleLink(VehicleLinkConfig config, std::shared_ptr<grpc::Channel> server,
                          MessagePublisher& publisher)
