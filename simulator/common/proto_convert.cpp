@@ -66,4 +66,10 @@ void apply_clock_info(const roomwise::v1::ClockInfo& info, ScaledClock& clock) {
     clock.reset(epoch, anchor, speed);
 }
 
+std::vector<uint64_t> settled_measurement_ids(const roomwise::v1::Ack& ack) {
+    std::vector<uint64_t> ids(ack.measurement_ids().begin(), ack.measurement_ids().end());
+    for (const auto& r : ack.rejected_measurements()) ids.push_back(r.measurement_id());
+    return ids;
+}
+
 }  // namespace roomwise::common
