@@ -302,13 +302,12 @@ private:
             case v1::ServerMessage::kAck: {
                 const auto& ack = m.ack();
                 if (!ack.ok()) spdlog::warn("{}: server rejected message {}: {}", robot_id_, ack.seq(), ack.error());
-                std::vector<uint64_t> ids(ack.measurement_ids().begin(), ack.measurement_ids().end());
-                // A rejected measurement is never stored, however often it is sent.
+                // A rejected measurement is never stored, however often it is sent: forgotten too.
                 for (const auto& r : ack.rejected_measurements()) {
                     spdlog::warn("{}: measurement {} rejected ({}): {}", robot_id_, r.measurement_id(),
                                  r.reason(), r.message());
-                    ids.push_back(r.measurement_id());
                 }
+                const auto ids = common::settled_measurement_ids(ack);
                 {
                     std::lock_guard lock(core_mu_);
                     core_.outbox().acknowledge(ids);

@@ -75,6 +75,8 @@ public:
 
     /// Pending -> Canceled. Running -> Canceled with `notify_robot` set (its result will be
     /// stale); a gather/charging task frees its door/station. Finished -> FAILED_PRECONDITION.
+    /// Its unfinished dependents (the rest of a chain) are canceled too, with a last_error
+    /// naming it: they could never run in order without it.
     absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now) override;
 
     /// What the allocator decides on, read in one consistent (repeatable-read) snapshot.

@@ -143,10 +143,41 @@ absl::StatusOr<services::CancelResult> MemoryTaskStore::cancel(domain::TaskId id
     row.lease_expires_at.reset();
     // A canceled running task gets a new attempt token so the robot's late result is stale.
     if (before.status == TaskStatus::kRunning) row.task.attempt_token = next_attempt_token_++;
-    services::CancelResult out{row.task, std::nullopt};
+    services::CancelResult out{row.task, std::nullopt, {}, {}};
     if (before.status == TaskStatus::kRunning) {
         out.notify_robot = before.robot_id;
+        out.notify_task_ids.push_back(id);
         release_target(before);
+    }
+    // The rest of its chain can never run in order without it: canceled with it, named.
+    // Dependents are followed through tasks of any status, as the SQL's recursive query does.
+    std::set<domain::TaskId> dependents;
+    std::vector<domain::TaskId> frontier{id};
+    while (!frontier.empty()) {
+        const auto prerequisite = frontier.back();
+        frontier.pop_back();
+        for (const auto& [other_id, other] : rows_) {
+            if (other.task.dependency == prerequisite && dependents.insert(other_id).second) {
+                frontier.push_back(other_id);
+            }
+        }
+    }
+    const std::string why =
+        "canceled: its prerequisite task " + std::to_string(id) + " was canceled";
+    for (auto dependent_id : dependents) {  // in id order
+        Row& d = rows_.at(dependent_id);
+        const Task was = d.task;
+        if (was.status != TaskStatus::kPending && was.status != TaskStatus::kRunning) continue;
+        d.task.status = TaskStatus::kCanceled;
+        d.task.finish_time = now;
+        d.task.last_error = why;
+        d.lease_expires_at.reset();
+        if (was.status == TaskStatus::kRunning) d.task.attempt_token = next_attempt_token_++;
+        out.dependents.push_back(d.task);
+        if (was.status == TaskStatus::kRunning && was.robot_id) {
+            if (!out.notify_robot) out.notify_robot = was.robot_id;
+            if (out.notify_robot == was.robot_id) out.notify_task_ids.push_back(dependent_id);
+        }
     }
     return out;
 }

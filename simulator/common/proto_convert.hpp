@@ -2,6 +2,9 @@
 
 // Translation between the roomwise.v1 contract and the plain types of agent and simulator.
 
+#include <cstdint>
+#include <vector>
+
 #include "absl/status/statusor.h"
 #include "common/building.hpp"
 #include "common/clock.hpp"
@@ -21,6 +24,10 @@ namespace roomwise::common {
 
 /// The building of GetBuilding; fails on an undecodable occupancy grid.
 [[nodiscard]] absl::StatusOr<Building> from_proto(const roomwise::v1::Building& b);
+
+/// The measurement ids an Ack settles, which the sender may forget: the stored ones and the
+/// ones refused for good (`rejected_measurements`: resending them changes nothing).
+[[nodiscard]] std::vector<uint64_t> settled_measurement_ids(const roomwise::v1::Ack& ack);
 
 /// Apply ClockInfo to `clock`; a zero or negative speed is taken as 1.
 void apply_clock_info(const roomwise::v1::ClockInfo& info, ScaledClock& clock);

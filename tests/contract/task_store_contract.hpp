@@ -419,6 +419,52 @@ TYPED_TEST_P(TaskStoreContract, CancelPendingRunningAndFinished) {
     EXPECT_EQ(s.load_snapshot().stations[0].status, domain::StationStatus::kFree);
 }
 
+TYPED_TEST_P(TaskStoreContract, CancelingAPrerequisiteCancelsTheRestOfItsChain) {
+    auto& s = this->store();
+    const auto a = this->create();
+    const auto b = this->create(3, a.id);
+    const auto c = this->create(3, b.id);
+    const auto d = this->create(3, c.id);
+    const auto other = this->create();
+    // b finished, c is running (claimed with a chain of its own), d pending.
+    const auto ran_b = this->claim("r1", {b.id}).front();
+    ASSERT_TRUE(
+        s.record_result(b.id, ran_b.attempt_token, TaskOutcome::kSucceeded, "", at(1)).ok());
+    const auto ran_c = this->claim("r2", {c.id}).front();
+    auto r = s.cancel(a.id, at(2));
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_EQ(r->task.status, TaskStatus::kCanceled);
+    ASSERT_EQ(r->dependents.size(), 2u);  // through the finished b
+    EXPECT_EQ(r->dependents[0].id, c.id);
+    EXPECT_EQ(r->dependents[1].id, d.id);
+    const std::string why =
+        "canceled: its prerequisite task " + std::to_string(a.id) + " was canceled";
+    for (const auto& dep : r->dependents) {
+        EXPECT_EQ(dep.status, TaskStatus::kCanceled);
+        EXPECT_EQ(dep.finish_time, at(2));
+        EXPECT_EQ(dep.last_error, why);
+    }
+    EXPECT_NE(r->dependents[0].attempt_token, ran_c.attempt_token);
+    EXPECT_EQ(r->notify_robot, "r2");  // a was pending; c's robot is told
+    EXPECT_EQ(r->notify_task_ids, (std::vector<domain::TaskId>{c.id}));
+    EXPECT_EQ(this->reread(b.id).status, TaskStatus::kRanToCompletion);
+    EXPECT_EQ(this->reread(other.id).status, TaskStatus::kPending);
+    EXPECT_TRUE(absl::IsFailedPrecondition(
+        s.record_result(c.id, ran_c.attempt_token, TaskOutcome::kSucceeded, "", at(3)).status()));
+    EXPECT_EQ(*s.requeue_expired_leases(at(1000)), 0);
+
+    // A running task's own robot comes first, with the dependents it runs.
+    const auto x = this->create(), y = this->create(3, x.id), z = this->create(3, y.id);
+    const auto chain = this->claim("r3", {x.id, y.id});
+    this->claim("r4", {z.id});
+    auto rx = s.cancel(x.id, at(4));
+    ASSERT_TRUE(rx.ok());
+    EXPECT_EQ(rx->notify_robot, "r3");
+    EXPECT_EQ(rx->notify_task_ids, (std::vector<domain::TaskId>{x.id, y.id}));
+    EXPECT_EQ(rx->dependents.size(), 2u);
+    EXPECT_EQ(this->reread(z.id).status, TaskStatus::kCanceled);
+}
+
 TYPED_TEST_P(TaskStoreContract, OdometryIsSummedAndAStaleResultAddsNothing) {
     auto& s = this->store();
     const auto t = this->create();
@@ -480,6 +526,7 @@ REGISTER_TYPED_TEST_SUITE_P(
     ConcurrentClaimsNeverHandOutATaskTwice, GatherAndChargingClaimTheirTarget,
     StaleAndDuplicateResultsAreFailedPrecondition, AFailedExecuteTaskIsRequeuedWithBackOff,
     ExpiredLeasesAreRequeuedOrEnded, CancelPendingRunningAndFinished,
-    OdometryIsSummedAndAStaleResultAddsNothing, EveryWriteThatCanChangeTheSnapshotIsCounted);
+    CancelingAPrerequisiteCancelsTheRestOfItsChain, OdometryIsSummedAndAStaleResultAddsNothing,
+    EveryWriteThatCanChangeTheSnapshotIsCounted);
 
 }  // namespace roomwise::contract

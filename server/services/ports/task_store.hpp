@@ -27,7 +27,12 @@ struct NewExecuteTask {
 /// Result of `cancel`: the task after the change, and the robot to tell when it was running.
 struct CancelResult {
     domain::Task task;
+    /// The robot holding the task (or one of its canceled dependents), to be told.
     std::optional<domain::RobotId> notify_robot;
+    /// The canceled tasks that robot was running.
+    std::vector<domain::TaskId> notify_task_ids;
+    /// The unfinished tasks that depended on it (the rest of its chain), canceled with it.
+    std::vector<domain::Task> dependents;
 };
 
 /// How a robot reports a task ended (thesis table 4.5).
@@ -73,7 +78,11 @@ public:
 
     /// Pending -> Canceled. Running -> Canceled with `notify_robot` set and a new attempt token
     /// (its result will be stale); a gather/charging task frees its door/station.
-    /// Finished -> FAILED_PRECONDITION.
+    /// Finished -> FAILED_PRECONDITION. Its unfinished (Pending or Running) dependents, directly
+    /// or through others, are canceled too (a Running one with a new token), in id order, with
+    /// last_error "canceled: its prerequisite task <id> was canceled"; `notify_task_ids` names
+    /// the canceled tasks `notify_robot` runs (the task first when it was running, else the first
+    /// running dependent's robot).
     virtual absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now) = 0;
 
     /// What the allocator decides on, read in one consistent snapshot: pending execute tasks by
