@@ -30,3 +30,9 @@ add_executable(roomwise_predict_eval roomwise_predict_eval.cpp)
 set_target_properties(roomwise_predict_eval PROPERTIES OUTPUT_NAME roomwise-predict-eval)
 target_link_libraries(roomwise_predict_eval PRIVATE roomwise::predict_eval_core
   absl::strings absl::str_format roomwise::warnings)
+
+# roomwise-import (docs/api.md, "Importing door history"): trace files into ImportMeasurements.
+add_executable(roomwise_import roomwise_import.cpp)
+set_target_properties(roomwise_import PROPERTIES OUTPUT_NAME roomwise-import)
+target_link_libraries(roomwise_import PRIVATE roomwise::predict_eval_core roomwise::proto
+  roomwise::warnings)

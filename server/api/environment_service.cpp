@@ -21,10 +21,11 @@ int cell_value(world::CellState s) {
 
 EnvironmentServiceImpl::EnvironmentServiceImpl(db::EnvironmentRepository& env,
                                                db::MeasurementRepository& measurements,
+                                               services::FleetEvents& events,
                                                const world::World& world,
                                                const domain::Clock& clock,
                                                std::function<v1::ClockInfo()> clock_info)
-    : env_(env), measurements_(measurements), world_(world), clock_(clock),
+    : env_(env), measurements_(measurements), events_(events), world_(world), clock_(clock),
       clock_info_(std::move(clock_info)) {
     const auto& g = world_.grid;
     building_.set_name(world_.building.name);
@@ -106,6 +107,41 @@ grpc::Status EnvironmentServiceImpl::ListMeasurements(grpc::ServerContext*,
             o->set_open(m.open);
         }
         out->set_next_page_token(page->next_page_token);
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::ImportMeasurements(grpc::ServerContext*,
+                                                        const v1::ImportMeasurementsRequest* req,
+                                                        v1::ImportMeasurementsResponse* out) {
+    return guarded("ImportMeasurements", [&] {
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
+        std::vector<services::HistoryReading> batch;
+        batch.reserve(static_cast<std::size_t>(req->readings_size()));
+        for (int i = 0; i < req->readings_size(); ++i) {
+            const auto& r = req->readings(i);
+            if (auto st = validate_timestamp(r.measured_at(),
+                                             absl::StrCat("readings[", i, "].measured_at"));
+                !st.ok()) {
+                auto* x = out->add_rejected();
+                x->set_id(r.id());
+                x->set_reason(std::string(services::to_string(services::MeasurementRejection::kBadTime)));
+                x->set_message(std::string(st.message()));
+                events_.count_rejected(services::MeasurementRejection::kBadTime);
+                continue;
+            }
+            batch.push_back({r.id(), r.door_id(), from_proto(r.measured_at()), r.open()});
+        }
+        auto outcome = events_.import_history(req->source(), batch);
+        if (!outcome.ok()) return to_grpc(outcome.status());
+        out->set_stored(static_cast<std::int32_t>(outcome->stored));
+        out->set_duplicates(static_cast<std::int32_t>(outcome->duplicates));
+        for (const auto& r : outcome->rejected) {
+            auto* x = out->add_rejected();
+            x->set_id(r.id);
+            x->set_reason(std::string(services::to_string(r.reason)));
+            x->set_message(r.message);
+        }
         return grpc::Status::OK;
     });
 }

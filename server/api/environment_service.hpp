@@ -5,6 +5,7 @@
 #include "db/environment_repository.hpp"
 #include "db/measurement_repository.hpp"
 #include "domain/clock.hpp"
+#include "services/fleet_events.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "world/world.hpp"
 
@@ -15,8 +16,8 @@ namespace roomwise::api {
 class EnvironmentServiceImpl final : public v1::EnvironmentService::Service {
 public:
     EnvironmentServiceImpl(db::EnvironmentRepository& env, db::MeasurementRepository& measurements,
-                           const world::World& world, const domain::Clock& clock,
-                           std::function<v1::ClockInfo()> clock_info);
+                           services::FleetEvents& events, const world::World& world,
+                           const domain::Clock& clock, std::function<v1::ClockInfo()> clock_info);
 
     grpc::Status ListRooms(grpc::ServerContext*, const v1::ListRoomsRequest*,
                            v1::ListRoomsResponse*) override;
@@ -26,6 +27,8 @@ public:
                                        v1::ListOpenPossibilitiesResponse*) override;
     grpc::Status ListMeasurements(grpc::ServerContext*, const v1::ListMeasurementsRequest*,
                                   v1::ListMeasurementsResponse*) override;
+    grpc::Status ImportMeasurements(grpc::ServerContext*, const v1::ImportMeasurementsRequest*,
+                                    v1::ImportMeasurementsResponse*) override;
     grpc::Status ListChargingStations(grpc::ServerContext*, const v1::ListChargingStationsRequest*,
                                       v1::ListChargingStationsResponse*) override;
     grpc::Status UpdateChargingStation(grpc::ServerContext*, const v1::UpdateChargingStationRequest*,
@@ -39,6 +42,7 @@ public:
 private:
     db::EnvironmentRepository& env_;
     db::MeasurementRepository& measurements_;
+    services::FleetEvents& events_;
     const world::World& world_;
     const domain::Clock& clock_;
     std::function<v1::ClockInfo()> clock_info_;

@@ -70,6 +70,15 @@ grpc::Status GuardedEnvironmentService::ListMeasurements(grpc::ServerContext* ct
     return inner_.ListMeasurements(ctx, req, resp);
 }
 
+grpc::Status GuardedEnvironmentService::ImportMeasurements(grpc::ServerContext* ctx,
+                                                           const v1::ImportMeasurementsRequest* req,
+                                                           v1::ImportMeasurementsResponse* resp) {
+    if (auto st = guard_.check(*ctx, "/roomwise.v1.EnvironmentService/ImportMeasurements");
+        !st.ok())
+        return st;
+    return inner_.ImportMeasurements(ctx, req, resp);
+}
+
 grpc::Status GuardedEnvironmentService::ListChargingStations(
     grpc::ServerContext* ctx, const v1::ListChargingStationsRequest* req,
     v1::ListChargingStationsResponse* resp) {

@@ -45,6 +45,8 @@ public:
                                        v1::ListOpenPossibilitiesResponse*) override;
     grpc::Status ListMeasurements(grpc::ServerContext*, const v1::ListMeasurementsRequest*,
                                   v1::ListMeasurementsResponse*) override;
+    grpc::Status ImportMeasurements(grpc::ServerContext*, const v1::ImportMeasurementsRequest*,
+                                    v1::ImportMeasurementsResponse*) override;
     grpc::Status ListChargingStations(grpc::ServerContext*, const v1::ListChargingStationsRequest*,
                                       v1::ListChargingStationsResponse*) override;
     grpc::Status UpdateChargingStation(grpc::ServerContext*,

@@ -141,6 +141,27 @@ absl::Status validate(const v1::UpdateChargingStationRequest& r) {
     return absl::OkStatus();
 }
 
+absl::Status validate(const v1::ImportMeasurementsRequest& r) {
+    if (auto st = validate_robot_id(r.source(), "source"); !st.ok()) return st;
+    if (r.source().size() > 64) {
+        return invalid("source", absl::StrCat("must be 1..64 bytes, got ", r.source().size()));
+    }
+    if (r.readings_size() == 0) return invalid("readings", "must hold at least one reading");
+    if (static_cast<std::size_t>(r.readings_size()) > kMaxImportReadings) {
+        return invalid("readings", absl::StrCat("holds ", r.readings_size(), " readings; at most ",
+                                                kMaxImportReadings, " per call"));
+    }
+    for (int i = 0; i < r.readings_size(); ++i) {
+        const auto& id = r.readings(i).id();
+        if (id.empty() || id.size() > 128) {
+            return invalid(absl::StrCat("readings[", i, "].id"),
+                           absl::StrCat("must be 1..128 bytes, got ", id.size()));
+        }
+        if (auto st = validate_text(id, absl::StrCat("readings[", i, "].id"), 128); !st.ok()) return st;
+    }
+    return absl::OkStatus();
+}
+
 absl::StatusOr<db::TaskFilter> task_filter_from_proto(const v1::ListTasksRequest& r) {
     if (r.page_size() < 0) {
         return invalid("page_size", absl::StrCat("must not be negative, got ", r.page_size()));

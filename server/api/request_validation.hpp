@@ -47,6 +47,12 @@ inline constexpr std::size_t kMaxReasonBytes = 1024;
 [[nodiscard]] absl::Status validate(const v1::ListOpenPossibilitiesRequest& r);
 [[nodiscard]] absl::Status validate(const v1::ListMeasurementsRequest& r);
 [[nodiscard]] absl::Status validate(const v1::UpdateChargingStationRequest& r);
+/// Readings in one import call; more are INVALID_ARGUMENT (split the file into calls).
+inline constexpr std::size_t kMaxImportReadings = 10000;
+/// The import as a whole: a source name (1..64 bytes, no control characters), at most
+/// kMaxImportReadings readings, each with an id of 1..128 bytes. A reading's door and time
+/// are the service's to decide, one by one.
+[[nodiscard]] absl::Status validate(const v1::ImportMeasurementsRequest& r);
 
 /// A ListTasks request checked and turned into the repository's filter (AIP-158 fields:
 /// page_size >= 0, known status/type enum values, a robot id, valid creation bounds).

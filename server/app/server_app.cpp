@@ -553,7 +553,7 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
                 const std::string& reason) { parts->robot_link->notify_cancel(robot, ids, reason); },
         [parts](std::size_t n) { parts->robot_link->nudge_idle(n); });
     p->environment_service = std::make_unique<api::EnvironmentServiceImpl>(
-        *p->env, *p->measurements, p->world, *p->clock, clock_info);
+        *p->env, *p->measurements, *p->recorder, p->world, *p->clock, clock_info);
     p->weights_service = std::make_unique<api::WeightsServiceImpl>(
         *p->weights, *p->clock, [parts](const domain::CostModel& m) {
             std::lock_guard lock(parts->model_mu);

@@ -50,6 +50,19 @@ inline constexpr Statement kUpdateDoorStatus{
     " WHERE d.id = latest.door_id"
     "  AND (d.last_update IS NULL OR d.last_update <= latest.measured_at)"};
 
+// Imported history: $1 door ids, $2 measured_at, $3 open, $4 the source's ids; $5 source,
+// $6 received_at. Unknown doors are dropped by the join; an id the source sent before is kept
+// once (the partial unique index of migration 0006). Returns what was stored.
+inline constexpr Statement kImportMeasurements{
+    "import_measurements",
+    "INSERT INTO measurements (door_id, robot_id, measured_at, open, received_at, source, source_id)"
+    " SELECT m.door_id, NULL, m.measured_at, m.open, $6, $5, m.source_id"
+    " FROM unnest($1::int[], $2::timestamptz[], $3::bool[], $4::text[])"
+    "  WITH ORDINALITY AS m(door_id, measured_at, open, source_id, ord)"
+    " JOIN doors d ON d.id = m.door_id ORDER BY m.ord"
+    " ON CONFLICT (source, source_id) WHERE source IS NOT NULL DO NOTHING"
+    " RETURNING door_id, measured_at, open, source_id"};
+
 inline constexpr Statement kListMeasurements{
     "list_measurements",
     "SELECT id, door_id, robot_id, measured_at, open, received_at FROM measurements"
@@ -108,6 +121,51 @@ absl::StatusOr<IngestReport> MeasurementRepository::ingest(
 absl::StatusOr<IngestReport> MeasurementRepository::ingest_one(const domain::Measurement& m,
                                                                domain::Timestamp received_at) {
     return ingest(std::span<const domain::Measurement>(&m, 1), received_at);
+}
+
+absl::StatusOr<std::vector<ImportedMeasurement>> MeasurementRepository::import_history(
+    const std::string& source, std::span<const ImportedMeasurement> batch,
+    domain::Timestamp received_at) {
+    if (source.empty()) return absl::InvalidArgumentError("an import needs a source name");
+    std::vector<ImportedMeasurement> stored;
+    if (batch.empty()) return stored;
+    std::vector<int> doors;
+    std::vector<domain::Timestamp> times;
+    std::vector<bool> open;
+    std::vector<std::string> ids;
+    for (const auto& m : batch) {
+        doors.push_back(m.door_id);
+        times.push_back(m.measured_at);
+        open.push_back(m.open);
+        ids.push_back(m.source_id);
+    }
+    const auto p_doors = to_param(doors);
+    const auto p_times = to_param(times);
+    const auto p_open = to_param(open);
+    const auto p_ids = to_param(ids);
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<std::vector<ImportedMeasurement>> {
+        std::vector<ImportedMeasurement> out;
+        std::vector<int> s_doors;
+        std::vector<domain::Timestamp> s_times;
+        std::vector<bool> s_open;
+        for (auto row : tx.exec(kImportMeasurements, p_doors, p_times, p_open, p_ids, source,
+                                received_at)) {
+            ImportedMeasurement m{row.get<std::string>(3), row.get<int>(0),
+                                  row.get<domain::Timestamp>(1), row.get<bool>(2)};
+            s_doors.push_back(m.door_id);
+            s_times.push_back(m.measured_at);
+            s_open.push_back(m.open);
+            out.push_back(std::move(m));
+        }
+        if (!out.empty()) {
+            const auto a_doors = to_param(s_doors);
+            const auto a_times = to_param(s_times);
+            const auto a_open = to_param(s_open);
+            tx.exec(kUpdatePossibilities, a_doors, a_times, a_open, config_.prior_pseudo_count);
+            tx.exec(kUpdateDoorStatus, a_doors, a_times, a_open);
+        }
+        return out;
+    });
 }
 
 absl::StatusOr<MeasurementPage> MeasurementRepository::list_measurements(

@@ -26,6 +26,8 @@ struct MeasurementFilter {
     std::optional<domain::RobotId> robot_id;  ///< the robot that relayed it
 };
 
+using services::ImportedMeasurement;
+
 struct MeasurementPage {
     std::vector<domain::Measurement> measurements;
     std::string next_page_token;  ///< empty on the last page
@@ -44,6 +46,12 @@ public:
     /// The slow path, one row and one commit (benchmark baseline); same effect as ingest.
     absl::StatusOr<IngestReport> ingest_one(const domain::Measurement& m,
                                             domain::Timestamp received_at);
+
+    /// MeasurementStore::import_history in one transaction (a multi-row insert from arrays
+    /// with ON CONFLICT on the (source, source_id) index of migration 0006).
+    absl::StatusOr<std::vector<ImportedMeasurement>> import_history(
+        const std::string& source, std::span<const ImportedMeasurement> batch,
+        domain::Timestamp received_at) override;
 
     /// Measurements by id (arrival order), keyset-paginated like TaskRepository::list.
     absl::StatusOr<MeasurementPage> list_measurements(const MeasurementFilter& filter,

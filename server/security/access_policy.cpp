@@ -20,6 +20,7 @@ const std::vector<AccessRule> kRules = {
     {"/roomwise.v1.EnvironmentService/ListDoors",               true,  true,    false, true},
     {"/roomwise.v1.EnvironmentService/ListOpenPossibilities",   true,  true,    false, true},
     {"/roomwise.v1.EnvironmentService/ListMeasurements",        true,  true,    false, true},
+    {"/roomwise.v1.EnvironmentService/ImportMeasurements",      false, true,    false, true},
     {"/roomwise.v1.EnvironmentService/ListChargingStations",    true,  true,    false, true},
     {"/roomwise.v1.EnvironmentService/UpdateChargingStation",   false, true,    false, true},
     {"/roomwise.v1.EnvironmentService/ListRobots",              true,  true,    false, true},

@@ -36,6 +36,29 @@ struct IngestOutcome {
     std::vector<RejectedObservation> rejected;
 };
 
+/// One reading of imported history: a door-contact or access-control log's line.
+struct HistoryReading {
+    std::string id;  ///< the source's own id (a line number, an event id): imported once
+    domain::DoorId door_id = 0;
+    domain::Timestamp measured_at{};
+    bool open = false;
+};
+
+/// A reading of an import that was not stored, and why.
+struct RejectedReading {
+    std::string id;
+    MeasurementRejection reason = MeasurementRejection::kUnknownDoor;
+    std::string message;
+};
+
+/// What import_history() did: every reading is stored, a duplicate of one imported before, or
+/// rejected.
+struct ImportOutcome {
+    std::size_t stored = 0;
+    std::size_t duplicates = 0;
+    std::vector<RejectedReading> rejected;
+};
+
 /// What robots report besides task requests: measurements and their own state. Implemented
 /// over the database by the app (and by the open-possibility table it keeps in memory).
 class FleetEvents {
@@ -45,6 +68,11 @@ public:
     /// ones and updates the open possibilities. An error status (database away) means none
     /// of the admitted ones is stored; the rejected ones are never stored.
     virtual absl::StatusOr<IngestOutcome> ingest(std::span<const DoorObservation> batch) = 0;
+    /// Stores history of `source` (a building's door log) as measurements, idempotently: a
+    /// (source, id) imported before is a duplicate, also after a restart. Readings may be of
+    /// any age but not from the future, and their door must exist.
+    virtual absl::StatusOr<ImportOutcome> import_history(const std::string& source,
+                                                         std::span<const HistoryReading> batch) = 0;
     /// Counts a measurement the adapter refused before ingest (e.g. an unreadable timestamp).
     virtual void count_rejected(MeasurementRejection reason) = 0;
     /// Notes a connected robot's latest battery and pose; stored later, in a batch with the

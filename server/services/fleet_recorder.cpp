@@ -129,6 +129,37 @@ absl::Status FleetRecorder::robot_seen(const domain::RobotId& robot, double batt
     return env_.upsert_robot(robot, battery_pct, pose, connected, clock_.now());
 }
 
+absl::StatusOr<ImportOutcome> FleetRecorder::import_history(const std::string& source,
+                                                            std::span<const HistoryReading> batch) {
+    ImportOutcome outcome;
+    const auto now = clock_.now();
+    std::vector<ImportedMeasurement> admitted;
+    for (const auto& r : batch) {
+        if (auto verdict = admit_measurement(r.door_id, table_.has_door(r.door_id), r.measured_at,
+                                             now, options_.admission, MeasurementOrigin::kHistory)) {
+            count_rejected(verdict->reason);
+            outcome.rejected.push_back({r.id, verdict->reason, std::move(verdict->message)});
+            continue;
+        }
+        admitted.push_back({r.id, r.door_id, r.measured_at, r.open});
+    }
+    if (admitted.empty()) return outcome;
+    auto stored = measurements_.import_history(source, admitted, now);
+    if (!stored.ok()) return stored.status();
+    std::vector<domain::Measurement> fresh;
+    fresh.reserve(stored->size());
+    for (const auto& m : *stored) fresh.push_back({0, m.door_id, std::nullopt, m.measured_at, m.open, now});
+    {
+        std::lock_guard lock(mu_);
+        for (const auto& m : fresh) table_.record(m.door_id, m.measured_at, m.open);
+        if (options_.on_stored) options_.on_stored(fresh);
+        ingested_ += fresh.size();
+    }
+    outcome.stored = fresh.size();
+    outcome.duplicates = admitted.size() - fresh.size();
+    return outcome;
+}
+
 void FleetRecorder::count_rejected(MeasurementRejection reason) {
     rejected_[static_cast<std::size_t>(reason)].fetch_add(1);
 }

@@ -47,6 +47,8 @@ public:
 
     absl::StatusOr<IngestOutcome> ingest(std::span<const DoorObservation> batch) override;
     void count_rejected(MeasurementRejection reason) override;
+    absl::StatusOr<ImportOutcome> import_history(const std::string& source,
+                                                 std::span<const HistoryReading> batch) override;
     void robot_heartbeat(const domain::RobotId& robot, double battery_pct,
                          domain::Pose2 pose) override;
     absl::Status robot_seen(const domain::RobotId& robot, double battery_pct, domain::Pose2 pose,

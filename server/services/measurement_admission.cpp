@@ -25,7 +25,8 @@ std::string_view to_string(MeasurementRejection r) {
 std::optional<MeasurementVerdict> admit_measurement(domain::DoorId door, bool door_known,
                                                     domain::Timestamp measured_at,
                                                     domain::Timestamp now,
-                                                    const MeasurementAdmissionConfig& config) {
+                                                    const MeasurementAdmissionConfig& config,
+                                                    MeasurementOrigin origin) {
     if (!door_known) {
         return MeasurementVerdict{MeasurementRejection::kUnknownDoor,
                                   absl::StrCat("door_id ", door, " is no door of this building")};
@@ -37,6 +38,7 @@ std::optional<MeasurementVerdict> admit_measurement(domain::DoorId door, bool do
                          config.max_ahead.count(), " s after the server's clock (", rfc3339(now),
                          "); check the robot's clock")};
     }
+    if (origin == MeasurementOrigin::kHistory) return std::nullopt;
     if (measured_at < config.horizon) {
         return MeasurementVerdict{
             MeasurementRejection::kTooOld,

@@ -42,10 +42,15 @@ struct MeasurementVerdict {
     std::string message;
 };
 
+/// Whether the measurement comes from a robot or sensor now, or from imported history.
+enum class MeasurementOrigin { kLive, kHistory };
+
 /// Decides whether a measurement of `door` (known to the building or not) taken at
 /// `measured_at` may be stored when the server's clock reads `now`; nullopt: admit it.
+/// Imported history (kHistory) may be of any age, but never from the future.
 [[nodiscard]] std::optional<MeasurementVerdict> admit_measurement(
     domain::DoorId door, bool door_known, domain::Timestamp measured_at, domain::Timestamp now,
-    const MeasurementAdmissionConfig& config = {});
+    const MeasurementAdmissionConfig& config = {},
+    MeasurementOrigin origin = MeasurementOrigin::kLive);
 
 }  // namespace roomwise::services

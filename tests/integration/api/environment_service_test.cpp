@@ -1,6 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <map>
 #include <set>
 
 #include "roomwise/v1/environment.grpc.pb.h"
@@ -108,6 +110,64 @@ TEST_F(EnvironmentServiceTest, ListMeasurementsAnswersAndRejectsANegativePageSiz
     st = stub_->ListMeasurements(context().get(), req, &resp);
     EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
     EXPECT_THAT(st.error_message(), HasSubstr("-3"));
+}
+
+// Issue 16 item 5: a building's door log imported through the API, idempotently.
+TEST_F(EnvironmentServiceTest, ImportMeasurementsStoresOnceAndNamesEveryRejectedReading) {
+    const auto now = std::chrono::duration_cast<std::chrono::seconds>(
+                         std::chrono::system_clock::now().time_since_epoch())
+                         .count();
+    v1::ImportMeasurementsRequest req;
+    req.set_source("api-test-door-log");
+    auto add = [&](const std::string& id, int door, std::int64_t at_s) {
+        auto* r = req.add_readings();
+        r->set_id(id);
+        r->set_door_id(door);
+        r->mutable_measured_at()->set_seconds(at_s);
+        r->set_open(true);
+    };
+    add("1", 3, now - 400 * 86400);  // over a year old: history may be of any age
+    add("2", 3, now - 3600);
+    add("3", 999, now - 3600);       // no such door
+    add("4", 3, now + 86400);        // tomorrow
+    v1::ImportMeasurementsResponse resp;
+    auto st = stub_->ImportMeasurements(context().get(), req, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(resp.stored(), 2);
+    EXPECT_EQ(resp.duplicates(), 0);
+    std::map<std::string, std::string> reasons;
+    for (const auto& r : resp.rejected()) reasons[r.id()] = r.reason();
+    EXPECT_EQ(reasons, (std::map<std::string, std::string>{{"3", "unknown_door"}, {"4", "future"}}));
+
+    v1::ImportMeasurementsResponse again;
+    ASSERT_TRUE(stub_->ImportMeasurements(context().get(), req, &again).ok());
+    EXPECT_EQ(again.stored(), 0);
+    EXPECT_EQ(again.duplicates(), 2);
+
+    v1::ListMeasurementsRequest list;
+    list.set_door_id(3);
+    list.set_page_size(5000);
+    v1::ListMeasurementsResponse listed;
+    ASSERT_TRUE(stub_->ListMeasurements(context().get(), list, &listed).ok());
+    int imported = 0;
+    for (const auto& m : listed.measurements()) {
+        if (m.robot_id().empty() && m.measured_at().seconds() == now - 3600) ++imported;
+    }
+    EXPECT_EQ(imported, 1);
+
+    // The request as a whole: a source and 1..10,000 readings with ids.
+    v1::ImportMeasurementsRequest bad = req;
+    bad.clear_source();
+    EXPECT_EQ(stub_->ImportMeasurements(context().get(), bad, &resp).error_code(),
+              grpc::StatusCode::INVALID_ARGUMENT);
+    bad = req;
+    bad.mutable_readings(1)->clear_id();
+    st = stub_->ImportMeasurements(context().get(), bad, &resp);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("readings[1].id"));
+    bad.clear_readings();
+    EXPECT_EQ(stub_->ImportMeasurements(context().get(), bad, &resp).error_code(),
+              grpc::StatusCode::INVALID_ARGUMENT);
 }
 
 TEST_F(EnvironmentServiceTest, ListChargingStationsListsThree) {

@@ -102,5 +102,34 @@ TEST_F(MeasurementRepositoryTest, ListFiltersByTheRelayingRobot) {
     EXPECT_TRUE(repo.list_measurements(nobody, 10, "")->measurements.empty());
 }
 
+// Issue 16: imported history is stored once per (source, id), across calls and repository
+// instances (a restart), and feeds the open possibilities like live measurements.
+TEST_F(MeasurementRepositoryTest, ImportIsIdempotentPerSourceAndId) {
+    const std::vector<ImportedMeasurement> batch = {
+        {"a", 1, at(10), true}, {"b", 1, at(20), true}, {"b", 1, at(20), true},  // twice in one call
+        {"c", 42, at(30), true}};                                                // unknown door
+    {
+        MeasurementRepository repo(pool());
+        auto stored = repo.import_history("log-1", batch, at(100));
+        ASSERT_TRUE(stored.ok()) << stored.status();
+        ASSERT_EQ(stored->size(), 2u);
+        EXPECT_EQ((*stored)[0].source_id, "a");
+        EXPECT_EQ((*stored)[1].source_id, "b");
+    }
+    MeasurementRepository again(pool());  // a new instance: nothing in memory
+    auto second = again.import_history("log-1", batch, at(200));
+    ASSERT_TRUE(second.ok()) << second.status();
+    EXPECT_TRUE(second->empty());
+    // The same ids under another source are other readings.
+    auto other = again.import_history("log-2", std::span(batch.data(), 1), at(200));
+    ASSERT_TRUE(other.ok());
+    EXPECT_EQ(other->size(), 1u);
+    EXPECT_EQ(again.list_measurements({1}, 100, "")->measurements.size(), 3u);
+    const auto slots = EnvironmentRepository(pool()).list_open_possibilities({1, 1});
+    EXPECT_EQ(slots[9].total, 3);  // Monday 09:00-10:00
+    EXPECT_EQ(slots[9].opened, 3);
+    EXPECT_TRUE(absl::IsInvalidArgument(again.import_history("", batch, at(1)).status()));
+}
+
 }  // namespace
 }  // namespace roomwise::db::testing

@@ -141,6 +141,17 @@ TEST_F(GatewayTest, EnvironmentRoutesRoundTripAsJson) {
     auto meas = get("/v1/measurements?pageSize=5");
     ASSERT_EQ(meas.status, 200) << meas.raw;
     EXPECT_TRUE(meas.body["measurements"].is_array());
+    auto imported = post("/v1/measurements:import",
+                         json{{"source", "gateway-test-log"},
+                              {"readings", json::array({{{"id", "1"},
+                                                         {"doorId", 4},
+                                                         {"measuredAt", "2026-01-05T09:30:00Z"},
+                                                         {"open", true}}})}});
+    ASSERT_EQ(imported.status, 200) << imported.raw;
+    EXPECT_TRUE(imported.body.value("stored", 0) + imported.body.value("duplicates", 0) == 1)
+        << imported.raw;
+    expect_error(post("/v1/measurements:import", json{{"source", "x"}}), 400, "INVALID_ARGUMENT",
+                 "readings");
     auto stations = get("/v1/charging-stations");
     ASSERT_EQ(stations.status, 200) << stations.raw;
     EXPECT_EQ(stations.body["stations"].size(), 3u);
@@ -277,6 +288,7 @@ TEST_F(GatewayTest, OpenApiListsEveryRoute) {
         {"/v1/doors", "get"},
         {"/v1/open-possibilities", "get"},
         {"/v1/measurements", "get"},
+        {"/v1/measurements:import", "post"},
         {"/v1/charging-stations", "get"},
         {"/v1/charging-stations/{id}:update", "post"},
         {"/v1/robots", "get"},

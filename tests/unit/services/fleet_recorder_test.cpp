@@ -5,6 +5,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -41,6 +42,17 @@ public:
         if (!fail_next.ok()) return std::exchange(fail_next, absl::OkStatus());
         return IngestReport{static_cast<long>(batch.size()), 0, static_cast<long>(batch.size())};
     }
+    /// Keeps (source, id) once, as the unique index of migration 0006 does.
+    absl::StatusOr<std::vector<ImportedMeasurement>> import_history(
+        const std::string& source, std::span<const ImportedMeasurement> batch,
+        domain::Timestamp) override {
+        std::lock_guard lock(mu);
+        std::vector<ImportedMeasurement> out;
+        for (const auto& m : batch) {
+            if (imported.insert({source, m.source_id}).second) out.push_back(m);
+        }
+        return out;
+    }
     void release() {
         std::lock_guard lock(mu);
         hold_first = false;
@@ -59,6 +71,7 @@ public:
     std::condition_variable cv;
     std::vector<std::vector<domain::Measurement>> calls;
     std::vector<domain::Timestamp> received;
+    std::set<std::pair<std::string, std::string>> imported;
     bool hold_first = false;
     bool in_first = false;
     bool throw_next = false;
@@ -117,6 +130,32 @@ TEST_F(FleetRecorderTest, StoresAdmittedMeasurementsAndLearnsFromThem) {
     EXPECT_GT(table.possibility(1, clock.now() - 1min), before);
     EXPECT_EQ(recorder.ingested(), 2u);
     EXPECT_EQ(recorder.rejected(MeasurementRejection::kUnknownDoor), 1u);
+}
+
+// Issue 16 item 5: history of any age, but not from the future and only for known doors; a
+// reading imported twice is a duplicate; the stored ones teach the table.
+TEST_F(FleetRecorderTest, ImportedHistoryIsAdmittedByItsOwnRulesAndStoredOnce) {
+    const auto last_year = clock.now() - 24h * 364;  // the same weekday and hour a year ago
+    const double before = table.possibility(1, last_year);
+    const std::vector<HistoryReading> batch{{"a", 1, last_year, true},
+                                            {"b", 1, last_year + 1min, true},
+                                            {"c", 99, last_year, true},
+                                            {"d", 1, clock.now() + 1h, true}};
+    auto out = recorder.import_history("door-log", batch);
+    ASSERT_TRUE(out.ok()) << out.status();
+    EXPECT_EQ(out->stored, 2u);
+    EXPECT_EQ(out->duplicates, 0u);
+    ASSERT_EQ(out->rejected.size(), 2u);
+    EXPECT_EQ(out->rejected[0].id, "c");
+    EXPECT_EQ(out->rejected[0].reason, MeasurementRejection::kUnknownDoor);
+    EXPECT_EQ(out->rejected[1].id, "d");
+    EXPECT_EQ(out->rejected[1].reason, MeasurementRejection::kInFuture);
+    EXPECT_GT(table.possibility(1, last_year), before);
+    auto again = recorder.import_history("door-log", batch);
+    ASSERT_TRUE(again.ok());
+    EXPECT_EQ(again->stored, 0u);
+    EXPECT_EQ(again->duplicates, 2u);
+    EXPECT_EQ(recorder.ingested(), 2u);
 }
 
 TEST_F(FleetRecorderTest, AResentMeasurementIsStoredOnce) {
