@@ -7,6 +7,7 @@ add_library(roomwise_agent_core
   navigation_timer.cpp
   odometry.cpp
   robot_core.cpp
+  task_proto.cpp
 )
 target_include_directories(roomwise_agent_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(roomwise_agent_core

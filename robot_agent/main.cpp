@@ -10,6 +10,7 @@
 
 #include "common/backoff.hpp"
 #include "common/building.hpp"
+#include "common/fetch_building.hpp"
 #include "common/flags.hpp"
 #include "common/proto_convert.hpp"
 #include "common/shutdown.hpp"
@@ -57,31 +58,6 @@ std::size_t start_slot(const std::string& id) {
         return n > 0 ? n - 1 : 0;
     }
     return std::hash<std::string>{}(id) % 16;
-}
-
-std::optional<common::Building> fetch_building(const std::string& address,
-                                               const std::shared_ptr<grpc::Channel>& channel) {
-    auto stub = v1::EnvironmentService::NewStub(channel);
-    common::Backoff backoff(std::chrono::milliseconds(200), std::chrono::milliseconds(5000), 7);
-    bool warned = false;
-    while (!common::Shutdown::requested()) {
-        grpc::ClientContext ctx;
-        ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
-        v1::Building b;
-        const auto status = stub->GetBuilding(&ctx, v1::GetBuildingRequest{}, &b);
-        if (status.ok()) {
-            auto building = common::from_proto(b);
-            if (building.ok()) return std::move(*building);
-            spdlog::error("the server's building is unusable: {}", std::string(building.status().message()));
-            return std::nullopt;
-        }
-        if (!warned) {
-            spdlog::warn("waiting for the server at {} ({})", address, status.error_message());
-            warned = true;
-        }
-        common::Shutdown::wait_for(backoff.next());
-    }
-    return std::nullopt;
 }
 
 }  // namespace
@@ -132,7 +108,7 @@ int main(int argc, char** argv) {
         std::cerr << "roomwise-agent: " << building_channel.status().message() << "\n";
         return 2;
     }
-    const auto building = fetch_building(f.server, *building_channel);
+    const auto building = common::fetch_building(f.server, *building_channel, 7);
     if (!building) return common::Shutdown::requested() ? 0 : 1;
 
     std::vector<std::string> ids;

@@ -18,6 +18,7 @@
 #include "absl/strings/str_split.h"
 #include "common/backoff.hpp"
 #include "common/building.hpp"
+#include "common/fetch_building.hpp"
 #include "common/flags.hpp"
 #include "common/proto_convert.hpp"
 #include "common/server_connection.hpp"
@@ -55,32 +56,6 @@ struct BridgeFlags {
     int keep_alive_s = 15;
     std::string log_level = "info";
 };
-
-std::optional<common::Building> fetch_building(const std::string& address,
-                                               const std::shared_ptr<grpc::Channel>& channel) {
-    auto stub = v1::EnvironmentService::NewStub(channel);
-    common::Backoff backoff(std::chrono::milliseconds(200), std::chrono::milliseconds(5000), 11);
-    bool warned = false;
-    while (!common::Shutdown::requested()) {
-        grpc::ClientContext ctx;
-        ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
-        v1::Building b;
-        const auto status = stub->GetBuilding(&ctx, v1::GetBuildingRequest{}, &b);
-        if (status.ok()) {
-            auto building = common::from_proto(b);
-            if (building.ok()) return std::move(*building);
-            spdlog::error("the server's building is unusable: {}",
-                          std::string(building.status().message()));
-            return std::nullopt;
-        }
-        if (!warned) {
-            spdlog::warn("waiting for the server at {} ({})", address, status.error_message());
-            warned = true;
-        }
-        common::Shutdown::wait_for(backoff.next());
-    }
-    return std::nullopt;
-}
 
 // The value of --config in argv (either form), or empty.
 std::string config_path(int argc, char** argv) {
@@ -213,7 +188,7 @@ int main(int argc, char** argv) {
         std::cerr << "roomwise-vda5050: " << channel.status().message() << "\n";
         return 2;
     }
-    const auto building = fetch_building(f.server, *channel);
+    const auto building = common::fetch_building(f.server, *channel, 11);
     if (!building) return common::Shutdown::requested() ? 0 : 1;
 
     std::optional<DoorSensorReader> sensors;

@@ -15,6 +15,7 @@
 #include "common/backoff.hpp"
 #include "common/clock.hpp"
 #include "common/proto_convert.hpp"
+#include "robot_agent/task_proto.hpp"
 #include "common/shutdown.hpp"
 #include "robot_agent/measurement_outbox.hpp"
 #include "roomwise/v1/robot_link.grpc.pb.h"
@@ -37,59 +38,9 @@ constexpr std::chrono::seconds kCleanupEvery{5};
 constexpr std::chrono::seconds kResendAfter{3};
 constexpr std::chrono::seconds kSameReading{2};
 
-agent::TaskKind kind_from_proto(v1::TaskType t) {
-    switch (t) {
-        case v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO:
-            return agent::TaskKind::kGather;
-        case v1::TASK_TYPE_CHARGING:
-            return agent::TaskKind::kCharging;
-        default:
-            return agent::TaskKind::kExecute;
-    }
-}
-
-v1::TaskType kind_to_proto(agent::TaskKind k) {
-    switch (k) {
-        case agent::TaskKind::kGather:
-            return v1::TASK_TYPE_GATHER_ENVIRONMENT_INFO;
-        case agent::TaskKind::kCharging:
-            return v1::TASK_TYPE_CHARGING;
-        case agent::TaskKind::kExecute:
-            return v1::TASK_TYPE_EXECUTE;
-    }
-    return v1::TASK_TYPE_UNSPECIFIED;
-}
-
-// The TaskGoal as the agent's domain value (the same conversion as robot_agent/robot_session.cpp).
-agent::TaskAssignment from_proto(const v1::TaskGoal& g) {
-    agent::TaskAssignment t;
-    t.task_ids.assign(g.task_ids().begin(), g.task_ids().end());
-    t.kind = kind_from_proto(g.type());
-    for (const auto& goal : g.goals()) {
-        agent::TaskGoalPoint p;
-        p.task_id = goal.task_id();
-        p.point = common::from_proto(goal.point());
-        if (goal.has_expected_arrival())
-            p.expected_arrival = common::from_proto(goal.expected_arrival());
-        p.door_id = goal.door_id();
-        t.goals.push_back(p);
-    }
-    for (const auto& w : g.path()) t.path.push_back({w.x(), w.y()});
-    t.attempt_token = g.attempt_token();
-    t.station_id = g.station_id();
-    t.door_id = g.door_id();
-    t.charge_to_pct = g.charge_to() > 0.0 ? g.charge_to() : 100.0;
-    if (t.task_ids.empty()) {
-        for (const auto& goal : t.goals) t.task_ids.push_back(goal.task_id);
-    }
-    return t;
-}
-
-std::string ids_text(const std::vector<int64_t>& ids) {
-    std::string out;
-    for (auto id : ids) absl::StrAppend(&out, out.empty() ? "" : ",", id);
-    return absl::StrCat("[", out, "]");
-}
+using agent::from_proto;
+using agent::ids_text;
+using agent::kind_to_proto;
 
 bool overlaps(const std::vector<int64_t>& a, const std::vector<int64_t>& b) {
     return std::any_of(a.begin(), a.end(),

@@ -4,6 +4,7 @@
 add_library(roomwise_sim_common
   building.cpp
   clock.cpp
+  fetch_building.cpp
   flags.cpp
   occupancy_grid.cpp
   proto_convert.cpp
@@ -13,5 +14,5 @@ add_library(roomwise_sim_common
 target_include_directories(roomwise_sim_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_sim_common
   PUBLIC roomwise::proto absl::status absl::statusor absl::strings
-  PRIVATE roomwise::warnings Threads::Threads)
+  PRIVATE roomwise::warnings Threads::Threads spdlog::spdlog)
 add_library(roomwise::sim_common ALIAS roomwise_sim_common)
