@@ -51,7 +51,7 @@ struct BridgeFlags {
     bool sense_doors = true;
     std::string metrics_listen;
     std::string door_sensor_map;
-    std::string door_sensors_robot_id = "door-sensors";
+    std::string door_sensor_name = "door-sensors";
     int door_sensor_remeasure_s = 60;
     int keep_alive_s = 15;
     std::string log_level = "info";
@@ -126,8 +126,9 @@ int main(int argc, char** argv) {
     parser.add(
         "door-sensor-map", &f.door_sensor_map,
         "YAML file mapping door contact sensor topics to doors (docs/vda5050.md; empty: none)");
-    parser.add("door-sensors-robot-id", &f.door_sensors_robot_id,
-               "the id the door sensors' measurements carry");
+    parser.add("door-sensor-name", &f.door_sensor_name,
+               "the sensor name the door sensors report under (ReportDoorStates; with auth on, "
+               "the name of a token with role sensor)");
     parser.add("door-sensor-remeasure-s", &f.door_sensor_remeasure_s,
                "an unchanged sensor state becomes a measurement again after this many seconds");
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
@@ -212,7 +213,7 @@ int main(int argc, char** argv) {
         spdlog::info("{} door contact sensor(s) from {}", mappings->size(), f.door_sensor_map);
         sensors.emplace(std::move(*mappings),
                         std::chrono::seconds(std::max(1, f.door_sensor_remeasure_s)));
-        sensor_link = std::make_unique<SensorLink>(f.door_sensors_robot_id, *channel);
+        sensor_link = std::make_unique<SensorLink>(f.door_sensor_name, *channel);
     }
 
     MessageCounter counter;

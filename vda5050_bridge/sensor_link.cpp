@@ -2,39 +2,42 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include <atomic>
+#include <algorithm>
 #include <deque>
 #include <mutex>
-#include <thread>
+#include <optional>
 
 #include "common/backoff.hpp"
 #include "common/clock.hpp"
 #include "common/proto_convert.hpp"
 #include "common/shutdown.hpp"
-#include "robot_agent/measurement_outbox.hpp"
-#include "roomwise/v1/robot_link.grpc.pb.h"
+#include "roomwise/v1/environment.grpc.pb.h"
 #include "spdlog/spdlog.h"
 #include "vda5050_bridge/server_time.hpp"
 
 namespace roomwise::vda5050 {
 namespace {
 namespace v1 = roomwise::v1;
-constexpr std::chrono::milliseconds kTick{200};
+constexpr std::chrono::milliseconds kTick{500};
+constexpr std::chrono::seconds kCallTimeout{10};
+/// The server takes at most this many readings per call (api::kMaxSensorReadings).
+constexpr std::size_t kMaxBatch = 1000;
+/// Readings kept while the server is away; the oldest are dropped beyond it (logged).
+constexpr std::size_t kMaxQueued = 100000;
+
+bool retryable(grpc::StatusCode code) {
+    return code == grpc::StatusCode::UNAVAILABLE || code == grpc::StatusCode::DEADLINE_EXCEEDED ||
+           code == grpc::StatusCode::RESOURCE_EXHAUSTED || code == grpc::StatusCode::ABORTED ||
+           code == grpc::StatusCode::INTERNAL || code == grpc::StatusCode::UNKNOWN;
+}
 }  // namespace
 
 class SensorLink::Impl {
 public:
-    Impl(std::string robot_id, std::shared_ptr<grpc::Channel> server)
-        : robot_id_(std::move(robot_id)),
-          stub_(v1::RobotLink::NewStub(server)),
-          outbox_(static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                            common::wall_now().time_since_epoch())
-                                            .count()),
-                  std::chrono::milliseconds(3000)),
-          backoff_(std::chrono::milliseconds(200), std::chrono::milliseconds(5000), 17) {
-        const auto now = common::wall_now();
-        server_time_ = ServerTime{now, now, 1.0};
-    }
+    Impl(std::string sensor, std::shared_ptr<grpc::Channel> server)
+        : sensor_(std::move(sensor)),
+          stub_(v1::EnvironmentService::NewStub(std::move(server))),
+          backoff_(std::chrono::milliseconds(200), std::chrono::milliseconds(5000), 17) {}
 
     void add(agent::DoorObservation o) {
         std::lock_guard lock(in_mu_);
@@ -43,135 +46,106 @@ public:
 
     void run() {
         while (!common::Shutdown::requested()) {
-            if (!stream_ && common::steady_now() >= next_connect_) connect();
-            tick();
+            if (common::steady_now() >= next_try_) {
+                if (!server_time_) fetch_clock();
+                if (server_time_) send_due();
+            }
             common::Shutdown::wait_for(kTick);
         }
-        disconnect("shutdown");
+        if (!queue_.empty()) {
+            spdlog::warn("{}: {} door sensor reading(s) not delivered at shutdown", sensor_,
+                         queue_.size());
+        }
     }
 
 private:
-    void connect() {
-        ctx_ = std::make_unique<grpc::ClientContext>();
-        stream_ = stub_->Connect(ctx_.get());
-        seq_ = 0;
-        welcomed_ = false;
-        reader_done_ = false;
-        v1::RobotMessage m;
-        m.mutable_hello()->set_robot_id(robot_id_);
-        m.mutable_hello()->set_battery(
-            100.0);  // a sensor network has no battery the server should plan with
-        m.mutable_hello()->set_agent_version("roomwise-vda5050 door sensors");
-        if (!send(std::move(m))) return;
-        reader_ = std::thread([this] {
-            v1::ServerMessage msg;
-            while (stream_->Read(&msg)) {
-                std::lock_guard lock(server_mu_);
-                server_inbox_.push_back(msg);
-            }
-            reader_done_ = true;
-        });
-    }
-
-    void disconnect(const std::string& why) {
-        if (!stream_) return;
-        if (!reader_done_) ctx_->TryCancel();
-        if (reader_.joinable()) reader_.join();
-        const auto st = stream_->Finish();
-        if (why != "shutdown")
-            spdlog::warn("{}: stream closed ({}; {})", robot_id_, why, st.error_message());
-        stream_.reset();
-        ctx_.reset();
-        welcomed_ = false;
-        outbox_.mark_all_unsent();
-        next_connect_ = common::steady_now() + backoff_.next();
-    }
-
-    bool send(v1::RobotMessage m) {
-        if (!stream_) return false;
-        m.set_seq(++seq_);
-        if (!stream_->Write(m)) {
-            disconnect("write failed");
-            return false;
-        }
-        return true;
-    }
-
-    void tick() {
-        std::deque<agent::DoorObservation> incoming;
-        {
-            std::lock_guard lock(in_mu_);
-            incoming.swap(incoming_);
-        }
-        for (auto o : incoming) {
-            o.measured_at = server_time_.at(o.measured_at);
-            outbox_.add(o);
-        }
-        if (!stream_) return;
-        std::deque<v1::ServerMessage> messages;
-        {
-            std::lock_guard lock(server_mu_);
-            messages.swap(server_inbox_);
-        }
-        for (const auto& m : messages) {
-            if (m.has_welcome()) {
-                welcomed_ = true;
-                backoff_.reset();
-                if (m.welcome().has_clock()) {
-                    const auto& c = m.welcome().clock();
-                    server_time_ = ServerTime{common::from_proto(c.epoch()),
-                                              common::from_proto(c.wall_anchor()),
-                                              c.speed() > 0 ? c.speed() : 1.0};
-                }
-                spdlog::info("{}: door sensors connected to the server", robot_id_);
-            } else if (m.has_ack()) {
-                if (!m.ack().ok())
-                    spdlog::warn("{}: server rejected message {}: {}", robot_id_, m.ack().seq(),
-                                 m.ack().error());
-                outbox_.acknowledge(common::settled_measurement_ids(m.ack()));
-            }
-        }
-        if (reader_done_) {
-            disconnect("stream ended");
+    /// The server's clock, to date readings in its time (it may run simulated).
+    void fetch_clock() {
+        grpc::ClientContext ctx;
+        ctx.set_deadline(std::chrono::system_clock::now() + kCallTimeout);
+        v1::ClockInfo clock;
+        const auto st = stub_->GetClock(&ctx, {}, &clock);
+        if (!st.ok()) {
+            failed("GetClock", st);
             return;
         }
-        if (!welcomed_) return;
-        const auto due = outbox_.take_due(common::steady_now());
-        if (due.empty()) return;
-        v1::RobotMessage m;
-        auto* f = m.mutable_feedback();
-        f->set_battery(100.0);
-        for (const auto& d : due) {
-            auto* dm = f->add_measurements();
-            dm->set_robot_id(robot_id_);
-            dm->set_door_id(d.observation.door_id);
-            *dm->mutable_measured_at() = common::to_proto(d.observation.measured_at);
-            dm->set_open(d.observation.open);
-            dm->set_measurement_id(d.id);
-        }
-        send(std::move(m));
+        server_time_ = ServerTime{common::from_proto(clock.epoch()),
+                                  common::from_proto(clock.wall_anchor()),
+                                  clock.speed() > 0 ? clock.speed() : 1.0};
+        spdlog::info("{}: door sensors report to the server (clock speed {})", sensor_,
+                     server_time_->speed);
     }
 
-    std::string robot_id_;
-    std::unique_ptr<v1::RobotLink::Stub> stub_;
-    agent::MeasurementOutbox outbox_;
+    /// Moves new readings into the queue (in server time, with their ids) and sends the
+    /// oldest batch; keeps it on a transient error, drops it on a permanent one.
+    void send_due() {
+        {
+            std::lock_guard lock(in_mu_);
+            for (auto o : incoming_) {
+                o.measured_at = server_time_->at(o.measured_at);
+                queue_.push_back(o);
+            }
+            incoming_.clear();
+        }
+        if (queue_.size() > kMaxQueued) {
+            spdlog::warn("{}: dropping {} undelivered door sensor reading(s)", sensor_,
+                         queue_.size() - kMaxQueued);
+            queue_.erase(queue_.begin(), queue_.end() - static_cast<long>(kMaxQueued));
+        }
+        while (!queue_.empty() && !common::Shutdown::requested()) {
+            const std::size_t n = std::min(queue_.size(), kMaxBatch);
+            v1::ReportDoorStatesRequest req;
+            req.set_sensor(sensor_);
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto& o = queue_[i];
+                auto* r = req.add_readings();
+                const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                    o.measured_at.time_since_epoch())
+                                    .count();
+                r->set_id(std::to_string(o.door_id) + "@" + std::to_string(ms));
+                r->set_door_id(o.door_id);
+                *r->mutable_measured_at() = common::to_proto(o.measured_at);
+                r->set_open(o.open);
+            }
+            grpc::ClientContext ctx;
+            ctx.set_deadline(std::chrono::system_clock::now() + kCallTimeout);
+            v1::ReportDoorStatesResponse resp;
+            const auto st = stub_->ReportDoorStates(&ctx, req, &resp);
+            if (!st.ok() && retryable(st.error_code())) {
+                failed("ReportDoorStates", st);
+                server_time_.reset();  // the server may come back with another clock
+                return;
+            }
+            if (!st.ok()) {
+                spdlog::error("{}: the server refused {} door sensor reading(s): {} ({})", sensor_,
+                              n, st.error_message(), static_cast<int>(st.error_code()));
+            }
+            for (const auto& r : resp.rejected()) {
+                spdlog::warn("{}: reading {} rejected ({}): {}", sensor_, r.id(), r.reason(),
+                             r.message());
+            }
+            queue_.erase(queue_.begin(), queue_.begin() + static_cast<long>(n));
+            backoff_.reset();
+        }
+    }
+
+    void failed(const char* call, const grpc::Status& st) {
+        spdlog::warn("{}: {} failed ({}); retrying", sensor_, call, st.error_message());
+        next_try_ = common::steady_now() + backoff_.next();
+    }
+
+    std::string sensor_;
+    std::unique_ptr<v1::EnvironmentService::Stub> stub_;
     common::Backoff backoff_;
-    ServerTime server_time_;
+    std::optional<ServerTime> server_time_;
     std::mutex in_mu_;
     std::deque<agent::DoorObservation> incoming_;
-    std::unique_ptr<grpc::ClientContext> ctx_;
-    std::unique_ptr<grpc::ClientReaderWriter<v1::RobotMessage, v1::ServerMessage>> stream_;
-    std::thread reader_;
-    std::atomic<bool> reader_done_{false};
-    std::mutex server_mu_;
-    std::deque<v1::ServerMessage> server_inbox_;
-    uint64_t seq_ = 0;
-    bool welcomed_ = false;
-    std::chrono::steady_clock::time_point next_connect_;
+    std::deque<agent::DoorObservation> queue_;  ///< in server time, oldest first
+    std::chrono::steady_clock::time_point next_try_{};
 };
 
-SensorLink::SensorLink(std::string robot_id, std::shared_ptr<grpc::Channel> server)
-    : impl_(std::make_unique<Impl>(std::move(robot_id), std::move(server))) {}
+SensorLink::SensorLink(std::string sensor, std::shared_ptr<grpc::Channel> server)
+    : impl_(std::make_unique<Impl>(std::move(sensor), std::move(server))) {}
 SensorLink::~SensorLink() = default;
 void SensorLink::add(agent::DoorObservation observation) { impl_->add(observation); }
 void SensorLink::run() { impl_->run(); }

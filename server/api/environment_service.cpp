@@ -105,43 +105,77 @@ grpc::Status EnvironmentServiceImpl::ListMeasurements(grpc::ServerContext*,
             o->set_robot_id(m.robot_id.value_or(""));
             to_proto(m.measured_at, o->mutable_measured_at());
             o->set_open(m.open);
+            o->set_source(m.source.value_or(""));
         }
         out->set_next_page_token(page->next_page_token);
         return grpc::Status::OK;
     });
 }
 
+namespace {
+
+/// The readings of an import or a sensor report as the service's values; a reading whose time
+/// is unreadable is answered in `response` as bad_time (and counted), the rest are returned.
+template <typename Readings, typename Response>
+std::vector<services::HistoryReading> readings_from_proto(const Readings& readings,
+                                                          services::FleetEvents& events,
+                                                          Response* response) {
+    std::vector<services::HistoryReading> batch;
+    batch.reserve(static_cast<std::size_t>(readings.size()));
+    for (int i = 0; i < readings.size(); ++i) {
+        const auto& r = readings.Get(i);
+        if (auto st = validate_timestamp(r.measured_at(),
+                                         absl::StrCat("readings[", i, "].measured_at"));
+            !st.ok()) {
+            auto* x = response->add_rejected();
+            x->set_id(r.id());
+            x->set_reason(std::string(services::to_string(services::MeasurementRejection::kBadTime)));
+            x->set_message(std::string(st.message()));
+            events.count_rejected(services::MeasurementRejection::kBadTime);
+            continue;
+        }
+        batch.push_back({r.id(), r.door_id(), from_proto(r.measured_at()), r.open()});
+    }
+    return batch;
+}
+
+/// What the recorder did with the readings, into `response`.
+template <typename Response>
+void outcome_to_proto(const services::ImportOutcome& outcome, Response* response) {
+    response->set_stored(static_cast<std::int32_t>(outcome.stored));
+    response->set_duplicates(static_cast<std::int32_t>(outcome.duplicates));
+    for (const auto& r : outcome.rejected) {
+        auto* x = response->add_rejected();
+        x->set_id(r.id);
+        x->set_reason(std::string(services::to_string(r.reason)));
+        x->set_message(r.message);
+    }
+}
+
+}  // namespace
+
 grpc::Status EnvironmentServiceImpl::ImportMeasurements(grpc::ServerContext*,
                                                         const v1::ImportMeasurementsRequest* req,
                                                         v1::ImportMeasurementsResponse* out) {
     return guarded("ImportMeasurements", [&] {
         if (auto st = validate(*req); !st.ok()) return to_grpc(st);
-        std::vector<services::HistoryReading> batch;
-        batch.reserve(static_cast<std::size_t>(req->readings_size()));
-        for (int i = 0; i < req->readings_size(); ++i) {
-            const auto& r = req->readings(i);
-            if (auto st = validate_timestamp(r.measured_at(),
-                                             absl::StrCat("readings[", i, "].measured_at"));
-                !st.ok()) {
-                auto* x = out->add_rejected();
-                x->set_id(r.id());
-                x->set_reason(std::string(services::to_string(services::MeasurementRejection::kBadTime)));
-                x->set_message(std::string(st.message()));
-                events_.count_rejected(services::MeasurementRejection::kBadTime);
-                continue;
-            }
-            batch.push_back({r.id(), r.door_id(), from_proto(r.measured_at()), r.open()});
-        }
+        const auto batch = readings_from_proto(req->readings(), events_, out);
         auto outcome = events_.import_history(req->source(), batch);
         if (!outcome.ok()) return to_grpc(outcome.status());
-        out->set_stored(static_cast<std::int32_t>(outcome->stored));
-        out->set_duplicates(static_cast<std::int32_t>(outcome->duplicates));
-        for (const auto& r : outcome->rejected) {
-            auto* x = out->add_rejected();
-            x->set_id(r.id);
-            x->set_reason(std::string(services::to_string(r.reason)));
-            x->set_message(r.message);
-        }
+        outcome_to_proto(*outcome, out);
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::ReportDoorStates(grpc::ServerContext*,
+                                                      const v1::ReportDoorStatesRequest* req,
+                                                      v1::ReportDoorStatesResponse* out) {
+    return guarded("ReportDoorStates", [&] {
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
+        const auto batch = readings_from_proto(req->readings(), events_, out);
+        auto outcome = events_.report_sensor_readings(req->sensor(), batch);
+        if (!outcome.ok()) return to_grpc(outcome.status());
+        outcome_to_proto(*outcome, out);
         return grpc::Status::OK;
     });
 }

@@ -79,6 +79,14 @@ grpc::Status GuardedEnvironmentService::ImportMeasurements(grpc::ServerContext* 
     return inner_.ImportMeasurements(ctx, req, resp);
 }
 
+grpc::Status GuardedEnvironmentService::ReportDoorStates(grpc::ServerContext* ctx,
+                                                         const v1::ReportDoorStatesRequest* req,
+                                                         v1::ReportDoorStatesResponse* resp) {
+    if (auto st = guard_.check(*ctx, security::method::kReportDoorStates); !st.ok()) return st;
+    if (auto st = guard_.check_sensor(*ctx, req->sensor()); !st.ok()) return st;
+    return inner_.ReportDoorStates(ctx, req, resp);
+}
+
 grpc::Status GuardedEnvironmentService::ListChargingStations(
     grpc::ServerContext* ctx, const v1::ListChargingStationsRequest* req,
     v1::ListChargingStationsResponse* resp) {

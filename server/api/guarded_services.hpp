@@ -47,6 +47,8 @@ public:
                                   v1::ListMeasurementsResponse*) override;
     grpc::Status ImportMeasurements(grpc::ServerContext*, const v1::ImportMeasurementsRequest*,
                                     v1::ImportMeasurementsResponse*) override;
+    grpc::Status ReportDoorStates(grpc::ServerContext*, const v1::ReportDoorStatesRequest*,
+                                  v1::ReportDoorStatesResponse*) override;
     grpc::Status ListChargingStations(grpc::ServerContext*, const v1::ListChargingStationsRequest*,
                                       v1::ListChargingStationsResponse*) override;
     grpc::Status UpdateChargingStation(grpc::ServerContext*,

@@ -104,4 +104,10 @@ grpc::Status RequestGuard::check_robot_id(const grpc::ServerContext& ctx,
         authorizer_.check_robot_id(request_of(ctx, security::method::kRobotLinkConnect), robot_id));
 }
 
+grpc::Status RequestGuard::check_sensor(const grpc::ServerContext& ctx,
+                                        const std::string& sensor) const {
+    return to_grpc(
+        authorizer_.check_sensor(request_of(ctx, security::method::kReportDoorStates), sensor));
+}
+
 }  // namespace roomwise::api

@@ -28,6 +28,10 @@ public:
     [[nodiscard]] grpc::Status check_robot_id(const grpc::ServerContext& ctx,
                                               const std::string& robot_id) const;
 
+    /// Whether the caller of ReportDoorStates may report as sensor `sensor`.
+    [[nodiscard]] grpc::Status check_sensor(const grpc::ServerContext& ctx,
+                                            const std::string& sensor) const;
+
     [[nodiscard]] const security::RequestAuthorizer& authorizer() const { return authorizer_; }
 
 private:

@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
+#include "services/fleet_events.hpp"
 
 namespace roomwise::api {
 namespace {
@@ -141,18 +142,18 @@ absl::Status validate(const v1::UpdateChargingStationRequest& r) {
     return absl::OkStatus();
 }
 
-absl::Status validate(const v1::ImportMeasurementsRequest& r) {
-    if (auto st = validate_robot_id(r.source(), "source"); !st.ok()) return st;
-    if (r.source().size() > 64) {
-        return invalid("source", absl::StrCat("must be 1..64 bytes, got ", r.source().size()));
+namespace {
+
+/// The readings of an import or a sensor report: 1..`max` of them, each id 1..128 bytes.
+template <typename Readings>
+absl::Status validate_readings(const Readings& readings, std::size_t max) {
+    if (readings.empty()) return invalid("readings", "must hold at least one reading");
+    if (static_cast<std::size_t>(readings.size()) > max) {
+        return invalid("readings", absl::StrCat("holds ", readings.size(), " readings; at most ",
+                                                max, " per call"));
     }
-    if (r.readings_size() == 0) return invalid("readings", "must hold at least one reading");
-    if (static_cast<std::size_t>(r.readings_size()) > kMaxImportReadings) {
-        return invalid("readings", absl::StrCat("holds ", r.readings_size(), " readings; at most ",
-                                                kMaxImportReadings, " per call"));
-    }
-    for (int i = 0; i < r.readings_size(); ++i) {
-        const auto& id = r.readings(i).id();
+    for (int i = 0; i < readings.size(); ++i) {
+        const auto& id = readings.Get(i).id();
         if (id.empty() || id.size() > 128) {
             return invalid(absl::StrCat("readings[", i, "].id"),
                            absl::StrCat("must be 1..128 bytes, got ", id.size()));
@@ -160,6 +161,31 @@ absl::Status validate(const v1::ImportMeasurementsRequest& r) {
         if (auto st = validate_text(id, absl::StrCat("readings[", i, "].id"), 128); !st.ok()) return st;
     }
     return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status validate(const v1::ImportMeasurementsRequest& r) {
+    if (auto st = validate_robot_id(r.source(), "source"); !st.ok()) return st;
+    if (r.source().size() > 64) {
+        return invalid("source", absl::StrCat("must be 1..64 bytes, got ", r.source().size()));
+    }
+    if (r.source().starts_with(services::kSensorSourcePrefix)) {
+        return invalid("source", absl::StrCat("must not start with '", std::string(services::kSensorSourcePrefix),
+                                              "' (reserved for door sensors, ReportDoorStates)"));
+    }
+    return validate_readings(r.readings(), kMaxImportReadings);
+}
+
+absl::Status validate(const v1::ReportDoorStatesRequest& r) {
+    if (auto st = validate_robot_id(r.sensor(), "sensor"); !st.ok()) return st;
+    if (r.sensor().size() > 64) {
+        return invalid("sensor", absl::StrCat("must be 1..64 bytes, got ", r.sensor().size()));
+    }
+    if (r.sensor().find(':') != std::string::npos) {
+        return invalid("sensor", absl::StrCat("must not contain ':', got '", r.sensor(), "'"));
+    }
+    return validate_readings(r.readings(), kMaxSensorReadings);
 }
 
 absl::StatusOr<db::TaskFilter> task_filter_from_proto(const v1::ListTasksRequest& r) {

@@ -54,6 +54,13 @@ inline constexpr std::size_t kMaxImportReadings = 10000;
 /// are the service's to decide, one by one.
 [[nodiscard]] absl::Status validate(const v1::ImportMeasurementsRequest& r);
 
+/// At most this many readings per ReportDoorStates call (a sensor gateway batches a second).
+inline constexpr std::size_t kMaxSensorReadings = 1000;
+
+/// A sensor name of 1..64 bytes without ':' or control characters, 1..kMaxSensorReadings
+/// readings, each with an id of 1..128 bytes. Doors and times are decided per reading.
+[[nodiscard]] absl::Status validate(const v1::ReportDoorStatesRequest& r);
+
 /// A ListTasks request checked and turned into the repository's filter (AIP-158 fields:
 /// page_size >= 0, known status/type enum values, a robot id, valid creation bounds).
 [[nodiscard]] absl::StatusOr<db::TaskFilter> task_filter_from_proto(const v1::ListTasksRequest& r);

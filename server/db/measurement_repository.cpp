@@ -65,7 +65,7 @@ inline constexpr Statement kImportMeasurements{
 
 inline constexpr Statement kListMeasurements{
     "list_measurements",
-    "SELECT id, door_id, robot_id, measured_at, open, received_at FROM measurements"
+    "SELECT id, door_id, robot_id, measured_at, open, received_at, source FROM measurements"
     " WHERE ($1::int IS NULL OR door_id = $1) AND ($4::text IS NULL OR robot_id = $4)"
     " AND id > $2 ORDER BY id LIMIT $3"};
 
@@ -188,7 +188,8 @@ absl::StatusOr<MeasurementPage> MeasurementRepository::list_measurements(
         const auto row = r[i];
         page.measurements.push_back(
             {row.get<std::int64_t>(0), row.get<int>(1), row.get<std::optional<std::string>>(2),
-             row.get<domain::Timestamp>(3), row.get<bool>(4), row.get<domain::Timestamp>(5)});
+             row.get<domain::Timestamp>(3), row.get<bool>(4), row.get<domain::Timestamp>(5),
+             row.get<std::optional<std::string>>(6)});
     }
     if (r.size() > size) {
         page.next_page_token = encode_measurement_page_token(page.measurements.back().id);

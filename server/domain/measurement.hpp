@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "domain/building.hpp"
 #include "domain/task.hpp"
@@ -17,6 +18,9 @@ struct Measurement {
     Timestamp measured_at{};          ///< when the sensor saw the door
     bool open = false;
     std::optional<Timestamp> received_at;  ///< when the server stored it; set by the repository
+    /// Where a measurement not relayed by a robot came from: an import's source name, or
+    /// "sensor:<name>" for a fixed door sensor (services::kSensorSourcePrefix); nullopt: a robot.
+    std::optional<std::string> source;
 };
 
 }  // namespace roomwise::domain

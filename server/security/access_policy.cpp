@@ -6,30 +6,32 @@ namespace roomwise::security {
 namespace {
 
 // The role table (docs/security.md shows the same). viewer: read-only methods; operator:
-// everything in the user API; robot: its stream plus the map and the clock it needs to drive.
+// everything in the user API; robot: its stream plus the map and the clock it needs to drive;
+// sensor: reporting door states plus the doors, the map and the clock.
 // clang-format off
-// columns:                                                     viewer operator robot  limited
+// columns:                                                     viewer operator robot  sensor limited
 const std::vector<AccessRule> kRules = {
-    {"/roomwise.v1.RobotLink/Connect",                          false, false,   true,  false},
-    {"/roomwise.v1.TaskService/SubmitTask",                     false, true,    false, true},
-    {"/roomwise.v1.TaskService/SubmitChain",                    false, true,    false, true},
-    {"/roomwise.v1.TaskService/GetTask",                        true,  true,    false, true},
-    {"/roomwise.v1.TaskService/ListTasks",                      true,  true,    false, true},
-    {"/roomwise.v1.TaskService/CancelTask",                     false, true,    false, true},
-    {"/roomwise.v1.EnvironmentService/ListRooms",               true,  true,    false, true},
-    {"/roomwise.v1.EnvironmentService/ListDoors",               true,  true,    false, true},
-    {"/roomwise.v1.EnvironmentService/ListOpenPossibilities",   true,  true,    false, true},
-    {"/roomwise.v1.EnvironmentService/ListMeasurements",        true,  true,    false, true},
-    {"/roomwise.v1.EnvironmentService/ImportMeasurements",      false, true,    false, true},
-    {"/roomwise.v1.EnvironmentService/ListChargingStations",    true,  true,    false, true},
-    {"/roomwise.v1.EnvironmentService/UpdateChargingStation",   false, true,    false, true},
-    {"/roomwise.v1.EnvironmentService/ListRobots",              true,  true,    false, true},
-    {"/roomwise.v1.EnvironmentService/GetClock",                true,  true,    true,  true},
-    {"/roomwise.v1.EnvironmentService/GetBuilding",             true,  true,    true,  true},
-    {"/roomwise.v1.WeightsService/GetWeights",                  true,  true,    false, true},
-    {"/roomwise.v1.WeightsService/UpdateWeights",               false, true,    false, true},
-    {"GET /events",                                             true,  true,    false, false},
-    {"GET /truth.json",                                         true,  true,    false, true},
+    {"/roomwise.v1.RobotLink/Connect",                          false, false,   true,  false, false},
+    {"/roomwise.v1.TaskService/SubmitTask",                     false, true,    false, false, true},
+    {"/roomwise.v1.TaskService/SubmitChain",                    false, true,    false, false, true},
+    {"/roomwise.v1.TaskService/GetTask",                        true,  true,    false, false, true},
+    {"/roomwise.v1.TaskService/ListTasks",                      true,  true,    false, false, true},
+    {"/roomwise.v1.TaskService/CancelTask",                     false, true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/ListRooms",               true,  true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/ListDoors",               true,  true,    false, true,  true},
+    {"/roomwise.v1.EnvironmentService/ListOpenPossibilities",   true,  true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/ListMeasurements",        true,  true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/ImportMeasurements",      false, true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/ReportDoorStates",        false, true,    false, true,  true},
+    {"/roomwise.v1.EnvironmentService/ListChargingStations",    true,  true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/UpdateChargingStation",   false, true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/ListRobots",              true,  true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/GetClock",                true,  true,    true,  true,  true},
+    {"/roomwise.v1.EnvironmentService/GetBuilding",             true,  true,    true,  true,  true},
+    {"/roomwise.v1.WeightsService/GetWeights",                  true,  true,    false, false, true},
+    {"/roomwise.v1.WeightsService/UpdateWeights",               false, true,    false, false, true},
+    {"GET /events",                                             true,  true,    false, false, false},
+    {"GET /truth.json",                                         true,  true,    false, false, true},
 };
 // clang-format on
 
@@ -43,6 +45,8 @@ std::string_view to_string(Role role) {
             return "operator";
         case Role::kRobot:
             return "robot";
+        case Role::kSensor:
+            return "sensor";
     }
     return "unknown";
 }
@@ -51,6 +55,7 @@ std::optional<Role> parse_role(std::string_view text) {
     if (text == "viewer") return Role::kViewer;
     if (text == "operator") return Role::kOperator;
     if (text == "robot") return Role::kRobot;
+    if (text == "sensor") return Role::kSensor;
     return std::nullopt;
 }
 
@@ -73,6 +78,8 @@ bool allows(Role role, std::string_view resource) {
             return rule->operator_;
         case Role::kRobot:
             return rule->robot;
+        case Role::kSensor:
+            return rule->sensor;
     }
     return false;
 }
@@ -87,6 +94,12 @@ bool may_act_as_robot(const Principal& principal, std::string_view robot_id) {
                            }
                            return robot_id == allowed;
                        });
+}
+
+bool may_report_as_sensor(const Principal& principal, std::string_view sensor) {
+    if (sensor.empty()) return false;
+    if (principal.role == Role::kOperator) return true;
+    return principal.role == Role::kSensor && principal.name == sensor;
 }
 
 }  // namespace roomwise::security

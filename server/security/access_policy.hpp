@@ -7,10 +7,11 @@
 
 namespace roomwise::security {
 
-/// What a caller is: a user who reads (viewer), a user who also acts (operator), or a robot.
-enum class Role { kViewer, kOperator, kRobot };
+/// What a caller is: a user who reads (viewer), a user who also acts (operator), a robot, or a
+/// fixed door sensor (or the gateway of a building's door contacts) that reports door states.
+enum class Role { kViewer, kOperator, kRobot, kSensor };
 
-/// "viewer", "operator", "robot".
+/// "viewer", "operator", "robot", "sensor".
 [[nodiscard]] std::string_view to_string(Role role);
 [[nodiscard]] std::optional<Role> parse_role(std::string_view text);
 
@@ -33,6 +34,7 @@ struct AccessRule {
     bool viewer = false;
     bool operator_ = false;
     bool robot = false;
+    bool sensor = false;
     /// Counted against the caller's request rate (robot streams are bounded by the stream
     /// limit instead: one stream carries many messages).
     bool rate_limited = true;
@@ -52,9 +54,15 @@ struct AccessRule {
 /// Whether `principal` may say it is robot `robot_id` (exact match, or a '*' prefix entry).
 [[nodiscard]] bool may_act_as_robot(const Principal& principal, std::string_view robot_id);
 
+/// Whether `principal` may report door states as sensor `sensor`: a sensor only under its own
+/// name; an operator under any name (e.g. when replaying a sensor's readings by hand).
+[[nodiscard]] bool may_report_as_sensor(const Principal& principal, std::string_view sensor);
+
 /// Fully-qualified method names, for the adapters and the tests.
 namespace method {
 inline constexpr std::string_view kRobotLinkConnect = "/roomwise.v1.RobotLink/Connect";
+inline constexpr std::string_view kReportDoorStates =
+    "/roomwise.v1.EnvironmentService/ReportDoorStates";
 }  // namespace method
 
 /// HTTP resources outside the REST gateway that need a viewer (the dashboard's live data).

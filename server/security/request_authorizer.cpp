@@ -91,4 +91,15 @@ absl::Status RequestAuthorizer::check_robot_id(const Request& r, std::string_vie
                      p.from_certificate ? "client certificate" : "token", " ('", p.name, "')"));
 }
 
+absl::Status RequestAuthorizer::check_sensor(const Request& r, std::string_view sensor) const {
+    auto who = authenticate(r);
+    if (!who.ok()) return who.status();
+    if (!who->has_value()) return absl::OkStatus();  // auth off
+    const auto& p = **who;
+    if (may_report_as_sensor(p, sensor)) return absl::OkStatus();
+    return absl::PermissionDeniedError(absl::StrCat("sensor '", std::string(sensor),
+                                                    "' does not match the caller's token ('",
+                                                    p.name, "')"));
+}
+
 }  // namespace roomwise::security

@@ -61,6 +61,10 @@ public:
     [[nodiscard]] absl::Status check_robot_id(const Request& request,
                                               std::string_view robot_id) const;
 
+    /// Whether the caller of ReportDoorStates may report as sensor `sensor`
+    /// (may_report_as_sensor): OK, or PERMISSION_DENIED naming both.
+    [[nodiscard]] absl::Status check_sensor(const Request& request, std::string_view sensor) const;
+
 private:
     /// The caller, nullopt with auth off; an UNAUTHENTICATED status when credentials are
     /// missing or wrong.

@@ -36,7 +36,12 @@ struct IngestOutcome {
     std::vector<RejectedObservation> rejected;
 };
 
-/// One reading of imported history: a door-contact or access-control log's line.
+/// Readings of fixed door sensors are stored under the source "sensor:<name>"; import sources
+/// may not start with it, so the two never share ids.
+inline constexpr std::string_view kSensorSourcePrefix = "sensor:";
+
+/// One reading of imported history (a door-contact or access-control log's line) or of a
+/// fixed door sensor.
 struct HistoryReading {
     std::string id;  ///< the source's own id (a line number, an event id): imported once
     domain::DoorId door_id = 0;
@@ -73,6 +78,11 @@ public:
     /// any age but not from the future, and their door must exist.
     virtual absl::StatusOr<ImportOutcome> import_history(const std::string& source,
                                                          std::span<const HistoryReading> batch) = 0;
+    /// Stores live readings of the fixed door sensor `sensor` (a door contact, or the gateway of
+    /// many) like imported ones, under the source kSensorSourcePrefix + sensor and idempotent
+    /// per reading id, but admitted as live measurements (never older than the horizon).
+    virtual absl::StatusOr<ImportOutcome> report_sensor_readings(
+        const std::string& sensor, std::span<const HistoryReading> batch) = 0;
     /// Counts a measurement the adapter refused before ingest (e.g. an unreadable timestamp).
     virtual void count_rejected(MeasurementRejection reason) = 0;
     /// Notes a connected robot's latest battery and pose; stored later, in a batch with the

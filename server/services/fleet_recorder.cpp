@@ -1,5 +1,6 @@
 #include "services/fleet_recorder.hpp"
 
+#include <string>
 #include <utility>
 
 namespace roomwise::services {
@@ -131,12 +132,24 @@ absl::Status FleetRecorder::robot_seen(const domain::RobotId& robot, double batt
 
 absl::StatusOr<ImportOutcome> FleetRecorder::import_history(const std::string& source,
                                                             std::span<const HistoryReading> batch) {
+    return store_sourced(source, batch, MeasurementOrigin::kHistory);
+}
+
+absl::StatusOr<ImportOutcome> FleetRecorder::report_sensor_readings(
+    const std::string& sensor, std::span<const HistoryReading> batch) {
+    return store_sourced(std::string(kSensorSourcePrefix) + sensor, batch,
+                         MeasurementOrigin::kLive);
+}
+
+absl::StatusOr<ImportOutcome> FleetRecorder::store_sourced(const std::string& source,
+                                                           std::span<const HistoryReading> batch,
+                                                           MeasurementOrigin origin) {
     ImportOutcome outcome;
     const auto now = clock_.now();
     std::vector<ImportedMeasurement> admitted;
     for (const auto& r : batch) {
         if (auto verdict = admit_measurement(r.door_id, table_.has_door(r.door_id), r.measured_at,
-                                             now, options_.admission, MeasurementOrigin::kHistory)) {
+                                             now, options_.admission, origin)) {
             count_rejected(verdict->reason);
             outcome.rejected.push_back({r.id, verdict->reason, std::move(verdict->message)});
             continue;

@@ -49,6 +49,8 @@ public:
     void count_rejected(MeasurementRejection reason) override;
     absl::StatusOr<ImportOutcome> import_history(const std::string& source,
                                                  std::span<const HistoryReading> batch) override;
+    absl::StatusOr<ImportOutcome> report_sensor_readings(
+        const std::string& sensor, std::span<const HistoryReading> batch) override;
     void robot_heartbeat(const domain::RobotId& robot, double battery_pct,
                          domain::Pose2 pose) override;
     absl::Status robot_seen(const domain::RobotId& robot, double battery_pct, domain::Pose2 pose,
@@ -81,6 +83,11 @@ private:
         absl::Status status;
         std::exception_ptr error;  ///< what the transaction threw, rethrown to every caller
     };
+    /// Admits each reading (as `origin`), stores the admitted ones under `source` (once per id)
+    /// and updates the table: import_history and report_sensor_readings.
+    absl::StatusOr<ImportOutcome> store_sourced(const std::string& source,
+                                                std::span<const HistoryReading> batch,
+                                                MeasurementOrigin origin);
     /// Stores `group` in one transaction and completes its calls (the group's leader runs it).
     void commit_group(const std::vector<Pending*>& group);
 

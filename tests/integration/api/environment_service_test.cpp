@@ -170,6 +170,79 @@ TEST_F(EnvironmentServiceTest, ImportMeasurementsStoresOnceAndNamesEveryRejected
               grpc::StatusCode::INVALID_ARGUMENT);
 }
 
+// Issue 16 item 5: a fixed door sensor reports live door states: admitted like a robot's
+// measurements (a reading older than the horizon is too_old), stored once per id.
+TEST_F(EnvironmentServiceTest, ReportDoorStatesStoresLiveReadingsOnceAndRefusesOldOnes) {
+    const auto now = std::chrono::duration_cast<std::chrono::seconds>(
+                         std::chrono::system_clock::now().time_since_epoch())
+                         .count();
+    v1::ReportDoorStatesRequest req;
+    req.set_sensor("api-test-contacts");
+    auto add = [&](const std::string& id, int door, std::int64_t at_s, bool open) {
+        auto* r = req.add_readings();
+        r->set_id(id);
+        r->set_door_id(door);
+        r->mutable_measured_at()->set_seconds(at_s);
+        r->set_open(open);
+    };
+    add("4@a", 4, now - 120, false);
+    add("4@b", 4, now - 60, true);
+    add("4@c", 4, now - 400 * 86400, true);  // a sensor does not buffer for a year
+    add("4@d", 999, now - 60, true);
+    v1::ReportDoorStatesResponse resp;
+    auto st = stub_->ReportDoorStates(context().get(), req, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(resp.stored(), 2);
+    std::map<std::string, std::string> reasons;
+    for (const auto& r : resp.rejected()) reasons[r.id()] = r.reason();
+    EXPECT_EQ(reasons,
+              (std::map<std::string, std::string>{{"4@c", "too_old"}, {"4@d", "unknown_door"}}));
+
+    v1::ReportDoorStatesResponse again;
+    ASSERT_TRUE(stub_->ReportDoorStates(context().get(), req, &again).ok());
+    EXPECT_EQ(again.stored(), 0);
+    EXPECT_EQ(again.duplicates(), 2);
+
+    v1::ListMeasurementsRequest list;
+    list.set_door_id(4);
+    list.set_page_size(5000);
+    v1::ListMeasurementsResponse listed;
+    ASSERT_TRUE(stub_->ListMeasurements(context().get(), list, &listed).ok());
+    int from_sensor = 0;
+    for (const auto& m : listed.measurements()) {
+        if (m.source() == "sensor:api-test-contacts") {
+            ++from_sensor;
+            EXPECT_TRUE(m.robot_id().empty());
+        }
+    }
+    EXPECT_EQ(from_sensor, 2);
+
+    v1::ListDoorsResponse doors;
+    ASSERT_TRUE(stub_->ListDoors(context().get(), {}, &doors).ok());
+    for (const auto& d : doors.doors()) {
+        if (d.id() == 4) {
+            EXPECT_TRUE(d.has_open() && d.open()) << "the newest reading wins";
+        }
+    }
+
+    v1::ReportDoorStatesRequest bad = req;
+    bad.set_sensor("sensor:x");
+    st = stub_->ReportDoorStates(context().get(), bad, &resp);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("sensor"));
+    // An import may not borrow the sensors' namespace.
+    v1::ImportMeasurementsRequest import;
+    import.set_source("sensor:api-test-contacts");
+    auto* r = import.add_readings();
+    r->set_id("4@a");
+    r->set_door_id(4);
+    r->mutable_measured_at()->set_seconds(now - 120);
+    v1::ImportMeasurementsResponse imported;
+    st = stub_->ImportMeasurements(context().get(), import, &imported);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("reserved for door sensors"));
+}
+
 TEST_F(EnvironmentServiceTest, ListChargingStationsListsThree) {
     v1::ListChargingStationsResponse resp;
     auto st = stub_->ListChargingStations(context().get(), {}, &resp);

@@ -1,5 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <ctime>
 #include <httplib.h>
 
 #include <chrono>
@@ -152,6 +154,26 @@ TEST_F(GatewayTest, EnvironmentRoutesRoundTripAsJson) {
         << imported.raw;
     expect_error(post("/v1/measurements:import", json{{"source", "x"}}), 400, "INVALID_ARGUMENT",
                  "readings");
+    // A fixed door sensor's live reading (a minute ago), then the same again: stored once.
+    const std::time_t minute_ago = std::time(nullptr) - 60;
+    std::tm utc{};
+    gmtime_r(&minute_ago, &utc);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    const json report{{"sensor", "gateway-test-contacts"},
+                      {"readings", json::array({{{"id", "4@1"},
+                                                 {"doorId", 4},
+                                                 {"measuredAt", stamp},
+                                                 {"open", false}}})}};
+    auto reported = post("/v1/door-states:report", report);
+    ASSERT_EQ(reported.status, 200) << reported.raw;
+    EXPECT_EQ(reported.body.value("stored", 0), 1) << reported.raw;
+    auto again = post("/v1/door-states:report", report);
+    ASSERT_EQ(again.status, 200) << again.raw;
+    EXPECT_EQ(again.body.value("duplicates", 0), 1) << again.raw;
+    expect_error(post("/v1/door-states:report",
+                      json{{"sensor", "a:b"}, {"readings", report["readings"]}}),
+                 400, "INVALID_ARGUMENT", "sensor");
     auto stations = get("/v1/charging-stations");
     ASSERT_EQ(stations.status, 200) << stations.raw;
     EXPECT_EQ(stations.body["stations"].size(), 3u);
@@ -289,6 +311,7 @@ TEST_F(GatewayTest, OpenApiListsEveryRoute) {
         {"/v1/open-possibilities", "get"},
         {"/v1/measurements", "get"},
         {"/v1/measurements:import", "post"},
+        {"/v1/door-states:report", "post"},
         {"/v1/charging-stations", "get"},
         {"/v1/charging-stations/{id}:update", "post"},
         {"/v1/robots", "get"},

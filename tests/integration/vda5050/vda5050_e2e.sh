@@ -89,14 +89,15 @@ kill -0 "${PIDS[-1]}" || fail "the bridge died on hostile input"
 echo "hostile messages rejected: $(curl -sf "http://$METRICS/metrics" | grep -c 'rejected_total{topic="state"') reasons"
 
 # A building door contact sensor (Zigbee2MQTT style): open, the same again (a repeat, dropped),
-# closed, and a malformed reading (rejected): two measurements of door 5 by door-sensors.
+# closed, and a malformed reading (rejected): two measurements of door 5 from the sensor source
+# door-sensors (ReportDoorStates, not a robot).
 zpub() { mosquitto_pub -h 127.0.0.1 -p $MQTT_PORT -t zigbee2mqtt/kitchen_door -m "$1"; }
 zpub '{"contact":false,"battery":97,"linkquality":120}'
 zpub '{"contact":false,"battery":97,"linkquality":118}'
 sleep 0.3
 zpub '{"contact":true,"battery":97,"linkquality":118}'
 zpub '{"contact":"maybe"}'
-sensor_count() { api "/v1/measurements?doorId=5&pageSize=1000" | grep -o '"robotId":"door-sensors"' | wc -l; }
+sensor_count() { api "/v1/measurements?doorId=5&pageSize=1000" | grep -o '"source":"sensor:door-sensors"' | wc -l; }
 sensor_measured() { [[ $(sensor_count) -ge 2 ]]; }
 wait_for 20 sensor_measured || fail "door sensor readings not stored: $(api '/v1/measurements?doorId=5')"
 [[ $(sensor_count) -eq 2 ]] || fail "door sensor repeat not de-duplicated: $(api '/v1/measurements?doorId=5')"
@@ -124,6 +125,7 @@ vehicle vda-3 35
 connected() { [[ $(api /v1/robots | grep -o '"connected":true' | wc -l) -ge 3 ]]; }
 wait_for 30 connected || fail "the three vehicles did not connect: $(api /v1/robots)"
 echo "robots: $(api /v1/robots | grep -o '"id":"vda-[0-9]"' | tr '\n' ' ')"
+! api /v1/robots | grep -q '"id":"door-sensors"' || fail "the door sensors appear as a robot: $(api /v1/robots)"
 
 # Execute tasks into offices (doors open) and one into a meeting room (door 3 closed).
 t1=$(submit 3.2 4.0) t2=$(submit 21.9 4.0) t3=$(submit 40.6 16.0)

@@ -75,8 +75,33 @@ TEST(AccessPolicy, RobotGetsItsStreamTheMapAndTheClockOnly) {
     EXPECT_FALSE(find_rule(method::kRobotLinkConnect)->rate_limited);
 }
 
+TEST(AccessPolicy, SensorReportsDoorStatesAndReadsOnlyTheDoorsTheMapAndTheClock) {
+    std::set<std::string_view> sensor;
+    for (const auto& rule : access_rules()) {
+        if (allows(Role::kSensor, rule.resource)) sensor.insert(rule.resource);
+    }
+    EXPECT_EQ(sensor, (std::set<std::string_view>{method::kReportDoorStates,
+                                                  "/roomwise.v1.EnvironmentService/ListDoors",
+                                                  "/roomwise.v1.EnvironmentService/GetBuilding",
+                                                  "/roomwise.v1.EnvironmentService/GetClock"}));
+    EXPECT_FALSE(allows(Role::kRobot, method::kReportDoorStates));
+    EXPECT_FALSE(allows(Role::kViewer, method::kReportDoorStates));
+    EXPECT_TRUE(allows(Role::kOperator, method::kReportDoorStates));
+}
+
+TEST(AccessPolicy, SensorIdentity) {
+    Principal contacts{"contacts-east", Role::kSensor, {}, false};
+    EXPECT_TRUE(may_report_as_sensor(contacts, "contacts-east"));
+    EXPECT_FALSE(may_report_as_sensor(contacts, "contacts-west"));
+    EXPECT_FALSE(may_report_as_sensor(contacts, ""));
+    Principal op{"alice", Role::kOperator, {}, false};
+    EXPECT_TRUE(may_report_as_sensor(op, "contacts-west"));
+    Principal robot{"contacts-east", Role::kRobot, {"contacts-east"}, false};
+    EXPECT_FALSE(may_report_as_sensor(robot, "contacts-east"));
+}
+
 TEST(AccessPolicy, UnknownResourcesAreDenied) {
-    for (auto role : {Role::kViewer, Role::kOperator, Role::kRobot}) {
+    for (auto role : {Role::kViewer, Role::kOperator, Role::kRobot, Role::kSensor}) {
         EXPECT_FALSE(allows(role, "/roomwise.v1.TaskService/DropAllTables"));
         EXPECT_FALSE(allows(role, ""));
     }
@@ -101,7 +126,7 @@ TEST(AccessPolicy, RobotIdentity) {
 }
 
 TEST(AccessPolicy, Roles) {
-    for (auto role : {Role::kViewer, Role::kOperator, Role::kRobot}) {
+    for (auto role : {Role::kViewer, Role::kOperator, Role::kRobot, Role::kSensor}) {
         EXPECT_EQ(parse_role(to_string(role)), role);
     }
     EXPECT_FALSE(parse_role("admin").has_value());

@@ -14,7 +14,8 @@ TokenStore tokens() {
         "tokens:\n"
         "  - {name: alice, role: operator, token: operator-token-000000}\n"
         "  - {name: vic, role: viewer, token: viewer-token-0000000}\n"
-        "  - {name: r1, role: robot, token: robot-token-00000000}\n",
+        "  - {name: r1, role: robot, token: robot-token-00000000}\n"
+        "  - {name: contacts-east, role: sensor, token: sensor-token-0000000}\n",
         "test");
     EXPECT_TRUE(s.ok()) << s.status();
     return *std::move(s);
@@ -79,6 +80,26 @@ TEST(RequestAuthorizer, TokensAndRoles) {
     auto stream = req(method::kRobotLinkConnect, "Bearer robot-token-00000000");
     EXPECT_TRUE(a.check_robot_id(stream, "r1").ok());
     EXPECT_EQ(a.check_robot_id(stream, "r2").code(), absl::StatusCode::kPermissionDenied);
+}
+
+// Issue 16 item 5: fixed door sensors have a role of their own and report under their own name.
+TEST(RequestAuthorizer, ASensorTokenReportsDoorStatesUnderItsOwnNameOnly) {
+    auto store = tokens();
+    RequestAuthorizer a({&store, false, nullptr});
+    const auto report = req(method::kReportDoorStates, "Bearer sensor-token-0000000");
+    EXPECT_TRUE(a.decide(report).status.ok()) << a.decide(report).status;
+    EXPECT_TRUE(a.check_sensor(report, "contacts-east").ok());
+    const auto other = a.check_sensor(report, "contacts-west");
+    EXPECT_EQ(other.code(), absl::StatusCode::kPermissionDenied);
+    EXPECT_EQ(other.message(),
+              "sensor 'contacts-west' does not match the caller's token ('contacts-east')");
+    EXPECT_EQ(a.decide(req(kSubmit, "Bearer sensor-token-0000000")).status.code(),
+              absl::StatusCode::kPermissionDenied);
+    EXPECT_EQ(a.decide(req(method::kReportDoorStates, "Bearer robot-token-00000000")).status.code(),
+              absl::StatusCode::kPermissionDenied);
+    // An operator may report for any sensor (replaying a sensor's log by hand).
+    EXPECT_TRUE(
+        a.check_sensor(req(method::kReportDoorStates, "Bearer operator-token-000000"), "any").ok());
 }
 
 TEST(RequestAuthorizer, ClientCertificatesForRobotStreams) {

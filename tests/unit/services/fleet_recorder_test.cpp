@@ -158,6 +158,39 @@ TEST_F(FleetRecorderTest, ImportedHistoryIsAdmittedByItsOwnRulesAndStoredOnce) {
     EXPECT_EQ(recorder.ingested(), 2u);
 }
 
+// Issue 16 item 5: a fixed door sensor's readings are live measurements (a year-old reading
+// is refused as too_old, unlike in an import), stored under "sensor:<name>" once per id, and
+// teach the table like a robot's.
+TEST_F(FleetRecorderTest, SensorReadingsAreAdmittedAsLiveAndStoredOncePerSensorAndId) {
+    const auto now = clock.now();
+    const double before = table.possibility(2, now - 1min);
+    const std::vector<HistoryReading> batch{{"2@1", 2, now - 1min, true},
+                                            {"2@2", 2, now - 30s, true},
+                                            {"2@3", 2, now - 24h * 364, true},
+                                            {"2@4", 2, now + 1h, false},
+                                            {"9@1", 99, now - 1min, true}};
+    auto out = recorder.report_sensor_readings("contacts-east", batch);
+    ASSERT_TRUE(out.ok()) << out.status();
+    EXPECT_EQ(out->stored, 2u);
+    ASSERT_EQ(out->rejected.size(), 3u);
+    EXPECT_EQ(out->rejected[0].id, "2@3");
+    EXPECT_EQ(out->rejected[0].reason, MeasurementRejection::kTooOld);
+    EXPECT_EQ(out->rejected[1].reason, MeasurementRejection::kInFuture);
+    EXPECT_EQ(out->rejected[2].reason, MeasurementRejection::kUnknownDoor);
+    EXPECT_TRUE(measurements.imported.contains({"sensor:contacts-east", "2@1"}));
+    EXPECT_GT(table.possibility(2, now - 1min), before);
+    EXPECT_EQ(recorder.rejected(MeasurementRejection::kTooOld), 1u);
+
+    // A retry after a lost response stores nothing twice; another sensor's ids are its own.
+    auto retry = recorder.report_sensor_readings("contacts-east", std::span(batch).first(2));
+    ASSERT_TRUE(retry.ok());
+    EXPECT_EQ(retry->stored, 0u);
+    EXPECT_EQ(retry->duplicates, 2u);
+    auto other = recorder.report_sensor_readings("contacts-west", std::span(batch).first(1));
+    ASSERT_TRUE(other.ok());
+    EXPECT_EQ(other->stored, 1u);
+}
+
 TEST_F(FleetRecorderTest, AResentMeasurementIsStoredOnce) {
     const std::vector<DoorObservation> batch{seen(1, 7)};
     ASSERT_TRUE(recorder.ingest(batch).ok());
