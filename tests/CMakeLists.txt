@@ -1,3 +1,6 @@
+# Debian's python3 (with python3-prometheus-client, -scipy, -pandas, -matplotlib from
+# scripts/install-deps), not whatever python3 comes first on PATH.
+find_program(ROOMWISE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_subdirectory(unit)
 add_subdirectory(integration)
 

@@ -33,7 +33,7 @@ target_include_directories(roomwise_vda5050 PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(roomwise_vda5050 SYSTEM PRIVATE ${VALIJSON_INCLUDE_DIR})
 target_link_libraries(roomwise_vda5050
   PUBLIC roomwise::agent_core nlohmann_json::nlohmann_json absl::status absl::statusor absl::strings absl::time
-  PRIVATE yaml-cpp roomwise::warnings)
+  PRIVATE yaml-cpp prometheus-cpp::core roomwise::warnings)
 add_library(roomwise::vda5050 ALIAS roomwise_vda5050)
 
 # The MQTT adapter (Paho), shared by the bridge and the simulated vehicle.

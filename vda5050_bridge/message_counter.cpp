@@ -1,6 +1,9 @@
 #include "vda5050_bridge/message_counter.hpp"
 
-#include "absl/strings/str_cat.h"
+#include <vector>
+
+#include "prometheus/metric_family.h"
+#include "prometheus/text_serializer.h"
 
 namespace roomwise::vda5050 {
 
@@ -43,45 +46,41 @@ uint64_t MessageCounter::accepted_count(Topic topic) const {
 }
 
 std::string MessageCounter::exposition() const {
+    using prometheus::ClientMetric;
+    using prometheus::MetricFamily;
+    const auto sample = [](std::vector<ClientMetric::Label> labels, uint64_t n) {
+        ClientMetric m;
+        m.label = std::move(labels);
+        m.counter.value = static_cast<double>(n);
+        return m;
+    };
+    const auto family = [](std::string name, std::string help) {
+        return MetricFamily{std::move(name), std::move(help), prometheus::MetricType::Counter, {}};
+    };
     std::lock_guard lock(mu_);
-    std::string out =
-        "# HELP roomwise_vda5050_messages_accepted_total VDA 5050 messages received that passed "
-        "validation.\n"
-        "# TYPE roomwise_vda5050_messages_accepted_total counter\n";
-    for (const auto& [topic, n] : accepted_) {
-        absl::StrAppend(&out, "roomwise_vda5050_messages_accepted_total{topic=\"", topic, "\"} ", n,
-                        "\n");
-    }
-    absl::StrAppend(&out,
-                    "# HELP roomwise_vda5050_messages_rejected_total VDA 5050 messages received "
-                    "and rejected, by reason.\n"
-                    "# TYPE roomwise_vda5050_messages_rejected_total counter\n");
+    std::vector<MetricFamily> families;
+    auto& accepted = families.emplace_back(
+        family("roomwise_vda5050_messages_accepted_total",
+               "VDA 5050 messages received that passed validation."));
+    for (const auto& [topic, n] : accepted_) accepted.metric.push_back(sample({{"topic", topic}}, n));
+    auto& rejected = families.emplace_back(
+        family("roomwise_vda5050_messages_rejected_total",
+               "VDA 5050 messages received and rejected, by reason."));
     for (const auto& [key, n] : rejected_) {
-        absl::StrAppend(&out, "roomwise_vda5050_messages_rejected_total{topic=\"", key.first,
-                        "\",reason=\"", key.second, "\"} ", n, "\n");
+        rejected.metric.push_back(sample({{"topic", key.first}, {"reason", key.second}}, n));
     }
-    absl::StrAppend(&out,
-                    "# HELP roomwise_vda5050_publish_refused_total Messages of ours that failed "
-                    "validation and were not sent.\n"
-                    "# TYPE roomwise_vda5050_publish_refused_total counter\n");
-    for (const auto& [topic, n] : refused_) {
-        absl::StrAppend(&out, "roomwise_vda5050_publish_refused_total{topic=\"", topic, "\"} ", n,
-                        "\n");
-    }
-    absl::StrAppend(&out,
-                    "# HELP roomwise_vda5050_door_sensor_readings_total Door contact sensor "
-                    "messages, by outcome.\n"
-                    "# TYPE roomwise_vda5050_door_sensor_readings_total counter\n",
-                    "roomwise_vda5050_door_sensor_readings_total{outcome=\"measured\"} ",
-                    sensor_measured_, "\n",
-                    "roomwise_vda5050_door_sensor_readings_total{outcome=\"repeated\"} ",
-                    sensor_repeated_, "\n");
+    auto& refused = families.emplace_back(
+        family("roomwise_vda5050_publish_refused_total",
+               "Messages of ours that failed validation and were not sent."));
+    for (const auto& [topic, n] : refused_) refused.metric.push_back(sample({{"topic", topic}}, n));
+    auto& sensor = families.emplace_back(family("roomwise_vda5050_door_sensor_readings_total",
+                                                "Door contact sensor messages, by outcome."));
+    sensor.metric.push_back(sample({{"outcome", "measured"}}, sensor_measured_));
+    sensor.metric.push_back(sample({{"outcome", "repeated"}}, sensor_repeated_));
     for (const auto& [reason, n] : sensor_rejected_) {
-        absl::StrAppend(
-            &out, "roomwise_vda5050_door_sensor_readings_total{outcome=\"rejected\",reason=\"",
-            reason, "\"} ", n, "\n");
+        sensor.metric.push_back(sample({{"outcome", "rejected"}, {"reason", reason}}, n));
     }
-    return out;
+    return prometheus::TextSerializer{}.Serialize(families);
 }
 
 }  // namespace roomwise::vda5050

@@ -1,97 +1,105 @@
 #include "app/metrics.hpp"
 
-#include "absl/strings/str_cat.h"
+
+#include "prometheus/metric_family.h"
+#include "prometheus/text_serializer.h"
 
 namespace roomwise::app {
 namespace {
 
-/// One histogram's buckets, sum and count; `labels` is "" or e.g. `stage="claim",`.
-void append_histogram(std::string& out, const std::string& name, const std::string& labels,
-                      const services::LatencyHistogram& h) {
-    for (std::size_t i = 0; i < services::LatencyHistogram::kBounds.size(); ++i) {
-        absl::StrAppend(&out, name, "_bucket{", labels, "le=\"",
-                        services::LatencyHistogram::kBounds[i], "\"} ", h.cumulative(i), "\n");
-    }
-    const std::string plain = labels.empty() ? "" : "{" + labels.substr(0, labels.size() - 1) + "}";
-    absl::StrAppend(&out, name, "_bucket{", labels, "le=\"+Inf\"} ", h.count(), "\n", name, "_sum",
-                    plain, " ", h.sum_seconds(), "\n", name, "_count", plain, " ", h.count(), "\n");
+using prometheus::ClientMetric;
+using prometheus::MetricFamily;
+using prometheus::MetricType;
+
+MetricFamily family(std::string name, std::string help, MetricType type) {
+    return MetricFamily{std::move(name), std::move(help), type, {}};
+}
+
+ClientMetric gauge(double value, std::vector<ClientMetric::Label> labels = {}) {
+    ClientMetric m;
+    m.label = std::move(labels);
+    m.gauge.value = value;
+    return m;
+}
+
+ClientMetric counter(double value, std::vector<ClientMetric::Label> labels = {}) {
+    ClientMetric m;
+    m.label = std::move(labels);
+    m.counter.value = value;
+    return m;
+}
+
+MetricFamily single(std::string name, std::string help, MetricType type, double value) {
+    auto f = family(std::move(name), std::move(help), type);
+    f.metric.push_back(type == MetricType::Counter ? counter(value) : gauge(value));
+    return f;
 }
 
 }  // namespace
 
 std::string Metrics::render(const MetricsSample& sample) const {
-    std::string out = absl::StrCat(
-        "# HELP roomwise_connected_robots Robots with an open stream.\n"
-        "# TYPE roomwise_connected_robots gauge\n"
-        "roomwise_connected_robots ",
-        sample.connected_robots, "\n",
-        "# HELP roomwise_measurements_ingested_total Door measurements stored since start.\n"
-        "# TYPE roomwise_measurements_ingested_total counter\n"
-        "roomwise_measurements_ingested_total ",
-        sample.measurements_ingested, "\n",
-        "# HELP roomwise_event_streams Open dashboard event streams (GET /events).\n"
-        "# TYPE roomwise_event_streams gauge\n"
-        "roomwise_event_streams ",
-        sample.event_streams, "\n",
-        "# HELP roomwise_tasks_up 1 when the task counts below could be read from the database.\n"
-        "# TYPE roomwise_tasks_up gauge\n"
-        "roomwise_tasks_up ",
-        sample.tasks_known ? 1 : 0, "\n",
-        "# HELP roomwise_robot_streams Open RobotLink streams.\n"
-        "# TYPE roomwise_robot_streams gauge\n"
-        "roomwise_robot_streams ",
-        sample.robot_streams, "\n",
-        "# HELP roomwise_database_errors_total Database failures (unreachable, lost, rejected).\n"
-        "# TYPE roomwise_database_errors_total counter\n"
-        "roomwise_database_errors_total ",
-        sample.database_errors, "\n",
-        "# HELP roomwise_snapshot_loads_total Allocation snapshots read from the database.\n"
-        "# TYPE roomwise_snapshot_loads_total counter\n"
-        "roomwise_snapshot_loads_total ",
-        sample.snapshot_loads, "\n",
-        "# HELP roomwise_snapshot_shared_total Task-request decisions made on a snapshot another "
-        "request loaded.\n"
-        "# TYPE roomwise_snapshot_shared_total counter\n"
-        "roomwise_snapshot_shared_total ",
-        sample.snapshot_shared, "\n");
+    std::vector<MetricFamily> families;
+    families.push_back(single("roomwise_connected_robots", "Robots with an open stream.",
+                              MetricType::Gauge, static_cast<double>(sample.connected_robots)));
+    families.push_back(single("roomwise_measurements_ingested_total",
+                              "Door measurements stored since start.", MetricType::Counter,
+                              static_cast<double>(sample.measurements_ingested)));
+    families.push_back(single("roomwise_event_streams",
+                              "Open dashboard event streams (GET /events).", MetricType::Gauge,
+                              static_cast<double>(sample.event_streams)));
+    families.push_back(single("roomwise_tasks_up",
+                              "1 when the task counts below could be read from the database.",
+                              MetricType::Gauge, sample.tasks_known ? 1.0 : 0.0));
+    families.push_back(single("roomwise_robot_streams", "Open RobotLink streams.",
+                              MetricType::Gauge, static_cast<double>(sample.robot_streams)));
+    families.push_back(single("roomwise_database_errors_total",
+                              "Database failures (unreachable, lost, rejected).",
+                              MetricType::Counter, static_cast<double>(sample.database_errors)));
+    families.push_back(single("roomwise_snapshot_loads_total",
+                              "Allocation snapshots read from the database.", MetricType::Counter,
+                              static_cast<double>(sample.snapshot_loads)));
+    families.push_back(single("roomwise_snapshot_shared_total",
+                              "Task-request decisions made on a snapshot another request loaded.",
+                              MetricType::Counter, static_cast<double>(sample.snapshot_shared)));
     if (!sample.measurements_rejected.empty()) {
-        absl::StrAppend(&out,
-                        "# HELP roomwise_measurements_rejected_total Door measurements refused "
-                        "since start, by reason.\n"
-                        "# TYPE roomwise_measurements_rejected_total counter\n");
+        auto f = family("roomwise_measurements_rejected_total",
+                        "Door measurements refused since start, by reason.", MetricType::Counter);
         for (const auto& [reason, n] : sample.measurements_rejected) {
-            absl::StrAppend(&out, "roomwise_measurements_rejected_total{reason=\"", reason, "\"} ",
-                            n, "\n");
+            f.metric.push_back(counter(static_cast<double>(n), {{"reason", reason}}));
         }
+        families.push_back(std::move(f));
     }
     if (const auto* h = sample.task_request_latency) {
-        absl::StrAppend(&out,
-                        "# HELP roomwise_task_request_seconds Time to answer a robot's task request "
-                        "(snapshot, decision, claim, trajectory).\n"
-                        "# TYPE roomwise_task_request_seconds histogram\n");
-        append_histogram(out, "roomwise_task_request_seconds", "", *h);
+        auto f = family("roomwise_task_request_seconds",
+                        "Time to answer a robot's task request (snapshot, decision, claim, "
+                        "trajectory).",
+                        MetricType::Histogram);
+        f.metric.push_back(h->collect());
+        families.push_back(std::move(f));
     }
     if (!sample.task_request_stages.empty()) {
-        absl::StrAppend(&out,
-                        "# HELP roomwise_task_request_stage_seconds Time of each stage of a task "
-                        "request: snapshot load, decision (with its wait), claim transactions, "
-                        "trajectory planning.\n"
-                        "# TYPE roomwise_task_request_stage_seconds histogram\n");
+        auto f = family("roomwise_task_request_stage_seconds",
+                        "Time of each stage of a task request: snapshot load, decision (with its "
+                        "wait), claim transactions, trajectory planning.",
+                        MetricType::Histogram);
         for (const auto& [stage, h] : sample.task_request_stages) {
-            append_histogram(out, "roomwise_task_request_stage_seconds",
-                             absl::StrCat("stage=\"", stage, "\","), *h);
+            auto m = h->collect();
+            m.label.push_back({"stage", stage});
+            f.metric.push_back(std::move(m));
         }
+        families.push_back(std::move(f));
     }
-    if (!sample.tasks_known) return out;
-    // Label values come from the database's CHECK-constrained enums: no escaping needed.
-    absl::StrAppend(&out,
-                    "# HELP roomwise_tasks Tasks in the database by status and type.\n"
-                    "# TYPE roomwise_tasks gauge\n");
-    for (const auto& t : sample.tasks) {
-        absl::StrAppend(&out, "roomwise_tasks{status=\"", t.status, "\",type=\"", t.type, "\"} ",
-                        t.count, "\n");
+    if (sample.tasks_known) {
+        auto f = family("roomwise_tasks", "Tasks in the database by status and type.",
+                        MetricType::Gauge);
+        for (const auto& t : sample.tasks) {
+            f.metric.push_back(
+                gauge(static_cast<double>(t.count), {{"status", t.status}, {"type", t.type}}));
+        }
+        families.push_back(std::move(f));
     }
-    return out;
+    // The serializer escapes label values and help text as the exposition format requires.
+    return prometheus::TextSerializer{}.Serialize(families);
 }
 
 }  // namespace roomwise::app

@@ -34,7 +34,7 @@ struct MetricsSample {
     std::vector<std::pair<std::string, const services::LatencyHistogram*>> task_request_stages;
 };
 
-/// Prometheus text exposition of the server's counters.
+/// Prometheus text exposition of the server's counters (prometheus-cpp's TextSerializer).
 class Metrics {
 public:
     [[nodiscard]] std::string render(const MetricsSample& sample) const;

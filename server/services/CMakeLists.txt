@@ -9,5 +9,6 @@ add_library(roomwise_services
 target_include_directories(roomwise_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_services
   PUBLIC roomwise::allocator roomwise::world roomwise::domain roomwise::service_ports
+         prometheus-cpp::core
   PRIVATE spdlog::spdlog absl::strings absl::time absl::str_format roomwise::warnings)
 add_library(roomwise::services ALIAS roomwise_services)

@@ -8,3 +8,11 @@ add_executable(roomwise_app_tests
 target_link_libraries(roomwise_app_tests PRIVATE roomwise::server_app roomwise::warnings
   GTest::gtest GTest::gmock GTest::gtest_main)
 gtest_discover_tests(roomwise_app_tests PROPERTIES LABELS unit)
+
+# /metrics read back by the Prometheus client library's text parser (python3-prometheus-client).
+add_executable(roomwise_metrics_dump metrics_dump.cpp)
+target_link_libraries(roomwise_metrics_dump PRIVATE roomwise::server_app roomwise::vda5050
+  roomwise::warnings)
+add_test(NAME metrics_prometheus_parser
+  COMMAND ${ROOMWISE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/metrics_parse_test.py $<TARGET_FILE:roomwise_metrics_dump>)
+set_tests_properties(metrics_prometheus_parser PROPERTIES LABELS unit)
