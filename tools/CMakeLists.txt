@@ -1,6 +1,6 @@
 add_executable(roomwise_status roomwise_status.cpp)
 set_target_properties(roomwise_status PROPERTIES OUTPUT_NAME roomwise-status)
-target_link_libraries(roomwise_status PRIVATE roomwise::proto roomwise::warnings)
+target_link_libraries(roomwise_status PRIVATE roomwise::proto roomwise::flags roomwise::warnings)
 
 find_package(nlohmann_json REQUIRED)
 add_executable(roomwise_eval_metrics roomwise_eval_metrics.cpp)
@@ -28,11 +28,11 @@ add_library(roomwise::predict_eval_core ALIAS roomwise_predict_eval_core)
 
 add_executable(roomwise_predict_eval roomwise_predict_eval.cpp)
 set_target_properties(roomwise_predict_eval PROPERTIES OUTPUT_NAME roomwise-predict-eval)
-target_link_libraries(roomwise_predict_eval PRIVATE roomwise::predict_eval_core
+target_link_libraries(roomwise_predict_eval PRIVATE roomwise::predict_eval_core roomwise::flags
   absl::strings absl::str_format roomwise::warnings)
 
 # roomwise-import (docs/api.md, "Importing door history"): trace files into ImportMeasurements.
 add_executable(roomwise_import roomwise_import.cpp)
 set_target_properties(roomwise_import PROPERTIES OUTPUT_NAME roomwise-import)
-target_link_libraries(roomwise_import PRIVATE roomwise::predict_eval_core roomwise::proto
+target_link_libraries(roomwise_import PRIVATE roomwise::predict_eval_core roomwise::proto roomwise::flags
   roomwise::warnings)

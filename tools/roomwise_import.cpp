@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/flags.hpp"
 #include "predict_eval/door_trace.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 
@@ -46,39 +47,25 @@ int usage_error(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::map<std::string, std::string> flags{{"server", "127.0.0.1:50051"}, {"batch", "5000"},
-                                             {"offset-s", "0"},           {"door", "0"},
-                                             {"source", ""},              {"file", ""},
-                                             {"token", ""}};
-    for (int i = 1; i < argc; ++i) {
-        std::string a = argv[i];
-        if (a == "--help" || a == "-h") {
-            std::cout << kUsage;
-            return 0;
-        }
-        if (a.rfind("--", 0) != 0) return usage_error("unexpected argument '" + a + "'");
-        std::string name = a.substr(2), value;
-        if (auto eq = name.find('='); eq != std::string::npos) {
-            value = name.substr(eq + 1);
-            name = name.substr(0, eq);
-        } else {
-            if (i + 1 >= argc) return usage_error("flag --" + name + " needs a value");
-            value = argv[++i];
-        }
-        if (!flags.contains(name)) return usage_error("unknown flag --" + name);
-        flags[name] = value;
+    std::string server = "127.0.0.1:50051", file, source, token;
+    long offset_s = 0, door = 0, batch = 5000;
+    roomwise::common::FlagParser parser("roomwise-import",
+                                        roomwise::common::FlagParser::Environment::kIgnore);
+    parser.add("file", &file, "trace file");
+    parser.add("door", &door, "door id of a two-column file");
+    parser.add("source", &source, "name of the log");
+    parser.add("offset-s", &offset_s, "added to every timestamp");
+    parser.add("server", &server, "server gRPC address");
+    parser.add("batch", &batch, "readings per call");
+    parser.add("token", &token, "bearer token");
+    if (auto s = parser.parse(argc, argv); !s.ok()) return usage_error(std::string(s.message()));
+    if (parser.help_requested()) {
+        std::cout << kUsage;
+        return 0;
     }
-    if (flags["file"].empty()) return usage_error("--file is required");
-    long offset_s = 0, door = 0, batch = 0;
-    try {
-        offset_s = std::stol(flags["offset-s"]);
-        door = std::stol(flags["door"]);
-        batch = std::stol(flags["batch"]);
-    } catch (...) {
-        return usage_error("--offset-s, --door and --batch take integers");
-    }
+    if (file.empty()) return usage_error("--file is required");
     if (batch < 1 || batch > 10000) return usage_error("--batch must be 1..10000");
-    const std::string path = flags["file"];
+    const std::string path = file;
     std::ifstream in(path);
     if (!in) return usage_error("cannot read '" + path + "'");
     std::stringstream text;
@@ -88,9 +75,7 @@ int main(int argc, char** argv) {
         std::cerr << "roomwise-import: " << traces.status().message() << "\n";
         return 2;
     }
-    const std::string source =
-        flags["source"].empty() ? std::filesystem::path(path).filename().string() : flags["source"];
-    std::string token = flags["token"];
+    if (source.empty()) source = std::filesystem::path(path).filename().string();
     if (token.empty()) {
         if (const char* t = std::getenv("ROOMWISE_TOKEN")) token = t;
     }
@@ -108,7 +93,7 @@ int main(int argc, char** argv) {
         }
     }
     auto stub = v1::EnvironmentService::NewStub(
-        grpc::CreateChannel(flags["server"], grpc::InsecureChannelCredentials()));
+        grpc::CreateChannel(server, grpc::InsecureChannelCredentials()));
     const std::size_t calls = (readings.size() + static_cast<std::size_t>(batch) - 1) /
                               static_cast<std::size_t>(batch);
     long stored = 0, duplicates = 0, rejected = 0;

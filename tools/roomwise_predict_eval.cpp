@@ -21,6 +21,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "common/flags.hpp"
 #include "predict_eval/door_trace.hpp"
 #include "predict_eval/evaluation.hpp"
 #include "predict_eval/truth_profile.hpp"
@@ -89,100 +90,32 @@ struct Flags {
 };
 
 absl::Status parse_flags(int argc, char** argv, Flags& f, bool& help) {
-    std::map<std::string, std::function<absl::Status(const std::string&)>> with_value;
-    std::map<std::string, bool*> switches = {{"test-observe", &f.test_observe},
-                                             {"calibration", &f.calibration},
-                                             {"assert-beats-constant", &f.assert_beats_constant}};
-    auto str = [](std::string* t) {
-        return [t](const std::string& v) {
-            *t = v;
-            return absl::OkStatus();
-        };
-    };
-    auto num = [](auto* t, std::string name) {
-        return [t, name](const std::string& v) {
-            if (!absl::SimpleAtoi(v, t)) {
-                return absl::InvalidArgumentError(
-                    absl::StrCat("--", name, ": not an integer: '", v, "'"));
-            }
-            return absl::OkStatus();
-        };
-    };
-    auto real = [](double* t, std::string name) {
-        return [t, name](const std::string& v) {
-            if (!absl::SimpleAtod(v, t)) {
-                return absl::InvalidArgumentError(
-                    absl::StrCat("--", name, ": not a number: '", v, "'"));
-            }
-            return absl::OkStatus();
-        };
-    };
-    auto opt_real = [](std::optional<double>* t, std::string name) {
-        return [t, name](const std::string& v) {
-            double d = 0;
-            if (!absl::SimpleAtod(v, &d)) {
-                return absl::InvalidArgumentError(
-                    absl::StrCat("--", name, ": not a number: '", v, "'"));
-            }
-            *t = d;
-            return absl::OkStatus();
-        };
-    };
-    with_value["trace"] = str(&f.trace);
-    with_value["truth"] = str(&f.truth);
-    with_value["offset-s"] = num(&f.offset_s, "offset-s");
-    with_value["truth-days"] = num(&f.truth_days, "truth-days");
-    with_value["truth-seed"] = num(&f.truth_seed, "truth-seed");
-    with_value["dwell-min-s"] = real(&f.dwell_min_s, "dwell-min-s");
-    with_value["dwell-max-s"] = real(&f.dwell_max_s, "dwell-max-s");
-    with_value["train-days"] = num(&f.train_days, "train-days");
-    with_value["test-days"] = num(&f.test_days, "test-days");
-    with_value["sample"] = str(&f.sample);
-    with_value["every-min"] = num(&f.every_min, "every-min");
-    with_value["pass-min"] = num(&f.pass_min, "pass-min");
-    with_value["pass-max"] = num(&f.pass_max, "pass-max");
-    with_value["seed"] = num(&f.seed, "seed");
-    with_value["models"] = str(&f.models);
-    with_value["title"] = str(&f.title);
-    with_value["assert-model"] = str(&f.assert_model);
-    with_value["assert-brier-max"] = opt_real(&f.assert_brier_max, "assert-brier-max");
-    with_value["assert-error-max"] = opt_real(&f.assert_error_max, "assert-error-max");
-
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (arg == "--help" || arg == "-h") {
-            help = true;
-            continue;
-        }
-        if (arg.rfind("--", 0) != 0) {
-            return absl::InvalidArgumentError(absl::StrCat("unexpected argument '", arg, "'"));
-        }
-        std::string name = arg.substr(2);
-        std::optional<std::string> value;
-        if (auto eq = name.find('='); eq != std::string::npos) {
-            value = name.substr(eq + 1);
-            name = name.substr(0, eq);
-        }
-        if (auto s = switches.find(name); s != switches.end()) {
-            if (value && !absl::SimpleAtob(*value, s->second)) {
-                return absl::InvalidArgumentError(
-                    absl::StrCat("--", name, ": not a boolean: '", *value, "'"));
-            }
-            if (!value) *s->second = true;
-            continue;
-        }
-        auto w = with_value.find(name);
-        if (w == with_value.end()) {
-            return absl::InvalidArgumentError(
-                absl::StrCat("unknown flag --", name, " (see --help)"));
-        }
-        if (!value) {
-            if (i + 1 >= argc)
-                return absl::InvalidArgumentError(absl::StrCat("--", name, " needs a value"));
-            value = argv[++i];
-        }
-        if (auto s = w->second(*value); !s.ok()) return s;
-    }
+    common::FlagParser parser("roomwise-predict-eval", common::FlagParser::Environment::kIgnore);
+    parser.add("trace", &f.trace, "door trace file(s), comma-separated");
+    parser.add("truth", &f.truth, "ground-truth schedule YAML");
+    parser.add("offset-s", &f.offset_s, "added to every trace timestamp");
+    parser.add("truth-days", &f.truth_days, "days sampled from --truth");
+    parser.add("truth-seed", &f.truth_seed, "seed of the --truth sampling");
+    parser.add("dwell-min-s", &f.dwell_min_s, "shortest dwell, s");
+    parser.add("dwell-max-s", &f.dwell_max_s, "longest dwell, s");
+    parser.add("train-days", &f.train_days, "training days");
+    parser.add("test-days", &f.test_days, "test days");
+    parser.add("sample", &f.sample, "dense or robot");
+    parser.add("every-min", &f.every_min, "dense sampling period, min");
+    parser.add("pass-min", &f.pass_min, "robot passes, min");
+    parser.add("pass-max", &f.pass_max, "robot passes, max");
+    parser.add("seed", &f.seed, "sampling seed");
+    parser.add("test-observe", &f.test_observe, "models observe the test rows");
+    parser.add("models", &f.models, "models to compare");
+    parser.add("calibration", &f.calibration, "print calibration tables");
+    parser.add("title", &f.title, "report title");
+    parser.add("assert-model", &f.assert_model, "model the assertions apply to");
+    parser.add("assert-brier-max", &f.assert_brier_max, "its Brier score must be <= B");
+    parser.add("assert-error-max", &f.assert_error_max, "its binary error must be <= E");
+    parser.add("assert-beats-constant", &f.assert_beats_constant,
+               "its Brier score must be <= the constant model's");
+    if (auto s = parser.parse(argc, argv); !s.ok()) return s;
+    help = parser.help_requested();
     if (help) return absl::OkStatus();
     if (f.trace.empty() == f.truth.empty()) {
         return absl::InvalidArgumentError("give exactly one of --trace and --truth");

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/flags.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "roomwise/v1/tasks.grpc.pb.h"
 
@@ -21,10 +22,17 @@ namespace v1 = roomwise::v1;
 int main(int argc, char** argv) {
     std::string server = "127.0.0.1:50051";
     std::string truth_path;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        std::string a = argv[i];
-        if (a == "--server") server = argv[i + 1];
-        if (a == "--truth") truth_path = argv[i + 1];
+    roomwise::common::FlagParser parser("roomwise-status",
+                                        roomwise::common::FlagParser::Environment::kIgnore);
+    parser.add("server", &server, "server gRPC address");
+    parser.add("truth", &truth_path, "simulator ground-truth CSV: adds the possibilities' error");
+    if (auto s = parser.parse(argc, argv); !s.ok()) {
+        std::cerr << "roomwise-status: " << s.message() << "\n";
+        return 2;
+    }
+    if (parser.help_requested()) {
+        std::cout << parser.usage();
+        return 0;
     }
     auto channel = grpc::CreateChannel(server, grpc::InsecureChannelCredentials());
     auto tasks = v1::TaskService::NewStub(channel);

@@ -80,10 +80,9 @@ absl::Status apply_config_file(const std::string& path, const common::FlagParser
     }
     if (!root.IsMap())
         return absl::InvalidArgumentError(absl::StrCat("--config ", path, " is not a YAML map"));
-    const auto usage = parser.usage();
     for (const auto& kv : root) {
         const auto key = kv.first.as<std::string>();
-        if (key == "config" || usage.find("  --" + key + "  ") == std::string::npos) {
+        if (key == "config" || !parser.has(key)) {
             return absl::InvalidArgumentError(
                 absl::StrCat("--config ", path, ": unknown setting '", key, "'"));
         }

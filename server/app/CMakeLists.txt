@@ -14,7 +14,7 @@ target_link_libraries(roomwise_server_app
   PUBLIC roomwise::api roomwise::gateway roomwise::services roomwise::db roomwise::planner
          roomwise::allocator roomwise::prediction roomwise::world roomwise::domain
          gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp spdlog::spdlog absl::time absl::strings
-  PRIVATE roomwise::warnings)
+  PRIVATE CLI11::CLI11 roomwise::warnings)
 add_library(roomwise::server_app ALIAS roomwise_server_app)
 
 add_executable(roomwise_server main.cpp)

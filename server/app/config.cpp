@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -250,34 +252,28 @@ absl::StatusOr<Config> parse_config(int argc, const char* const* argv,
     std::map<std::string, const Setting*> by_name;
     for (const auto& s : table) by_name[s.name] = &s;
 
-    std::map<std::string, std::string> from_flags;
+    // The command line, parsed by CLI11 into strings; the settings' own setters validate every
+    // layer's values alike below. Unknown flags and stray arguments are errors.
+    CLI::App cli{"", "roomwise-server"};
+    cli.set_help_flag();
+    bool help = false;
+    cli.add_flag("-h,--help", help);
     std::string config_file;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (arg == "--help" || arg == "-h") return absl::NotFoundError(usage());
-        if (arg.rfind("--", 0) != 0) {
-            return absl::InvalidArgumentError(absl::StrCat("unexpected argument '", arg, "'"));
-        }
-        std::string name = arg.substr(2);
-        std::string value;
-        if (auto eq = name.find('='); eq != std::string::npos) {
-            value = name.substr(eq + 1);
-            name = name.substr(0, eq);
-        } else {
-            if (i + 1 >= argc) {
-                return absl::InvalidArgumentError(absl::StrCat("flag --", name, " needs a value"));
-            }
-            value = argv[++i];
-        }
-        if (name == "config") {
-            config_file = value;
-            continue;
-        }
-        if (!by_name.contains(name)) {
-            return absl::InvalidArgumentError(
-                absl::StrCat("unknown flag --", name, " (see --help)"));
-        }
-        from_flags[name] = value;
+    cli.add_option("--config", config_file);
+    std::map<std::string, std::string> given;
+    for (const auto& s : table) cli.add_option("--" + s.name, given[s.name]);
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::ExtrasError&) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "unknown flag or argument: ", absl::StrJoin(cli.remaining(), " "), " (see --help)"));
+    } catch (const CLI::ParseError& e) {
+        return absl::InvalidArgumentError(e.what());
+    }
+    if (help) return absl::NotFoundError(usage());
+    std::map<std::string, std::string> from_flags;
+    for (const auto& s : table) {
+        if (cli.count("--" + s.name) > 0) from_flags[s.name] = given[s.name];
     }
 
     std::map<std::string, std::string> from_env;

@@ -1,51 +1,72 @@
 #include "common/flags.hpp"
 
-#include <cctype>
-#include <cstdlib>
+#include <CLI/CLI.hpp>
 
-#include "absl/strings/numbers.h"
+#include <cctype>
+
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 
 namespace roomwise::common {
 
+struct FlagParser::Impl {
+    explicit Impl(std::string program) : app("", std::move(program)) {}
+    CLI::App app;
+    static CLI::Option* with_env(CLI::Option* option, const std::string& name,
+                                 Environment environment);
+};
+
+FlagParser::FlagParser(std::string program, Environment environment)
+    : impl_(std::make_unique<Impl>(std::move(program))), environment_(environment) {
+    impl_->app.set_help_flag();  // --help is reported, not printed and exited on
+    impl_->app.add_flag("-h,--help", help_, "print this help");
+}
+
+FlagParser::~FlagParser() = default;
+
+namespace {
+
+template <typename T>
+CLI::Option* add_value(CLI::App& app, const std::string& name, T* target, const std::string& help) {
+    return app.add_option("--" + name, *target, help)->capture_default_str();
+}
+
+}  // namespace
+
+CLI::Option* FlagParser::Impl::with_env(CLI::Option* option, const std::string& name,
+                                        Environment environment) {
+    if (environment == Environment::kRead) option->envname(env_name(name));
+    return option;
+}
+
 void FlagParser::add(const std::string& name, std::string* target, const std::string& help) {
-    flags_.push_back({name, help, *target, false, [target](const std::string& v) {
-                          *target = v;
-                          return absl::OkStatus();
-                      }});
+    Impl::with_env(add_value(impl_->app, name, target, help), name, environment_);
 }
 
 void FlagParser::add(const std::string& name, double* target, const std::string& help) {
-    flags_.push_back({name, help, absl::StrCat(*target), false,
-                      [target, name](const std::string& v) {
-                          if (!absl::SimpleAtod(v, target)) {
-                              return absl::InvalidArgumentError(
-                                  absl::StrCat("--", name, ": not a number: '", v, "'"));
-                          }
-                          return absl::OkStatus();
-                      }});
+    Impl::with_env(add_value(impl_->app, name, target, help), name, environment_);
 }
 
 void FlagParser::add(const std::string& name, int* target, const std::string& help) {
-    flags_.push_back({name, help, absl::StrCat(*target), false,
-                      [target, name](const std::string& v) {
-                          if (!absl::SimpleAtoi(v, target)) {
-                              return absl::InvalidArgumentError(
-                                  absl::StrCat("--", name, ": not an integer: '", v, "'"));
-                          }
-                          return absl::OkStatus();
-                      }});
+    Impl::with_env(add_value(impl_->app, name, target, help), name, environment_);
+}
+
+void FlagParser::add(const std::string& name, long* target, const std::string& help) {
+    Impl::with_env(add_value(impl_->app, name, target, help), name, environment_);
+}
+
+void FlagParser::add(const std::string& name, std::optional<double>* target,
+                     const std::string& help) {
+    Impl::with_env(impl_->app.add_option_function<double>(
+                       "--" + name, [target](const double& v) { *target = v; }, help),
+                   name, environment_);
 }
 
 void FlagParser::add(const std::string& name, bool* target, const std::string& help) {
-    flags_.push_back({name, help, *target ? "true" : "false", true,
-                      [target, name](const std::string& v) {
-                          if (!absl::SimpleAtob(v, target)) {
-                              return absl::InvalidArgumentError(
-                                  absl::StrCat("--", name, ": not a boolean: '", v, "'"));
-                          }
-                          return absl::OkStatus();
-                      }});
+    // expected(0, 1): `--name`, `--name=false` and `--name false` all work, as they always did.
+    Impl::with_env(
+        impl_->app.add_flag("--" + name, *target, help)->expected(0, 1)->capture_default_str(),
+        name, environment_);
 }
 
 std::string FlagParser::env_name(const std::string& name) {
@@ -56,60 +77,30 @@ std::string FlagParser::env_name(const std::string& name) {
     return out;
 }
 
-absl::Status FlagParser::parse(int argc, char** argv) {
-    for (auto& f : flags_) {
-        if (const char* v = std::getenv(env_name(f.name).c_str()); v != nullptr && *v != '\0') {
-            if (auto s = f.set(v); !s.ok()) {
-                return absl::InvalidArgumentError(
-                    absl::StrCat("environment ", env_name(f.name), ": ", s.message()));
-            }
-        }
+bool FlagParser::has(const std::string& name) const {
+    if (name == "help") return false;
+    try {
+        (void)impl_->app.get_option("--" + name);
+        return true;
+    } catch (const CLI::OptionNotFound&) {
+        return false;
     }
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (arg == "--help" || arg == "-h") {
-            help_ = true;
-            continue;
-        }
-        if (arg.rfind("--", 0) != 0) {
-            return absl::InvalidArgumentError(absl::StrCat("unexpected argument '", arg, "'"));
-        }
-        std::string name = arg.substr(2);
-        std::string value;
-        bool has_value = false;
-        if (auto eq = name.find('='); eq != std::string::npos) {
-            value = name.substr(eq + 1);
-            name = name.substr(0, eq);
-            has_value = true;
-        }
-        Flag* flag = nullptr;
-        for (auto& f : flags_) {
-            if (f.name == name) flag = &f;
-        }
-        if (flag == nullptr) {
-            return absl::InvalidArgumentError(absl::StrCat("unknown flag --", name, "; see --help"));
-        }
-        if (!has_value) {
-            if (flag->is_bool && (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0)) {
-                value = "true";
-            } else if (i + 1 < argc) {
-                value = argv[++i];
-            } else {
-                return absl::InvalidArgumentError(absl::StrCat("--", name, " needs a value"));
-            }
-        }
-        if (auto s = flag->set(value); !s.ok()) return s;
+}
+
+absl::Status FlagParser::parse(int argc, const char* const* argv) {
+    try {
+        impl_->app.parse(argc, argv);
+    } catch (const CLI::ExtrasError&) {
+        // CLI11 says "arguments were not expected"; name them as the unknown flags they are.
+        return absl::InvalidArgumentError(
+            absl::StrCat("unknown flag or argument: ", absl::StrJoin(impl_->app.remaining(), " "),
+                         " (see --help)"));
+    } catch (const CLI::ParseError& e) {
+        return absl::InvalidArgumentError(e.what());
     }
     return absl::OkStatus();
 }
 
-std::string FlagParser::usage() const {
-    std::string out = absl::StrCat("Usage: ", program_, " [flags]\n");
-    for (const auto& f : flags_) {
-        absl::StrAppend(&out, "  --", f.name, "  ", f.help, " (env ", env_name(f.name),
-                        ", default '", f.default_text, "')\n");
-    }
-    return out;
-}
+std::string FlagParser::usage() const { return impl_->app.help(); }
 
 }  // namespace roomwise::common

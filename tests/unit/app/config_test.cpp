@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -68,6 +70,54 @@ TEST(ConfigDataDir, DefaultDoesNotDependOnTheWorkingDirectory) {
     c = parse({"--data-dir", "var"}, {"HOME=/home/ada"});
     ASSERT_TRUE(c.ok());
     EXPECT_EQ(c->data_dir, "var");  // given: used as given (and logged as an absolute path)
+}
+
+// Issue 20: CLI11 parses the command line; the layers keep their order (flags > env > file).
+TEST(ConfigLayers, FlagWinsOverEnvironmentWhichWinsOverFile) {
+    const auto path = std::filesystem::temp_directory_path() / "roomwise_config_layers.yaml";
+    std::ofstream(path) << "speed: 2\nlease-seconds: 30\nslot-minutes: 30\n";
+    const std::string config = "--config=" + path.string();
+    auto c = parse({config.c_str()});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->speed, 2.0);
+    EXPECT_DOUBLE_EQ(c->lease_seconds, 30.0);
+    c = parse({config.c_str()}, {"ROOMWISE_SPEED=3", "ROOMWISE_LEASE_SECONDS=40"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->speed, 3.0);
+    EXPECT_DOUBLE_EQ(c->lease_seconds, 40.0);
+    c = parse({"--speed", "4", config.c_str()}, {"ROOMWISE_SPEED=3", "ROOMWISE_LEASE_SECONDS=40"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->speed, 4.0);
+    EXPECT_DOUBLE_EQ(c->lease_seconds, 40.0);
+    EXPECT_EQ(c->slot_minutes, 30);
+    // The file named by the environment when no flag names one.
+    c = parse({}, {"ROOMWISE_CONFIG=" + path.string()});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(c->speed, 2.0);
+    std::filesystem::remove(path);
+}
+
+TEST(ConfigLayers, UnknownFlagAndStrayArgumentAreErrorsNamingThem) {
+    auto c = parse({"--speed", "2", "--no-such-flag", "1"});
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(c.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_NE(std::string(c.status().message()).find("unknown flag"), std::string::npos)
+        << c.status();
+    EXPECT_NE(std::string(c.status().message()).find("--no-such-flag"), std::string::npos)
+        << c.status();
+    c = parse({"stray"});
+    ASSERT_FALSE(c.ok());
+    EXPECT_NE(std::string(c.status().message()).find("stray"), std::string::npos) << c.status();
+    c = parse({"--speed"});  // a value is missing
+    ASSERT_FALSE(c.ok());
+    EXPECT_NE(std::string(c.status().message()).find("speed"), std::string::npos) << c.status();
+}
+
+TEST(ConfigLayers, HelpIsTheUsage) {
+    auto c = parse({"--help"});
+    ASSERT_FALSE(c.ok());
+    EXPECT_TRUE(absl::IsNotFound(c.status()));
+    EXPECT_NE(std::string(c.status().message()).find("--grpc-listen"), std::string::npos);
 }
 
 }  // namespace
