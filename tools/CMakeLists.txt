@@ -5,7 +5,7 @@ target_link_libraries(roomwise_status PRIVATE roomwise::proto roomwise::flags ro
 find_package(nlohmann_json REQUIRED)
 add_executable(roomwise_eval_metrics roomwise_eval_metrics.cpp)
 set_target_properties(roomwise_eval_metrics PROPERTIES OUTPUT_NAME roomwise-eval-metrics)
-target_link_libraries(roomwise_eval_metrics PRIVATE roomwise::proto roomwise::db
+target_link_libraries(roomwise_eval_metrics PRIVATE roomwise::proto roomwise::db roomwise::flags
   nlohmann_json::nlohmann_json roomwise::warnings)
 
 # roomwise-predict-eval (docs/prediction.md): the door-state models on door traces. Its parts

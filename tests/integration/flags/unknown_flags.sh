@@ -26,6 +26,7 @@ check vehicle  "$B/vda5050_bridge/roomwise-vda5050-vehicle" --no-such-flag 1
 check status   "$B/tools/roomwise-status" --server 127.0.0.1:1 --no-such-flag 1
 check import   "$B/tools/roomwise-import" --no-such-flag 1
 check predict  "$B/tools/roomwise-predict-eval" --no-such-flag 1
+check eval     "$B/tools/roomwise-eval-metrics" learning --no-such-flag 1
 # A value where no flag is expected is refused too.
 out=$(timeout 10 "$B/tools/roomwise-status" --server 127.0.0.1:1 stray 2>&1)
 if [[ $? -eq 2 ]] && grep -q stray <<<"$out"; then passed=$((passed + 1));

@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""tools/roomwise_eval_report.py: its intervals are scipy's Student-t intervals (not a typed-in
+table), its tables read the results documents roomwise-eval-metrics collect writes, and it draws
+every plot as SVG and PNG. Fixture: tests/data/eval_report (three seeds each of two strategies,
+results documents in the collect format, and a timings.tsv that leaves one run out).
+Usage: eval_report_test.py <source dir>"""
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+from scipy import stats
+
+SOURCE = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "../../..")
+sys.path.insert(0, os.path.join(SOURCE, "tools"))
+import roomwise_eval_report as report  # noqa: E402
+
+FIXTURE = os.path.join(SOURCE, "tests/data/eval_report")
+
+
+def scipy_interval(values):
+    """Mean and half-width of the 95 % interval as scipy computes it."""
+    v = np.asarray(values, dtype=float)
+    lo, hi = stats.t.interval(0.95, len(v) - 1, loc=v.mean(), scale=stats.sem(v))
+    return v.mean(), (hi - lo) / 2
+
+
+def runs_of(strategy):
+    out = []
+    for path in sorted(glob.glob(os.path.join(FIXTURE, "results", f"{strategy}-s*.json"))):
+        with open(path, encoding="utf-8") as f:
+            out.append(json.load(f))
+    return out
+
+
+def table_rows(md, header_start):
+    """The rows of the Markdown table whose header starts with `header_start`, as cell lists."""
+    lines = md.splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith(header_start))
+    rows = []
+    for line in lines[start + 2:]:
+        if not line.startswith("|"):
+            break
+        rows.append([c.strip() for c in line.strip("|").split("|")])
+    return rows
+
+
+class Intervals(unittest.TestCase):
+    def test_half_width_is_scipys_for_every_sample_size(self):
+        rng = np.random.default_rng(7)
+        for n in list(range(2, 41)) + [100]:
+            v = rng.normal(10, 3, n)
+            mean, half = scipy_interval(v)
+            s = report.stat_of(list(v))
+            self.assertEqual(s.n, n)
+            self.assertAlmostEqual(s.mean, mean, places=12)
+            self.assertAlmostEqual(s.half, half, places=12, msg=f"n = {n}")
+
+    def test_beyond_thirty_runs_is_not_the_normal_quantile(self):
+        # The typed-in table used 1.96 from 31 degrees of freedom on; t(0.975, 31) = 2.0395.
+        self.assertAlmostEqual(report.t95(31), 2.039513, places=5)
+        self.assertAlmostEqual(report.t95(2), 4.302653, places=5)
+
+    def test_one_run_has_no_interval_and_nan_is_left_out(self):
+        s = report.stat_of([0.5])
+        self.assertEqual(s.n, 1)
+        self.assertTrue(math.isnan(s.half))
+        self.assertEqual(report.fmt(s), "0.500")
+        s = report.stat_of([0.5, float("nan"), None, 0.7])
+        self.assertEqual(s.n, 2)
+
+
+class Report(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.out = tempfile.mkdtemp(prefix="eval-report-")
+        done = subprocess.run(
+            [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),
+             "--results", os.path.join(FIXTURE, "results"), "--timings",
+             os.path.join(FIXTURE, "timings.tsv"), "--out-dir", cls.out],
+            capture_output=True, text=True, check=True)
+        with open(os.path.join(cls.out, "results.md"), encoding="utf-8") as f:
+            cls.md = f.read()
+        cls.stdout = done.stdout
+
+    def test_summary_intervals_match_scipy(self):
+        rows = {r[0]: r for r in table_rows(self.md, "| strategy | runs |")}
+        self.assertEqual(list(rows), ["aware", "blind"])  # the report's strategy order
+        # aware seed 3 is left out by the timings (too many submissions not sent).
+        aware = [r for r in runs_of("aware") if r["seed"] != 3]
+        blind = runs_of("blind")
+        self.assertEqual(rows["aware"][1], "2")
+        self.assertEqual(rows["blind"][1], "3")
+        for name, runs in (("aware", aware), ("blind", blind)):
+            mean, half = scipy_interval([r["metrics"]["first_attempt_success"] for r in runs])
+            self.assertEqual(rows[name][4], f"{mean:.3f} ± {half:.3f}", name)
+            mean, half = scipy_interval([r["metrics"]["completion_mean_s"] / 60 for r in runs])
+            self.assertEqual(rows[name][6], f"{mean:.1f} ± {half:.1f}", name)
+
+    def test_paired_difference_matches_scipy(self):
+        rows = table_rows(self.md, "| difference | first-attempt success |")
+        self.assertEqual(rows[0][0], "aware − blind")
+        by_seed = {r["seed"]: r for r in runs_of("blind")}
+        d = [a["metrics"]["first_attempt_success"] - by_seed[a["seed"]]["metrics"]["first_attempt_success"]
+             for a in runs_of("aware") if a["seed"] != 3]
+        mean, half = scipy_interval(d)
+        self.assertEqual(rows[0][1], f"{mean:.3f} ± {half:.3f}")
+
+    def test_learning_curve_and_runs(self):
+        curve = table_rows(self.md, "| day | aware | blind |")
+        self.assertEqual([r[0] for r in curve], ["0", "1", "2"])
+        runs = table_rows(self.md, "| strategy | seed | submitted |")
+        self.assertEqual(len(runs), 6)
+        self.assertIn(["aware (left out)", "3"], [r[:2] for r in runs])
+        left_out = table_rows(self.md, "| strategy | seed | submissions not sent |")
+        self.assertEqual(left_out[0][:3], ["aware", "3", "40"])
+        self.assertEqual(self.stdout, self.md)
+
+    def test_plots_in_svg_and_png(self):
+        for name in ("first_attempt_success", "distance_per_completed", "completion_time",
+                     "learning_curve"):
+            with open(os.path.join(self.out, name + ".png"), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", name)
+            with open(os.path.join(self.out, name + ".svg"), encoding="utf-8") as f:
+                self.assertIn("<svg", f.read(), name)
+
+    def test_unknown_flag_is_an_error(self):
+        done = subprocess.run(
+            [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),
+             "--results", FIXTURE, "--out-dir", self.out, "--no-such-flag", "1"],
+            capture_output=True, text=True)
+        self.assertEqual(done.returncode, 2)
+        self.assertIn("--no-such-flag", done.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
