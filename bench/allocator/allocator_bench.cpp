@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <tuple>
 #include <memory>
 #include <random>
 #include <string>
@@ -282,98 +284,155 @@ int main(int argc, char** argv) {
     std::printf("(naive: %.1f ms per candidate first leg, %d of %d failed within %.1f s)\n\n",
                 naive_per_candidate, naive_failed, kBaselineCandidates, kBaselineBudgetS);
 
-    // Whole request path against an embedded PostgreSQL with the 1,000 tasks.
+    // Whole request path against an embedded PostgreSQL with the 1,000 tasks, twice: a cluster
+    // with fsync off (as the tests run) and a fresh one with fsync on (a user's database).
     const auto root = std::filesystem::temp_directory_path() /
                       ("roomwise-bench-alloc-" + std::to_string(getpid()));
-    int rc = 0;
-    {
-        db::EmbeddedPostgresConfig pgc;
-        pgc.data_dir = root / "pgdata";
-        pgc.durable = false;
-        auto pg = db::EmbeddedPostgres::start(pgc);
-        if (!pg.ok()) {
-            std::fprintf(stderr, "postgres: %s\n", std::string(pg.status().message()).c_str());
-            return 1;
-        }
-        db::ConnectionPool pool({(*pg)->connection_url(), 4});
-        db::Migrator migrator(pool, db::kDefaultMigrationsDir);
-        auto applied = migrator.apply();
-        db::BuildingRepository buildings(pool);
-        auto loaded = buildings.load_building(world->building);
-        if (!applied.ok() || !loaded.ok()) {
-            std::fprintf(stderr, "setup failed\n");
-            return 1;
-        }
-        db::TaskRepository tasks(pool);
-        const auto t_fill = Steady::now();
-        for (std::size_t i = 0; i < specs_1000.size();) {
-            const int len = std::max(1, specs_1000[i].chain_len);
-            std::vector<db::NewExecuteTask> chain;
-            for (int k = 0; k < len; ++k) {
-                const auto& s = specs_1000[i + static_cast<std::size_t>(k)];
-                chain.push_back({s.target, s.room, s.priority, std::nullopt, std::nullopt, ""});
-            }
-            const auto at = now - std::chrono::seconds(specs_1000[i].age_s);
-            const bool ok = len == 1 ? tasks.create_execute_task(chain.front(), at).ok()
-                                     : tasks.create_chain(chain, at).ok();
-            if (!ok) {
-                std::fprintf(stderr, "task creation failed\n");
-                return 1;
-            }
-            i += static_cast<std::size_t>(len);
-        }
-        const double fill_ms = ms_since(t_fill);
-
-        services::Dispatcher dispatcher(tasks, alloc, planner, world->building, clock,
-                                        [&] { return model; }, {});
+    struct PathFigures {
         std::vector<double> total_ms;
         std::vector<double> release_ms;
         std::vector<std::size_t> pending_seen;
         int executes = 0;
         int errors = 0;
-        for (int r = 0; r < kPathRequests + 1; ++r) {
-            const auto& req = requests[static_cast<std::size_t>(r % kRequests)];
-            const auto t0 = Steady::now();
-            auto a = dispatcher.request_task(req);
-            const double dt = ms_since(t0);
-            if (r > 0) total_ms.push_back(dt);
-            if (!a.ok()) {
-                ++errors;
-                continue;
-            }
-            executes += a->kind == allocator::DecisionKind::kExecute ? 1 : 0;
-            // Release what was claimed so ~1,000 stay pending: a failed result puts an execute
-            // task back to Pending (gather/charging tasks end in Error and free their target).
-            const auto t1 = Steady::now();
-            for (auto it = a->tasks.rbegin(); it != a->tasks.rend(); ++it) {
-                (void)tasks.record_result(it->id, it->attempt_token, db::TaskOutcome::kFailed,
-                                          "bench release", clock.now());
-            }
-            release_ms.push_back(ms_since(t1));
-            if (r % 50 == 0) pending_seen.push_back(tasks.load_snapshot().pending_execute.size());
+        double fill_ms = 0;
+        /// (stage, mean ms, p99 ms) from the dispatcher's stage histograms.
+        std::vector<std::tuple<std::string, double, double>> stages;
+    };
+    const auto run_path = [&](bool durable) -> std::optional<PathFigures> {
+        PathFigures f;
+        db::EmbeddedPostgresConfig pgc;
+        pgc.data_dir = root / (durable ? "fsync-on" : "fsync-off") / "pgdata";
+        pgc.durable = durable;
+        auto pg = db::EmbeddedPostgres::start(pgc);
+        if (!pg.ok()) {
+            std::fprintf(stderr, "postgres: %s\n", std::string(pg.status().message()).c_str());
+            return std::nullopt;
         }
-        const double p50 = percentile(total_ms, 0.5);
-        const double p99 = percentile(total_ms, 0.99);
-        std::printf(
-            "Request path (Dispatcher::request_task: snapshot, decide, claim, commit, plan)"
-            "\nembedded PostgreSQL 15 (fsync off), pool 4, %zu tasks inserted in %.0f ms\n",
-            specs_1000.size(), fill_ms);
-        std::printf("%-46s %8s %10s %10s %10s %8s %6s\n", "row", "n", "p50 ms", "p99 ms", "target",
-                    "kind", "");
-        char kind[32];
-        std::snprintf(kind, sizeof kind, "%d/%d ex", executes, kPathRequests + 1);
-        std::printf("%-46s %8d %10.3f %10.3f %10s %8s %6s\n", "request_task, ~1000 pending",
-                    kPathRequests, p50, p99, "<= 20", kind, verdict(p99, kPathTargetMs));
-        std::printf("%-46s %8d %10.3f %10.3f %10s\n",
-                    "  release (record_result failed, not timed above)", kPathRequests,
-                    percentile(release_ms, 0.5), percentile(release_ms, 0.99), "-");
-        std::printf("pending execute tasks seen every 50 requests:");
-        for (auto n : pending_seen) std::printf(" %zu", n);
-        std::printf("; errors %d\n", errors);
-        if (errors > 0) rc = 1;
+        {
+            db::ConnectionPool pool({(*pg)->connection_url(), 4});
+            db::Migrator migrator(pool, db::kDefaultMigrationsDir);
+            auto applied = migrator.apply();
+            db::BuildingRepository buildings(pool);
+            auto loaded = buildings.load_building(world->building);
+            if (!applied.ok() || !loaded.ok()) {
+                std::fprintf(stderr, "setup failed\n");
+                return std::nullopt;
+            }
+            db::TaskRepository tasks(pool);
+            const auto t_fill = Steady::now();
+            for (std::size_t i = 0; i < specs_1000.size();) {
+                const int len = std::max(1, specs_1000[i].chain_len);
+                std::vector<db::NewExecuteTask> chain;
+                for (int k = 0; k < len; ++k) {
+                    const auto& s = specs_1000[i + static_cast<std::size_t>(k)];
+                    chain.push_back({s.target, s.room, s.priority, std::nullopt, std::nullopt, ""});
+                }
+                const auto at = now - std::chrono::seconds(specs_1000[i].age_s);
+                const bool ok = len == 1 ? tasks.create_execute_task(chain.front(), at).ok()
+                                         : tasks.create_chain(chain, at).ok();
+                if (!ok) {
+                    std::fprintf(stderr, "task creation failed\n");
+                    return std::nullopt;
+                }
+                i += static_cast<std::size_t>(len);
+            }
+            f.fill_ms = ms_since(t_fill);
+
+            services::Dispatcher dispatcher(tasks, alloc, planner, world->building, clock,
+                                            [&] { return model; }, {});
+            for (int r = 0; r < kPathRequests + 1; ++r) {
+                const auto& req = requests[static_cast<std::size_t>(r % kRequests)];
+                const auto t0 = Steady::now();
+                auto a = dispatcher.request_task(req);
+                const double dt = ms_since(t0);
+                if (r > 0) f.total_ms.push_back(dt);
+                if (!a.ok()) {
+                    ++f.errors;
+                    continue;
+                }
+                f.executes += a->kind == allocator::DecisionKind::kExecute ? 1 : 0;
+                // Release what was claimed so ~1,000 stay pending: a failed result puts an
+                // execute task back to Pending (gather/charging tasks end in Error and free
+                // their target).
+                const auto t1 = Steady::now();
+                for (auto it = a->tasks.rbegin(); it != a->tasks.rend(); ++it) {
+                    (void)tasks.record_result(it->id, it->attempt_token, db::TaskOutcome::kFailed,
+                                              "bench release", clock.now());
+                }
+                f.release_ms.push_back(ms_since(t1));
+                if (r % 50 == 0) {
+                    f.pending_seen.push_back(tasks.load_snapshot().pending_execute.size());
+                }
+            }
+            for (const auto& [name, h] : dispatcher.stages().named()) {
+                f.stages.emplace_back(name, h->count() ? 1e3 * h->sum_seconds() / h->count() : 0.0,
+                                      1e3 * h->quantile(0.99));
+            }
+        }
         (void)(*pg)->stop();
-    }
+        return f;
+    };
+    const auto off = run_path(false);
+    const auto on = off ? run_path(true) : std::nullopt;
     std::error_code ec;
     std::filesystem::remove_all(root, ec);
+    if (!off || !on) return 1;
+
+    std::printf(
+        "Request path (Dispatcher::request_task: snapshot, decide, claim in one statement, "
+        "plan)\nembedded PostgreSQL 15, pool 4, two fresh clusters in one run: fsync off "
+        "(durable=false) and fsync on (durable=true); %zu tasks inserted in %.0f ms (off) / "
+        "%.0f ms (on)\n",
+        specs_1000.size(), off->fill_ms, on->fill_ms);
+    std::printf("%-46s %5s %8s %10s %10s %10s %8s %6s %10s\n", "row", "fsync", "n", "p50 ms",
+                "p99 ms", "target", "kind", "", "p99 on/off");
+    for (const auto* f : {&*off, &*on}) {
+        const bool durable = f == &*on;
+        char kind[32];
+        std::snprintf(kind, sizeof kind, "%d/%d ex", f->executes, kPathRequests + 1);
+        const double p99 = percentile(f->total_ms, 0.99);
+        char ratio[32] = "";
+        if (durable) {
+            std::snprintf(ratio, sizeof ratio, "%.2fx", p99 / percentile(off->total_ms, 0.99));
+        }
+        std::printf("%-46s %5s %8d %10.3f %10.3f %10s %8s %6s %10s\n",
+                    "request_task, ~1000 pending", durable ? "on" : "off", kPathRequests,
+                    percentile(f->total_ms, 0.5), p99, "<= 20", kind, verdict(p99, kPathTargetMs),
+                    ratio);
+    }
+    for (const auto* f : {&*off, &*on}) {
+        const bool durable = f == &*on;
+        char ratio[32] = "";
+        if (durable) {
+            std::snprintf(ratio, sizeof ratio, "%.2fx",
+                          percentile(f->release_ms, 0.99) / percentile(off->release_ms, 0.99));
+        }
+        std::printf("%-46s %5s %8d %10.3f %10.3f %10s %8s %6s %10s\n",
+                    "  release (record_result failed, not timed)", durable ? "on" : "off",
+                    kPathRequests, percentile(f->release_ms, 0.5), percentile(f->release_ms, 0.99),
+                    "-", "", "", ratio);
+    }
+    std::printf("dispatcher stages (its histograms; p99 interpolated in buckets <= 1.25x apart):\n");
+    std::printf("%-46s %5s %10s %10s %10s\n", "stage", "fsync", "mean ms", "p99 ms", "p99 on/off");
+    for (std::size_t i = 0; i < off->stages.size(); ++i) {
+        for (const auto* f : {&*off, &*on}) {
+            const bool durable = f == &*on;
+            const auto& [name, mean, p99] = f->stages[i];
+            char ratio[32] = "";
+            if (durable && std::get<2>(off->stages[i]) > 0) {
+                std::snprintf(ratio, sizeof ratio, "%.2fx", p99 / std::get<2>(off->stages[i]));
+            }
+            std::printf("  %-44s %5s %10.3f %10.3f %10s\n", name.c_str(), durable ? "on" : "off",
+                        mean, p99, ratio);
+        }
+    }
+    int rc = 0;
+    for (const auto* f : {&*off, &*on}) {
+        std::printf("pending execute tasks seen every 50 requests (fsync %s):",
+                    f == &*on ? "on" : "off");
+        for (auto n : f->pending_seen) std::printf(" %zu", n);
+        std::printf("; errors %d\n", f->errors);
+        if (f->errors > 0) rc = 1;
+    }
     return rc;
 }

@@ -8,6 +8,7 @@ target_compile_definitions(roomwise_bench_fleet PRIVATE
   ROOMWISE_SIM_BIN="$<TARGET_FILE:roomwise_sim>"
   ROOMWISE_AGENT_BIN="$<TARGET_FILE:roomwise_agent>")
 target_link_libraries(roomwise_bench_fleet PRIVATE
-  roomwise::proto roomwise::world roomwise::domain gRPC::grpc++ roomwise::warnings)
+  roomwise::proto roomwise::world roomwise::domain roomwise::services gRPC::grpc++
+  roomwise::warnings)
 add_dependencies(roomwise_bench_fleet roomwise_server roomwise_sim roomwise_agent)
 roomwise_add_bench(roomwise_bench_fleet)

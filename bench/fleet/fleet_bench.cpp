@@ -5,6 +5,10 @@
 // memory from /proc and scrapes /metrics. Everything it starts it stops.
 // Usage: roomwise_bench_fleet [wall s, default 120] [robots, default 200]
 //        [workload: execute tasks per simulated hour, default 60] [keep: keep the logs]
+//    or: roomwise_bench_fleet [--seconds S | --minutes N] [--robots R] [--workload W] [--keep]
+//        [--server-flag=--name=value ...]
+// --minutes N is the soak: a sample every minute (RSS, CPU) and a PASS/FAIL line on the growth
+// of the server's resident memory over the last five minutes (<= 2 MiB).
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <grpcpp/grpcpp.h>
@@ -29,6 +33,7 @@
 #include <vector>
 
 #include "roomwise/v1/robot_link.grpc.pb.h"
+#include "services/latency_histogram.hpp"
 #include "world/world.hpp"
 
 namespace {
@@ -41,7 +46,11 @@ constexpr const char* kSimListen = "127.0.0.1:51061";
 constexpr int kHttpPort = 18081;
 constexpr int kProbes = 20;
 constexpr int kBaselineS = 20;
-constexpr double kLatencyTargetMs = 20.0;
+constexpr double kLatencyTargetMs = 20.0;      // probe p99, 200 robots (issue 19)
+constexpr double kGoalTargetMs = 25.0;         // TaskGoal answers' p99, 200 robots
+constexpr double kLatencyTarget500Ms = 50.0;   // probe p99, 500 robots
+constexpr double kSoakGrowthLimitMiB = 2.0;    // RSS growth over the soak's last five minutes
+constexpr int kSoakWindowS = 300;
 
 pid_t spawn(const std::vector<std::string>& args, const std::filesystem::path& log) {
     const pid_t pid = fork();
@@ -112,14 +121,14 @@ double metric(const std::string& body, const std::string& name) {
     return -1.0;
 }
 
-/// Quantile `q` of a Prometheus histogram in `body` (upper bound of the first bucket holding it,
-/// ms); -1 when the histogram is missing or empty. `labels` selects one series of a labelled
-/// family, e.g. `stage="claim",`.
-double histogram_quantile_ms(const std::string& body, const std::string& name, double q,
-                             const std::string& labels = "") {
+/// The buckets of one series of a Prometheus histogram: (le seconds, cumulative count), +Inf
+/// last (as 1e9).
+std::vector<std::pair<double, double>> histogram_buckets(const std::string& body,
+                                                         const std::string& name,
+                                                         const std::string& labels) {
     std::istringstream in(body);
     std::string line;
-    std::vector<std::pair<double, double>> buckets;  // (le seconds, cumulative count)
+    std::vector<std::pair<double, double>> buckets;
     const std::string prefix = name + "_bucket{" + labels + "le=\"";
     while (std::getline(in, line)) {
         if (line.rfind(prefix, 0) != 0) continue;
@@ -128,17 +137,40 @@ double histogram_quantile_ms(const std::string& body, const std::string& name, d
         const double bound = le == "+Inf" ? 1e9 : std::atof(le.c_str());
         buckets.emplace_back(bound, std::atof(line.c_str() + line.rfind(' ') + 1));
     }
-    if (buckets.empty() || buckets.back().second <= 0) return -1.0;
-    const double want = q * buckets.back().second;
-    for (const auto& [bound, count] : buckets) {
-        if (count >= want) return bound * 1e3;
+    return buckets;
+}
+
+/// One histogram series between two scrapes: how many, mean, p50 and p99 (interpolated inside
+/// the bucket, services::bucket_quantile), ms.
+struct StageFigures {
+    double n = 0, mean_ms = -1, p50_ms = -1, p99_ms = -1;
+};
+
+StageFigures histogram_between(const std::string& from, const std::string& to,
+                               const std::string& name, const std::string& labels) {
+    const auto a = histogram_buckets(from, name, labels);
+    const auto b = histogram_buckets(to, name, labels);
+    StageFigures f;
+    if (b.empty()) return f;
+    std::vector<double> bounds, cum;
+    for (std::size_t i = 0; i + 1 < b.size(); ++i) {  // all but +Inf
+        bounds.push_back(b[i].first);
+        cum.push_back(b[i].second - (i < a.size() ? a[i].second : 0.0));
     }
-    return -1.0;
+    f.n = b.back().second - (a.empty() ? 0.0 : a.back().second);
+    const std::string plain = labels.empty() ? "" : "{" + labels.substr(0, labels.size() - 1) + "}";
+    const double sum = metric(to, name + "_sum" + plain) - std::max(0.0, metric(from, name + "_sum" + plain));
+    if (f.n <= 0) return f;
+    f.mean_ms = 1e3 * sum / f.n;
+    f.p50_ms = 1e3 * roomwise::services::bucket_quantile(bounds, cum, f.n, 0.5);
+    f.p99_ms = 1e3 * roomwise::services::bucket_quantile(bounds, cum, f.n, 0.99);
+    return f;
 }
 
 struct ProcSample {
     double cpu_s = 0.0;  ///< utime + stime
     double rss_mib = 0.0;
+    int threads = 0;
 };
 
 ProcSample proc_sample(pid_t pid) {
@@ -161,6 +193,7 @@ ProcSample proc_sample(pid_t pid) {
     std::string line;
     while (std::getline(status, line)) {
         if (line.rfind("VmRSS:", 0) == 0) s.rss_mib = std::atof(line.c_str() + 6) / 1024.0;
+        if (line.rfind("Threads:", 0) == 0) s.threads = std::atoi(line.c_str() + 8);
     }
     return s;
 }
@@ -300,13 +333,77 @@ void probe(int index, roomwise::domain::Point2 at, std::atomic<Phase*>& phase,
     ctx.TryCancel();
 }
 
+/// What to run: positional (wall s, robots, workload, keep) as before, or flags.
+struct Options {
+    int run_s = 120;
+    int robots = 200;
+    std::string workload = "60";  // execute tasks per simulated hour
+    bool keep_logs = false;
+    bool soak = false;            // --minutes: a sample a minute and the RSS verdict
+    std::vector<std::string> server_flags;
+};
+
+bool parse_options(int argc, char** argv, Options& o) {
+    int positional = 0;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const auto value = [&](const char* flag) -> const char* {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "%s needs a value\n", flag);
+                return nullptr;
+            }
+            return argv[++i];
+        };
+        if (a == "--minutes" || a == "--seconds" || a == "--robots" || a == "--workload") {
+            const char* v = value(a.c_str());
+            if (v == nullptr) return false;
+            if (a == "--minutes") {
+                o.run_s = 60 * std::atoi(v);
+                o.soak = true;
+            } else if (a == "--seconds") {
+                o.run_s = std::atoi(v);
+            } else if (a == "--robots") {
+                o.robots = std::atoi(v);
+            } else {
+                o.workload = v;
+            }
+        } else if (a == "--keep" || a == "keep") {
+            o.keep_logs = true;
+        } else if (a.rfind("--server-flag=", 0) == 0) {
+            o.server_flags.push_back(a.substr(std::string("--server-flag=").size()));
+        } else if (!a.empty() && std::isdigit(static_cast<unsigned char>(a[0])) && positional < 3) {
+            if (positional == 0) o.run_s = std::atoi(a.c_str());
+            if (positional == 1) o.robots = std::atoi(a.c_str());
+            if (positional == 2) o.workload = a;
+            ++positional;
+        } else {
+            std::fprintf(stderr,
+                         "usage: roomwise_bench_fleet [wall s] [robots] [workload/h] [keep]\n"
+                         "       roomwise_bench_fleet [--seconds S | --minutes N] [--robots R] "
+                         "[--workload W] [--keep] [--server-flag=--name=value ...]\n"
+                         "unknown argument '%s'\n",
+                         a.c_str());
+            return false;
+        }
+    }
+    if (o.run_s < 10 || o.robots < 1) {
+        std::fprintf(stderr, "need at least 10 s and 1 robot (got %d s, %d robots)\n", o.run_s,
+                     o.robots);
+        return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    const int run_s = argc > 1 ? std::atoi(argv[1]) : 120;
-    const int robots = argc > 2 ? std::atoi(argv[2]) : 200;
-    const std::string workload = argc > 3 ? argv[3] : "60";  // execute tasks per simulated hour
-    const bool keep_logs = argc > 4 && std::string(argv[4]) == "keep";
+    Options opt;
+    if (!parse_options(argc, argv, opt)) return 2;
+    const int run_s = opt.run_s;
+    const int robots = opt.robots;
+    const std::string& workload = opt.workload;
+    const bool keep_logs = opt.keep_logs;
+    const int sample_every_s = opt.soak ? 60 : 10;
     auto world = roomwise::world::load_world(ROOMWISE_OFFICE_BUILDING);
     if (!world.ok()) {
         std::fprintf(stderr, "%s\n", std::string(world.status().message()).c_str());
@@ -318,11 +415,12 @@ int main(int argc, char** argv) {
     std::filesystem::permissions(root, std::filesystem::perms::all,
                                  std::filesystem::perm_options::replace);
 
-    const pid_t server =
-        spawn({ROOMWISE_SERVER_BIN, "--grpc-listen", kGrpc, "--http-listen",
-               "127.0.0.1:" + std::to_string(kHttpPort), "--data-dir", (root / "var").string(),
-               "--embedded-pg-port", "54391", "--speed", "120", "--log-level", "warn"},
-              root / "server.log");
+    std::vector<std::string> server_args{
+        ROOMWISE_SERVER_BIN, "--grpc-listen", kGrpc, "--http-listen",
+        "127.0.0.1:" + std::to_string(kHttpPort), "--data-dir", (root / "var").string(),
+        "--embedded-pg-port", "54391", "--speed", "120", "--log-level", "warn"};
+    server_args.insert(server_args.end(), opt.server_flags.begin(), opt.server_flags.end());
+    const pid_t server = spawn(server_args, root / "server.log");
     bool up = false;
     for (int i = 0; i < 600 && !up; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -389,18 +487,43 @@ int main(int argc, char** argv) {
         double pending;
     };
     std::vector<Row> rows;
+    std::string first_metrics;
     std::string last_metrics;
+    // The header first and every sample as it is taken, so a soak shows its progress.
+    std::printf(
+        "Fleet benchmark: roomwise-server --speed 120 (embedded PostgreSQL), roomwise-sim "
+        "--workload-rate %s, roomwise-agent --count %d (one process), %d probe streams, %d s "
+        "loaded%s\n",
+        workload.c_str(), robots, kProbes, run_s, opt.soak ? " (soak: a sample a minute)" : "");
+    for (const auto& f : opt.server_flags) std::printf("extra server flag: %s\n", f.c_str());
+    std::printf("\n%-10s %10s %10s %14s %14s %10s %10s %12s\n", "t (s)", "CPU (s)", "RSS (MiB)",
+                "CPU % (interval)", "measurements", "streams", "pending", "agents CPU %");
+    std::printf("%-10s %10.2f %10.1f %14s %14s %10s %10s %12s\n", "ready", s_start.cpu_s,
+                s_start.rss_mib, "-", "-", "-", "-", "-");
+    std::fflush(stdout);
     const auto t0 = Steady::now();
-    for (int t = 0; t <= run_s; t += 10) {
+    double agent_cpu_prev = proc_sample(agent).cpu_s;
+    for (int t = 0; t <= run_s; t += sample_every_s) {
         if (t > 0) std::this_thread::sleep_until(t0 + std::chrono::seconds(t));
         const auto body = http_get(kHttpPort, "/metrics");
+        if (t == 0) first_metrics = body;
         last_metrics = body;
         rows.push_back({static_cast<double>(t), proc_sample(server),
                         metric(body, "roomwise_measurements_ingested_total"),
                         metric(body, "roomwise_connected_robots"),
                         metric_sum(body, "roomwise_tasks{status=\"Pending\"")});
+        const auto& r = rows.back();
+        const double agent_cpu = proc_sample(agent).cpu_s;
+        const double dt = rows.size() > 1 ? r.t_s - rows[rows.size() - 2].t_s : 0.0;
+        const double pct = dt > 0 ? 100.0 * (r.p.cpu_s - rows[rows.size() - 2].p.cpu_s) / dt : 0.0;
+        const double agent_pct = dt > 0 ? 100.0 * (agent_cpu - agent_cpu_prev) / dt : 0.0;
+        agent_cpu_prev = agent_cpu;
+        std::printf("%-10.0f %10.2f %10.1f %14.0f %14.0f %10.0f %10.0f %12.0f\n", r.t_s, r.p.cpu_s,
+                    r.p.rss_mib, pct, r.measurements, r.robots, r.pending, agent_pct);
+        std::fflush(stdout);
     }
     const CpuMark cpu_to = cpu_mark();
+    const int agent_threads = proc_sample(agent).threads;
     phase = nullptr;
     stop_flag = true;
     for (auto& t : probes) t.join();
@@ -412,25 +535,22 @@ int main(int argc, char** argv) {
     const auto& mid = rows[rows.size() / 2];
     const auto& last = rows.back();
     const double span_s = last.t_s - first.t_s;
-    std::printf(
-        "Fleet benchmark: roomwise-server --speed 120 (embedded PostgreSQL), roomwise-sim "
-        "--workload-rate %s, roomwise-agent --count %d, %d probe streams, %d s\n\n",
-        workload.c_str(), robots, kProbes, run_s);
-    std::printf("%-10s %10s %10s %14s %14s %10s %10s\n", "t (s)", "CPU (s)", "RSS (MiB)",
-                "CPU % (interval)", "measurements", "streams", "pending");
-    std::printf("%-10s %10.2f %10.1f %14s %14s %10s %10s\n", "ready", s_start.cpu_s,
-                s_start.rss_mib, "-", "-", "-", "-");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        const auto& r = rows[i];
-        const double pct =
-            i == 0 ? 0.0 : 100.0 * (r.p.cpu_s - rows[i - 1].p.cpu_s) / (r.t_s - rows[i - 1].t_s);
-        std::printf("%-10.0f %10.2f %10.1f %14.0f %14.0f %10.0f %10.0f\n", r.t_s, r.p.cpu_s,
-                    r.p.rss_mib, pct, r.measurements, r.robots, r.pending);
-    }
     const double cpu_pct = 100.0 * (last.p.cpu_s - first.p.cpu_s) / span_s;
     const double meas_rate = (last.measurements - first.measurements) / span_s;
     const double growth = last.p.rss_mib - mid.p.rss_mib;
-    std::printf("\n%-52s %10s %10s %10s %8s %6s\n", "row", "n", "p50 ms", "p99 ms", "target", "");
+    // The probe targets of issue 19: p99 <= 20 ms at 200 robots (TaskGoal answers <= 25 ms),
+    // <= 50 ms at 500; other fleet sizes have none.
+    const double probe_target = robots == 200 ? kLatencyTargetMs
+                                : robots == 500 ? kLatencyTarget500Ms
+                                                : -1.0;
+    const auto verdict = [](double value, double target) {
+        return target < 0 ? "" : value <= target ? "PASS" : "MISS";
+    };
+    const auto target_text = [](double target) {
+        return target < 0 ? std::string("-") : "<= " + std::to_string(static_cast<int>(target));
+    };
+    std::printf("\nProbe round trips (bench's own robot streams, measured by the bench):\n");
+    std::printf("%-52s %10s %10s %10s %8s %6s\n", "row", "n", "p50 ms", "p99 ms", "target", "");
     std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n",
                 "baseline: probe TaskRequest->answer, no agents", baseline.ms.size(),
                 percentile(baseline.ms, 0.5), percentile(baseline.ms, 0.99), "-", "");
@@ -438,40 +558,37 @@ int main(int argc, char** argv) {
     std::snprintf(row, sizeof row, "probe TaskRequest->answer, %d agents", robots);
     const double p99 = percentile(loaded.ms, 0.99);
     std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n", row, loaded.ms.size(),
-                percentile(loaded.ms, 0.5), p99, "<= 20",
-                p99 <= kLatencyTargetMs ? "PASS" : "MISS");
+                percentile(loaded.ms, 0.5), p99, target_text(probe_target).c_str(),
+                verdict(p99, probe_target));
+    const double goal_target = robots == 200 ? kGoalTargetMs : -1.0;
+    const double goal_p99 = percentile(loaded.goal_ms, 0.99);
     std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n", "  of which answered with a TaskGoal",
-                loaded.goal_ms.size(), percentile(loaded.goal_ms, 0.5),
-                percentile(loaded.goal_ms, 0.99), "-", "");
+                loaded.goal_ms.size(), percentile(loaded.goal_ms, 0.5), goal_p99,
+                target_text(goal_target).c_str(),
+                loaded.goal_ms.empty() ? "" : verdict(goal_p99, goal_target));
     std::printf("%-52s %10zu %10.2f %10.2f %8s %6s\n", "  of which answered with a NoTask",
                 loaded.no_task_ms.size(), percentile(loaded.no_task_ms, 0.5),
                 percentile(loaded.no_task_ms, 0.99), "-", "");
-    std::printf("%-52s %10.0f %10s %10s %8s %6s\n",
-                "server side, every robot's request (histogram bucket)",
-                metric(last_metrics, "roomwise_task_request_seconds_count"),
-                ("<=" + std::to_string(histogram_quantile_ms(last_metrics,
-                                                             "roomwise_task_request_seconds", 0.5)))
-                    .substr(0, 8).c_str(),
-                ("<=" + std::to_string(histogram_quantile_ms(last_metrics,
-                                                             "roomwise_task_request_seconds", 0.99)))
-                    .substr(0, 8).c_str(),
-                "-", "");
+    std::printf(
+        "\nServer side, every robot's request and each dispatcher stage, loaded phase only "
+        "(/metrics histograms, difference of the scrapes at t=0 and t=%d s; p50/p99 interpolated "
+        "inside buckets <= 1.25x apart):\n",
+        run_s);
+    std::printf("%-52s %10s %10s %10s %10s\n", "row", "n", "mean ms", "p50 ms", "p99 ms");
+    {
+        const auto all = histogram_between(first_metrics, last_metrics,
+                                           "roomwise_task_request_seconds", "");
+        std::printf("%-52s %10.0f %10.3f %10.3f %10.3f\n", "every robot's task request", all.n,
+                    all.mean_ms, all.p50_ms, all.p99_ms);
+    }
     for (const char* stage : {"snapshot", "decide", "claim", "plan"}) {
         const std::string labels = std::string("stage=\"") + stage + "\",";
-        const std::string family = "roomwise_task_request_stage_seconds";
-        const double n = metric(last_metrics, family + "_count{stage=\"" + stage + "\"}");
-        const double sum = metric(last_metrics, family + "_sum{stage=\"" + stage + "\"}");
-        char name[80];
-        std::snprintf(name, sizeof name, "  stage %s (histogram bucket; mean %.2f ms)", stage,
-                      n > 0 ? 1e3 * sum / n : 0.0);
-        std::printf("%-52s %10.0f %10s %10s %8s %6s\n", name, n,
-                    ("<=" + std::to_string(histogram_quantile_ms(last_metrics, family, 0.5, labels)))
-                        .substr(0, 8).c_str(),
-                    ("<=" + std::to_string(histogram_quantile_ms(last_metrics, family, 0.99, labels)))
-                        .substr(0, 8).c_str(),
-                    "-", "");
+        const auto f = histogram_between(first_metrics, last_metrics,
+                                         "roomwise_task_request_stage_seconds", labels);
+        std::printf("%-52s %10.0f %10.3f %10.3f %10.3f\n", (std::string("  stage ") + stage).c_str(),
+                    f.n, f.mean_ms, f.p50_ms, f.p99_ms);
     }
-    std::printf("%-52s %10s %9.1fx\n", "ratio loaded / baseline p99", "",
+    std::printf("\n%-52s %10s %9.1fx\n", "probe p99 ratio loaded / baseline", "",
                 p99 / std::max(1e-9, percentile(baseline.ms, 0.99)));
     std::printf(
         "(probe answers with agents: %ld goals, %ld no-task; baseline: %ld goals, %ld no-task)\n",
@@ -491,6 +608,13 @@ int main(int argc, char** argv) {
             pct(cpu_from.agents, cpu_to.agents), pct(cpu_from.sim, cpu_to.sim),
             pct(cpu_from.bench, cpu_to.bench), total > 0 ? 100.0 * busy / total : 0.0,
             sysconf(_SC_NPROCESSORS_ONLN));
+        const double agents = pct(cpu_from.agents, cpu_to.agents);
+        std::printf(
+            "agent process: %.0f %% of one core for %d robots (%.2f %% per robot), %d threads%s\n",
+            agents, robots, agents / robots, agent_threads,
+            agents > 80.0 * static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN)) / 2.0
+                ? "; it takes a large share of the machine: agents may lag behind their clock"
+                : "");
     }
     std::printf("snapshots: %.0f loaded from the database, %.0f decisions on a shared one\n",
                 metric(last_metrics, "roomwise_snapshot_loads_total"),
@@ -503,6 +627,24 @@ int main(int argc, char** argv) {
         "RSS start %.1f MiB, middle %.1f MiB, end %.1f MiB; growth middle->end %.1f MiB "
         "(bounded if small vs. start->middle %.1f MiB)\n",
         first.p.rss_mib, mid.p.rss_mib, last.p.rss_mib, growth, mid.p.rss_mib - first.p.rss_mib);
+    bool soak_failed = false;
+    if (opt.soak) {
+        // The sample five minutes before the last (or the first, in a soak shorter than that).
+        const Row* from = &first;
+        for (const auto& r : rows) {
+            if (r.t_s <= last.t_s - kSoakWindowS) from = &r;
+        }
+        const double window_s = last.t_s - from->t_s;
+        const double soak_growth = last.p.rss_mib - from->p.rss_mib;
+        soak_failed = soak_growth > kSoakGrowthLimitMiB;
+        std::printf(
+            "soak: server RSS %.1f MiB at t=%.0f s, %.1f MiB at t=%.0f s: growth %.2f MiB over the "
+            "last %.0f s (limit %.1f MiB over the last %d s%s)   %s\n",
+            from->p.rss_mib, from->t_s, last.p.rss_mib, last.t_s, soak_growth, window_s,
+            kSoakGrowthLimitMiB, kSoakWindowS,
+            window_s < kSoakWindowS ? "; this run is shorter than the window" : "",
+            soak_failed ? "FAIL" : "PASS");
+    }
     std::printf("logs: %s (%s)\n", root.c_str(), keep_logs ? "kept" : "removed on success");
     std::error_code ec;
     bool leftovers = std::filesystem::exists(root / "var" / "pgdata" / "postmaster.pid");
@@ -514,5 +656,6 @@ int main(int argc, char** argv) {
     } else {
         std::filesystem::remove_all(root, ec);
     }
-    return leftovers ? 1 : 0;
+    if (leftovers) return 1;
+    return soak_failed ? 3 : 0;
 }

@@ -183,6 +183,10 @@ std::vector<Setting> settings() {
                  double_setter("idle-retry-floor-wall-s", &Config::idle_retry_floor_wall_s, 0, 3600)});
     s.push_back({"db-pool-size", "database connections",
                  int_setter("db-pool-size", &Config::db_pool_size, 1, 256)});
+    s.push_back({"db-ingest-pool-size",
+                 "database connections of their own for measurement ingest and robot presence, "
+                 "so task requests never wait behind them (0 = share the db-pool-size ones)",
+                 int_setter("db-ingest-pool-size", &Config::db_ingest_pool_size, 0, 64)});
     s.push_back({"snapshot-max-age-ms",
                  "how old (wall ms) a task-request snapshot shared among robots may be for what "
                  "this server does not count (door possibilities, stations, other servers' "

@@ -54,6 +54,9 @@ struct Config {
     /// retry, in simulated seconds, only); see RobotLinkService::Options.
     double idle_retry_floor_wall_s = 2.0;
     int db_pool_size = 8;
+    /// Connections of their own for measurement ingest and robot presence (a second pool), so a
+    /// robot's task request never waits behind them for a connection; 0 shares db_pool_size's.
+    int db_ingest_pool_size = 2;
     int snapshot_max_age_ms = 100;  ///< Dispatcher::Options::snapshot_max_age
 
     // The server's model of a robot (its estimate, which may differ from the robots' truth).

@@ -178,6 +178,8 @@ struct ServerApp::Parts {
 
     std::unique_ptr<db::EmbeddedPostgres> embedded;
     std::unique_ptr<db::ConnectionPool> pool;
+    /// Measurement ingest and robot presence (db_ingest_pool_size > 0), apart from task requests.
+    std::unique_ptr<db::ConnectionPool> ingest_pool;
     std::unique_ptr<db::TaskRepository> tasks;
     std::unique_ptr<db::EnvironmentRepository> env;
     std::unique_ptr<db::MeasurementRepository> measurements;
@@ -378,6 +380,11 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     pool_config.size = static_cast<std::size_t>(config.db_pool_size);
     try {
         p->pool = std::make_unique<db::ConnectionPool>(pool_config);
+        if (config.db_ingest_pool_size > 0) {
+            auto ingest_config = pool_config;
+            ingest_config.size = static_cast<std::size_t>(config.db_ingest_pool_size);
+            p->ingest_pool = std::make_unique<db::ConnectionPool>(ingest_config);
+        }
     } catch (...) {
         return db::status_from_current_exception();
     }
@@ -433,10 +440,11 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     }
 
     p->tasks = std::make_unique<db::TaskRepository>(*p->pool);
-    p->env = std::make_unique<db::EnvironmentRepository>(*p->pool);
+    db::ConnectionPool& ingest_pool = p->ingest_pool ? *p->ingest_pool : *p->pool;
+    p->env = std::make_unique<db::EnvironmentRepository>(ingest_pool);
     db::MeasurementRepositoryConfig mconfig;
     mconfig.prior_pseudo_count = config.prior_strength;
-    p->measurements = std::make_unique<db::MeasurementRepository>(*p->pool, mconfig);
+    p->measurements = std::make_unique<db::MeasurementRepository>(ingest_pool, mconfig);
     p->weights = std::make_unique<db::WeightsRepository>(*p->pool);
 
     // Building: validated as a whole, then loaded in one transaction (idempotent).
@@ -769,6 +777,7 @@ void ServerApp::stop() {
     if (parts_->grpc_server) {
         parts_->grpc_server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
     }
+    parts_->ingest_pool.reset();
     parts_->pool.reset();
     if (parts_->embedded) {
         if (auto st = parts_->embedded->stop(); !st.ok()) {

@@ -54,6 +54,7 @@ const std::string* Connection::prepared_name(const Statement& stmt, int n_params
     std::string sql(stmt.sql);
     if (auto it = prepared_.find(sql); it != prepared_.end()) return &it->second;
     std::string name = "rw_" + std::to_string(++prepared_count_);  // never reused in a session
+    ++round_trips_;
     PGresult* r = PQprepare(conn_.get(), name.c_str(), sql.c_str(), n_params, nullptr);
     if (r && PQresultStatus(r) == PGRES_FATAL_ERROR && sqlstate(r) == kDuplicatePreparedStatement) {
         // Another client's statement of that name on this backend: a pooler shares backends
@@ -79,9 +80,11 @@ Result Connection::exec_params(const Statement& stmt,
     for (const auto& p : params) values.push_back(p ? p->c_str() : nullptr);
     const int n = static_cast<int>(values.size());
     const std::string* name = prepared_name(stmt, n);
-    PGresult* r = name ? PQexecPrepared(conn_.get(), name->c_str(), n, values.data(), nullptr,
-                                        nullptr, 0)
-                       : nullptr;
+    PGresult* r = nullptr;
+    if (name) {
+        ++round_trips_;
+        r = PQexecPrepared(conn_.get(), name->c_str(), n, values.data(), nullptr, nullptr, 0);
+    }
     auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
     if (name && status == PGRES_FATAL_ERROR && r && sqlstate(r) == kUnknownPreparedStatement) {
         // The session forgot it (DISCARD ALL, or a transaction-mode pooler that moved us to
@@ -92,6 +95,7 @@ Result Connection::exec_params(const Statement& stmt,
         name = nullptr;
     }
     if (!name) {
+        ++round_trips_;
         const std::string sql(stmt.sql);
         r = PQexecParams(conn_.get(), sql.c_str(), n, nullptr, values.data(), nullptr, nullptr, 0);
         status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
@@ -101,6 +105,7 @@ Result Connection::exec_params(const Statement& stmt,
 }
 
 void Connection::exec_script(std::string_view name, const std::string& sql) {
+    ++round_trips_;
     PGresult* r = PQexec(conn_.get(), sql.c_str());
     const auto status = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
     if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) throw_error(name, r);

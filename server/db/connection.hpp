@@ -55,6 +55,9 @@ public:
     [[nodiscard]] bool in_transaction() const;
 
     [[nodiscard]] PGconn* raw() const { return conn_.get(); }
+    /// Requests sent to the server on this connection so far (statements, prepares, scripts),
+    /// for tests that count round trips.
+    [[nodiscard]] std::uint64_t round_trips() const { return round_trips_; }
 
 private:
     explicit Connection(PgConnPtr c) : conn_(std::move(c)) {}
@@ -68,6 +71,7 @@ private:
     std::unordered_map<std::string, std::string> prepared_;  ///< SQL text -> statement name
     std::uint64_t prepared_count_ = 0;
     bool prepare_ = true;  ///< false once the session proved it does not keep them
+    std::uint64_t round_trips_ = 0;
 };
 
 }  // namespace roomwise::db

@@ -43,4 +43,24 @@ auto run_transaction(ConnectionPool& pool, Body&& body,
     }
 }
 
+/// Runs `body(Connection&)` on a pooled connection outside a transaction block, for work that is
+/// one statement (its own implicit transaction: one round trip, no BEGIN/COMMIT). Errors are
+/// mapped as in run_transaction: serialization failures and deadlocks retried (3 attempts),
+/// data errors returned as a status, DatabaseUnavailable propagated.
+template <class Body>
+auto run_statement(ConnectionPool& pool, Body&& body)
+    -> std::invoke_result_t<Body&, Connection&> {
+    constexpr int kAttempts = 3;
+    for (int attempt = 1;; ++attempt) {
+        try {
+            auto conn = pool.acquire();
+            return body(*conn);
+        } catch (const DatabaseError& e) {
+            if (e.is_retryable() && attempt < kAttempts) continue;
+            if (e.is_data_error() || e.is_retryable()) return status_from(e);
+            throw;
+        }
+    }
+}
+
 }  // namespace roomwise::db

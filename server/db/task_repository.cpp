@@ -96,18 +96,30 @@ inline constexpr Statement kSelectStationStates{"select_station_states",
                                                 "SELECT " ROOMWISE_STATION_STATE_COLUMNS
                                                 " FROM charging_stations ORDER BY id"};
 
-inline constexpr Statement kLockPendingExecute{
-    "lock_pending_execute",
-    "SELECT id FROM tasks WHERE id = ANY($1::bigint[]) AND type = 'Execute'"
-    " AND status = 'Pending' FOR UPDATE SKIP LOCKED"};
+// A claim in one round trip, all or nothing: `locked` takes the row locks of the chain's tasks
+// that are still pending (SKIP LOCKED: another claim holding one is a lost race, not a wait);
+// only when it got every one of them does the UPDATE start them. The last column is how many
+// were locked, so a lost race still says how many were gone; it then returns one row whose task
+// columns are NULL. Autocommit: the locks end with the statement.
 // One token for the whole chain: the robot gets one TaskGoal and sends one result with it.
 // (A bare nextval() in the SET list is evaluated per row, which gave each task its own token.)
-inline constexpr Statement kStartExecute{
-    "start_execute",
-    "WITH attempt AS MATERIALIZED (SELECT nextval('task_attempt_tokens') AS token)"
-    " UPDATE tasks SET status = 'Running', robot_id = $2, start_time = $3, updated_at = $3,"
-    " lease_expires_at = $4, attempt_token = (SELECT token FROM attempt)"
-    " WHERE id = ANY($1::bigint[]) RETURNING " ROOMWISE_TASK_COLUMNS};
+// $1 ids, $2 robot, $3 now, $4 lease end.
+inline constexpr Statement kClaimExecute{
+    "claim_execute",
+    "WITH locked AS MATERIALIZED ("
+    "  SELECT id FROM tasks WHERE id = ANY($1::bigint[]) AND type = 'Execute'"
+    "  AND status = 'Pending' FOR UPDATE SKIP LOCKED),"
+    " attempt AS MATERIALIZED (SELECT nextval('task_attempt_tokens') AS token),"
+    " started AS ("
+    "  UPDATE tasks SET status = 'Running', robot_id = $2, start_time = $3, updated_at = $3,"
+    "  lease_expires_at = $4, attempt_token = (SELECT token FROM attempt)"
+    "  WHERE id IN (SELECT id FROM locked)"
+    "  AND (SELECT count(*) FROM locked) = cardinality($1::bigint[])"
+    "  RETURNING " ROOMWISE_TASK_COLUMNS ")"
+    " SELECT started.*, (SELECT count(*) FROM locked) FROM (SELECT 1) AS one"
+    " LEFT JOIN started ON true"};
+/// Column of kClaimExecute's row that holds the number of tasks it locked.
+constexpr int kClaimLockedColumn = 21;
 
 inline constexpr Statement kUseDoor{
     "use_door", "UPDATE doors SET is_used = true WHERE id = $1 AND NOT is_used RETURNING x_m, y_m"};
@@ -365,15 +377,16 @@ absl::StatusOr<std::vector<Task>> TaskRepository::claim_execute(
         return absl::InvalidArgumentError("claim_execute: a task appears twice in the chain");
     }
     const std::vector<domain::TaskId> ids(chain.begin(), chain.end());
-    return run_transaction(pool_, [&](Transaction& tx) -> absl::StatusOr<std::vector<Task>> {
-        const auto locked = tx.exec(kLockPendingExecute, ids);
-        if (static_cast<std::size_t>(locked.size()) != ids.size()) {
-            return absl::AbortedError("lost race: " + std::to_string(ids.size() - locked.size()) +
+    return run_statement(pool_, [&](Connection& conn) -> absl::StatusOr<std::vector<Task>> {
+        const auto r = conn.exec(kClaimExecute, ids, robot, now, now + lease);
+        const auto locked = r[0].get<std::int64_t>(kClaimLockedColumn);
+        if (static_cast<std::size_t>(locked) != ids.size() || r[0].is_null(0)) {
+            return absl::AbortedError("lost race: " + std::to_string(ids.size() - locked) +
                                       " of " + std::to_string(ids.size()) +
                                       " tasks are no longer pending or are being claimed");
         }
         std::map<domain::TaskId, Task> by_id;
-        for (auto row : tx.exec(kStartExecute, ids, robot, now, now + lease)) {
+        for (auto row : r) {
             Task t = detail::task_from_row(row);
             by_id.emplace(t.id, std::move(t));
         }

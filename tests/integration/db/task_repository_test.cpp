@@ -184,6 +184,34 @@ TEST_F(TaskRepositoryTest, ClaimOnlyIfAllStillPending) {
     EXPECT_EQ(repo.get(b.id)->status, TaskStatus::kPending);  // nothing changed
 }
 
+// Issue 19: a claim is one statement, one round trip (it was BEGIN, lock, update, COMMIT),
+// both when it wins and when it loses the race; the connection counts what it sends.
+TEST_F(TaskRepositoryTest, AClaimIsOneRoundTrip) {
+    ConnectionPool one({PgEnvironment::get().postgres().connection_url(), 1});
+    TaskRepository single(one);
+    const auto round_trips = [&] { return one.acquire()->round_trips(); };
+    const auto a = create();
+    const auto b = create(2, a.id);
+    const auto c = create();
+    const domain::TaskId warm[] = {c.id};  // prepares the statement on this connection
+    ASSERT_TRUE(single.claim_execute("r0", warm, at(1), 60s).ok());
+    const auto before = round_trips();
+    const domain::TaskId both[] = {a.id, b.id};
+    auto won = single.claim_execute("r1", both, at(2), 60s);
+    ASSERT_TRUE(won.ok()) << won.status();
+    EXPECT_EQ(round_trips() - before, 1u);
+    ASSERT_EQ(won->size(), 2u);
+    EXPECT_EQ((*won)[0].id, a.id);
+    EXPECT_EQ((*won)[1].id, b.id);
+    EXPECT_EQ((*won)[0].attempt_token, (*won)[1].attempt_token);
+    const auto again = round_trips();
+    auto lost = single.claim_execute("r2", both, at(3), 60s);
+    EXPECT_TRUE(is_lost_race(lost.status())) << lost.status();
+    EXPECT_NE(lost.status().message().find("2 of 2"), std::string_view::npos) << lost.status();
+    EXPECT_EQ(round_trips() - again, 1u);
+    EXPECT_EQ(repo.get(a.id)->robot_id, "r1");
+}
+
 // A chain is one assignment: its tasks share one attempt token, so the robot's one result
 // (which carries that token) finishes every task of it. Before the fix each row drew its own
 // token and only the first task of a chain ever completed (issue 14).

@@ -53,6 +53,22 @@ TEST(ConfigIdleRetryFloor, ListedInUsage) {
     EXPECT_NE(usage().find("ROOMWISE_IDLE_RETRY_FLOOR_WALL_S"), std::string::npos);
 }
 
+// Issue 19: ingest and robot presence get connections of their own, so a robot's task request
+// never queues behind them in the pool.
+TEST(ConfigIngestPool, DefaultsToTwoAndZeroSharesTheMainPool) {
+    auto c = parse({});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(c->db_ingest_pool_size, 2);
+    c = parse({"--db-ingest-pool-size", "0"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(c->db_ingest_pool_size, 0);
+    c = parse({}, {"ROOMWISE_DB_INGEST_POOL_SIZE=3"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(c->db_ingest_pool_size, 3);
+    EXPECT_FALSE(parse({"--db-ingest-pool-size", "-1"}).ok());
+    EXPECT_NE(usage().find("--db-ingest-pool-size"), std::string::npos);
+}
+
 // Issue 14: the default "var" was relative to the working directory, so a server started in
 // another folder silently opened a fresh, empty database.
 TEST(ConfigDataDir, DefaultDoesNotDependOnTheWorkingDirectory) {
