@@ -38,6 +38,7 @@
 #include "app/predictor_setup.hpp"
 #include "app/sim_clock_start.hpp"
 #include "db/building_repository.hpp"
+#include "db/change_listener.hpp"
 #include "db/connection_pool.hpp"
 #include "db/embedded_postgres.hpp"
 #include "db/environment_repository.hpp"
@@ -181,6 +182,7 @@ struct ServerApp::Parts {
     /// Measurement ingest and robot presence (db_ingest_pool_size > 0), apart from task requests.
     std::unique_ptr<db::ConnectionPool> ingest_pool;
     std::unique_ptr<db::TaskRepository> tasks;
+    std::unique_ptr<db::ChangeListener> change_listener;  ///< after tasks: it calls into them
     std::unique_ptr<db::EnvironmentRepository> env;
     std::unique_ptr<db::MeasurementRepository> measurements;
     std::unique_ptr<db::WeightsRepository> weights;
@@ -375,8 +377,11 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         url = p->embedded->connection_url();
         spdlog::info("embedded PostgreSQL ready: psql '{}'", url);
     }
+    // Our sessions sign their change notifications (migration 0009), so the listener can tell
+    // another server's writes from ours.
+    const std::string session_name = db::unique_session_name("roomwise-server");
     db::ConnectionPoolConfig pool_config;
-    pool_config.url = url;
+    pool_config.url = db::with_application_name(url, session_name);
     pool_config.size = static_cast<std::size_t>(config.db_pool_size);
     try {
         p->pool = std::make_unique<db::ConnectionPool>(pool_config);
@@ -440,6 +445,10 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     }
 
     p->tasks = std::make_unique<db::TaskRepository>(*p->pool);
+    // Another server's committed writes invalidate our shared snapshot at once (issue 19).
+    p->change_listener = std::make_unique<db::ChangeListener>(
+        db::ChangeListener::Config{pool_config.url, session_name},
+        [tasks = p->tasks.get()] { tasks->note_external_change(); });
     db::ConnectionPool& ingest_pool = p->ingest_pool ? *p->ingest_pool : *p->pool;
     p->env = std::make_unique<db::EnvironmentRepository>(ingest_pool);
     db::MeasurementRepositoryConfig mconfig;
@@ -777,6 +786,7 @@ void ServerApp::stop() {
     if (parts_->grpc_server) {
         parts_->grpc_server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
     }
+    parts_->change_listener.reset();
     parts_->ingest_pool.reset();
     parts_->pool.reset();
     if (parts_->embedded) {

@@ -10,6 +10,7 @@ add_library(roomwise_db
   building_repository.cpp
   page_token.cpp
   task_repository.cpp
+  change_listener.cpp
   measurement_repository.cpp
   environment_repository.cpp
   weights_repository.cpp

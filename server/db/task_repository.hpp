@@ -126,6 +126,9 @@ public:
     [[nodiscard]] std::uint64_t changes() const override {
         return changes_.load(std::memory_order_acquire);
     }
+    /// Counts a write another server committed (a ChangeListener saw its notification), so the
+    /// next snapshot is loaded after it.
+    void note_external_change() { changes_.fetch_add(1, std::memory_order_acq_rel); }
 
 private:
     /// Counts a write when it goes out of scope, after the transaction's commit (or failure).

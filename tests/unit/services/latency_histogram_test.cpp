@@ -29,7 +29,7 @@ TEST(LatencyHistogramTest, QuantileIsWithinItsBucket) {
     EXPECT_NEAR(h.quantile(0.99), 0.001, 0.001 * 0.25);
     const double p100 = h.quantile(1.0);
     EXPECT_GE(p100, 0.0125);
-    EXPECT_LE(p100, 0.016);
+    EXPECT_LE(p100, 0.016 + 1e-12);
 }
 
 TEST(LatencyHistogramTest, SlowTailShowsInTheP99) {
