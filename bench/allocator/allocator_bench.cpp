@@ -412,7 +412,7 @@ int main(int argc, char** argv) {
                     kPathRequests, percentile(f->release_ms, 0.5), percentile(f->release_ms, 0.99),
                     "-", "", "", ratio);
     }
-    std::printf("dispatcher stages (its histograms; p99 interpolated in buckets <= 1.25x apart):\n");
+    std::printf("dispatcher stages (its histograms; p99 interpolated in buckets <= 1.28x apart):\n");
     std::printf("%-46s %5s %10s %10s %10s\n", "stage", "fsync", "mean ms", "p99 ms", "p99 on/off");
     for (std::size_t i = 0; i < off->stages.size(); ++i) {
         for (const auto* f : {&*off, &*on}) {

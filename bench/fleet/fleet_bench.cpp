@@ -572,7 +572,7 @@ int main(int argc, char** argv) {
     std::printf(
         "\nServer side, every robot's request and each dispatcher stage, loaded phase only "
         "(/metrics histograms, difference of the scrapes at t=0 and t=%d s; p50/p99 interpolated "
-        "inside buckets <= 1.25x apart):\n",
+        "inside buckets <= 1.28x apart):\n",
         run_s);
     std::printf("%-52s %10s %10s %10s %10s\n", "row", "n", "mean ms", "p50 ms", "p99 ms");
     {

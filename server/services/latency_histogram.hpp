@@ -9,8 +9,8 @@
 namespace roomwise::services {
 
 /// Upper bounds of a LatencyHistogram's buckets, seconds: the R10 series (ten per decade,
-/// each bound ~1.25x the one before) from 0.1 ms to 5 s, so that a p99 read from the buckets is
-/// within 25 % of the true one (the old 1-2.5-5 buckets were up to 2.5x apart).
+/// each bound 1.25-1.28x the one before) from 0.1 ms to 5 s, so that a p99 read from the buckets
+/// is within 28 % of the true one (the old 1-2.5-5 buckets were up to 2.5x apart).
 inline constexpr std::array<double, 48> kLatencyBounds{
     0.0001,  0.000125, 0.00016, 0.0002, 0.00025, 0.000315, 0.0004, 0.0005, 0.00063, 0.0008,
     0.001,   0.00125,  0.0016,  0.002,  0.0025,  0.00315,  0.004,  0.005,  0.0063,  0.008,

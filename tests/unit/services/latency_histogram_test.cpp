@@ -12,10 +12,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-TEST(LatencyHistogramTest, BucketsAreAtMostAQuarterApart) {
+TEST(LatencyHistogramTest, BucketsAreAtMost1_28xApart) {
     for (std::size_t i = 1; i < LatencyHistogram::kBounds.size(); ++i) {
         EXPECT_GT(LatencyHistogram::kBounds[i], LatencyHistogram::kBounds[i - 1]);
-        EXPECT_LE(LatencyHistogram::kBounds[i] / LatencyHistogram::kBounds[i - 1], 1.27) << i;
+        EXPECT_LE(LatencyHistogram::kBounds[i] / LatencyHistogram::kBounds[i - 1], 1.281) << i;
     }
     EXPECT_LE(LatencyHistogram::kBounds.front(), 0.0001);
     EXPECT_GE(LatencyHistogram::kBounds.back(), 5.0);
