@@ -461,7 +461,19 @@ int main(int argc, char** argv) {
     const pid_t agent = spawn({ROOMWISE_AGENT_BIN, "--server", kGrpc, "--sim", kSimListen,
                                "--count", std::to_string(robots), "--log-level", "warn"},
                               root / "agent.log");
-    std::this_thread::sleep_for(std::chrono::seconds(5));  // let the streams open
+    // Let the streams open: 5 s at least, then until every agent is connected (at most 60 s;
+    // 500 agents take longer than 200).
+    const auto agents_from = Steady::now();
+    std::this_thread::sleep_for(std::chrono::seconds(5));
+    double connected = 0;
+    while (Steady::now() - agents_from < std::chrono::seconds(60)) {
+        connected = metric(http_get(kHttpPort, "/metrics"), "roomwise_connected_robots");
+        if (connected >= robots + kProbes) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    std::printf("agents: %.0f of %d robot streams open after %.1f s\n", connected - kProbes,
+                robots,
+                std::chrono::duration<double>(Steady::now() - agents_from).count());
     const pid_t postmaster = postmaster_pid(root / "var" / "pgdata");
     struct CpuMark {
         double server, postgres, agents, sim, bench;
