@@ -4,10 +4,20 @@ namespace roomwise::agent {
 
 std::vector<DoorObservation> DoorSensing::observe(common::Point robot, common::Timestamp now,
                                                   const std::map<int, DoorReading>& doors) {
+    // Called every control step of every robot (500 in one agent process: issue 19), where a
+    // profile found std::hypot and the track lookups the agent's hottest code: compare squared
+    // distances, and walk the tracks alongside the doors (both ordered by id), so an existing
+    // track is found at the hint in constant time.
+    const double range2 = config_.range_m * config_.range_m;
     std::vector<DoorObservation> out;
+    auto hint = tracks_.begin();
     for (const auto& [id, reading] : doors) {
-        auto& track = tracks_[id];
-        const bool in_range = common::distance_m(robot, reading.position) <= config_.range_m;
+        hint = tracks_.try_emplace(hint, id);
+        auto& track = hint->second;
+        ++hint;
+        const double dx = robot.x_m - reading.position.x_m;
+        const double dy = robot.y_m - reading.position.y_m;
+        const bool in_range = dx * dx + dy * dy <= range2;
         if (!in_range) {
             track.in_range = false;
             continue;
