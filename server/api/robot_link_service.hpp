@@ -5,30 +5,24 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <vector>
 
-#include "db/task_repository.hpp"
-#include "domain/clock.hpp"
 #include "roomwise/v1/robot_link.grpc.pb.h"
-#include "services/dispatcher.hpp"
 #include "services/fleet_events.hpp"
 #include "services/latency_histogram.hpp"
+#include "services/robot_sessions.hpp"
 
 namespace roomwise::api {
 
 /// roomwise.v1.RobotLink: one bidirectional stream per robot (thesis Figure 4.1). Reads run on
 /// the stream's handler thread; writes (replies, and cancels from the user API) are serialised
-/// per session.
+/// per session. Converts proto <-> domain and calls services::RobotSessions; what is decided
+/// here is about streams only (the first message, one live stream per robot, idle robots to
+/// wake).
 class RobotLinkService final : public v1::RobotLink::Service {
 public:
     struct Options {
-        double lease_seconds = 120.0;  ///< simulated seconds
         std::size_t max_streams = 1000;
-        /// An idle robot asks again after at least this much wall time (its NoTask's retry is
-        /// raised to it); new work wakes idle robots at once (nudge_idle), so a fleet of idle
-        /// robots at a high speed factor does not poll the allocator hundreds of times a second.
-        double idle_retry_floor_wall_s = 2.0;
         /// Whether the stream's caller may say it is this robot (Hello.robot_id): OK, or the
         /// status the stream ends with (PERMISSION_DENIED). Empty: every id is accepted.
         std::function<grpc::Status(const grpc::ServerContext&, const std::string& robot_id)>
@@ -40,8 +34,9 @@ public:
         std::chrono::milliseconds takeover_after_quiet{10000};
     };
 
-    RobotLinkService(services::Dispatcher& dispatcher, db::TaskRepository& tasks,
-                     services::FleetEvents& events, const domain::Clock& clock,
+    /// What robots ask is answered by `sessions` (leases, results, releases) and `events`
+    /// (measurements); this class converts messages and keeps the streams.
+    RobotLinkService(services::RobotSessions& sessions, services::FleetEvents& events,
                      std::function<v1::ClockInfo()> clock_info, Options options);
 
     grpc::Status Connect(grpc::ServerContext* ctx,
@@ -72,34 +67,14 @@ private:
     void on_feedback(Session& s, std::uint64_t seq, const v1::TaskFeedback& fb);
     void on_result(Session& s, const v1::TaskResult& result);
     void on_state(Session& s, const v1::RobotState& state);
-    /// Extends the leases of the robot's Running tasks; skipped unless `force` when the robot
-    /// holds no task or the last renewal is younger than a quarter of the lease (wall time).
-    void renew(Session& s, bool force = false);
-    /// The robot's row in `robots`: written at once when `force` (connect) or on disconnect,
-    /// otherwise noted as a heartbeat that the app writes with all others about every second
-    /// (one commit per robot and second kept 200 robots' database busy: docs/benchmarks.md).
-    void record_presence(Session& s, bool connected, std::optional<domain::TaskId> task,
-                         bool force = false);
-    /// Records a robot's result; throws db::DatabaseUnavailable while the database is away.
-    void apply_result(Session& s, const v1::TaskResult& result);
-    /// Applies the session's results that could not be stored before, oldest first (`late`:
-    /// log each, as they are retries).
-    void retry_unrecorded_results(Session& s, bool late);
-    /// Ends the robot's Running tasks that are not in `keep` as failed (execute tasks go back
-    /// to the queue, gather/charging tasks free their door/station) and returns the kept ids.
-    std::vector<domain::TaskId> release_running(const domain::RobotId& robot,
-                                                const std::set<domain::TaskId>& keep,
-                                                const std::string& reason);
 
-    services::Dispatcher& dispatcher_;
-    db::TaskRepository& tasks_;
+    services::RobotSessions& sessions_;
     services::FleetEvents& events_;
-    const domain::Clock& clock_;
     std::function<v1::ClockInfo()> clock_info_;
     Options options_;
 
     mutable std::mutex mu_;
-    std::map<domain::RobotId, std::shared_ptr<Session>> sessions_;
+    std::map<domain::RobotId, std::shared_ptr<Session>> streams_by_robot_;
     std::atomic<std::size_t> streams_{0};
     services::LatencyHistogram latency_;
 };

@@ -123,16 +123,4 @@ std::vector<v1::ServerMessage> rejection_replies(const v1::RobotMessage& m,
     return out;
 }
 
-absl::Status check_result_owner(db::TaskRepository& tasks, domain::TaskId id,
-                                const domain::RobotId& robot) {
-    auto task = tasks.get(id);
-    if (!task.ok()) return task.status();
-    if (task->robot_id != robot) {
-        return absl::PermissionDeniedError(absl::StrCat("task ", id, " is held by robot '",
-                                                        task->robot_id.value_or(""), "', not '",
-                                                        robot, "'"));
-    }
-    return absl::OkStatus();
-}
-
 }  // namespace roomwise::api

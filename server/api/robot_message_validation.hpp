@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "db/task_repository.hpp"
 #include "domain/task.hpp"
 #include "roomwise/v1/robot_link.pb.h"
 
@@ -30,11 +29,5 @@ inline constexpr std::size_t kMaxResultDescriptionBytes = 4096;
 /// the stream): NoTask with the reason for a TaskRequest, then an Ack ok = false with the error.
 [[nodiscard]] std::vector<v1::ServerMessage> rejection_replies(const v1::RobotMessage& m,
                                                                const absl::Status& error);
-
-/// Whether `robot` may report a result for task `id`: NOT_FOUND for no such task,
-/// PERMISSION_DENIED when the task is held by another robot (attempt tokens are sequence
-/// numbers, so a token alone proves nothing). The attempt token itself is the repository's check.
-[[nodiscard]] absl::Status check_result_owner(db::TaskRepository& tasks, domain::TaskId id,
-                                              const domain::RobotId& robot);
 
 }  // namespace roomwise::api

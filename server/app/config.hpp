@@ -51,7 +51,7 @@ struct Config {
         std::chrono::sys_days{std::chrono::year{2000} / std::chrono::January / 1};
     double lease_seconds = 120.0;   ///< simulated seconds a held task survives without progress
     /// An idle robot's NoTask retry is at least this much wall time (0: the allocator's own
-    /// retry, in simulated seconds, only); see RobotLinkService::Options.
+    /// retry, in simulated seconds, only); see services::RobotSessions::Options.
     double idle_retry_floor_wall_s = 2.0;
     int db_pool_size = 8;
     int snapshot_max_age_ms = 100;  ///< Dispatcher::Options::snapshot_max_age

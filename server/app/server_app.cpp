@@ -53,6 +53,7 @@
 #include "planner/planner.hpp"
 #include "services/dispatcher.hpp"
 #include "services/fleet_recorder.hpp"
+#include "services/robot_sessions.hpp"
 #include "security/rate_limiter.hpp"
 #include "security/request_authorizer.hpp"
 #include "security/token_store.hpp"
@@ -195,6 +196,7 @@ struct ServerApp::Parts {
     std::unique_ptr<services::Dispatcher> dispatcher;
     std::unique_ptr<services::TaskSubmission> submission;
     std::unique_ptr<services::FleetRecorder> recorder;
+    std::unique_ptr<services::RobotSessions> robot_sessions;
 
     // Security (docs/security.md), before the services that use it.
     std::optional<security::TokenStore> token_store;
@@ -506,15 +508,11 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
 
     auto* parts = p.get();
     services::Dispatcher::Options dopt;
-    // The lease is in simulated seconds, but robots renew it on the wall clock (RobotState
-    // about once a second): in a sped-up simulation it lasts at least kMinLeaseWallS of wall
-    // time, or robots would lose tasks between two renewals.
-    constexpr double kMinLeaseWallS = 5.0;
     const double speed = p->clock->speed();
-    const double lease_s =
-        speed > 1.0 ? std::max(config.lease_seconds, kMinLeaseWallS * speed) : config.lease_seconds;
+    const double lease_s = services::effective_lease_seconds(config.lease_seconds, speed);
     if (lease_s > config.lease_seconds) {
-        spdlog::info("lease {:.0f} simulated s ({:.0f} s wall at {}x)", lease_s, kMinLeaseWallS, speed);
+        spdlog::info("lease {:.0f} simulated s ({:.0f} s wall at {}x)", lease_s,
+                     services::kMinLeaseWallS, speed);
     }
     dopt.lease = std::chrono::seconds(static_cast<long>(lease_s));
     dopt.snapshot_max_age = std::chrono::milliseconds(config.snapshot_max_age_ms);
@@ -539,14 +537,15 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
                                                             *p->clock, recorder_options);
 
     auto clock_info = [parts] { return parts->clock_info; };
+    p->robot_sessions = std::make_unique<services::RobotSessions>(
+        *p->dispatcher, *p->tasks, *p->recorder, *p->clock,
+        services::RobotSessions::Options{lease_s, config.idle_retry_floor_wall_s});
     api::RobotLinkService::Options ropt;
-    ropt.lease_seconds = lease_s;
-    ropt.idle_retry_floor_wall_s = config.idle_retry_floor_wall_s;
     ropt.check_robot_id = [parts](const grpc::ServerContext& ctx, const std::string& robot_id) {
         return parts->guard->check_robot_id(ctx, robot_id);
     };
-    p->robot_link = std::make_unique<api::RobotLinkService>(*p->dispatcher, *p->tasks, *p->recorder,
-                                                            *p->clock, clock_info, ropt);
+    p->robot_link =
+        std::make_unique<api::RobotLinkService>(*p->robot_sessions, *p->recorder, clock_info, ropt);
     p->task_service = std::make_unique<api::TaskServiceImpl>(
         *p->submission, *p->tasks, *p->clock,
         [parts](const domain::RobotId& robot, std::vector<domain::TaskId> ids,

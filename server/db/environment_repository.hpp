@@ -65,7 +65,7 @@ public:
                                      domain::Timestamp now);
     /// Robots still marked connected but not heard of since `seen_before` (e.g. their server
     /// crashed) become disconnected; returns how many.
-    long mark_stale_robots_disconnected(domain::Timestamp seen_before);
+    long mark_stale_robots_disconnected(domain::Timestamp seen_before) override;
 
 private:
     ConnectionPool& pool_;

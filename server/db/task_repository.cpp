@@ -490,4 +490,20 @@ absl::StatusOr<long> TaskRepository::renew_lease(const domain::RobotId& robot, T
     });
 }
 
+absl::StatusOr<std::vector<domain::Task>> TaskRepository::running_tasks(
+    const domain::RobotId& robot) {
+    TaskFilter f;
+    f.status = TaskStatus::kRunning;
+    f.robot_id = robot;
+    std::vector<domain::Task> out;
+    std::string token;
+    do {
+        auto page = list(f, kMaxPageSize, token);
+        if (!page.ok()) return page.status();
+        out.insert(out.end(), page->tasks.begin(), page->tasks.end());
+        token = page->next_page_token;
+    } while (!token.empty());
+    return out;
+}
+
 }  // namespace roomwise::db

@@ -63,6 +63,9 @@ public:
 
     absl::StatusOr<domain::Task> get(domain::TaskId id) override;
 
+    /// The robot's Running tasks, walked through `list` (every page).
+    absl::StatusOr<std::vector<domain::Task>> running_tasks(const domain::RobotId& robot) override;
+
     /// Tasks ordered by (created_at, id), keyset-paginated: a walk sees every row that existed
     /// when it started exactly once, whatever is inserted meanwhile. `page_size` 0 means
     /// kDefaultPageSize, larger than kMaxPageSize is capped; the token is opaque.

@@ -126,6 +126,22 @@ absl::StatusOr<Task> MemoryTaskStore::get(domain::TaskId id) {
     return it->second.task;
 }
 
+absl::StatusOr<std::vector<Task>> MemoryTaskStore::running_tasks(const domain::RobotId& robot) {
+    std::vector<Task> out;
+    {
+        std::lock_guard lock(mu_);
+        for (const auto& [id, row] : rows_) {
+            if (row.task.status == TaskStatus::kRunning && row.task.robot_id == robot) {
+                out.push_back(row.task);
+            }
+        }
+    }
+    std::sort(out.begin(), out.end(), [](const Task& a, const Task& b) {
+        return std::tie(a.created_at, a.id) < std::tie(b.created_at, b.id);
+    });
+    return out;
+}
+
 absl::StatusOr<services::CancelResult> MemoryTaskStore::cancel(domain::TaskId id, Timestamp now) {
     const CountChange counted(changes_);
     std::lock_guard lock(mu_);

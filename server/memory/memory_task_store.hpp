@@ -33,6 +33,7 @@ public:
     absl::StatusOr<std::vector<domain::Task>> create_chain(
         std::span<const services::NewExecuteTask> tasks, domain::Timestamp now) override;
     absl::StatusOr<domain::Task> get(domain::TaskId id) override;
+    absl::StatusOr<std::vector<domain::Task>> running_tasks(const domain::RobotId& robot) override;
     absl::StatusOr<services::CancelResult> cancel(domain::TaskId id,
                                                   domain::Timestamp now) override;
     domain::AllocationSnapshot load_snapshot() override;

@@ -5,6 +5,7 @@ add_library(roomwise_services
   task_submission.cpp
   fleet_recorder.cpp
   measurement_admission.cpp
+  robot_sessions.cpp
 )
 target_include_directories(roomwise_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_services

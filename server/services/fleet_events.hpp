@@ -80,6 +80,9 @@ public:
     /// per robot and second.
     virtual void robot_heartbeat(const domain::RobotId& robot, double battery_pct,
                                  domain::Pose2 pose) = 0;
+    /// Writes the heartbeats noted since the last flush in one write (housekeeping calls it
+    /// about every second).
+    virtual absl::Status flush_heartbeats() = 0;
     /// Records a robot's last known battery, pose and connection now (connects, disconnects).
     virtual absl::Status robot_seen(const domain::RobotId& robot, double battery_pct,
                                     domain::Pose2 pose, bool connected,

@@ -54,8 +54,7 @@ public:
     absl::Status robot_seen(const domain::RobotId& robot, double battery_pct, domain::Pose2 pose,
                             bool connected, std::optional<domain::TaskId> current_task) override;
 
-    /// Writes the heartbeats noted since the last flush (the app calls it every second).
-    absl::Status flush_heartbeats();
+    absl::Status flush_heartbeats() override;
 
     /// Measurements stored since start.
     [[nodiscard]] std::uint64_t ingested() const;

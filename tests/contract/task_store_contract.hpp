@@ -519,6 +519,38 @@ TYPED_TEST_P(TaskStoreContract, EveryWriteThatCanChangeTheSnapshotIsCounted) {
     expect_counted("cancel");
 }
 
+TYPED_TEST_P(TaskStoreContract, RunningTasksAreTheRobotsRunningOnesInCreationOrder) {
+    auto& s = this->store();
+    const auto a = this->create(3, std::nullopt, 0);
+    const auto b = this->create(3, std::nullopt, 1);
+    const auto other = this->create(3, std::nullopt, 2);
+    const auto pending = this->create(3, std::nullopt, 3);
+    this->claim("r1", {a.id, b.id}, 5);
+    this->claim("r2", {other.id}, 5);
+    auto g = s.create_and_claim_gather("r1", 1, at(6), 60s);
+    ASSERT_TRUE(g.ok()) << g.status();
+    auto held = s.running_tasks("r1");
+    ASSERT_TRUE(held.ok()) << held.status();
+    std::vector<domain::TaskId> ids;
+    for (const auto& t : *held) {
+        EXPECT_EQ(t.status, TaskStatus::kRunning);
+        EXPECT_EQ(t.robot_id, "r1");
+        ids.push_back(t.id);
+    }
+    EXPECT_EQ(ids, (std::vector<domain::TaskId>{a.id, b.id, g->id}));
+    // A finished task is no longer held; a robot holding nothing gets an empty list.
+    ASSERT_TRUE(s.record_result(a.id, held->front().attempt_token, TaskOutcome::kSucceeded, "",
+                                at(7))
+                    .ok());
+    held = s.running_tasks("r1");
+    ASSERT_TRUE(held.ok());
+    EXPECT_EQ(held->size(), 2U);
+    auto none = s.running_tasks("r3");
+    ASSERT_TRUE(none.ok());
+    EXPECT_TRUE(none->empty());
+    (void)pending;
+}
+
 REGISTER_TYPED_TEST_SUITE_P(
     TaskStoreContract, CreateGetAndUnknownIds, BadInputIsRejected,
     AChainLinksEachToThePreviousAllOrNothing, SnapshotHoldsPendingTasksPrerequisitesDoorsStations,
@@ -527,6 +559,7 @@ REGISTER_TYPED_TEST_SUITE_P(
     StaleAndDuplicateResultsAreFailedPrecondition, AFailedExecuteTaskIsRequeuedWithBackOff,
     ExpiredLeasesAreRequeuedOrEnded, CancelPendingRunningAndFinished,
     CancelingAPrerequisiteCancelsTheRestOfItsChain, OdometryIsSummedAndAStaleResultAddsNothing,
-    EveryWriteThatCanChangeTheSnapshotIsCounted);
+    EveryWriteThatCanChangeTheSnapshotIsCounted,
+    RunningTasksAreTheRobotsRunningOnesInCreationOrder);
 
 }  // namespace roomwise::contract

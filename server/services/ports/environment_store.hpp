@@ -30,6 +30,9 @@ public:
     /// many changed.
     virtual absl::StatusOr<long> update_heartbeats(std::span<const RobotHeartbeat> beats,
                                                    domain::Timestamp now) = 0;
+    /// Marks the connected robots last seen before `seen_before` disconnected (their stream and
+    /// perhaps their server are gone); returns how many.
+    virtual long mark_stale_robots_disconnected(domain::Timestamp seen_before) = 0;
 };
 
 }  // namespace roomwise::services

@@ -76,6 +76,11 @@ public:
     /// NOT_FOUND for an unknown id.
     virtual absl::StatusOr<domain::Task> get(domain::TaskId id) = 0;
 
+    /// The Running tasks `robot` holds, by (created_at, id): what a reconnecting robot is told
+    /// it still holds, or loses.
+    virtual absl::StatusOr<std::vector<domain::Task>> running_tasks(
+        const domain::RobotId& robot) = 0;
+
     /// Pending -> Canceled. Running -> Canceled with `notify_robot` set and a new attempt token
     /// (its result will be stale); a gather/charging task frees its door/station.
     /// Finished -> FAILED_PRECONDITION. Its unfinished (Pending or Running) dependents, directly

@@ -4,6 +4,7 @@ add_executable(roomwise_services_tests
   dispatcher_test.cpp
   fleet_recorder_test.cpp
   measurement_admission_test.cpp
+  robot_sessions_test.cpp
   snapshot_cache_test.cpp
 )
 target_include_directories(roomwise_services_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/allocator)

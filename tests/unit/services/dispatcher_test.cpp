@@ -11,7 +11,7 @@
 #include "domain/clock.hpp"
 #include "fakes.hpp"
 #include "memory/memory_task_store.hpp"
-#include "services/ports/path_planner.hpp"
+#include "service_fakes.hpp"
 
 namespace roomwise::services {
 namespace {
@@ -23,81 +23,8 @@ using allocator::testing::FakeLookup;
 using allocator::testing::monday_10am;
 using domain::Point2;
 using domain::TaskStatus;
-
-/// Straight legs from the start through every goal; counts calls and can fail.
-class FakePlanner final : public PathPlanner {
-public:
-    bool fail = false;
-    mutable int calls = 0;
-
-    absl::StatusOr<std::vector<domain::Trajectory>> plan_chain(
-        domain::Pose2 from, std::span<const Point2> goals) const override {
-        ++calls;
-        if (fail) return absl::NotFoundError("no path (fake)");
-        std::vector<domain::Trajectory> legs;
-        Point2 at{from.x_m, from.y_m};
-        for (const auto& g : goals) {
-            legs.push_back({domain::Waypoint{at, {}}, domain::Waypoint{g, {}}});
-            at = g;
-        }
-        return legs;
-    }
-    absl::Status check_reachable(Point2, Point2) const override { return absl::OkStatus(); }
-};
-
-/// A MemoryTaskStore where another server can win a claim: `before_claim` runs just before each
-/// claim_execute is passed on (e.g. to claim the same tasks for another robot first).
-class RacingTaskStore final : public TaskStore {
-public:
-    explicit RacingTaskStore(const domain::Building& b) : inner(b) {}
-    memory::MemoryTaskStore inner;
-    std::function<void(std::span<const domain::TaskId>)> before_claim;
-
-    absl::StatusOr<domain::Task> create_execute_task(const NewExecuteTask& t,
-                                                     domain::Timestamp now) override {
-        return inner.create_execute_task(t, now);
-    }
-    absl::StatusOr<std::vector<domain::Task>> create_chain(std::span<const NewExecuteTask> t,
-                                                           domain::Timestamp now) override {
-        return inner.create_chain(t, now);
-    }
-    absl::StatusOr<domain::Task> get(domain::TaskId id) override { return inner.get(id); }
-    absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now) override {
-        return inner.cancel(id, now);
-    }
-    domain::AllocationSnapshot load_snapshot() override { return inner.load_snapshot(); }
-    absl::StatusOr<std::vector<domain::Task>> claim_execute(const domain::RobotId& robot,
-                                                            std::span<const domain::TaskId> chain,
-                                                            domain::Timestamp now,
-                                                            std::chrono::seconds lease) override {
-        if (before_claim) before_claim(chain);
-        return inner.claim_execute(robot, chain, now, lease);
-    }
-    absl::StatusOr<domain::Task> create_and_claim_gather(const domain::RobotId& robot,
-                                                         domain::DoorId door, domain::Timestamp now,
-                                                         std::chrono::seconds lease) override {
-        return inner.create_and_claim_gather(robot, door, now, lease);
-    }
-    absl::StatusOr<domain::Task> create_and_claim_charging(const domain::RobotId& robot,
-                                                           domain::StationId station,
-                                                           domain::Timestamp now,
-                                                           std::chrono::seconds lease) override {
-        return inner.create_and_claim_charging(robot, station, now, lease);
-    }
-    absl::StatusOr<domain::Task> record_result(
-        domain::TaskId id, std::int64_t token, TaskOutcome outcome, const std::string& reason,
-        domain::Timestamp now, const std::optional<domain::TaskOdometry>& odometry) override {
-        return inner.record_result(id, token, outcome, reason, now, odometry);
-    }
-    absl::StatusOr<long> requeue_expired_leases(domain::Timestamp now) override {
-        return inner.requeue_expired_leases(now);
-    }
-    absl::StatusOr<long> renew_lease(const domain::RobotId& robot,
-                                     domain::Timestamp until) override {
-        return inner.renew_lease(robot, until);
-    }
-    [[nodiscard]] std::uint64_t changes() const override { return inner.changes(); }
-};
+using testing::FakePlanner;
+using testing::RacingTaskStore;
 
 /// A corridor with one station at the origin and no doors (so nothing but execute tasks and
 /// charging can be offered).

@@ -13,7 +13,7 @@
 #include "allocator/open_possibility_table.hpp"
 #include "domain/clock.hpp"
 #include "fakes.hpp"
-#include "services/ports/environment_store.hpp"
+#include "service_fakes.hpp"
 #include "services/ports/measurement_store.hpp"
 
 namespace roomwise::services {
@@ -21,6 +21,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using allocator::testing::monday_10am;
+using testing::FakeEnvironmentStore;
 
 /// Records every ingest as one call; can fail, throw, or hold the first call until released.
 class FakeMeasurementStore final : public MeasurementStore {
@@ -76,27 +77,6 @@ public:
     bool in_first = false;
     bool throw_next = false;
     absl::Status fail_next;
-};
-
-class FakeEnvironmentStore final : public EnvironmentStore {
-public:
-    absl::Status upsert_robot(const domain::RobotId& id, double battery_pct, const domain::Pose2&,
-                              bool connected, domain::Timestamp) override {
-        upserts.push_back({id, battery_pct, connected});
-        return absl::OkStatus();
-    }
-    absl::StatusOr<long> update_heartbeats(std::span<const RobotHeartbeat> beats,
-                                           domain::Timestamp) override {
-        heartbeat_writes.emplace_back(beats.begin(), beats.end());
-        return static_cast<long>(beats.size());
-    }
-    struct Upsert {
-        domain::RobotId id;
-        double battery_pct;
-        bool connected;
-    };
-    std::vector<Upsert> upserts;
-    std::vector<std::vector<RobotHeartbeat>> heartbeat_writes;
 };
 
 class FleetRecorderTest : public ::testing::Test {
