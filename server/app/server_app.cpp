@@ -53,6 +53,7 @@
 #include "planner/planner.hpp"
 #include "services/dispatcher.hpp"
 #include "services/fleet_recorder.hpp"
+#include "services/housekeeping.hpp"
 #include "services/robot_sessions.hpp"
 #include "security/rate_limiter.hpp"
 #include "security/request_authorizer.hpp"
@@ -197,6 +198,7 @@ struct ServerApp::Parts {
     std::unique_ptr<services::TaskSubmission> submission;
     std::unique_ptr<services::FleetRecorder> recorder;
     std::unique_ptr<services::RobotSessions> robot_sessions;
+    std::unique_ptr<services::Housekeeping> housekeeping;
 
     // Security (docs/security.md), before the services that use it.
     std::optional<security::TokenStore> token_store;
@@ -221,11 +223,10 @@ struct ServerApp::Parts {
 
     DashboardSnapshot snapshot;
 
-    std::atomic<bool> ready{false};
     std::atomic<bool> stopping{false};
     std::mutex stop_mu;
     std::condition_variable stop_cv;
-    std::thread housekeeping;
+    std::thread housekeeping_thread;
 };
 
 namespace {
@@ -536,6 +537,9 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     p->recorder = std::make_unique<services::FleetRecorder>(*p->measurements, *p->env, *p->table,
                                                             *p->clock, recorder_options);
 
+    p->housekeeping = std::make_unique<services::Housekeeping>(
+        *p->tasks, *p->recorder, *p->env, *p->clock, services::Housekeeping::Options{});
+
     auto clock_info = [parts] { return parts->clock_info; };
     p->robot_sessions = std::make_unique<services::RobotSessions>(
         *p->dispatcher, *p->tasks, *p->recorder, *p->clock,
@@ -608,7 +612,7 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             return gateway::HttpResponse{200, "application/json", R"({"status":"ok"})", {}};
         });
         p->http->add_get("/readyz", [parts](const gateway::HttpRequest&) {
-            if (parts->ready.load()) {
+            if (parts->housekeeping->ready()) {
                 return gateway::HttpResponse{200, "application/json", R"({"status":"ready"})", {}};
             }
             return gateway::error_response(14, "database unreachable");
@@ -700,36 +704,12 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         spdlog::warn("auth is off (no tokens-file, no tls-client-ca): listening on loopback only");
     }
 
-    // Housekeeping: readiness (database reachable) and expired leases.
-    p->housekeeping = std::thread([parts] {
+    // Housekeeping (services::Housekeeping): readiness, expired leases, heartbeats, stale
+    // robots; and the dashboard snapshot while someone watches.
+    p->housekeeping_thread = std::thread([parts] {
         auto* health = parts->grpc_server->GetHealthCheckService();
         while (!parts->stopping.load()) {
-            bool ok = false;
-            try {
-                auto n = parts->tasks->requeue_expired_leases(parts->clock->now());
-                ok = n.ok();
-                if (n.ok() && *n > 0) spdlog::info("{} task(s) whose lease expired were released", *n);
-            } catch (...) {
-                ok = false;
-            }
-            try {
-                if (ok) (void)parts->recorder->flush_heartbeats();
-            } catch (...) {
-                ok = false;
-            }
-            try {
-                // Streams renew `last_seen` at least every few wall seconds; a robot silent for
-                // 30 s of wall time has no stream (its server may have crashed).
-                const auto stale = parts->clock->now() -
-                                   std::chrono::duration_cast<domain::Duration>(
-                                       std::chrono::duration<double>(30.0 * parts->clock->speed()));
-                if (ok) (void)parts->env->mark_stale_robots_disconnected(stale);
-            } catch (...) {
-                ok = false;
-            }
-            if (ok != parts->ready.exchange(ok)) {
-                spdlog::info("readiness: {}", ok ? "serving" : "database unreachable");
-            }
+            const bool ok = parts->housekeeping->run_once();
             if (health != nullptr) health->SetServingStatus(ok);
             // Refresh the dashboard snapshot only while someone watches.
             if (parts->http && parts->http->open_streams() > 0) {
@@ -763,7 +743,7 @@ ServerApp::~ServerApp() { stop(); }
 void ServerApp::stop() {
     if (!parts_ || parts_->stopping.exchange(true)) return;
     parts_->stop_cv.notify_all();
-    if (parts_->housekeeping.joinable()) parts_->housekeeping.join();
+    if (parts_->housekeeping_thread.joinable()) parts_->housekeeping_thread.join();
     if (parts_->http) parts_->http->stop();
     if (parts_->grpc_server) {
         parts_->grpc_server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));

@@ -6,6 +6,7 @@ add_library(roomwise_services
   fleet_recorder.cpp
   measurement_admission.cpp
   robot_sessions.cpp
+  housekeeping.cpp
 )
 target_include_directories(roomwise_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_services

@@ -3,6 +3,7 @@ add_executable(roomwise_services_tests
   claim_reservations_test.cpp
   dispatcher_test.cpp
   fleet_recorder_test.cpp
+  housekeeping_test.cpp
   measurement_admission_test.cpp
   robot_sessions_test.cpp
   snapshot_cache_test.cpp
