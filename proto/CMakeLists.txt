@@ -10,7 +10,7 @@ endif()
 find_program(PROTOC protoc REQUIRED)
 find_program(GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
 
-set(ROOMWISE_PROTOS common robot_link tasks environment weights simulation)
+set(ROOMWISE_PROTOS common robot_link tasks environment weights simulation dashboard)
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${GEN_DIR})
 

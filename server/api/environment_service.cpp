@@ -172,21 +172,22 @@ grpc::Status EnvironmentServiceImpl::UpdateChargingStation(
     });
 }
 
+void to_proto(const db::RobotRecord& r, v1::Robot* o) {
+    o->set_id(r.id);
+    o->set_battery(r.battery_pct.value_or(0));
+    if (r.pose) {
+        o->mutable_pose()->set_x(r.pose->x_m);
+        o->mutable_pose()->set_y(r.pose->y_m);
+        o->mutable_pose()->set_yaw(r.pose->yaw_rad);
+    }
+    o->set_connected(r.connected);
+    if (r.last_seen) to_proto(*r.last_seen, o->mutable_last_seen());
+}
+
 grpc::Status EnvironmentServiceImpl::ListRobots(grpc::ServerContext*, const v1::ListRobotsRequest*,
                                                 v1::ListRobotsResponse* out) {
     return guarded("ListRobots", [&] {
-        for (const auto& r : env_.list_robots()) {
-            auto* o = out->add_robots();
-            o->set_id(r.id);
-            o->set_battery(r.battery_pct.value_or(0));
-            if (r.pose) {
-                o->mutable_pose()->set_x(r.pose->x_m);
-                o->mutable_pose()->set_y(r.pose->y_m);
-                o->mutable_pose()->set_yaw(r.pose->yaw_rad);
-            }
-            o->set_connected(r.connected);
-            if (r.last_seen) to_proto(*r.last_seen, o->mutable_last_seen());
-        }
+        for (const auto& r : env_.list_robots()) to_proto(r, out->add_robots());
         return grpc::Status::OK;
     });
 }

@@ -11,6 +11,9 @@
 
 namespace roomwise::api {
 
+/// A robot as ListRobots (and the dashboard snapshot) shows it; battery 0 when never reported.
+void to_proto(const db::RobotRecord& r, v1::Robot* out);
+
 /// roomwise.v1.EnvironmentService: queries of the world model and of what has been learned,
 /// and the charging-station nodes' state updates.
 class EnvironmentServiceImpl final : public v1::EnvironmentService::Service {

@@ -1,7 +1,10 @@
 add_library(roomwise_server_app
+  background_loop.cpp
   config.cpp
+  dashboard_snapshot.cpp
   ground_truth.cpp
   metrics.cpp
+  operational_routes.cpp
   predictor_setup.cpp
   server_app.cpp
   sim_clock_start.cpp

@@ -8,20 +8,13 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <google/protobuf/util/json_util.h>
-#include <google/protobuf/util/time_util.h>
-
 #include <atomic>
-#include <condition_variable>
-#include <deque>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include "absl/strings/str_cat.h"
 #include "allocator/allocator.hpp"
@@ -33,8 +26,11 @@
 #include "api/robot_link_service.hpp"
 #include "api/task_service.hpp"
 #include "api/weights_service.hpp"
+#include "app/background_loop.hpp"
+#include "app/dashboard_snapshot.hpp"
 #include "app/ground_truth.hpp"
 #include "app/metrics.hpp"
+#include "app/operational_routes.hpp"
 #include "app/predictor_setup.hpp"
 #include "app/sim_clock_start.hpp"
 #include "db/building_repository.hpp"
@@ -48,16 +44,15 @@
 #include "db/task_repository.hpp"
 #include "db/weights_repository.hpp"
 #include "gateway/gateway.hpp"
-#include "gateway/http_guard.hpp"
 #include "gateway/http_server.hpp"
 #include "planner/planner.hpp"
+#include "security/rate_limiter.hpp"
+#include "security/request_authorizer.hpp"
+#include "security/token_store.hpp"
 #include "services/dispatcher.hpp"
 #include "services/fleet_recorder.hpp"
 #include "services/housekeeping.hpp"
 #include "services/robot_sessions.hpp"
-#include "security/rate_limiter.hpp"
-#include "security/request_authorizer.hpp"
-#include "security/token_store.hpp"
 #include "services/task_submission.hpp"
 #include "world/world.hpp"
 
@@ -75,45 +70,6 @@ std::pair<std::string, int> split_host_port(const std::string& addr) {
     auto colon = addr.rfind(':');
     if (colon == std::string::npos) return {addr, 0};
     return {addr.substr(0, colon), std::atoi(addr.c_str() + colon + 1)};
-}
-
-/// `{"a":1}` -> `"a":1`: the members of a printed message, to splice into a larger object.
-std::string members_of(const google::protobuf::Message& m) {
-    google::protobuf::util::JsonPrintOptions print;
-    print.always_print_primitive_fields = true;
-    std::string json;
-    if (!google::protobuf::util::MessageToJsonString(m, &json, print).ok() || json.size() < 2) {
-        return "";
-    }
-    return json.substr(1, json.size() - 2);
-}
-
-/// Escapes a CSV field for a JSON string (the truth file holds names without quotes, but a
-/// hand-edited file must not break the document).
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) >= 0x20) out += c;
-    }
-    return out + "\"";
-}
-
-/// The simulator's ground truth as `{"rows":[{"doorId":..,"roomId":..,"roomKind":"..",
-/// "weekday":..,"hour":..,"openProbability":..}]}`; nullopt when the file cannot be read.
-std::optional<std::string> truth_json(const std::string& path) {
-    auto rows = read_ground_truth(path);
-    if (!rows.ok()) return std::nullopt;
-    std::string out = R"({"rows":[)";
-    for (std::size_t i = 0; i < rows->size(); ++i) {
-        const auto& r = (*rows)[i];
-        if (i > 0) out += ',';
-        out += absl::StrCat(R"({"doorId":)", r.door_id, R"(,"roomId":)", r.room_id,
-                            R"(,"roomKind":)", json_string(r.room_kind), R"(,"weekday":)",
-                            r.iso_weekday, R"(,"hour":)", r.hour, R"(,"openProbability":)",
-                            r.open_probability, "}");
-    }
-    return out + "]}";
 }
 
 /// Addresses only this machine can reach (an empty HTTP address disables HTTP).
@@ -159,19 +115,7 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> grpc_credentials(const 
     return grpc::SslServerCredentials(opts);
 }
 
-constexpr std::size_t kRecentTasks = 50;
-constexpr std::size_t kMaxEventStreams = 16;
-
 }  // namespace
-
-/// The dashboard's live snapshot, rebuilt by the housekeeping thread while streams are open and
-/// shared by every stream. The newest tasks are found from a watermark (the creation time of
-/// the oldest of the last kRecentTasks) so a rebuild reads only the tail of the tasks table.
-struct DashboardSnapshot {
-    std::mutex mu;
-    std::string json;
-    std::optional<domain::Timestamp> watermark;
-};
 
 struct ServerApp::Parts {
     Config config;
@@ -205,6 +149,10 @@ struct ServerApp::Parts {
     std::unique_ptr<security::RateLimiter> limiter;
     std::unique_ptr<security::RequestAuthorizer> authorizer;
     std::unique_ptr<api::RequestGuard> guard;
+    std::shared_ptr<grpc::ServerCredentials> grpc_credentials;
+    std::string gateway_secret;  ///< marks the in-process gateway's calls
+    double rate_per_s = 0.0;
+    bool remote = false;  ///< listening beyond loopback
 
     std::unique_ptr<api::RobotLinkService> robot_link;
     std::unique_ptr<api::TaskServiceImpl> task_service;
@@ -220,117 +168,28 @@ struct ServerApp::Parts {
     std::unique_ptr<gateway::Gateway> gateway;
     std::unique_ptr<gateway::HttpServer> http;
     Metrics metrics;
-
-    DashboardSnapshot snapshot;
+    std::unique_ptr<DashboardFeed> dashboard;
+    std::unique_ptr<OperationalParts> operational;
 
     std::atomic<bool> stopping{false};
-    std::mutex stop_mu;
-    std::condition_variable stop_cv;
-    std::thread housekeeping_thread;
+    std::unique_ptr<BackgroundLoop> housekeeping_loop;
 };
 
 namespace {
+using Parts = ServerApp::Parts;
 
-/// Builds the dashboard snapshot (see docs/dashboard.md) from the repositories.
-std::string build_snapshot(db::EnvironmentRepository& env, db::TaskRepository& tasks,
-                           const domain::Clock& clock, const v1::ClockInfo& clock_info,
-                           std::optional<domain::Timestamp>& watermark, std::size_t streams) {
-    google::protobuf::Timestamp now;
-    api::to_proto(clock.now(), &now);
-
-    v1::ListRobotsResponse robots;
-    for (const auto& r : env.list_robots()) {
-        auto* o = robots.add_robots();
-        o->set_id(r.id);
-        o->set_battery(r.battery_pct.value_or(0));
-        if (r.pose) {
-            o->mutable_pose()->set_x(r.pose->x_m);
-            o->mutable_pose()->set_y(r.pose->y_m);
-            o->mutable_pose()->set_yaw(r.pose->yaw_rad);
-        }
-        o->set_connected(r.connected);
-        if (r.last_seen) api::to_proto(*r.last_seen, o->mutable_last_seen());
-    }
-    v1::ListDoorsResponse doors;
-    for (const auto& d : env.list_doors()) api::to_proto(d, doors.add_doors());
-    v1::ListChargingStationsResponse stations;
-    for (const auto& st : env.list_stations()) api::to_proto(st, stations.add_stations());
-
-    // Running tasks give each robot its current goal.
-    v1::ListTasksResponse running;
-    db::TaskFilter running_filter;
-    running_filter.status = domain::TaskStatus::kRunning;
-    if (auto page = tasks.list(running_filter, db::TaskRepository::kMaxPageSize, ""); page.ok()) {
-        for (const auto& t : page->tasks) {
-            api::to_proto(t, running.add_tasks());
-            // A robot may hold a chain: any of its running tasks will do as its goal.
-            for (auto& r : *robots.mutable_robots()) {
-                if (t.robot_id && r.id() == *t.robot_id && r.current_task_id() == 0) {
-                    r.set_current_task_id(t.id);
-                }
-            }
-        }
-    }
-
-    // The last kRecentTasks by creation: walk from the watermark (everything the first time).
-    std::deque<domain::Task> recent;
-    db::TaskFilter recent_filter;
-    recent_filter.created_after = watermark;
-    std::string token;
-    do {
-        auto page = tasks.list(recent_filter, db::TaskRepository::kMaxPageSize, token);
-        if (!page.ok()) break;
-        for (auto& t : page->tasks) {
-            recent.push_back(std::move(t));
-            if (recent.size() > kRecentTasks) recent.pop_front();
-        }
-        token = page->next_page_token;
-    } while (!token.empty());
-    if (!recent.empty()) watermark = recent.front().created_at;
-    v1::ListTasksResponse recent_proto;
-    for (auto it = recent.rbegin(); it != recent.rend(); ++it) {
-        api::to_proto(*it, recent_proto.add_tasks());  // newest first
-    }
-
-    std::string counts;
-    std::map<std::string, std::int64_t> by_status;
-    for (const auto& c : tasks.count_by_status_and_type()) {
-        const auto status = v1::TaskStatus_Name(api::to_proto(c.status));
-        by_status[status] += c.count;
-        if (!counts.empty()) counts += ',';
-        counts += absl::StrCat(R"({"status":")", status, R"(","type":")",
-                               v1::TaskType_Name(api::to_proto(c.type)), R"(","count":)", c.count,
-                               "}");
-    }
-    std::string status_counts;
-    for (const auto& [status, n] : by_status) {
-        if (!status_counts.empty()) status_counts += ',';
-        status_counts += absl::StrCat("\"", status, "\":", n);
-    }
-
-    return absl::StrCat(
-        R"({"clock":")", google::protobuf::util::TimeUtil::ToString(now), R"(","speed":)",
-        clock_info.speed(), ",", members_of(robots), ",", members_of(doors), ",",
-        members_of(stations), R"(,"taskCounts":{)", status_counts, R"(},"taskCountsByType":[)",
-        counts, R"(],"recentTasks":{)", members_of(recent_proto), R"(},"runningTasks":{)",
-        members_of(running), R"(},"streams":)", streams, "}");
-}
-
-}  // namespace
-
-absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config) {
-    auto p = std::make_unique<Parts>();
-    p->config = config;
-
+void configure_logging(const Config& config) {
     spdlog::set_level(spdlog::level::from_str(config.log_level));
     if (config.log_format == "json") {
         spdlog::set_pattern(
             R"({"time":"%Y-%m-%dT%H:%M:%S.%eZ","level":"%l","thread":%t,"msg":"%v"})",
             spdlog::pattern_time_type::utc);
     }
+}
 
-    // Security first: a server that would listen unprotected where others can reach it does
-    // not start at all.
+/// Tokens, rate limits, TLS credentials. A server that would listen unprotected where others
+/// can reach it does not start at all.
+absl::Status start_security(Parts* p, const Config& config) {
     if (!config.tokens_file.empty()) {
         auto text = read_text_file("tokens-file", config.tokens_file);
         if (!text.ok()) return text.status();
@@ -345,10 +204,11 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         security::RateLimiter::Options{rate_per_s, config.rate_limit_burst, 10000});
     p->authorizer = std::make_unique<security::RequestAuthorizer>(security::RequestAuthorizer::Options{
         p->token_store ? &*p->token_store : nullptr, !config.tls_client_ca.empty(), p->limiter.get()});
-    const std::string gateway_secret = random_secret();
-    p->guard = std::make_unique<api::RequestGuard>(*p->authorizer, gateway_secret);
-    const bool remote = !is_loopback(config.grpc_listen) || !is_loopback(config.http_listen);
-    if (!p->authorizer->enabled() && remote && !config.insecure_allow_remote) {
+    p->rate_per_s = rate_per_s;
+    p->gateway_secret = random_secret();
+    p->guard = std::make_unique<api::RequestGuard>(*p->authorizer, p->gateway_secret);
+    p->remote = !is_loopback(config.grpc_listen) || !is_loopback(config.http_listen);
+    if (!p->authorizer->enabled() && p->remote && !config.insecure_allow_remote) {
         return absl::FailedPreconditionError(absl::StrCat(
             "auth is off (no tokens-file, no tls-client-ca), so the server listens on loopback "
             "only, but gRPC '", config.grpc_listen, "' / HTTP '", config.http_listen,
@@ -356,7 +216,12 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     }
     auto grpc_creds = grpc_credentials(config);
     if (!grpc_creds.ok()) return grpc_creds.status();
+    p->grpc_credentials = *grpc_creds;
+    return absl::OkStatus();
+}
 
+/// Embedded or external PostgreSQL, migrated, and the repositories over it.
+absl::Status start_database(Parts* p, const Config& config) {
     // Database.
     std::string url = config.database_url;
     if (url.empty()) {
@@ -395,8 +260,18 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         }
         for (const auto& m : *applied) spdlog::info("applied migration {:04d} {}", m.version, m.name);
     }
-    // Clock: wall time for real robots; a scaled simulation clock when asked for. A stored
-    // simulation clock is continued, so a restart does not move simulated time backwards.
+    p->tasks = std::make_unique<db::TaskRepository>(*p->pool);
+    p->env = std::make_unique<db::EnvironmentRepository>(*p->pool);
+    db::MeasurementRepositoryConfig mconfig;
+    mconfig.prior_pseudo_count = config.prior_strength;
+    p->measurements = std::make_unique<db::MeasurementRepository>(*p->pool, mconfig);
+    p->weights = std::make_unique<db::WeightsRepository>(*p->pool);
+    return absl::OkStatus();
+}
+
+/// Wall time for real robots; a scaled simulation clock when asked for. A stored simulation
+/// clock is continued, so a restart does not move simulated time backwards.
+absl::Status start_clock(Parts* p, const Config& config) {
     if (config.sim_epoch || config.speed != 1.0) {
         // Microseconds, as timestamptz stores them: the clock read back after a restart must
         // be the very clock the agents hold.
@@ -434,14 +309,11 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
         p->clock = std::make_unique<domain::SystemClock>();
         p->clock_info.set_speed(1.0);
     }
+    return absl::OkStatus();
+}
 
-    p->tasks = std::make_unique<db::TaskRepository>(*p->pool);
-    p->env = std::make_unique<db::EnvironmentRepository>(*p->pool);
-    db::MeasurementRepositoryConfig mconfig;
-    mconfig.prior_pseudo_count = config.prior_strength;
-    p->measurements = std::make_unique<db::MeasurementRepository>(*p->pool, mconfig);
-    p->weights = std::make_unique<db::WeightsRepository>(*p->pool);
-
+/// The building (loaded into the database) and the planner's roadmap over it.
+absl::Status load_world(Parts* p, const Config& config) {
     // Building: validated as a whole, then loaded in one transaction (idempotent).
     const std::string building_path =
         config.building_path.empty()
@@ -467,7 +339,12 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     pc.seed = config.planner_seed;
     p->planner = std::make_unique<planner::Planner>(p->world, pc);
     spdlog::info("roadmap built: {} vertices", p->planner->roadmap_stats().vertices);
+    return absl::OkStatus();
+}
 
+/// The open-possibility table (learned, or the truth in oracle mode), the predictor and the
+/// allocator reading one of them.
+absl::Status start_learning(Parts* p, const Config& config) {
     allocator::OpenPossibilityTableConfig tc;
     tc.slot_length = std::chrono::minutes(config.slot_minutes);
     tc.pseudo_count = config.prior_strength;
@@ -506,8 +383,12 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     const domain::OpenPossibilityLookup& lookup =
         p->predictor ? static_cast<const domain::OpenPossibilityLookup&>(*p->predictor) : *p->table;
     p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, lookup);
+    return absl::OkStatus();
+}
 
-    auto* parts = p.get();
+/// The services over the stores, and the gRPC adapters over the services.
+void start_services(Parts* p, const Config& config) {
+    auto* parts = p;
     services::Dispatcher::Options dopt;
     const double speed = p->clock->speed();
     const double lease_s = services::effective_lease_seconds(config.lease_seconds, speed);
@@ -537,9 +418,6 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     p->recorder = std::make_unique<services::FleetRecorder>(*p->measurements, *p->env, *p->table,
                                                             *p->clock, recorder_options);
 
-    p->housekeeping = std::make_unique<services::Housekeeping>(
-        *p->tasks, *p->recorder, *p->env, *p->clock, services::Housekeeping::Options{});
-
     auto clock_info = [parts] { return parts->clock_info; };
     p->robot_sessions = std::make_unique<services::RobotSessions>(
         *p->dispatcher, *p->tasks, *p->recorder, *p->clock,
@@ -562,11 +440,15 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
             std::lock_guard lock(parts->model_mu);
             parts->model = m;
         });
+    p->housekeeping = std::make_unique<services::Housekeeping>(
+        *p->tasks, *p->recorder, *p->env, *p->clock, services::Housekeeping::Options{});
+}
 
+absl::Status start_grpc(Parts* p, const Config& config) {
     grpc::EnableDefaultHealthCheckService(true);
     grpc::reflection::InitProtoReflectionServerBuilderPlugin();
     grpc::ServerBuilder builder;
-    builder.AddListeningPort(config.grpc_listen, *grpc_creds, &p->grpc_port);
+    builder.AddListeningPort(config.grpc_listen, p->grpc_credentials, &p->grpc_port);
     // Only the guarded wrappers are registered: every call passes the access policy.
     p->guarded_robot_link = std::make_unique<api::GuardedRobotLink>(*p->robot_link, *p->guard);
     p->guarded_tasks = std::make_unique<api::GuardedTaskService>(*p->task_service, *p->guard);
@@ -593,146 +475,83 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
                  config.tls_cert.empty()          ? "plaintext"
                  : config.tls_client_ca.empty() ? "TLS"
                                                 : "TLS, robot client certificates required");
+    return absl::OkStatus();
+}
 
-    if (!config.http_listen.empty()) {
-        gateway::Gateway::Options gopt;
-        gopt.forward_secret = gateway_secret;
-        p->gateway = std::make_unique<gateway::Gateway>(
-            p->grpc_server->InProcessChannel(grpc::ChannelArguments()), gopt);
-        std::string static_dir = config.static_dir.empty() ? ROOMWISE_WEB_DIR : config.static_dir;
-        if (!static_dir.empty() && !std::filesystem::exists(static_dir)) static_dir.clear();
-        std::optional<gateway::HttpServer::Tls> http_tls;
-        if (!config.tls_cert.empty()) http_tls = gateway::HttpServer::Tls{config.tls_cert, config.tls_key};
-        p->http = std::make_unique<gateway::HttpServer>(*p->gateway, static_dir, http_tls);
-        if (!p->http->valid()) {
-            return absl::InvalidArgumentError(absl::StrCat(
-                "HTTPS: cannot load the certificate '", config.tls_cert, "' or key '", config.tls_key, "'"));
-        }
-        p->http->add_get("/livez", [](const gateway::HttpRequest&) {
-            return gateway::HttpResponse{200, "application/json", R"({"status":"ok"})", {}};
-        });
-        p->http->add_get("/readyz", [parts](const gateway::HttpRequest&) {
-            if (parts->housekeeping->ready()) {
-                return gateway::HttpResponse{200, "application/json", R"({"status":"ready"})", {}};
-            }
-            return gateway::error_response(14, "database unreachable");
-        });
-        p->http->add_get("/metrics", [parts](const gateway::HttpRequest&) {
-            gateway::HttpResponse r;
-            r.content_type = "text/plain; version=0.0.4";
-            MetricsSample sample;
-            sample.connected_robots = parts->robot_link->connected();
-            sample.measurements_ingested = parts->recorder->ingested();
-            for (auto reason :
-                 {services::MeasurementRejection::kUnknownDoor, services::MeasurementRejection::kBadTime,
-                  services::MeasurementRejection::kInFuture, services::MeasurementRejection::kTooOld}) {
-                sample.measurements_rejected.emplace_back(std::string(services::to_string(reason)),
-                                                          parts->recorder->rejected(reason));
-            }
-            sample.event_streams = parts->http->open_streams();
-            sample.robot_streams = parts->robot_link->streams();
-            sample.database_errors = db::infrastructure_errors_total();
-            sample.task_request_latency = &parts->robot_link->request_latency();
-            sample.snapshot_loads = parts->dispatcher->snapshots().loads();
-            sample.snapshot_shared = parts->dispatcher->snapshots().shared();
-            for (const auto& [stage, h] : parts->dispatcher->stages().named()) {
-                sample.task_request_stages.emplace_back(stage, h);
-            }
-            try {
-                for (const auto& c : parts->tasks->count_by_status_and_type()) {
-                    sample.tasks.push_back({std::string(domain::to_string(c.status)),
-                                            std::string(domain::to_string(c.type)), c.count});
-                }
-                sample.tasks_known = true;
-            } catch (...) {
-                sample.tasks_known = false;  // database away: the other metrics still count
-            }
-            r.body = parts->metrics.render(sample);
-            return r;
-        });
-        // Live dashboard updates (Server-Sent Events), one shared snapshot per second.
-        p->http->add_event_stream(
-            "/events",
-            [parts] {
-                std::lock_guard lock(parts->snapshot.mu);
-                if (parts->snapshot.json.empty()) {
-                    parts->snapshot.json =
-                        build_snapshot(*parts->env, *parts->tasks, *parts->clock,
-                                       parts->clock_info, parts->snapshot.watermark,
-                                       parts->http->open_streams());
-                }
-                return parts->snapshot.json;
-            },
-            std::chrono::seconds(1), kMaxEventStreams,
-            [parts](const gateway::HttpRequest& req) {
-                return gateway::admit_http(*parts->authorizer, req, security::http_resource::kEvents);
-            });
-        // The simulator's ground truth, when the server was told where it is (--truth-file).
-        p->http->add_get("/truth.json", [parts](const gateway::HttpRequest& req) {
-            if (auto refused =
-                    gateway::admit_http(*parts->authorizer, req, security::http_resource::kTruth)) {
-                return *refused;
-            }
-            if (parts->config.truth_file.empty()) {
-                return gateway::error_response(5, "no ground truth configured (--truth-file) for " +
-                                                      req.path);
-            }
-            auto json = truth_json(parts->config.truth_file);
-            if (!json) {
-                return gateway::error_response(
-                    5, "ground truth file '" + parts->config.truth_file + "' cannot be read");
-            }
-            return gateway::HttpResponse{200, "application/json", std::move(*json), {}};
-        });
-        auto [host, port] = split_host_port(config.http_listen);
-        if (!p->http->start(host, port)) {
-            return absl::UnavailableError(
-                absl::StrCat("cannot listen for HTTP on '", config.http_listen, "'"));
-        }
-        spdlog::info("HTTP (REST, dashboard) listening on {}://{}:{}/",
-                     config.tls_cert.empty() ? "http" : "https", host, p->http->port());
+/// The REST gateway, the dashboard and the operational routes (operational_routes.hpp).
+absl::Status start_http(Parts* p, const Config& config) {
+    if (config.http_listen.empty()) return absl::OkStatus();
+    gateway::Gateway::Options gopt;
+    gopt.forward_secret = p->gateway_secret;
+    p->gateway = std::make_unique<gateway::Gateway>(
+        p->grpc_server->InProcessChannel(grpc::ChannelArguments()), gopt);
+    std::string static_dir = config.static_dir.empty() ? ROOMWISE_WEB_DIR : config.static_dir;
+    if (!static_dir.empty() && !std::filesystem::exists(static_dir)) static_dir.clear();
+    std::optional<gateway::HttpServer::Tls> http_tls;
+    if (!config.tls_cert.empty()) http_tls = gateway::HttpServer::Tls{config.tls_cert, config.tls_key};
+    p->http = std::make_unique<gateway::HttpServer>(*p->gateway, static_dir, http_tls);
+    if (!p->http->valid()) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "HTTPS: cannot load the certificate '", config.tls_cert, "' or key '", config.tls_key, "'"));
     }
+    auto* parts = p;
+    p->dashboard = std::make_unique<DashboardFeed>(
+        *p->env, *p->tasks, *p->clock, p->clock_info.speed(),
+        [parts] { return parts->http->open_streams(); });
+    p->operational = std::make_unique<OperationalParts>(OperationalParts{
+        [parts] { return parts->housekeeping->ready(); }, *p->robot_link, *p->recorder,
+        *p->dispatcher, *p->tasks, p->metrics, *p->dashboard, *p->authorizer,
+        config.truth_file});
+    add_operational_routes(*p->http, *p->operational);
+    auto [host, port] = split_host_port(config.http_listen);
+    if (!p->http->start(host, port)) {
+        return absl::UnavailableError(
+            absl::StrCat("cannot listen for HTTP on '", config.http_listen, "'"));
+    }
+    spdlog::info("HTTP (REST, dashboard) listening on {}://{}:{}/",
+                 config.tls_cert.empty() ? "http" : "https", host, p->http->port());
+    return absl::OkStatus();
+}
+
+void log_access(const Parts* p, const Config& config) {
     if (p->authorizer->enabled()) {
         spdlog::info("auth is on: {} token(s){}; rate limit {} requests/s per client (burst {})",
                      p->token_store ? p->token_store->size() : 0,
                      config.tls_client_ca.empty() ? "" : ", robots by client certificate",
-                     rate_per_s, config.rate_limit_burst);
-    } else if (remote) {
+                     p->rate_per_s, config.rate_limit_burst);
+    } else if (p->remote) {
         spdlog::warn("auth is off and insecure-allow-remote is set: anyone who reaches {} / {} "
                      "can use the whole API", config.grpc_listen, config.http_listen);
     } else {
         spdlog::warn("auth is off (no tokens-file, no tls-client-ca): listening on loopback only");
     }
+}
 
-    // Housekeeping (services::Housekeeping): readiness, expired leases, heartbeats, stale
-    // robots; and the dashboard snapshot while someone watches.
-    p->housekeeping_thread = std::thread([parts] {
-        auto* health = parts->grpc_server->GetHealthCheckService();
-        while (!parts->stopping.load()) {
-            const bool ok = parts->housekeeping->run_once();
-            if (health != nullptr) health->SetServingStatus(ok);
-            // Refresh the dashboard snapshot only while someone watches.
-            if (parts->http && parts->http->open_streams() > 0) {
-                try {
-                    auto watermark = [&] {
-                        std::lock_guard lock(parts->snapshot.mu);
-                        return parts->snapshot.watermark;
-                    }();
-                    auto json = build_snapshot(*parts->env, *parts->tasks, *parts->clock,
-                                               parts->clock_info, watermark,
-                                               parts->http->open_streams());
-                    std::lock_guard lock(parts->snapshot.mu);
-                    parts->snapshot.json = std::move(json);
-                    parts->snapshot.watermark = watermark;
-                } catch (...) {
-                    // database away: streams keep the last snapshot; readiness reports it
-                }
-            }
-            std::unique_lock lock(parts->stop_mu);
-            parts->stop_cv.wait_for(lock, std::chrono::seconds(1),
-                                    [parts] { return parts->stopping.load(); });
-        }
+/// Readiness (database reachable), expired leases, heartbeats, stale robots, and the dashboard
+/// snapshot while someone watches: once a second.
+void start_housekeeping(Parts* p) {
+    auto* health = p->grpc_server->GetHealthCheckService();
+    p->housekeeping_loop = std::make_unique<BackgroundLoop>(std::chrono::seconds(1), [p, health] {
+        const bool ok = p->housekeeping->run_once();
+        if (health != nullptr) health->SetServingStatus(ok);
+        if (p->http && p->http->open_streams() > 0) p->dashboard->refresh();
     });
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config) {
+    auto p = std::make_unique<Parts>();
+    p->config = config;
+    configure_logging(config);
+    for (auto step : {start_security, start_database, start_clock, load_world, start_learning}) {
+        if (auto st = step(p.get(), config); !st.ok()) return st;
+    }
+    start_services(p.get(), config);
+    if (auto st = start_grpc(p.get(), config); !st.ok()) return st;
+    if (auto st = start_http(p.get(), config); !st.ok()) return st;
+    log_access(p.get(), config);
+    start_housekeeping(p.get());
     return std::unique_ptr<ServerApp>(new ServerApp(std::move(p)));
 }
 
@@ -742,8 +561,7 @@ ServerApp::~ServerApp() { stop(); }
 
 void ServerApp::stop() {
     if (!parts_ || parts_->stopping.exchange(true)) return;
-    parts_->stop_cv.notify_all();
-    if (parts_->housekeeping_thread.joinable()) parts_->housekeeping_thread.join();
+    if (parts_->housekeeping_loop) parts_->housekeeping_loop->stop();
     if (parts_->http) parts_->http->stop();
     if (parts_->grpc_server) {
         parts_->grpc_server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
