@@ -25,15 +25,7 @@ using domain::Point2;
 using domain::TaskStatus;
 using testing::FakePlanner;
 using testing::RacingTaskStore;
-
-/// A corridor with one station at the origin and no doors (so nothing but execute tasks and
-/// charging can be offered).
-domain::Building corridor() {
-    domain::Building b;
-    b.name = "corridor";
-    b.stations.push_back(domain::ChargingStation{1, "s1", Point2{0.0, 0.0}});
-    return b;
-}
+using testing::corridor;
 
 class DispatcherTest : public ::testing::Test {
 protected:
@@ -98,13 +90,7 @@ TEST_F(DispatcherTest, APlanningFailureStillHandsTheTaskOut) {
 TEST_F(DispatcherTest, ALostClaimRaceMovesToTheNextTask) {
     const auto near = add_task({3.0, 0.0});
     const auto far = add_task({20.0, 0.0});
-    int raced = 0;
-    store.before_claim = [&](std::span<const domain::TaskId> chain) {
-        if (raced++ > 0) return;
-        // Another server hands the first choice to its robot just before this claim.
-        auto other = store.inner.claim_execute("other", chain, clock.now(), 60s);
-        ASSERT_TRUE(other.ok()) << other.status();
-    };
+    store.lose_claims_to("other", clock);  // another server wins the first choice
     auto a = dispatcher->request_task(request("r1"));
     ASSERT_TRUE(a.ok()) << a.status();
     ASSERT_EQ(a->kind, DecisionKind::kExecute) << a->explanation;
@@ -112,14 +98,12 @@ TEST_F(DispatcherTest, ALostClaimRaceMovesToTheNextTask) {
     EXPECT_EQ(a->tasks.front().id, far);
     EXPECT_EQ(store.get(near)->robot_id, "other");
     EXPECT_EQ(store.get(far)->robot_id, "r1");
-    EXPECT_GE(raced, 2);
+    EXPECT_GE(store.claims_tried, 2);
 }
 
 TEST_F(DispatcherTest, WhenEveryClaimIsLostTheRobotIdlesAndRetriesSoon) {
     add_task({3.0, 0.0});
-    store.before_claim = [&](std::span<const domain::TaskId> chain) {
-        (void)store.inner.claim_execute("other", chain, clock.now(), 60s);
-    };
+    store.lose_claims_to("other", clock, /*every=*/true);
     auto a = dispatcher->request_task(request("r1"));
     ASSERT_TRUE(a.ok()) << a.status();
     EXPECT_EQ(a->kind, DecisionKind::kIdle);

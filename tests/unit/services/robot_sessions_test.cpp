@@ -24,13 +24,7 @@ using domain::TaskStatus;
 using testing::FakeFleetEvents;
 using testing::FakePlanner;
 using testing::RacingTaskStore;
-
-domain::Building corridor() {
-    domain::Building b;
-    b.name = "corridor";
-    b.stations.push_back(domain::ChargingStation{1, "s1", Point2{0.0, 0.0}});
-    return b;
-}
+using testing::corridor;
 
 class RobotSessionsTest : public ::testing::Test {
 protected:
@@ -177,12 +171,7 @@ TEST_F(RobotSessionsTest, AReconnectHoldingNothingReleasesEverything) {
 TEST_F(RobotSessionsTest, ATaskRequestHandsOutAndALostClaimRaceMovesOn) {
     const auto near = add_task({3.0, 0.0});
     const auto far = add_task({20.0, 0.0});
-    int raced = 0;
-    store.before_claim = [&](std::span<const domain::TaskId> chain) {
-        if (raced++ > 0) return;
-        auto other = store.inner.claim_execute("other", chain, clock.now(), 60s);
-        ASSERT_TRUE(other.ok()) << other.status();
-    };
+    store.lose_claims_to("other", clock);
     auto s = session("r1");
     auto answer = sessions->request_task(s, 77.0, {1.0, 0.0, 0.5});
     ASSERT_TRUE(answer.ok()) << answer.status();
@@ -197,9 +186,7 @@ TEST_F(RobotSessionsTest, ATaskRequestHandsOutAndALostClaimRaceMovesOn) {
 TEST_F(RobotSessionsTest, AnIdleAnswerWaitsAtLeastTheWallFloor) {
     make(RobotSessions::Options{120.0, 100.0});
     add_task({3.0, 0.0});
-    store.before_claim = [&](std::span<const domain::TaskId> chain) {
-        (void)store.inner.claim_execute("other", chain, clock.now(), 60s);  // every race lost
-    };
+    store.lose_claims_to("other", clock, /*every=*/true);
     auto s = session("r1");
     auto answer = sessions->request_task(s, 80.0, {1.0, 0.0, 0.0});
     ASSERT_TRUE(answer.ok()) << answer.status();

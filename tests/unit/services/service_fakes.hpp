@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "domain/building.hpp"
+#include "domain/clock.hpp"
 #include "domain/geometry.hpp"
 #include "memory/memory_task_store.hpp"
 #include "services/fleet_events.hpp"
@@ -17,6 +19,15 @@
 #include "services/ports/task_store.hpp"
 
 namespace roomwise::services::testing {
+
+/// A corridor with one station at the origin and no doors (so nothing but execute tasks and
+/// charging can be offered).
+inline domain::Building corridor() {
+    domain::Building b;
+    b.name = "corridor";
+    b.stations.push_back(domain::ChargingStation{1, "s1", domain::Point2{0.0, 0.0}});
+    return b;
+}
 
 /// Straight legs from the start through every goal; counts calls and can fail.
 class FakePlanner final : public PathPlanner {
@@ -46,6 +57,18 @@ public:
     explicit RacingTaskStore(const domain::Building& b) : inner(b) {}
     memory::MemoryTaskStore inner;
     std::function<void(std::span<const domain::TaskId>)> before_claim;
+    /// Another server wins the next claim (it claims the same tasks for `other` just before),
+    /// or every claim when `every`. Counts the claims tried in `claims_tried`.
+    void lose_claims_to(const std::string& other, const domain::Clock& clock, bool every = false) {
+        before_claim = [this, other, &clock, every, lost = false](
+                           std::span<const domain::TaskId> chain) mutable {
+            ++claims_tried;
+            if (lost && !every) return;
+            lost = true;
+            (void)inner.claim_execute(other, chain, clock.now(), std::chrono::seconds(60));
+        };
+    }
+    int claims_tried = 0;
     /// While set, reads of tasks, results, renewals and requeues throw, as a store whose database is away.
     bool away = false;
     /// Every renew_lease call: (robot, until).
