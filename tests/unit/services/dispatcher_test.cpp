@@ -11,7 +11,7 @@
 #include "domain/clock.hpp"
 #include "fakes.hpp"
 #include "memory/memory_task_store.hpp"
-#include "services/ports/path_planner.hpp"
+#include "service_fakes.hpp"
 
 namespace roomwise::services {
 namespace {
@@ -23,90 +23,9 @@ using allocator::testing::FakeLookup;
 using allocator::testing::monday_10am;
 using domain::Point2;
 using domain::TaskStatus;
-
-/// Straight legs from the start through every goal; counts calls and can fail.
-class FakePlanner final : public PathPlanner {
-public:
-    bool fail = false;
-    mutable int calls = 0;
-
-    absl::StatusOr<std::vector<domain::Trajectory>> plan_chain(
-        domain::Pose2 from, std::span<const Point2> goals) const override {
-        ++calls;
-        if (fail) return absl::NotFoundError("no path (fake)");
-        std::vector<domain::Trajectory> legs;
-        Point2 at{from.x_m, from.y_m};
-        for (const auto& g : goals) {
-            legs.push_back({domain::Waypoint{at, {}}, domain::Waypoint{g, {}}});
-            at = g;
-        }
-        return legs;
-    }
-    absl::Status check_reachable(Point2, Point2) const override { return absl::OkStatus(); }
-};
-
-/// A MemoryTaskStore where another server can win a claim: `before_claim` runs just before each
-/// claim_execute is passed on (e.g. to claim the same tasks for another robot first).
-class RacingTaskStore final : public TaskStore {
-public:
-    explicit RacingTaskStore(const domain::Building& b) : inner(b) {}
-    memory::MemoryTaskStore inner;
-    std::function<void(std::span<const domain::TaskId>)> before_claim;
-
-    absl::StatusOr<domain::Task> create_execute_task(const NewExecuteTask& t,
-                                                     domain::Timestamp now) override {
-        return inner.create_execute_task(t, now);
-    }
-    absl::StatusOr<std::vector<domain::Task>> create_chain(std::span<const NewExecuteTask> t,
-                                                           domain::Timestamp now) override {
-        return inner.create_chain(t, now);
-    }
-    absl::StatusOr<domain::Task> get(domain::TaskId id) override { return inner.get(id); }
-    absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now) override {
-        return inner.cancel(id, now);
-    }
-    domain::AllocationSnapshot load_snapshot() override { return inner.load_snapshot(); }
-    absl::StatusOr<std::vector<domain::Task>> claim_execute(const domain::RobotId& robot,
-                                                            std::span<const domain::TaskId> chain,
-                                                            domain::Timestamp now,
-                                                            std::chrono::seconds lease) override {
-        if (before_claim) before_claim(chain);
-        return inner.claim_execute(robot, chain, now, lease);
-    }
-    absl::StatusOr<domain::Task> create_and_claim_gather(const domain::RobotId& robot,
-                                                         domain::DoorId door, domain::Timestamp now,
-                                                         std::chrono::seconds lease) override {
-        return inner.create_and_claim_gather(robot, door, now, lease);
-    }
-    absl::StatusOr<domain::Task> create_and_claim_charging(const domain::RobotId& robot,
-                                                           domain::StationId station,
-                                                           domain::Timestamp now,
-                                                           std::chrono::seconds lease) override {
-        return inner.create_and_claim_charging(robot, station, now, lease);
-    }
-    absl::StatusOr<domain::Task> record_result(
-        domain::TaskId id, std::int64_t token, TaskOutcome outcome, const std::string& reason,
-        domain::Timestamp now, const std::optional<domain::TaskOdometry>& odometry) override {
-        return inner.record_result(id, token, outcome, reason, now, odometry);
-    }
-    absl::StatusOr<long> requeue_expired_leases(domain::Timestamp now) override {
-        return inner.requeue_expired_leases(now);
-    }
-    absl::StatusOr<long> renew_lease(const domain::RobotId& robot,
-                                     domain::Timestamp until) override {
-        return inner.renew_lease(robot, until);
-    }
-    [[nodiscard]] std::uint64_t changes() const override { return inner.changes(); }
-};
-
-/// A corridor with one station at the origin and no doors (so nothing but execute tasks and
-/// charging can be offered).
-domain::Building corridor() {
-    domain::Building b;
-    b.name = "corridor";
-    b.stations.push_back(domain::ChargingStation{1, "s1", Point2{0.0, 0.0}});
-    return b;
-}
+using testing::FakePlanner;
+using testing::RacingTaskStore;
+using testing::corridor;
 
 class DispatcherTest : public ::testing::Test {
 protected:
@@ -171,13 +90,7 @@ TEST_F(DispatcherTest, APlanningFailureStillHandsTheTaskOut) {
 TEST_F(DispatcherTest, ALostClaimRaceMovesToTheNextTask) {
     const auto near = add_task({3.0, 0.0});
     const auto far = add_task({20.0, 0.0});
-    int raced = 0;
-    store.before_claim = [&](std::span<const domain::TaskId> chain) {
-        if (raced++ > 0) return;
-        // Another server hands the first choice to its robot just before this claim.
-        auto other = store.inner.claim_execute("other", chain, clock.now(), 60s);
-        ASSERT_TRUE(other.ok()) << other.status();
-    };
+    store.lose_claims_to("other", clock);  // another server wins the first choice
     auto a = dispatcher->request_task(request("r1"));
     ASSERT_TRUE(a.ok()) << a.status();
     ASSERT_EQ(a->kind, DecisionKind::kExecute) << a->explanation;
@@ -185,14 +98,12 @@ TEST_F(DispatcherTest, ALostClaimRaceMovesToTheNextTask) {
     EXPECT_EQ(a->tasks.front().id, far);
     EXPECT_EQ(store.get(near)->robot_id, "other");
     EXPECT_EQ(store.get(far)->robot_id, "r1");
-    EXPECT_GE(raced, 2);
+    EXPECT_GE(store.claims_tried, 2);
 }
 
 TEST_F(DispatcherTest, WhenEveryClaimIsLostTheRobotIdlesAndRetriesSoon) {
     add_task({3.0, 0.0});
-    store.before_claim = [&](std::span<const domain::TaskId> chain) {
-        (void)store.inner.claim_execute("other", chain, clock.now(), 60s);
-    };
+    store.lose_claims_to("other", clock, /*every=*/true);
     auto a = dispatcher->request_task(request("r1"));
     ASSERT_TRUE(a.ok()) << a.status();
     EXPECT_EQ(a->kind, DecisionKind::kIdle);
