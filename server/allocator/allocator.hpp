@@ -66,7 +66,8 @@ public:
     Allocator(const domain::Building& building, const domain::TravelCostEstimator& estimator,
               const domain::OpenPossibilityLookup& lookup, AllocatorConfig config = {});
 
-    /// Answers one task request:
+    /// Answers one task request by asking the task kinds (allocator/task_kind.hpp) in the
+    /// thesis's priority order, with its fallbacks:
     /// 1. battery_pct < thresholds.charging_battery_pct: charging, lowest eq. 3.4 cost;
     /// 2. else the eligible large execute task with the lowest eq. 3.2 cost below
     ///    execute.threshold that keeps thresholds.reserve_battery_pct;
@@ -84,11 +85,6 @@ public:
     [[nodiscard]] const AllocatorConfig& config() const { return config_; }
 
 private:
-    /// The lookup's possibility for `door` reached `eta_s` seconds after `now`, over the
-    /// arrival window of the config.
-    [[nodiscard]] double arrival_possibility(domain::DoorId door, domain::Timestamp now,
-                                             double eta_s) const;
-
     const domain::Building& building_;
     const domain::TravelCostEstimator& estimator_;
     const domain::OpenPossibilityLookup& lookup_;

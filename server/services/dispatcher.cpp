@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "services/offer_claim.hpp"
 
 namespace roomwise::services {
 
@@ -82,13 +83,7 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
             }
             // Lost the race for this offer: leave it out of the next decision too.
             lost_at = domain::steady_now();
-            for (auto id : offer->task_ids) excluded.excluded_tasks.insert(id);
-            if (offer->type == domain::TaskType::kGatherEnvironmentInfo) {
-                excluded.excluded_doors.insert(static_cast<domain::DoorId>(offer->goals.front().target_id));
-            } else if (offer->type == domain::TaskType::kCharging) {
-                excluded.excluded_stations.insert(
-                    static_cast<domain::StationId>(offer->goals.front().target_id));
-            }
+            offer_claim(offer->type).exclude(*offer, excluded);
         }
     }
     Assignment idle;
@@ -146,34 +141,12 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
     a.cost = offer.cost;
     const auto lease = options_.lease;
     const auto claim_from = domain::steady_now();
-    absl::StatusOr<std::vector<domain::Task>> claimed;
-    switch (offer.type) {
-        case domain::TaskType::kExecute:
-            claimed = tasks_.claim_execute(request.robot_id, offer.task_ids, now, lease);
-            break;
-        case domain::TaskType::kGatherEnvironmentInfo: {
-            const auto door = static_cast<domain::DoorId>(offer.goals.front().target_id);
-            auto t = tasks_.create_and_claim_gather(request.robot_id, door, now, lease);
-            if (t.ok()) {
-                claimed = std::vector<domain::Task>{*t};
-            } else {
-                claimed = t.status();
-            }
-            a.door = door;
-            break;
-        }
-        case domain::TaskType::kCharging: {
-            const auto station = static_cast<domain::StationId>(offer.goals.front().target_id);
-            auto t = tasks_.create_and_claim_charging(request.robot_id, station, now, lease);
-            if (t.ok()) {
-                claimed = std::vector<domain::Task>{*t};
-            } else {
-                claimed = t.status();
-            }
-            a.station = station;
-            a.charge_to_pct = model.thresholds.charge_target_pct;
-            break;
-        }
+    auto claimed = offer_claim(offer.type).claim(tasks_, request.robot_id, offer, now, lease);
+    if (offer.type == domain::TaskType::kGatherEnvironmentInfo) {
+        a.door = static_cast<domain::DoorId>(offer.goals.front().target_id);
+    } else if (offer.type == domain::TaskType::kCharging) {
+        a.station = static_cast<domain::StationId>(offer.goals.front().target_id);
+        a.charge_to_pct = model.thresholds.charge_target_pct;
     }
     stages_.claim.record(domain::steady_now() - claim_from);
     if (!claimed.ok()) {
