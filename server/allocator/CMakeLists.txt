@@ -4,7 +4,9 @@ add_library(roomwise_allocator
   charging_kind.cpp
   cost_functions.cpp
   decision_context.cpp
+  door_outlook.cpp
   execute_kind.cpp
+  expected_cost.cpp
   gather_kind.cpp
   open_possibility_table.cpp
   allocator.hpp
@@ -13,7 +15,9 @@ add_library(roomwise_allocator
   charging_kind.hpp
   decision.hpp
   decision_context.hpp
+  door_outlook.hpp
   execute_kind.hpp
+  expected_cost.hpp
   gather_kind.hpp
   ranking.hpp
   task_kind.hpp

@@ -63,6 +63,29 @@ absl::Status validate(const AllocatorConfig& c) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator arrival_window_min_s must be >= 0 seconds, got %g", c.arrival_window_min_s));
     }
+    const auto& e = c.expected;
+    const auto bad = [](double v, double lo) { return !(v >= lo) || !std::isfinite(v); };
+    if (bad(e.outlook.horizon_s, 1e-9) || bad(e.outlook.step_s, 1e-9) ||
+        e.outlook.step_s > e.outlook.horizon_s) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator expected.outlook horizon_s and step_s must be positive with step <= "
+            "horizon, got %g and %g",
+            e.outlook.horizon_s, e.outlook.step_s));
+    }
+    if (bad(e.outlook.good_p, 0.0) || e.outlook.good_p > 1.0) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator expected.outlook good_p must be in 0..1, got %g", e.outlook.good_p));
+    }
+    if (bad(e.outlook.observation_hold_s, 0.0) || bad(e.delay_value, 0.0) ||
+        bad(e.priority_factor, 1.0) || bad(e.aging_s, 1e-9) || bad(e.pass_over_s, 0.0) ||
+        bad(e.deadline_slack_s, 0.0) || bad(e.deadline_miss_s, 0.0)) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator expected weights out of range: observation_hold_s %g (>= 0), delay_value "
+            "%g (>= 0), priority_factor %g (>= 1), aging_s %g (> 0), pass_over_s %g (>= 0), "
+            "deadline_slack_s %g (>= 0), deadline_miss_s %g (>= 0)",
+            e.outlook.observation_hold_s, e.delay_value, e.priority_factor, e.aging_s,
+            e.pass_over_s, e.deadline_slack_s, e.deadline_miss_s));
+    }
     if (c.idle_retry_after.count() <= 0) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator idle_retry_after must be positive, got %d s", c.idle_retry_after.count()));

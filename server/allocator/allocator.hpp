@@ -6,6 +6,7 @@
 
 #include "absl/status/status.h"
 #include "allocator/decision.hpp"
+#include "allocator/expected_cost.hpp"
 #include "domain/building.hpp"
 #include "domain/fleet_state.hpp"
 #include "domain/open_possibility.hpp"
@@ -42,6 +43,10 @@ struct AllocatorConfig {
     /// (OpenPossibilityLookup::possibility_around; the thesis's table ignores the window).
     double arrival_window_fraction = 0.2;  ///< >= 0
     double arrival_window_min_s = 30.0;    ///< >= 0
+    /// How execute chains are costed: the thesis's eq. 3.2 (default) or expected robot seconds
+    /// with open windows, deferral and deadlines (docs/cost-model.md, "The expected policy").
+    DispatchPolicy policy = DispatchPolicy::kThesis;
+    ExpectedCostConfig expected;  ///< used by DispatchPolicy::kExpected
 };
 
 /// Checks `config`; the error names the field and its value.

@@ -7,7 +7,8 @@ namespace roomwise::allocator {
 
 ChainSet form_chains(domain::Timestamp now, std::span<const domain::Task> pending,
                      std::span<const domain::TaskId> unfinished_ids,
-                     const std::unordered_set<domain::TaskId>& excluded) {
+                     const std::unordered_set<domain::TaskId>& excluded,
+                     bool ignore_retry_backoff) {
     constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
     const std::size_t n = pending.size();
     ChainSet out;
@@ -24,6 +25,10 @@ ChainSet form_chains(domain::Timestamp now, std::span<const domain::Task> pendin
         ++candidates;
         index.emplace(t.id, i);
     }
+    // Whether a task's earliest_start holds it back (see ignore_retry_backoff).
+    auto binds = [&](const domain::Task& t) {
+        return !(ignore_retry_backoff && t.attempts > 0 && t.target_room.has_value());
+    };
     std::unordered_set<domain::TaskId> unfinished(unfinished_ids.begin(), unfinished_ids.end());
 
     // Each task's pending dependents: the first one and how many, enough for linear chains.
@@ -36,7 +41,7 @@ ChainSet form_chains(domain::Timestamp now, std::span<const domain::Task> pendin
         if (t.type != domain::TaskType::kExecute || t.status != domain::TaskStatus::kPending) {
             continue;
         }
-        if (t.earliest_start && *t.earliest_start > now &&
+        if (t.earliest_start && *t.earliest_start > now && binds(t) &&
             (!out.next_earliest_start || *t.earliest_start < *out.next_earliest_start)) {
             out.next_earliest_start = t.earliest_start;
         }
@@ -54,7 +59,8 @@ ChainSet form_chains(domain::Timestamp now, std::span<const domain::Task> pendin
     }
 
     auto startable = [&](const domain::Task& t) {
-        return !(t.earliest_start && *t.earliest_start > now) && !excluded.contains(t.id);
+        return !(t.earliest_start && *t.earliest_start > now && binds(t)) &&
+               !excluded.contains(t.id);
     };
     std::size_t chained = 0;
     for (std::size_t root : roots) {

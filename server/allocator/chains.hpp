@@ -42,9 +42,14 @@ struct ChainSet {
 ///   own chain once the shared prefix has completed.
 /// - A task with earliest_start > now, or in `excluded`, ends the chain before it (a root like
 ///   that yields no chain).
+/// - With `ignore_retry_backoff`, the earliest_start of a task already attempted (attempts > 0)
+///   whose goal is in a room does not bind: after a failure it is the store's back-off (a user's
+///   earliest_start had passed when the task was first handed out), and the expected-cost
+///   policy times the retry by the door's predicted reopening instead.
 /// Chains appear in the order of their roots in `pending`.
 [[nodiscard]] ChainSet form_chains(domain::Timestamp now, std::span<const domain::Task> pending,
                                    std::span<const domain::TaskId> unfinished_ids,
-                                   const std::unordered_set<domain::TaskId>& excluded = {});
+                                   const std::unordered_set<domain::TaskId>& excluded = {},
+                                   bool ignore_retry_backoff = false);
 
 }  // namespace roomwise::allocator

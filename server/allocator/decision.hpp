@@ -69,6 +69,15 @@ struct Offer {
     CostInputs inputs;
 };
 
+/// When the expected-cost policy plans a pending task (Decision::plans).
+struct TaskPlan {
+    domain::TaskId task_id = 0;
+    domain::Timestamp planned_start{};  ///< when its robot should leave (now, or deferred)
+    domain::Timestamp eta{};            ///< when it reaches the task's goal
+    double p_success = 1.0;             ///< every door of its chain open on arrival
+    bool deferred = false;              ///< not offered now: a later start is cheaper
+};
+
 /// How many candidates each stage saw, for logs and benchmarks.
 struct DecisionStats {
     std::size_t chains = 0;                  ///< eligible large execute tasks formed
@@ -77,6 +86,7 @@ struct DecisionStats {
     std::size_t above_threshold = 0;         ///< execute candidates with cost >= threshold
     std::size_t reserve_rejected = 0;        ///< candidates that would break the battery reserve
     std::size_t excluded = 0;                ///< candidates removed by AllocateOptions
+    std::size_t deferred = 0;                ///< expected policy: chains planned for later
     std::size_t estimator_batch_calls = 0;   ///< estimate_many calls
     std::size_t estimator_single_calls = 0;  ///< estimate calls (chain-internal legs)
 };
@@ -96,6 +106,9 @@ struct Decision {
     /// Idle only: when the robot should ask again.
     std::chrono::seconds retry_after{0};
     DecisionStats stats;
+    /// Expected policy only: the plan of every task of every costed chain (offered now or
+    /// deferred), for the task's planned start, ETA and success probability.
+    std::vector<TaskPlan> plans;
 };
 
 }  // namespace roomwise::allocator

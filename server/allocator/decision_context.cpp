@@ -8,12 +8,14 @@
 
 namespace roomwise::allocator {
 
-double DecisionContext::arrival_possibility(domain::DoorId door, double eta_s) const {
+domain::Duration DecisionContext::arrival_half_width(double eta_s) const {
     const double half_s =
         std::max(config.arrival_window_min_s, config.arrival_window_fraction * eta_s);
-    return lookup.possibility_around(
-        door, after(now, eta_s),
-        std::chrono::duration_cast<domain::Duration>(std::chrono::duration<double>(half_s)));
+    return std::chrono::duration_cast<domain::Duration>(std::chrono::duration<double>(half_s));
+}
+
+double DecisionContext::arrival_possibility(domain::DoorId door, double eta_s) const {
+    return lookup.possibility_around(door, after(now, eta_s), arrival_half_width(eta_s));
 }
 
 std::optional<double> DecisionContext::reserve_after(domain::Point2 last, double trip_pct,

@@ -40,6 +40,9 @@ struct DecisionContext {
     /// arrival window of the config.
     [[nodiscard]] double arrival_possibility(domain::DoorId door, double eta_s) const;
 
+    /// Half the arrival window of a door reached `eta_s` seconds from now (AllocatorConfig).
+    [[nodiscard]] domain::Duration arrival_half_width(double eta_s) const;
+
     /// Battery (percent) left after a trip of `trip_pct` ending at `last` and the way from
     /// there to the nearest reachable station; nullopt when no station is reachable from
     /// `last`. Without any station there is nothing to keep a reserve for: battery - trip.

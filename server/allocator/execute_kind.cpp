@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "absl/strings/str_format.h"
 #include "allocator/allocator.hpp"
@@ -13,8 +14,15 @@ using domain::Point2;
 using domain::TravelCost;
 
 void ExecuteKind::collect(const DecisionContext& ctx, Decision& d, std::vector<Point2>& targets) {
+    const bool expected = ctx.config.policy == DispatchPolicy::kExpected;
     chains_ = form_chains(ctx.now, ctx.snapshot.pending_execute, ctx.snapshot.unfinished_ids,
-                          ctx.options.excluded_tasks);
+                          ctx.options.excluded_tasks, expected);
+    if (expected) {
+        // Occupancy-blind (no possibility weight): every door equally likely open, and no use
+        // of fresh measurements, so the comparison measures the knowledge (issue 18).
+        outlook_.emplace(ctx.now, ctx.lookup, ctx.snapshot.doors, ctx.config.expected.outlook,
+                         ctx.model.execute.possibility > 0.0);
+    }
     d.stats.chains = chains_.size();
     d.stats.ineligible_tasks = chains_.ineligible;
     const auto& tasks = ctx.snapshot.pending_execute;
@@ -26,7 +34,8 @@ void ExecuteKind::collect(const DecisionContext& ctx, Decision& d, std::vector<P
 }
 
 double ExecuteKind::leg_possibility(const DecisionContext& ctx, Point2 from, Point2 to,
-                                    double depart_s, double duration_s) const {
+                                    double depart_s, double duration_s,
+                                    std::vector<DoorPass>* passes) const {
     // Each door is placed along the leg by its share of the straight line from -> door -> to.
     double prod = 1.0;
     for (const domain::DoorId id : ctx.building.doors_between(from, to)) {
@@ -36,9 +45,124 @@ double ExecuteKind::leg_possibility(const DecisionContext& ctx, Point2 from, Poi
             const double b = domain::distance_m(it->second, to);
             if (a + b > 0.0) frac = a / (a + b);
         }
-        prod *= ctx.arrival_possibility(id, depart_s + frac * duration_s);
+        const double eta_s = depart_s + frac * duration_s;
+        if (passes) passes->push_back(DoorPass{id, eta_s});
+        prod *= outlook_ ? outlook_->p_open(id, after(ctx.now, eta_s), ctx.arrival_half_width(eta_s))
+                         : ctx.arrival_possibility(id, eta_s);
     }
     return prod;
+}
+
+void ExecuteKind::count_dropped(std::size_t c, DecisionStats& stats) const {
+    const auto it = deferred_.find(c);
+    if (it != deferred_.end() && it->second) {
+        ++stats.deferred;
+    } else {
+        ++stats.unreachable;
+    }
+}
+
+std::optional<domain::Timestamp> ExecuteKind::next_start() const {
+    auto out = chains_.next_earliest_start;
+    for (const auto& [c, deferred] : deferred_) {
+        if (!deferred) continue;
+        const auto at = plans_.at(c).front().planned_start;
+        if (!out || at < *out) out = at;
+    }
+    return out;
+}
+
+double ExecuteKind::p_success(const DecisionContext& ctx, std::span<const DoorPass> passes,
+                              double delay_s) const {
+    double prod = 1.0;
+    for (const auto& p : passes) {
+        const double eta_s = delay_s + p.eta_s;
+        prod *= outlook_->p_open(p.door, after(ctx.now, eta_s), ctx.arrival_half_width(p.eta_s));
+    }
+    return prod;
+}
+
+std::pair<double, bool> ExecuteKind::retry_wait(const DecisionContext& ctx,
+                                                std::span<const DoorPass> passes,
+                                                double delay_s) const {
+    double wait_s = 0.0;
+    bool every = true;
+    for (const auto& p : passes) {
+        const auto arrival = after(ctx.now, delay_s + p.eta_s);
+        const auto good = outlook_->next_good(p.door, arrival);
+        if (!good) every = false;
+        const auto until = good ? *good : std::max(arrival, outlook_->horizon_end());
+        wait_s = std::max(wait_s, domain::Seconds(until - arrival).count());
+    }
+    return {wait_s, every};
+}
+
+std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, std::size_t c,
+                                                  Scored sc,
+                                                  std::span<const DoorPass> passes) const {
+    const auto& e = ctx.config.expected;
+    const auto& tasks = ctx.snapshot.pending_execute;
+    const auto chain = chains_.chain(c);
+    const double travel_s = sc.inputs.travel_s;
+    const double v = delay_value_of(sc.inputs.priority, sc.inputs.waiting_s, e);
+    std::optional<domain::Timestamp> deadline;
+    for (const std::size_t i : chain) {
+        const auto& dl = tasks[i].deadline;
+        if (dl && (!deadline || *dl < *deadline)) deadline = dl;
+    }
+    // Latest departure (seconds from now) that still finishes before the deadline's slack.
+    // (+infinity without a deadline.)
+    const double latest_start_s =
+        deadline ? domain::Seconds(*deadline - ctx.now).count() - e.deadline_slack_s - travel_s
+                 : std::numeric_limits<double>::infinity();
+
+    const double p0 = sc.inputs.possibility;
+    const auto [d0, windows_ahead] = retry_wait(ctx, passes, 0.0);
+    const CostTerms now_terms = expected_execute_cost({travel_s, p0, d0, 0.0, v});
+
+    // Deferral: leave so that every door is reached inside its next good window (plus the
+    // arrival window's half width, so the whole uncertain arrival falls inside it).
+    double delay_s = 0.0;
+    for (const auto& p : passes) {
+        const auto arrival = after(ctx.now, p.eta_s);
+        if (const auto good = outlook_->next_good(p.door, arrival); good && *good > arrival) {
+            const double margin_s = domain::Seconds(ctx.arrival_half_width(p.eta_s)).count();
+            delay_s = std::max(delay_s, domain::Seconds(*good - arrival).count() + margin_s);
+        }
+    }
+    const bool may_defer = delay_s > 0.0 && windows_ahead && delay_s <= latest_start_s;
+    auto plan = [&](double start_s, double p, bool deferred) {
+        std::vector<TaskPlan> out;
+        out.reserve(chain.size());
+        // The chain's goals are reached in order; only the last arrival is known here, so
+        // each task's ETA is the chain's start plus the travel up to its goal, by share of
+        // the goals (the offer's goals carry exact arrival times).
+        for (std::size_t k = 0; k < chain.size(); ++k) {
+            const double share = static_cast<double>(k + 1) / static_cast<double>(chain.size());
+            out.push_back(TaskPlan{tasks[chain[k]].id, after(ctx.now, start_s),
+                                   after(ctx.now, start_s + share * travel_s), p, deferred});
+        }
+        return out;
+    };
+    if (may_defer) {
+        const double p1 = p_success(ctx, passes, delay_s);
+        const double d1 = retry_wait(ctx, passes, delay_s).first;
+        const CostTerms later = expected_execute_cost({travel_s, p1, d1, delay_s, v});
+        if (later.sum() < now_terms.sum()) {
+            plans_[c] = plan(delay_s, p1, true);
+            deferred_[c] = true;
+            return std::nullopt;
+        }
+    }
+    plans_[c] = plan(0.0, p0, false);
+    deferred_[c] = false;
+    // The rank: what doing it now costs, less what passing it over would cost in delay, and
+    // less the deadline's price when passing it over would miss the deadline.
+    sc.terms = now_terms;
+    sc.terms.waiting -= v * e.pass_over_s;
+    if (latest_start_s < e.pass_over_s) sc.terms.priority = -e.deadline_miss_s;
+    sc.cost = sc.terms.sum();
+    return sc;
 }
 
 std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t c,
@@ -50,7 +174,9 @@ std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t
     in.goals = static_cast<int>(chain.size());
     in.battery_pct = first.battery_pct;
     in.travel_s = first.duration_s;
-    in.possibility = leg_possibility(ctx, ctx.here, head.target, 0.0, first.duration_s);
+    std::vector<DoorPass> passes;
+    auto* collect = expected() ? &passes : nullptr;
+    in.possibility = leg_possibility(ctx, ctx.here, head.target, 0.0, first.duration_s, collect);
     in.priority = head.priority;
     for (std::size_t k = 1; k < chain.size(); ++k) {
         const domain::Task& prev = tasks[chain[k - 1]];
@@ -58,7 +184,8 @@ std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t
         ++stats.estimator_single_calls;
         const auto leg = ctx.estimator.estimate(prev.target, cur.target);
         if (!leg) return std::nullopt;
-        in.possibility *= leg_possibility(ctx, prev.target, cur.target, in.travel_s, leg->duration_s);
+        in.possibility *=
+            leg_possibility(ctx, prev.target, cur.target, in.travel_s, leg->duration_s, collect);
         in.battery_pct += leg->battery_pct;
         in.travel_s += leg->duration_s;
         in.priority = std::max(in.priority, cur.priority);
@@ -69,6 +196,7 @@ std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t
     Scored sc{c, 0.0, head.id, execute_cost(in, ctx.model.execute, ctx.config.waiting_horizon_s),
               in};
     sc.cost = sc.terms.sum();
+    if (expected()) return score_expected(ctx, c, sc, passes);
     return sc;
 }
 
@@ -93,7 +221,7 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
         }
         auto sc = score(ctx, c, *first, d.stats);
         if (!sc) {
-            ++d.stats.unreachable;
+            count_dropped(c, d.stats);
             continue;
         }
         if (ctx.battery_pct - sc->inputs.battery_pct < th.reserve_battery_pct) {
@@ -109,13 +237,18 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
         [&](const Scored& sc) { return tasks[chains_.chain(sc.index).front()].target; },
         [&](const Scored& sc, const TravelCost& leg) {
             auto out = score(ctx, sc.index, leg, d.stats);
-            if (out) first_legs_exact.emplace(sc.index, leg);
+            if (out) {
+                first_legs_exact.emplace(sc.index, leg);
+            } else {
+                count_dropped(sc.index, d.stats);
+            }
             return out;
         },
         d.stats);
     d.candidates_considered += scored.size();
     std::erase_if(scored, [&](const Scored& sc) {
-        if (sc.cost < ctx.model.execute.threshold) return false;
+        // The threshold is eq. 3.2's; the expected policy defers instead (score_expected).
+        if (expected() || sc.cost < ctx.model.execute.threshold) return false;
         ++d.stats.above_threshold;
         return true;
     });
@@ -155,6 +288,9 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
         o.inputs.reserve_after_pct = *left;
         add_offer(d, std::move(o));
     }
+    for (auto& [c, plans] : plans_) d.plans.insert(d.plans.end(), plans.begin(), plans.end());
+    std::sort(d.plans.begin(), d.plans.end(),
+              [](const TaskPlan& a, const TaskPlan& b) { return a.task_id < b.task_id; });
     if (d.offer) {
         d.reason = absl::StrFormat(
             "%s%sexecute: chain of %d task(s) starting at task %d, cost %.3f < threshold %.3f "
@@ -167,9 +303,11 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
     }
     why_not = absl::StrFormat(
         "no execute task offered (%d chains, %d above threshold %.3f, %d unreachable, %d "
-        "breaking the %.1f%% reserve)",
+        "breaking the %.1f%% reserve%s)",
         chains_.size(), d.stats.above_threshold, ctx.model.execute.threshold, d.stats.unreachable,
-        d.stats.reserve_rejected, th.reserve_battery_pct);
+        d.stats.reserve_rejected, th.reserve_battery_pct,
+        expected() ? absl::StrFormat(", %d deferred to a likely-open window", d.stats.deferred)
+                   : std::string());
     return false;
 }
 

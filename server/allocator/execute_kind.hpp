@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "allocator/chains.hpp"
+#include "allocator/door_outlook.hpp"
 #include "allocator/ranking.hpp"
 #include "allocator/task_kind.hpp"
 
@@ -12,7 +13,10 @@ namespace roomwise::allocator {
 
 /// Large execute tasks (thesis 3.3.1, eq. 3.2): the eligible chains of pending execute tasks,
 /// costed with their door possibilities at arrival, offered below execute.threshold when the
-/// whole trip and the way to a station keep the battery reserve.
+/// whole trip and the way to a station keep the battery reserve. With
+/// DispatchPolicy::kExpected the chains are costed in expected robot seconds over the door
+/// outlook instead, a chain whose later start is cheaper is deferred (TaskPlan), and no
+/// threshold applies (docs/cost-model.md, "The expected policy").
 class ExecuteKind final : public TaskKind {
 public:
     [[nodiscard]] DecisionKind decision_kind() const override { return DecisionKind::kExecute; }
@@ -20,16 +24,37 @@ public:
                  std::vector<domain::Point2>& targets) override;
     bool offer(const DecisionContext& ctx, std::span<const std::optional<domain::TravelCost>> legs,
                const std::string& why_not_before, Decision& d, std::string& why_not) override;
-    [[nodiscard]] std::optional<domain::Timestamp> next_start() const override {
-        return chains_.next_earliest_start;
-    }
+    [[nodiscard]] std::optional<domain::Timestamp> next_start() const override;
 
 private:
+    /// A door the chain passes and when (seconds after departure) the robot reaches it.
+    struct DoorPass {
+        domain::DoorId door = 0;
+        double eta_s = 0.0;
+    };
     /// Product of the open possibilities of the doors the leg from -> to passes, each looked
     /// up when the robot is expected there (departure `depart_s` after now).
+    /// `passes`, if given, collects the doors and their arrival offsets.
     [[nodiscard]] double leg_possibility(const DecisionContext& ctx, domain::Point2 from,
-                                         domain::Point2 to, double depart_s,
-                                         double duration_s) const;
+                                         domain::Point2 to, double depart_s, double duration_s,
+                                         std::vector<DoorPass>* passes) const;
+    /// The product of the doors' open probabilities when the chain leaves `delay_s` from now.
+    [[nodiscard]] double p_success(const DecisionContext& ctx, std::span<const DoorPass> passes,
+                                   double delay_s) const;
+    /// After a failure with departure `delay_s` from now: the longest wait, over the doors
+    /// passed, until the door is next in a good window (the horizon's end if never), and
+    /// whether every door has such a window.
+    [[nodiscard]] std::pair<double, bool> retry_wait(const DecisionContext& ctx,
+                                                     std::span<const DoorPass> passes,
+                                                     double delay_s) const;
+    /// The expected policy's score of chain `c` (inputs from the thesis path), or a deferral:
+    /// then the chain's plan is kept and nullopt returned.
+    [[nodiscard]] std::optional<Scored> score_expected(const DecisionContext& ctx, std::size_t c,
+                                                       Scored sc,
+                                                       std::span<const DoorPass> passes) const;
+    /// Counts a chain score() dropped: deferred, or a later leg unreachable.
+    void count_dropped(std::size_t c, DecisionStats& stats) const;
+    [[nodiscard]] bool expected() const { return outlook_.has_value(); }
     /// Chain `c`'s inputs and cost with first leg `first`; nullopt when a later leg is
     /// unreachable.
     [[nodiscard]] std::optional<Scored> score(const DecisionContext& ctx, std::size_t c,
@@ -37,6 +62,10 @@ private:
                                               DecisionStats& stats) const;
 
     ChainSet chains_;
+    std::optional<DoorOutlook> outlook_;  ///< set for DispatchPolicy::kExpected
+    /// Expected policy: each costed chain's plan, by chain index (the latest costing wins).
+    mutable std::unordered_map<std::size_t, std::vector<TaskPlan>> plans_;
+    mutable std::unordered_map<std::size_t, bool> deferred_;
     std::unordered_map<domain::DoorId, domain::Point2> door_at_;
 };
 

@@ -52,7 +52,8 @@ inline domain::Timestamp after(domain::Timestamp now, double seconds) {
 
 /// Re-costs the first `k` of `ranked` (sorted by coarse cost) with exact legs from `from`, one
 /// batch, and ranks them again. `target_of(sc)` is a candidate's first goal; `rescore(sc, leg)`
-/// its new score, or nullopt to drop it (counted as unreachable). Exact costs are not above
+/// its new score, or nullopt to drop it (rescore counts why; a candidate whose exact leg is
+/// missing is counted as unreachable here). Exact costs are not above
 /// coarse ones, so the refined candidates stay ahead of the rest.
 template <class TargetOf, class Rescore>
 void refine_best(std::vector<Scored>& ranked, std::size_t k,
@@ -67,12 +68,12 @@ void refine_best(std::vector<Scored>& ranked, std::size_t k,
     const auto exact = est.estimate_many(from, targets);
     std::size_t kept = 0;
     for (std::size_t i = 0; i < k; ++i) {
-        std::optional<Scored> sc;
-        if (exact[i]) sc = rescore(ranked[i], *exact[i]);
-        if (!sc) {
+        if (!exact[i]) {
             ++stats.unreachable;
             continue;
         }
+        const std::optional<Scored> sc = rescore(ranked[i], *exact[i]);
+        if (!sc) continue;
         ranked[kept++] = *sc;
     }
     ranked.erase(ranked.begin() + static_cast<std::ptrdiff_t>(kept),

@@ -66,6 +66,9 @@ struct Task {
     std::optional<Timestamp> finish_time;  ///< when the result arrived
     std::int64_t attempt_token = 0;        ///< changes at every hand-out; stale results are rejected
     std::optional<TaskOdometry> odometry;  ///< nullopt until an attempt reported odometry
+    /// Execute tasks: finish by then if at all possible (the expected-cost policy tries a task
+    /// at risk of missing it even at a low success probability); nullopt: no deadline.
+    std::optional<Timestamp> deadline;
 };
 
 }  // namespace roomwise::domain

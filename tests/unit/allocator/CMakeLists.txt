@@ -3,6 +3,7 @@ add_executable(roomwise_allocator_tests
   allocator_test.cpp
   chains_test.cpp
   cost_functions_test.cpp
+  expected_policy_test.cpp
   open_possibility_table_test.cpp
   weights_direction_test.cpp
 )

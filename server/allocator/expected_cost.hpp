@@ -1,0 +1,58 @@
+#pragma once
+
+#include <optional>
+
+#include "allocator/decision.hpp"
+#include "allocator/door_outlook.hpp"
+
+namespace roomwise::allocator {
+
+/// Which cost the execute kind ranks chains by (docs/cost-model.md).
+enum class DispatchPolicy {
+    kThesis,    ///< eq. 3.2 with the run-time weights of domain::ExecuteWeights and its threshold
+    kExpected,  ///< expected robot seconds with the door outlook (ExpectedCostConfig)
+};
+
+[[nodiscard]] std::string_view to_string(DispatchPolicy p);
+[[nodiscard]] std::optional<DispatchPolicy> dispatch_policy_from_string(std::string_view s);
+
+/// The expected-cost policy's few weights; every cost is in robot seconds.
+struct ExpectedCostConfig {
+    OutlookConfig outlook;
+    /// What one second of delay of a priority-2 task is worth, in robot seconds (>= 0).
+    double delay_value = 1.0;
+    /// Each priority level above 2 multiplies the delay value by this (>= 1).
+    double priority_factor = 2.0;
+    /// Aging: a task that has waited this long has its delay valued twice as much (s, > 0).
+    double aging_s = 1800.0;
+    /// How long a task passed over now waits for the next robot, roughly (s, >= 0): the rank
+    /// of a chain offered now subtracts what that wait would cost (so urgent chains go first).
+    double pass_over_s = 600.0;
+    /// A chain is at risk of missing a deadline when now + pass_over_s + its travel (+ the
+    /// deferral) is later than deadline - deadline_slack_s (s, >= 0). It is then never deferred
+    /// and its rank is lowered by deadline_miss_s.
+    double deadline_slack_s = 120.0;
+    /// What missing a deadline costs, in robot seconds (>= 0).
+    double deadline_miss_s = 3600.0;
+};
+
+/// The inputs of one chain's expected cost for one start.
+struct ExpectedInputs {
+    double travel_s = 0.0;       ///< T: the chain's total travel
+    double p_success = 1.0;      ///< P: every door passed open at its arrival (0..1)
+    double retry_wait_s = 0.0;   ///< D: after a failure, the wait until the door is likely open
+    double start_delay_s = 0.0;  ///< the deferral before the robot leaves (>= 0)
+    double delay_value = 1.0;    ///< v: robot seconds per second of delay (delay_value_of)
+};
+
+/// v for a chain whose most urgent task has `priority` (2..4, clamped) and whose first task
+/// has waited `waiting_s`.
+[[nodiscard]] double delay_value_of(int priority, double waiting_s, const ExpectedCostConfig& c);
+
+/// The expected cost of a chain started after `start_delay_s`, in robot seconds:
+///   robot time   T + (1 - P) T                      (the trip, and a wasted trip when closed)
+///   delay value  v (delay + T + (1 - P)(D + T))     (until the chain is done)
+/// As CostTerms: time = T, possibility = (1 - P)(T + v (D + T)), waiting = v (delay + T).
+[[nodiscard]] CostTerms expected_execute_cost(const ExpectedInputs& in);
+
+}  // namespace roomwise::allocator

@@ -1,0 +1,246 @@
+// The expected-cost policy (docs/cost-model.md, "The expected policy"): open windows, deferral,
+// retries at the predicted reopening, deadlines. A fake lookup and explicit times throughout.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "allocator/allocator.hpp"
+#include "allocator/door_outlook.hpp"
+#include "allocator/expected_cost.hpp"
+#include "fakes.hpp"
+
+namespace roomwise::allocator {
+namespace {
+
+using namespace testing;
+
+constexpr domain::DoorId kDoor = 2;  // the door of room 2, at (12, 1.5)
+
+class ExpectedPolicyTest : public ::testing::Test {
+protected:
+    domain::Building building = test_building();
+    FakeEstimator estimator;
+    FakeLookup lookup;
+    domain::CostModel model;
+    AllocatorConfig config;
+    // 60 m south of the goal (12, 4) in room 2: 60 s of travel, its door reached after 57.5 s.
+    domain::TaskRequest robot = request_at({12.0, -56.0});
+    static constexpr double kDoorEtaS = 57.5;
+
+    ExpectedPolicyTest() {
+        config.policy = DispatchPolicy::kExpected;
+        model.thresholds.gather_enabled = false;
+    }
+
+    domain::Task task_in_room_2(domain::TaskId id, Timestamp created, int priority = 2) const {
+        auto t = execute_task(id, {12.0, 4.0}, created, priority);
+        t.target_room = 2;
+        return t;
+    }
+    domain::AllocationSnapshot snapshot(Timestamp now, std::vector<domain::Task> tasks) const {
+        domain::AllocationSnapshot s;
+        s.stations = {station(building, 0), station(building, 1)};
+        for (int i = 0; i < 3; ++i) s.doors.push_back(door_state(building, i, now - 2h));
+        for (auto& t : tasks) s.unfinished_ids.push_back(t.id);
+        s.pending_execute = std::move(tasks);
+        return s;
+    }
+    Decision decide(Timestamp now, const domain::AllocationSnapshot& s,
+                    const AllocatorConfig& c) const {
+        return Allocator(building, estimator, lookup, c).decide(now, robot, s, model);
+    }
+    Decision decide(Timestamp now, const domain::AllocationSnapshot& s) const {
+        return decide(now, s, config);
+    }
+    static const TaskPlan* plan_of(const Decision& d, domain::TaskId id) {
+        for (const auto& p : d.plans) {
+            if (p.task_id == id) return &p;
+        }
+        return nullptr;
+    }
+    static Timestamp door_arrival(Timestamp start) {
+        return start + std::chrono::duration_cast<domain::Duration>(domain::Seconds(kDoorEtaS));
+    }
+};
+
+TEST_F(ExpectedPolicyTest, ATaskWhoseDoorOpensAtTenIsHandedOutToArriveAfterTen) {
+    const Timestamp ten = monday_10am();
+    const Timestamp nine_fifty = ten - 10min;
+    lookup.fn = [ten](domain::DoorId door, Timestamp at) {
+        if (door != kDoor) return 0.5;
+        return at >= ten ? 0.9 : 0.0;
+    };
+    const auto snap = snapshot(nine_fifty, {task_in_room_2(1, nine_fifty - 10min, 4)});
+
+    // The thesis policy sends the robot now: it would reach the closed door at 09:50:57.
+    AllocatorConfig thesis = config;
+    thesis.policy = DispatchPolicy::kThesis;
+    const auto now_thesis = decide(nine_fifty, snap, thesis);
+    ASSERT_EQ(now_thesis.kind, DecisionKind::kExecute) << now_thesis.reason;
+    EXPECT_LT(door_arrival(nine_fifty), ten);
+
+    // The expected policy defers it to the window and tells the robot when to ask again.
+    const auto at_950 = decide(nine_fifty, snap);
+    EXPECT_EQ(at_950.kind, DecisionKind::kIdle) << at_950.reason;
+    EXPECT_EQ(at_950.stats.deferred, 1u);
+    const TaskPlan* plan = plan_of(at_950, 1);
+    ASSERT_NE(plan, nullptr);
+    EXPECT_TRUE(plan->deferred);
+    EXPECT_NEAR(plan->p_success, 0.9, 1e-9);
+    EXPECT_GE(door_arrival(plan->planned_start), ten);
+    EXPECT_LT(door_arrival(plan->planned_start), ten + 2min);
+    EXPECT_LE(at_950.retry_after, std::chrono::ceil<std::chrono::seconds>(plan->planned_start -
+                                                                          nine_fifty));
+
+    // At the planned start it is handed out, and the robot reaches the door after 10:00.
+    const auto at_start = decide(plan->planned_start, snap);
+    ASSERT_EQ(at_start.kind, DecisionKind::kExecute) << at_start.reason;
+    ASSERT_EQ(at_start.offer->task_ids, (std::vector<domain::TaskId>{1}));
+    EXPECT_GE(door_arrival(plan->planned_start), ten);
+    EXPECT_GE(at_start.offer->goals.front().expected_arrival, ten);
+    ASSERT_NE(plan_of(at_start, 1), nullptr);
+    EXPECT_FALSE(plan_of(at_start, 1)->deferred);
+    EXPECT_EQ(plan_of(at_start, 1)->eta, at_start.offer->goals.front().expected_arrival);
+}
+
+TEST_F(ExpectedPolicyTest, AFailedAttemptIsRetriedAtThePredictedReopening) {
+    const Timestamp failed = monday_10am();
+    const Timestamp reopens = failed + 40min;
+    lookup.fn = [reopens](domain::DoorId door, Timestamp at) {
+        if (door != kDoor) return 0.5;
+        return at >= reopens ? 0.9 : 0.05;
+    };
+    auto task = task_in_room_2(1, failed - 1h, 4);
+    task.attempts = 1;
+    task.earliest_start = failed + 30s;  // the store's back-off, 30 s x 2^0
+    auto snap = snapshot(failed, {task});
+    snap.doors[1].open = false;  // the robot found it closed
+    snap.doors[1].last_update = failed;
+    const Timestamp now = failed + 1min;
+
+    // The thesis policy sends a robot back once the back-off has passed, into a door that is
+    // predicted closed for another half hour.
+    AllocatorConfig thesis = config;
+    thesis.policy = DispatchPolicy::kThesis;
+    EXPECT_EQ(decide(failed + 11min, snap, thesis).kind, DecisionKind::kExecute);
+
+    const auto d = decide(now, snap);
+    EXPECT_EQ(d.kind, DecisionKind::kIdle) << d.reason;
+    const TaskPlan* plan = plan_of(d, 1);
+    ASSERT_NE(plan, nullptr);
+    ASSERT_TRUE(plan->deferred);
+    EXPECT_GE(door_arrival(plan->planned_start), reopens);
+    EXPECT_LT(door_arrival(plan->planned_start), reopens + 2min);
+}
+
+TEST_F(ExpectedPolicyTest, ARetryComesAtTheReopeningEvenBeforeALongBackOff) {
+    const Timestamp failed = monday_10am();
+    lookup.fn = [](domain::DoorId, Timestamp) { return 0.9; };
+    auto task = task_in_room_2(1, failed - 1h, 4);
+    task.attempts = 5;
+    task.earliest_start = failed + 16min;  // 30 s x 2^5
+    auto snap = snapshot(failed, {task});
+    snap.doors[1].open = false;
+    snap.doors[1].last_update = failed;
+    // Seen closed at 10:00, the door is taken as closed for observation_hold_s (10 min), then
+    // its prediction (0.9) applies: likely open from 10:10 on, before the back-off ends.
+    const Timestamp now = failed + 1min;
+    const auto d = decide(now, snap);
+    const TaskPlan* plan = plan_of(d, 1);
+    ASSERT_NE(plan, nullptr);
+    ASSERT_TRUE(plan->deferred);
+    EXPECT_GE(door_arrival(plan->planned_start), failed + 10min);
+    EXPECT_LT(plan->planned_start, *task.earliest_start);
+
+    const auto later = decide(plan->planned_start, snap);
+    ASSERT_EQ(later.kind, DecisionKind::kExecute) << later.reason;
+    EXPECT_EQ(later.offer->task_ids, (std::vector<domain::TaskId>{1}));
+
+    // The thesis policy keeps the back-off.
+    AllocatorConfig thesis = config;
+    thesis.policy = DispatchPolicy::kThesis;
+    EXPECT_EQ(decide(plan->planned_start, snap, thesis).kind, DecisionKind::kIdle);
+}
+
+TEST_F(ExpectedPolicyTest, ATaskNearItsDeadlineIsTriedDespiteALowProbability) {
+    const Timestamp now = monday_10am();
+    lookup.fn = [now](domain::DoorId door, Timestamp at) {
+        if (door != kDoor) return 0.5;
+        return at >= now + 10min ? 0.9 : 0.05;
+    };
+    // A competitor in the corridor (no door): as far away, certain to succeed.
+    auto sure = execute_task(2, {72.0, -56.0}, now);
+    auto risky = task_in_room_2(1, now);
+
+    const auto without = decide(now, snapshot(now, {risky, sure}));
+    ASSERT_EQ(without.kind, DecisionKind::kExecute) << without.reason;
+    EXPECT_EQ(without.offer->task_ids, (std::vector<domain::TaskId>{2}));
+    ASSERT_NE(plan_of(without, 1), nullptr);
+    EXPECT_TRUE(plan_of(without, 1)->deferred);
+
+    risky.deadline = now + 5min;
+    const auto with = decide(now, snapshot(now, {risky, sure}));
+    ASSERT_EQ(with.kind, DecisionKind::kExecute) << with.reason;
+    EXPECT_EQ(with.offer->task_ids, (std::vector<domain::TaskId>{1}));
+    EXPECT_NEAR(with.offer->inputs.possibility, 0.05, 1e-9);
+    ASSERT_NE(plan_of(with, 1), nullptr);
+    EXPECT_FALSE(plan_of(with, 1)->deferred);
+}
+
+TEST_F(ExpectedPolicyTest, BlindDefersNothing) {
+    const Timestamp ten = monday_10am();
+    lookup.fn = [ten](domain::DoorId door, Timestamp at) {
+        return door == kDoor && at < ten ? 0.0 : 0.9;
+    };
+    model.execute.possibility = 0.0;  // the occupancy-blind strategy
+    const auto d = decide(ten - 10min, snapshot(ten - 10min, {task_in_room_2(1, ten - 20min)}));
+    ASSERT_EQ(d.kind, DecisionKind::kExecute) << d.reason;
+    EXPECT_NEAR(d.offer->inputs.possibility, 0.5, 1e-9);
+}
+
+TEST(ExpectedCostTest, TermsAreRobotSeconds) {
+    // T = 60, P = 0.5, D = 100, no deferral, v = 2.
+    const auto t = expected_execute_cost({60.0, 0.5, 100.0, 0.0, 2.0});
+    EXPECT_DOUBLE_EQ(t.time, 60.0);
+    EXPECT_DOUBLE_EQ(t.possibility, 0.5 * (60.0 + 2.0 * 160.0));
+    EXPECT_DOUBLE_EQ(t.waiting, 2.0 * 60.0);
+    ExpectedCostConfig c;
+    EXPECT_DOUBLE_EQ(delay_value_of(2, 0.0, c), 1.0);
+    EXPECT_DOUBLE_EQ(delay_value_of(4, 0.0, c), 4.0);
+    EXPECT_DOUBLE_EQ(delay_value_of(3, c.aging_s, c), 4.0);
+}
+
+TEST(ExpectedCostTest, PolicyNamesAndValidation) {
+    EXPECT_EQ(dispatch_policy_from_string("thesis"), DispatchPolicy::kThesis);
+    EXPECT_EQ(dispatch_policy_from_string("expected"), DispatchPolicy::kExpected);
+    EXPECT_FALSE(dispatch_policy_from_string("greedy"));
+    EXPECT_EQ(to_string(DispatchPolicy::kExpected), "expected");
+    AllocatorConfig c;
+    EXPECT_TRUE(validate(c).ok());
+    c.expected.outlook.good_p = 1.5;
+    EXPECT_FALSE(validate(c).ok());
+    c = AllocatorConfig{};
+    c.expected.priority_factor = 0.5;
+    EXPECT_FALSE(validate(c).ok());
+}
+
+TEST(DoorOutlookTest, WindowsAndNextGoodAreSlotAligned) {
+    const Timestamp ten = monday_10am();
+    FakeLookup lookup;
+    lookup.fn = [ten](domain::DoorId, Timestamp at) {
+        return (at >= ten && at < ten + 30min) ? 0.8 : 0.1;
+    };
+    OutlookConfig c;
+    c.horizon_s = 3600.0;
+    const DoorOutlook o(ten - 12min, lookup, {}, c, true);
+    EXPECT_EQ(o.next_good(1, ten - 12min), ten);
+    EXPECT_EQ(o.next_good(1, ten + 7min), ten + 7min);  // inside the window: at once
+    EXPECT_FALSE(o.next_good(1, ten + 31min));           // none left in the horizon
+    const auto w = o.windows(1);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0].begin, ten);
+    EXPECT_EQ(w[0].end, ten + 30min);
+}
+
+}  // namespace
+}  // namespace roomwise::allocator
