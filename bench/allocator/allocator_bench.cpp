@@ -230,6 +230,29 @@ int main(int argc, char** argv) {
         }
     }
 
+    {  // The same 1000 pending with the expected-cost policy (docs/cost-model.md).
+        allocator::AllocatorConfig econfig;
+        econfig.policy = allocator::DispatchPolicy::kExpected;
+        const allocator::Allocator expected(world->building, planner, table, econfig);
+        std::vector<double> ms;
+        int execute = 0;
+        std::size_t deferred = 0;
+        for (int r = 0; r < kRequests; ++r) {
+            const auto t0 = Steady::now();
+            const auto d = expected.decide(now, requests[static_cast<std::size_t>(r)], snap_1000, model);
+            const double dt = ms_since(t0);
+            if (r > 0) ms.push_back(dt);
+            execute += d.kind == allocator::DecisionKind::kExecute ? 1 : 0;
+            deferred = d.stats.deferred;
+        }
+        char kind[32];
+        std::snprintf(kind, sizeof kind, "%d/%d ex", execute, kRequests);
+        const double p99 = percentile(ms, 0.99);
+        std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s  (%zu deferred)\n",
+                    "decide, 1000 pending, --dispatch-policy expected", chains_1000,
+                    percentile(ms, 0.5), p99, "<= 5", kind, verdict(p99, kDecideTargetMs), deferred);
+    }
+
     // Where decide's time goes at 1000: the one estimate_many from the pose over every chain
     // head, door and station, alone (same requests, targets already attached).
     std::vector<Point2> heads;

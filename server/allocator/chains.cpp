@@ -8,7 +8,7 @@ namespace roomwise::allocator {
 ChainSet form_chains(domain::Timestamp now, std::span<const domain::Task> pending,
                      std::span<const domain::TaskId> unfinished_ids,
                      const std::unordered_set<domain::TaskId>& excluded,
-                     bool ignore_retry_backoff) {
+                     const std::function<bool(const domain::Task&)>& waive_backoff) {
     constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
     const std::size_t n = pending.size();
     ChainSet out;
@@ -25,9 +25,9 @@ ChainSet form_chains(domain::Timestamp now, std::span<const domain::Task> pendin
         ++candidates;
         index.emplace(t.id, i);
     }
-    // Whether a task's earliest_start holds it back (see ignore_retry_backoff).
+    // Whether a task's earliest_start holds it back (see waive_backoff).
     auto binds = [&](const domain::Task& t) {
-        return !(ignore_retry_backoff && t.attempts > 0 && t.target_room.has_value());
+        return !(waive_backoff && t.attempts > 0 && waive_backoff(t));
     };
     std::unordered_set<domain::TaskId> unfinished(unfinished_ids.begin(), unfinished_ids.end());
 

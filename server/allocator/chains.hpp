@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <unordered_set>
@@ -42,14 +43,14 @@ struct ChainSet {
 ///   own chain once the shared prefix has completed.
 /// - A task with earliest_start > now, or in `excluded`, ends the chain before it (a root like
 ///   that yields no chain).
-/// - With `ignore_retry_backoff`, the earliest_start of a task already attempted (attempts > 0)
-///   whose goal is in a room does not bind: after a failure it is the store's back-off (a user's
+/// - A task already attempted (attempts > 0) for which `waive_backoff(task)` is true is not held
+///   back by its earliest_start: after a failure that is the store's back-off (a user's
 ///   earliest_start had passed when the task was first handed out), and the expected-cost
-///   policy times the retry by the door's predicted reopening instead.
+///   policy times such a retry by its door's predicted reopening instead.
 /// Chains appear in the order of their roots in `pending`.
 [[nodiscard]] ChainSet form_chains(domain::Timestamp now, std::span<const domain::Task> pending,
                                    std::span<const domain::TaskId> unfinished_ids,
                                    const std::unordered_set<domain::TaskId>& excluded = {},
-                                   bool ignore_retry_backoff = false);
+                                   const std::function<bool(const domain::Task&)>& waive_backoff = {});
 
 }  // namespace roomwise::allocator

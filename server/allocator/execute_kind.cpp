@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <unordered_set>
 
 #include "absl/strings/str_format.h"
 #include "allocator/allocator.hpp"
@@ -15,8 +16,24 @@ using domain::TravelCost;
 
 void ExecuteKind::collect(const DecisionContext& ctx, Decision& d, std::vector<Point2>& targets) {
     const bool expected = ctx.config.policy == DispatchPolicy::kExpected;
+    // Expected policy: a retry whose door was last seen closed (the likely cause of the
+    // failure) waits for the door's predicted reopening, not for the store's back-off; other
+    // failures (a goal not reached, a lost lease) keep the back-off.
+    std::unordered_set<domain::DoorId> seen_closed;
+    if (expected) {
+        for (const auto& ds : ctx.snapshot.doors) {
+            if (ds.open && !*ds.open) seen_closed.insert(ds.door.id);
+        }
+    }
+    const auto waive = [&](const domain::Task& t) {
+        if (!t.target_room) return false;
+        const auto* door = ctx.building.door_of_room(*t.target_room);
+        return door != nullptr && seen_closed.contains(door->id);
+    };
     chains_ = form_chains(ctx.now, ctx.snapshot.pending_execute, ctx.snapshot.unfinished_ids,
-                          ctx.options.excluded_tasks, expected);
+                          ctx.options.excluded_tasks,
+                          expected ? std::function<bool(const domain::Task&)>(waive)
+                                   : std::function<bool(const domain::Task&)>());
     if (expected) {
         // Occupancy-blind (no possibility weight): every door equally likely open, and no use
         // of fresh measurements, so the comparison measures the knowledge (issue 18).

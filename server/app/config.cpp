@@ -159,6 +159,15 @@ std::vector<Setting> settings() {
                      c.predictor = v;
                      return absl::OkStatus();
                  }});
+    s.push_back({"dispatch-policy",
+                 "how execute tasks are costed: thesis (eq. 3.2) or expected (expected robot "
+                 "seconds with the doors' open windows; docs/cost-model.md)",
+                 [](Config& c, const std::string& v) {
+                     const auto p = allocator::dispatch_policy_from_string(v);
+                     if (!p) return bad("dispatch-policy", v, "expected thesis or expected");
+                     c.dispatch_policy = *p;
+                     return absl::OkStatus();
+                 }});
     s.push_back({"measurement-max-future-s",
                  "refuse measurements dated more than this many seconds after the server's clock",
                  int_setter("measurement-max-future-s", &Config::measurement_max_future_s, 0,
@@ -353,6 +362,12 @@ absl::StatusOr<Config> parse_config(int argc, const char* const* argv,
             "') needs TLS: give 'tls-cert' and 'tls-key' too"));
     }
     return config;
+}
+
+allocator::AllocatorConfig allocator_config(const Config& config) {
+    allocator::AllocatorConfig out;
+    out.policy = config.dispatch_policy;
+    return out;
 }
 
 }  // namespace roomwise::app

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "allocator/allocator.hpp"
+#include "allocator/expected_cost.hpp"
 #include "domain/time.hpp"
 
 namespace roomwise::app {
@@ -44,6 +46,9 @@ struct Config {
     /// a model of server/prediction (docs/prediction.md: auto, slot, pooled, periodic,
     /// persistence, constant), rebuilt from the stored measurements on start.
     std::string predictor = "table";
+    /// How the allocator costs execute tasks: thesis (eq. 3.2, the default) or expected
+    /// (expected robot seconds with open windows, docs/cost-model.md "The expected policy").
+    allocator::DispatchPolicy dispatch_policy = allocator::DispatchPolicy::kThesis;
     /// Clock sanity of measurements (services::MeasurementClockPolicy): refused when dated
     /// more than this after the server's clock, or before `measurement_horizon`.
     int measurement_max_future_s = 300;
@@ -77,6 +82,9 @@ struct Config {
     std::optional<double> rate_limit_per_s;
     double rate_limit_burst = 100.0;
 };
+
+/// The allocator's settings from `config` (its dispatch policy; the rest default).
+[[nodiscard]] allocator::AllocatorConfig allocator_config(const Config& config);
 
 /// Parses argv, then the environment (ROOMWISE_<NAME>), then the YAML file given by --config or
 /// ROOMWISE_CONFIG. Errors name the setting and the value. `--help` yields a NotFound status

@@ -502,7 +502,8 @@ absl::StatusOr<std::unique_ptr<ServerApp>> ServerApp::start(const Config& config
     p->predictor = std::move(*predictor);
     const domain::OpenPossibilityLookup& lookup =
         p->predictor ? static_cast<const domain::OpenPossibilityLookup&>(*p->predictor) : *p->table;
-    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, lookup);
+    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, lookup,
+                                                          allocator_config(config));
 
     auto* parts = p.get();
     services::Dispatcher::Options dopt;

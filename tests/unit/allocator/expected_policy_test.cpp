@@ -162,6 +162,19 @@ TEST_F(ExpectedPolicyTest, ARetryComesAtTheReopeningEvenBeforeALongBackOff) {
     EXPECT_EQ(decide(plan->planned_start, snap, thesis).kind, DecisionKind::kIdle);
 }
 
+TEST_F(ExpectedPolicyTest, AFailureNotCausedByTheDoorKeepsTheBackOff) {
+    const Timestamp failed = monday_10am();
+    lookup.fn = [](domain::DoorId, Timestamp) { return 0.9; };
+    auto task = task_in_room_2(1, failed - 1h, 4);
+    task.attempts = 5;
+    task.earliest_start = failed + 16min;
+    auto snap = snapshot(failed, {task});  // its door was last seen open
+    const auto d = decide(failed + 1min, snap);
+    EXPECT_EQ(d.kind, DecisionKind::kIdle) << d.reason;
+    EXPECT_EQ(d.stats.chains, 0u);
+    EXPECT_EQ(d.stats.ineligible_tasks, 1u);
+}
+
 TEST_F(ExpectedPolicyTest, ATaskNearItsDeadlineIsTriedDespiteALowProbability) {
     const Timestamp now = monday_10am();
     lookup.fn = [now](domain::DoorId door, Timestamp at) {

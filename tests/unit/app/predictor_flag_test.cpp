@@ -33,6 +33,18 @@ TEST(ConfigPredictor, AcceptsTheModelsAndRefusesOthers) {
     EXPECT_NE(bad.status().message().find("'fremen'"), std::string::npos) << bad.status();
 }
 
+TEST(ConfigDispatchPolicy, ThesisByDefaultExpectedOnRequest) {
+    auto c = parse({});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(allocator_config(*c).policy, allocator::DispatchPolicy::kThesis);
+    c = parse({"--dispatch-policy", "expected"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(allocator_config(*c).policy, allocator::DispatchPolicy::kExpected);
+    auto bad = parse({"--dispatch-policy", "greedy"});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.status().message().find("'greedy'"), std::string::npos) << bad.status();
+}
+
 TEST(ConfigPredictor, MeasurementClockSettings) {
     auto c = parse(
         {"--measurement-max-future-s", "60", "--measurement-horizon", "2026-01-01T00:00:00Z"});
