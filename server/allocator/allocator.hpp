@@ -6,6 +6,7 @@
 
 #include "absl/status/status.h"
 #include "allocator/decision.hpp"
+#include "allocator/expected_cost.hpp"
 #include "domain/building.hpp"
 #include "domain/fleet_state.hpp"
 #include "domain/open_possibility.hpp"
@@ -42,6 +43,10 @@ struct AllocatorConfig {
     /// (OpenPossibilityLookup::possibility_around; the thesis's table ignores the window).
     double arrival_window_fraction = 0.2;  ///< >= 0
     double arrival_window_min_s = 30.0;    ///< >= 0
+    /// How execute chains are costed: the thesis's eq. 3.2 (default) or expected robot seconds
+    /// with open windows, deferral and deadlines (docs/cost-model.md, "The expected policy").
+    DispatchPolicy policy = DispatchPolicy::kThesis;
+    ExpectedCostConfig expected;  ///< used by DispatchPolicy::kExpected
 };
 
 /// Checks `config`; the error names the field and its value.
@@ -66,7 +71,8 @@ public:
     Allocator(const domain::Building& building, const domain::TravelCostEstimator& estimator,
               const domain::OpenPossibilityLookup& lookup, AllocatorConfig config = {});
 
-    /// Answers one task request:
+    /// Answers one task request by asking the task kinds (allocator/task_kind.hpp) in the
+    /// thesis's priority order, with its fallbacks:
     /// 1. battery_pct < thresholds.charging_battery_pct: charging, lowest eq. 3.4 cost;
     /// 2. else the eligible large execute task with the lowest eq. 3.2 cost below
     ///    execute.threshold that keeps thresholds.reserve_battery_pct;
@@ -84,11 +90,6 @@ public:
     [[nodiscard]] const AllocatorConfig& config() const { return config_; }
 
 private:
-    /// The lookup's possibility for `door` reached `eta_s` seconds after `now`, over the
-    /// arrival window of the config.
-    [[nodiscard]] double arrival_possibility(domain::DoorId door, domain::Timestamp now,
-                                             double eta_s) const;
-
     const domain::Building& building_;
     const domain::TravelCostEstimator& estimator_;
     const domain::OpenPossibilityLookup& lookup_;

@@ -399,7 +399,8 @@ absl::Status start_learning(Parts* p, const Config& config) {
     p->predictor = std::move(*predictor);
     const domain::OpenPossibilityLookup& lookup =
         p->predictor ? static_cast<const domain::OpenPossibilityLookup&>(*p->predictor) : *p->table;
-    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, lookup);
+    p->allocator = std::make_unique<allocator::Allocator>(p->world.building, *p->planner, lookup,
+                                                          allocator_config(config));
     return absl::OkStatus();
 }
 
