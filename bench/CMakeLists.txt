@@ -6,7 +6,7 @@ function(roomwise_add_bench target)
 endfunction()
 
 add_subdirectory(planner)
-foreach(area allocator ingest fleet)
+foreach(area allocator ingest fleet whatif)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -17,3 +17,4 @@ add_executable(roomwise_sim main.cpp sim_services.cpp)
 set_target_properties(roomwise_sim PROPERTIES OUTPUT_NAME roomwise-sim)
 target_link_libraries(roomwise_sim PRIVATE roomwise::sim_core roomwise::sim_common roomwise::proto
   spdlog::spdlog Threads::Threads roomwise::warnings)
+add_subdirectory(whatif)

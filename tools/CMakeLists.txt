@@ -3,10 +3,18 @@ set_target_properties(roomwise_status PROPERTIES OUTPUT_NAME roomwise-status)
 target_link_libraries(roomwise_status PRIVATE roomwise::proto roomwise::warnings)
 
 find_package(nlohmann_json REQUIRED)
+# The results documents of roomwise-eval (one per run), shared by the metrics tool (real fleet)
+# and roomwise-whatif (fast engine), so the report reads both.
+add_library(roomwise_eval_results eval_results/run_results.cpp eval_results/run_results.hpp)
+target_include_directories(roomwise_eval_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(roomwise_eval_results PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE roomwise::warnings)
+add_library(roomwise::eval_results ALIAS roomwise_eval_results)
+
 add_executable(roomwise_eval_metrics roomwise_eval_metrics.cpp)
 set_target_properties(roomwise_eval_metrics PROPERTIES OUTPUT_NAME roomwise-eval-metrics)
 target_link_libraries(roomwise_eval_metrics PRIVATE roomwise::proto roomwise::db
-  nlohmann_json::nlohmann_json roomwise::warnings)
+  roomwise::eval_results nlohmann_json::nlohmann_json roomwise::warnings)
 
 # roomwise-predict-eval (docs/prediction.md): the door-state models on door traces. Its parts
 # are a library so tests/unit/prediction can reach them.

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "prediction/building_predictor_config.hpp"
 #include "prediction/predictor_factory.hpp"
 #include "spdlog/spdlog.h"
 
@@ -10,18 +11,8 @@ namespace roomwise::app {
 
 prediction::PredictorConfig predictor_config_for(const Config& config,
                                                  const domain::Building& building) {
-    prediction::PredictorConfig pc;
-    pc.slot.slot_length = std::chrono::minutes(config.slot_minutes);
-    pc.slot.pseudo_count = config.prior_strength;
-    double sum = 0.0;
-    for (const auto& d : building.doors) {
-        sum += d.init_open_possibility;
-        for (const auto& r : building.rooms) {
-            if (r.id == d.room_id && !r.kind.empty()) pc.pooled.door_group[d.id] = r.kind;
-        }
-    }
-    if (!building.doors.empty()) pc.prior_open = sum / static_cast<double>(building.doors.size());
-    return pc;
+    return prediction::building_predictor_config(
+        building, std::chrono::minutes(config.slot_minutes), config.prior_strength);
 }
 
 absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predictor(

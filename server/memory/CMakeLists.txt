@@ -1,6 +1,8 @@
 # In-memory implementations of the service ports (services/ports): unit tests and simulations
 # without a database. Same semantics as the PostgreSQL ones (tests/contract).
 add_library(roomwise_memory_stores
+  memory_environment_store.cpp
+  memory_measurement_store.cpp
   memory_task_store.cpp
 )
 target_include_directories(roomwise_memory_stores PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -424,4 +424,43 @@ std::optional<Timestamp> MemoryTaskStore::lease_expires_at(domain::TaskId id) co
     return it->second.lease_expires_at;
 }
 
+bool MemoryTaskStore::update_door_status(domain::DoorId door, bool open,
+                                         Timestamp measured_at) {
+    std::lock_guard lock(mu_);
+    const auto it = doors_.find(door);
+    if (it == doors_.end()) return false;
+    auto& d = it->second;
+    if (!d.last_update || *d.last_update <= measured_at) {
+        d.open = open;
+        d.last_update = measured_at;
+    }
+    return true;
+}
+
+absl::Status MemoryTaskStore::update_station_state(domain::StationId station,
+                                                   domain::StationStatus status,
+                                                   const std::optional<domain::RobotId>& robot,
+                                                   double battery_level_pct,
+                                                   domain::Seconds remaining) {
+    std::lock_guard lock(mu_);
+    const auto it = stations_.find(station);
+    if (it == stations_.end()) {
+        return absl::NotFoundError("charging station " + std::to_string(station) + " not found");
+    }
+    auto& st = it->second;
+    st.status = status;
+    st.robot_id = robot;
+    st.battery_level_pct = battery_level_pct;
+    st.remaining = remaining;
+    return absl::OkStatus();
+}
+
+std::vector<Task> MemoryTaskStore::all_tasks() const {
+    std::lock_guard lock(mu_);
+    std::vector<Task> out;
+    out.reserve(rows_.size());
+    for (const auto& [id, row] : rows_) out.push_back(row.task);
+    return out;
+}
+
 }  // namespace roomwise::memory

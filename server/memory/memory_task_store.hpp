@@ -58,6 +58,22 @@ public:
         return changes_.load(std::memory_order_acquire);
     }
 
+    /// What db::MeasurementRepository's ingest does to the doors table: the door's status and
+    /// last update follow its newest measurement (an older one arriving late changes nothing).
+    /// False for an unknown door. Not a counted change (the database's measurement writes are
+    /// not either: the snapshot cache bounds their staleness by age).
+    bool update_door_status(domain::DoorId door, bool open, domain::Timestamp measured_at);
+
+    /// What the station reports (db::EnvironmentRepository::update_station_state, from the
+    /// simulator's UpdateChargingStation): status, robot on it, its battery (percent) and the
+    /// time until the station is free. NOT_FOUND for an unknown station. Not a counted change.
+    absl::Status update_station_state(domain::StationId station, domain::StationStatus status,
+                                      const std::optional<domain::RobotId>& robot,
+                                      double battery_level_pct, domain::Seconds remaining);
+
+    /// Every task ever stored, by id (the evaluation's collection; the database lists them).
+    [[nodiscard]] std::vector<domain::Task> all_tasks() const;
+
     /// When the lease of a Running task ends; nullopt otherwise or for an unknown id (tests).
     [[nodiscard]] std::optional<domain::Timestamp> lease_expires_at(domain::TaskId id) const;
 

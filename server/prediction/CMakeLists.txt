@@ -2,6 +2,7 @@
 # domain and Abseil only.
 add_library(roomwise_prediction
   auto_model.cpp
+  building_predictor_config.cpp
   concentration_estimate.cpp
   constant_model.cpp
   forecast_score.cpp
@@ -14,6 +15,7 @@ add_library(roomwise_prediction
   shared_predictor.cpp
   slot_model.cpp
   auto_model.hpp
+  building_predictor_config.hpp
   concentration_estimate.hpp
   constant_model.hpp
   forecast_score.hpp

@@ -1,4 +1,5 @@
 add_library(roomwise_services
+  chain_result.cpp
   claim_reservations.cpp
   dispatcher.cpp
   snapshot_cache.cpp

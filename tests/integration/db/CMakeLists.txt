@@ -9,6 +9,7 @@ add_executable(roomwise_db_tests
   building_repository_test.cpp
   task_repository_test.cpp
   task_repository_contract_test.cpp
+  measurement_store_contract_test.cpp
   measurement_repository_test.cpp
   environment_repository_test.cpp
 )

@@ -1,6 +1,7 @@
 include(GoogleTest)
-# The TaskStore contract suite (tests/contract) on the in-memory store.
+# The TaskStore and MeasurementStore contract suites (tests/contract) on the in-memory stores.
 add_executable(roomwise_memory_store_tests
+  memory_measurement_store_test.cpp
   memory_task_store_test.cpp
 )
 target_include_directories(roomwise_memory_store_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)

@@ -1,0 +1,138 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "allocator/allocator.hpp"
+#include "allocator/open_possibility_table.hpp"
+#include "app/config.hpp"
+#include "common/building.hpp"
+#include "domain/clock.hpp"
+#include "domain/weights.hpp"
+#include "eval_results/run_results.hpp"
+#include "memory/memory_environment_store.hpp"
+#include "memory/memory_measurement_store.hpp"
+#include "memory/memory_task_store.hpp"
+#include "planner/planner.hpp"
+#include "prediction/shared_predictor.hpp"
+#include "robot_agent/robot_core.hpp"
+#include "services/dispatcher.hpp"
+#include "services/fleet_recorder.hpp"
+#include "services/task_submission.hpp"
+#include "simulator/door_schedule.hpp"
+#include "world/world.hpp"
+
+namespace roomwise::whatif {
+
+/// How a what-if run mirrors the real fleet (docs/evaluation.md, "Fast engine").
+struct FleetOptions {
+    int robots = 10;
+    double day_hours = 10.0;
+    double rate_per_hour = 60.0;   ///< execute submissions per simulated hour (roomwise-sim)
+    double chain_fraction = 0.2;
+    int seed = 1;                  ///< the run's seed; day d uses seed x 100 + d (roomwise-eval)
+    std::string strategy = "aware";
+    /// The real fleet's clock speed being mirrored: the agents' 50 ms tick, the simulator's
+    /// 500 ms door broadcast, the agents' 200 ms least retry and the server's 5 s least lease
+    /// are that much simulated time at this speed (roomwise-eval runs at 300x).
+    double speed = 300.0;
+    /// The server's idle retry floor in simulated seconds (roomwise-eval --idle-retry-sim-s).
+    double idle_retry_floor_s = 60.0;
+    /// Ticks between a task request and the robot receiving its answer (the round trip).
+    int answer_delay_ticks = 1;
+    double charge_rate_pct_per_s = 100.0 / 1800.0;  ///< roomwise-sim --charge-rate
+    /// The server's settings (predictor, slots, prior strength, lease, robot and planner);
+    /// defaults as roomwise-server's.
+    app::Config server;
+};
+
+/// One decision the engine's Dispatcher made: for the faithfulness test and tracing.
+struct DecisionRecord {
+    domain::Timestamp now;
+    domain::TaskRequest request;
+    domain::AllocationSnapshot snapshot;  ///< the store's snapshot just before the request
+    services::Assignment assignment;
+};
+
+/// The what-if engine: the production decision path (services::Dispatcher over the allocator,
+/// the OMPL planner and the predictor or table, on the in-memory stores, with FleetRecorder
+/// learning from the robots' measurements), robots made of the agent's RobotCore (motion,
+/// battery eq. 3.1, door sensing, navigation timer), and the simulator's door sampler,
+/// charging-station state machine and workload generator, all on one virtual clock in one
+/// thread. Time moves in ticks; nothing sleeps.
+class FleetSimulation {
+public:
+    /// Precondition: `world` and `schedule` outlive the simulation. INVALID_ARGUMENT for an
+    /// unknown strategy or predictor (as the server would refuse them).
+    static absl::StatusOr<std::unique_ptr<FleetSimulation>> create(const world::World& world,
+                                                                   const sim::DoorSchedule& schedule,
+                                                                   FleetOptions options);
+    ~FleetSimulation();
+
+    /// Runs day `day` (1-based) from `start` for day_hours: fresh simulator and agents (as
+    /// roomwise-eval restarts them), the same server state (stores, learning) as before.
+    void run_day(int day, domain::Timestamp start);
+
+    /// Every task of the run so far, as the results document counts them.
+    [[nodiscard]] std::vector<eval::TaskRecord> task_records() const;
+    /// The open-possibility slots as the server's table holds them (ListOpenPossibilities).
+    [[nodiscard]] std::vector<eval::PossibilitySlot> possibility_slots() const;
+    /// The simulator's ground truth for the learning metrics.
+    [[nodiscard]] eval::Truth truth() const;
+    /// The weights this run allocates with.
+    [[nodiscard]] const domain::CostModel& model() const { return model_; }
+    [[nodiscard]] const memory::MemoryTaskStore& store() const { return *store_; }
+
+    /// Called after every task request the Dispatcher answered.
+    void on_decision(std::function<void(const DecisionRecord&)> hook) { hook_ = std::move(hook); }
+    /// The lookup the allocator reads door possibilities from (table or predictor).
+    [[nodiscard]] const domain::OpenPossibilityLookup& lookup() const;
+    [[nodiscard]] const planner::Planner& planner() const { return *planner_; }
+
+    struct Counters {
+        std::uint64_t requests = 0, assignments = 0, submissions = 0, measurements = 0;
+    };
+    [[nodiscard]] const Counters& counters() const { return counters_; }
+
+private:
+    struct Robot;
+    FleetSimulation(const world::World& world, const sim::DoorSchedule& schedule,
+                    FleetOptions options);
+
+    void request(Robot& r, domain::Timestamp now);
+    void record_outcome(Robot& r, const agent::TaskOutcome& o, domain::Timestamp now);
+    void flush_measurements(Robot& r, domain::Timestamp now);
+    void submit(const std::vector<common::Point>& points, int priority);
+
+    const world::World& world_;
+    const sim::DoorSchedule& schedule_;
+    FleetOptions options_;
+    common::Building building_;
+    domain::ManualClock clock_;
+    domain::CostModel model_;
+    std::unique_ptr<planner::Planner> planner_;
+    std::unique_ptr<allocator::OpenPossibilityTable> table_;
+    /// The oracle's learning table (the database's rows learn while the allocator's table
+    /// holds the truth); null otherwise, when table_ is both.
+    std::unique_ptr<allocator::OpenPossibilityTable> learned_;
+    std::unique_ptr<prediction::SharedPredictor> predictor_;
+    std::unique_ptr<allocator::Allocator> allocator_;
+    std::unique_ptr<memory::MemoryTaskStore> store_;
+    std::unique_ptr<memory::MemoryMeasurementStore> measurements_;
+    std::unique_ptr<memory::MemoryEnvironmentStore> env_;
+    std::unique_ptr<services::Dispatcher> dispatcher_;
+    std::unique_ptr<services::TaskSubmission> submission_;
+    std::unique_ptr<services::FleetRecorder> recorder_;
+    std::vector<std::unique_ptr<Robot>> robots_;
+    std::function<void(const DecisionRecord&)> hook_;
+    Counters counters_;
+    std::uint64_t next_measurement_id_ = 1;
+};
+
+}  // namespace roomwise::whatif

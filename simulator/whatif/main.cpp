@@ -1,0 +1,296 @@
+// roomwise-whatif: the fast engine of the evaluation (docs/evaluation.md, "Fast engine").
+// Runs strategies x seeds x days of a fleet with the production decision code on a virtual
+// clock, in one process, and writes the results documents roomwise-eval writes
+// (OUT/results/<strategy>-s<seed>.json, OUT/timings.tsv), which roomwise-eval-metrics report
+// reads. With --robots A..B it sizes the fleet instead: one run per fleet size, a table of
+// throughput and completion time against the number of robots.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "absl/strings/str_format.h"
+#include "common/flags.hpp"
+#include "simulator/door_schedule.hpp"
+#include "spdlog/spdlog.h"
+#include "whatif/fleet_simulation.hpp"
+#include "world/world.hpp"
+
+namespace {
+
+using namespace roomwise;
+using nlohmann::json;
+
+struct Flags {
+    std::string building = "simulator/worlds/office/building.yaml";
+    std::string schedule;  // default: door_schedule.yaml next to the building
+    std::string strategies = "aware,blind,nearest,oracle";
+    std::string sweep;
+    std::string seeds = "1";
+    std::string robots = "10";  // N, or A..B for fleet sizing
+    int days = 1;
+    bool same_weekday = false;
+    double day_hours = 10;
+    double rate = 60;
+    double chain_fraction = 0.2;
+    double speed = 300;
+    double idle_retry_sim_s = 60;
+    int answer_delay_ticks = 1;
+    std::string predictor = "table";
+    std::string first_monday = "2027-01-04";
+    std::string out = "var/whatif";
+    std::string log_level = "warn";
+};
+
+std::vector<std::string> split(const std::string& v) {
+    std::vector<std::string> out;
+    std::stringstream list(v);
+    for (std::string item; std::getline(list, item, ',');) {
+        if (!item.empty()) out.push_back(item);
+    }
+    return out;
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return {};
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// Morning (08:00 UTC) of the d-th working day from `monday` (with same_weekday: of the d-th
+/// Monday), as roomwise-eval's day_epoch.
+domain::Timestamp day_start(std::chrono::sys_days monday, int d, bool same_weekday) {
+    const int offset = same_weekday ? (d - 1) * 7 : (d - 1) / 5 * 7 + (d - 1) % 5;
+    return domain::Timestamp(monday + std::chrono::days(offset) + std::chrono::hours(8));
+}
+
+/// The weights as GetWeights answers them in proto JSON (v1.Weights: camelCase names, zero
+/// values left out), the form the real mode's results documents hold.
+json weights_json(const domain::CostModel& m) {
+    const auto put = [](json& o, const char* name, double v) {
+        if (v != 0.0) o[name] = v;
+    };
+    json e = json::object(), d = json::object(), s = json::object(), t = json::object();
+    put(e, "battery", m.execute.battery);
+    put(e, "waiting", m.execute.waiting);
+    put(e, "possibility", m.execute.possibility);
+    put(e, "priority", m.execute.priority);
+    put(e, "threshold", m.execute.threshold);
+    put(d, "battery", m.door.battery);
+    put(d, "time", m.door.time);
+    put(d, "possibility", m.door.possibility);
+    put(d, "isUsed", m.door.is_used);
+    put(s, "battery", m.station.battery);
+    put(s, "time", m.station.time);
+    put(t, "chargingBattery", m.thresholds.charging_battery_pct);
+    put(t, "reserveBattery", m.thresholds.reserve_battery_pct);
+    put(t, "chargeTarget", m.thresholds.charge_target_pct);
+    if (m.thresholds.gather_enabled) t["gatherEnabled"] = true;
+    return {{"execute", e}, {"door", d}, {"station", s}, {"thresholds", t}};
+}
+
+struct RunResult {
+    json document;
+    double wall_s = 0;
+};
+
+RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
+                  whatif::FleetOptions options, const Flags& f, std::chrono::sys_days monday,
+                  std::vector<double>* wall_per_day) {
+    const auto started = std::chrono::steady_clock::now();
+    auto sim = whatif::FleetSimulation::create(world, schedule, options);
+    if (!sim.ok()) throw std::runtime_error(std::string(sim.status().message()));
+    const auto truth = (*sim)->truth();
+    eval::RunInfo run;
+    run.strategy = options.strategy;
+    run.seed = options.seed;
+    run.building = f.building;
+    run.mode = "fast";
+    run.robots = options.robots;
+    run.hours = f.days * f.day_hours;
+    run.days = f.days;
+    run.day_hours = f.day_hours;
+    for (int d = 1; d <= f.days; ++d) {
+        const auto day_from = std::chrono::steady_clock::now();
+        const auto start = day_start(monday, d, f.same_weekday);
+        run.day_starts.push_back(
+            static_cast<double>(std::chrono::duration_cast<std::chrono::seconds>(start.time_since_epoch()).count()));
+        (*sim)->run_day(d, start);
+        run.learning_curve.push_back(eval::learning_metrics(truth, (*sim)->possibility_slots(), d));
+        if (wall_per_day) {
+            wall_per_day->push_back(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - day_from).count());
+        }
+    }
+    RunResult r;
+    r.document = eval::run_document(run, weights_json((*sim)->model()),
+                                    eval::run_metrics((*sim)->task_records(), run));
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Flags f;
+    common::FlagParser parser("roomwise-whatif");
+    parser.add("building", &f.building, "building file (docs/building-format.md)");
+    parser.add("schedule", &f.schedule, "door schedule (default: door_schedule.yaml next to the building)");
+    parser.add("strategies", &f.strategies, "comma-separated: aware, blind, nearest, oracle");
+    parser.add("sweep", &f.sweep, "execute.possibility values: adds strategies sweep-pN");
+    parser.add("seeds", &f.seeds, "comma-separated seeds");
+    parser.add("robots", &f.robots, "fleet size, or A..B: one run per size (fleet sizing)");
+    parser.add("days", &f.days, "working days per run");
+    parser.add("same-weekday", &f.same_weekday, "the days are the same weekday of consecutive weeks");
+    parser.add("day-hours", &f.day_hours, "simulated hours per day (from 08:00 UTC)");
+    parser.add("rate", &f.rate, "execute submissions per simulated hour");
+    parser.add("chain-fraction", &f.chain_fraction, "share of submissions that are chains");
+    parser.add("speed", &f.speed, "the real fleet's clock speed mirrored (ticks, broadcasts, lease)");
+    parser.add("idle-retry-sim-s", &f.idle_retry_sim_s, "the server's idle retry floor, simulated s");
+    parser.add("answer-delay-ticks", &f.answer_delay_ticks, "ticks from a task request to its answer");
+    parser.add("predictor", &f.predictor, "the server's --predictor (table, auto, slot, ...)");
+    parser.add("first-monday", &f.first_monday, "the first Monday of the run, YYYY-MM-DD");
+    parser.add("out", &f.out, "output folder (results/, timings.tsv, sizing.tsv)");
+    parser.add("log-level", &f.log_level, "spdlog level");
+    if (auto s = parser.parse(argc, argv); !s.ok()) {
+        std::cerr << "roomwise-whatif: " << s.message() << "\n";
+        return 2;
+    }
+    if (parser.help_requested()) {
+        std::cout << parser.usage();
+        return 0;
+    }
+    spdlog::set_level(spdlog::level::from_str(f.log_level));
+    if (f.schedule.empty()) {
+        f.schedule = (std::filesystem::path(f.building).parent_path() / "door_schedule.yaml").string();
+    }
+    auto world = world::load_world(f.building);
+    if (!world.ok()) {
+        std::cerr << "roomwise-whatif: " << world.status().message() << "\n";
+        return 2;
+    }
+    const std::string schedule_text = read_file(f.schedule);
+    auto schedule = sim::DoorSchedule::parse(schedule_text);
+    if (schedule_text.empty() || !schedule.ok()) {
+        std::cerr << "roomwise-whatif: door schedule " << f.schedule << ": "
+                  << (schedule_text.empty() ? "cannot be read" : std::string(schedule.status().message()))
+                  << "\n";
+        return 2;
+    }
+    int y = 0, m = 0, d = 0;
+    if (std::sscanf(f.first_monday.c_str(), "%d-%d-%d", &y, &m, &d) != 3) {
+        std::cerr << "roomwise-whatif: --first-monday must be YYYY-MM-DD, got " << f.first_monday << "\n";
+        return 2;
+    }
+    const std::chrono::sys_days monday =
+        std::chrono::year{y} / std::chrono::month{static_cast<unsigned>(m)} / std::chrono::day{static_cast<unsigned>(d)};
+    if (std::chrono::weekday{monday}.iso_encoding() != 1) {
+        std::cerr << "roomwise-whatif: --first-monday " << f.first_monday << " is not a Monday\n";
+        return 2;
+    }
+    std::vector<std::string> strategies = split(f.strategies);
+    for (const auto& v : split(f.sweep)) strategies.push_back("sweep-p" + v);
+    std::vector<int> seeds;
+    for (const auto& s : split(f.seeds)) seeds.push_back(std::stoi(s));
+    std::vector<int> fleet;
+    if (const auto dots = f.robots.find(".."); dots != std::string::npos) {
+        const int a = std::stoi(f.robots.substr(0, dots)), b = std::stoi(f.robots.substr(dots + 2));
+        for (int n = a; n <= b; ++n) fleet.push_back(n);
+    } else {
+        fleet.push_back(std::stoi(f.robots));
+    }
+    if (strategies.empty() || seeds.empty() || fleet.empty() || f.days < 1 || fleet.front() < 1) {
+        std::cerr << "roomwise-whatif: need strategies, seeds, --days >= 1 and --robots >= 1\n";
+        return 2;
+    }
+    const bool sizing = fleet.size() > 1;
+    std::filesystem::create_directories(std::filesystem::path(f.out) / "results");
+    std::ofstream timings(std::filesystem::path(f.out) / "timings.tsv");
+    timings << "seed\tstrategy\tday\twall_s\tsubmissions_not_sent\tmax_submissions_waiting\n";
+    std::ofstream sizing_out;
+    if (sizing) {
+        sizing_out.open(std::filesystem::path(f.out) / "sizing.tsv");
+        sizing_out << "robots\tstrategy\tseed\tsubmitted\tcompleted\tthroughput_per_h\tcompletion_mean_min\tcompletion_p95_min\tfirst_attempt_success\n";
+    }
+    std::cout << absl::StrFormat(
+        "roomwise-whatif: %d strateg%s x %d seed(s) x %d fleet size(s), %d day(s) of %.0f h, %.0f submissions/h, mode fast (mirroring %.0fx)\n",
+        strategies.size(), strategies.size() == 1 ? "y" : "ies", seeds.size(), fleet.size(), f.days,
+        f.day_hours, f.rate, f.speed);
+    // The oracle after the others, as roomwise-eval orders them.
+    std::stable_partition(strategies.begin(), strategies.end(),
+                          [](const std::string& s) { return s != "oracle"; });
+    const std::size_t total = strategies.size() * seeds.size() * fleet.size();
+    std::size_t done = 0;
+    const auto all_from = std::chrono::steady_clock::now();
+    try {
+        for (int n : fleet) {
+            for (int seed : seeds) {
+                for (const auto& strategy : strategies) {
+                    whatif::FleetOptions o;
+                    o.robots = n;
+                    o.day_hours = f.day_hours;
+                    o.rate_per_hour = f.rate;
+                    o.chain_fraction = f.chain_fraction;
+                    o.seed = seed;
+                    o.strategy = strategy;
+                    o.speed = f.speed;
+                    o.idle_retry_floor_s = f.idle_retry_sim_s;
+                    o.answer_delay_ticks = f.answer_delay_ticks;
+                    o.server.predictor = f.predictor;
+                    std::vector<double> wall_per_day;
+                    const auto r = run_one(*world, *schedule, o, f, monday, &wall_per_day);
+                    const auto& mx = r.document["metrics"];
+                    const std::string name = sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
+                                                    : absl::StrFormat("%s-s%d", strategy, seed);
+                    std::ofstream(std::filesystem::path(f.out) / "results" / (name + ".json"))
+                        << r.document.dump(2) << "\n";
+                    for (std::size_t dd = 0; dd < wall_per_day.size(); ++dd) {
+                        timings << seed << '\t' << strategy << '\t' << dd + 1 << '\t'
+                                << absl::StrFormat("%.2f", wall_per_day[dd]) << "\t0\t0\n";
+                    }
+                    if (sizing) {
+                        sizing_out << absl::StrFormat(
+                            "%d\t%s\t%d\t%d\t%d\t%.1f\t%.1f\t%.1f\t%.3f\n", n, strategy, seed,
+                            mx["execute_submitted"].get<long>(), mx["execute_completed"].get<long>(),
+                            mx["execute_completed"].get<double>() / (f.days * f.day_hours),
+                            mx["completion_mean_s"].get<double>() / 60.0,
+                            mx["completion_p95_s"].get<double>() / 60.0,
+                            mx["first_attempt_success"].get<double>());
+                        sizing_out.flush();
+                    }
+                    ++done;
+                    const double elapsed =
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - all_from).count();
+                    std::cout << absl::StrFormat(
+                        "roomwise-whatif: run %d/%d done (%s seed %d, %d robots): %d of %d execute tasks completed, first attempt %.3f, %.1f s wall; elapsed %.0f s, about %.0f s left\n",
+                        done, total, strategy, seed, n, mx["execute_completed"].get<long>(),
+                        mx["execute_submitted"].get<long>(), mx["first_attempt_success"].get<double>(),
+                        r.wall_s, elapsed, elapsed / done * (total - done));
+                    std::cout.flush();
+                }
+            }
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "roomwise-whatif: " << e.what() << "\n";
+        return 1;
+    }
+    if (sizing) {
+        std::cout << "\nFleet sizing (" << f.out << "/sizing.tsv)\n\n";
+        std::cout << "| robots | strategy | seed | submitted | completed | completed per hour | completion mean (min) | completion p95 (min) | first-attempt success |\n|---|---|---|---|---|---|---|---|---|\n";
+        std::ifstream in(std::filesystem::path(f.out) / "sizing.tsv");
+        std::string line;
+        std::getline(in, line);
+        while (std::getline(in, line)) {
+            std::string cell, row = "|";
+            std::stringstream cells(line);
+            while (std::getline(cells, cell, '\t')) row += " " + cell + " |";
+            std::cout << row << "\n";
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,236 @@
+// roomwise-whatif's engine (docs/evaluation.md, "Fast engine"): determinism, the accounting of
+// a small run, and that its decisions are the server's for the same snapshot.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "allocator/allocator.hpp"
+#include "app/config.hpp"
+#include "planner/planner.hpp"
+#include "whatif/fleet_simulation.hpp"
+#include "whatif/strategy.hpp"
+#include "world/world.hpp"
+
+namespace roomwise::whatif {
+namespace {
+
+const std::string kOffice = std::string(ROOMWISE_SOURCE_DIR) + "/simulator/worlds/office/";
+
+struct Office {
+    Office() {
+        auto w = world::load_world(kOffice + "building.yaml");
+        EXPECT_TRUE(w.ok()) << w.status();
+        world = std::move(*w);
+        std::ifstream in(kOffice + "door_schedule.yaml");
+        std::stringstream s;
+        s << in.rdbuf();
+        auto sch = sim::DoorSchedule::parse(s.str());
+        EXPECT_TRUE(sch.ok()) << sch.status();
+        schedule = std::move(*sch);
+    }
+    world::World world;
+    sim::DoorSchedule schedule;
+};
+
+Office& office() {
+    static Office o;
+    return o;
+}
+
+/// Monday 2027-01-04 08:00 UTC.
+domain::Timestamp monday_morning() {
+    using namespace std::chrono;
+    return domain::Timestamp(sys_days{year{2027} / January / 4} + hours{8});
+}
+
+FleetOptions small(const std::string& strategy = "aware", int seed = 1) {
+    FleetOptions o;
+    o.robots = 3;
+    o.day_hours = 1.5;
+    o.rate_per_hour = 60;
+    o.seed = seed;
+    o.strategy = strategy;
+    return o;
+}
+
+std::unique_ptr<FleetSimulation> make(const FleetOptions& o) {
+    auto sim = FleetSimulation::create(office().world, office().schedule, o);
+    EXPECT_TRUE(sim.ok()) << sim.status();
+    return sim.ok() ? std::move(*sim) : nullptr;
+}
+
+std::string fingerprint(const FleetSimulation& sim) {
+    std::ostringstream out;
+    for (const auto& t : sim.store().all_tasks()) {
+        out << t.id << ' ' << static_cast<int>(t.type) << ' ' << static_cast<int>(t.status) << ' '
+            << t.robot_id.value_or("-") << ' ' << t.attempts << ' '
+            << t.created_at.time_since_epoch().count() << ' '
+            << (t.finish_time ? t.finish_time->time_since_epoch().count() : 0) << ' '
+            << (t.odometry ? t.odometry->distance_m : -1.0) << '\n';
+    }
+    return out.str();
+}
+
+TEST(WhatifEngine, SameSeedSameResultsOtherSeedOtherResults) {
+    auto a = make(small("aware", 1));
+    auto b = make(small("aware", 1));
+    auto c = make(small("aware", 2));
+    ASSERT_TRUE(a && b && c);
+    for (auto* s : {a.get(), b.get(), c.get()}) s->run_day(1, monday_morning());
+    const auto fa = fingerprint(*a);
+    EXPECT_FALSE(fa.empty());
+    EXPECT_EQ(fa, fingerprint(*b));
+    EXPECT_NE(fa, fingerprint(*c));
+    eval::RunInfo run;
+    run.robots = 3;
+    run.hours = 1.5;
+    EXPECT_EQ(eval::run_metrics(a->task_records(), run).dump(),
+              eval::run_metrics(b->task_records(), run).dump());
+}
+
+TEST(WhatifEngine, SmallRunCompletesTasksWithConsistentAccounting) {
+    auto sim = make(small());
+    ASSERT_TRUE(sim);
+    const auto start = monday_morning();
+    sim->run_day(1, start);
+    const auto end = start + std::chrono::minutes(90);
+    long execute = 0, completed = 0, attempts = 0, running = 0;
+    for (const auto& t : sim->store().all_tasks()) {
+        EXPECT_GE(t.created_at, start);
+        EXPECT_LE(t.created_at, end);
+        if (t.type != domain::TaskType::kExecute) continue;
+        ++execute;
+        attempts += t.attempts;
+        if (t.status == domain::TaskStatus::kRunning) ++running;
+        if (t.status != domain::TaskStatus::kRanToCompletion) continue;
+        ++completed;
+        // A completed task was started and finished inside the day, by a robot, after driving.
+        ASSERT_TRUE(t.start_time && t.finish_time && t.robot_id);
+        EXPECT_LE(*t.start_time, *t.finish_time);
+        EXPECT_LE(*t.finish_time, end);
+        ASSERT_TRUE(t.odometry);
+        EXPECT_GT(t.odometry->distance_m, 0.0);
+        EXPECT_GT(t.odometry->energy_pct, 0.0);
+    }
+    // About 90 submissions (60 per hour, a fifth of them chains of 2-4 tasks).
+    EXPECT_GT(execute, 50);
+    EXPECT_GT(completed, 20);
+    EXPECT_LE(running, 3);  // at most one assignment per robot (a chain counts its tasks once)
+    const auto& c = sim->counters();
+    EXPECT_GT(c.submissions, 40u);
+    EXPECT_GT(c.measurements, 0u);
+    EXPECT_GE(c.requests, c.assignments);
+
+    eval::RunInfo run;
+    run.robots = 3;
+    run.hours = 1.5;
+    run.day_hours = 1.5;
+    run.day_starts = {std::chrono::duration<double>(start.time_since_epoch()).count()};
+    const auto m = eval::run_metrics(sim->task_records(), run);
+    EXPECT_EQ(m["execute_submitted"].get<long>(), execute);
+    EXPECT_EQ(m["execute_completed"].get<long>(), completed);
+    EXPECT_EQ(m["failed_trips"].get<long>(), attempts);
+    EXPECT_EQ(m["completed_with_odometry"].get<long>(), completed);
+    EXPECT_GT(m["fleet_distance_m"].get<double>(), 0.0);
+    EXPECT_GE(m["first_attempt_success"].get<double>(), 0.0);
+    EXPECT_LE(m["first_attempt_success"].get<double>(), 1.0);
+    // The robots' measurements taught the table something about Monday's morning slots.
+    const auto learning = eval::learning_metrics(sim->truth(), sim->possibility_slots(), 1);
+    EXPECT_GT(learning["measured_working_slots"].get<long>(), 0);
+}
+
+/// The server's allocator as roomwise-server builds it from its default configuration
+/// (app/server_app.cpp: PlannerConfig from the config, the building's robot radius), built here
+/// independently of the engine.
+struct ServerDecision {
+    explicit ServerDecision(const domain::OpenPossibilityLookup& lookup) {
+        const app::Config config;
+        planner::PlannerConfig pc;
+        pc.robot_radius_m = office().world.robot.radius_m.value_or(config.robot_radius_m);
+        pc.speed_mps = config.robot_speed_mps;
+        pc.turn_rate_radps = config.robot_turn_rate_radps;
+        pc.battery = {config.battery_w_position, config.battery_w_angle};
+        pc.seed = config.planner_seed;
+        planner = std::make_unique<planner::Planner>(office().world, pc);
+        allocator = std::make_unique<allocator::Allocator>(office().world.building, *planner, lookup);
+    }
+    std::unique_ptr<planner::Planner> planner;
+    std::unique_ptr<allocator::Allocator> allocator;
+};
+
+/// For every task request of a run, the server's allocator given the same snapshot, request,
+/// time and weights must choose what the engine's Dispatcher handed out.
+void expect_server_decisions(const std::string& strategy, const domain::CostModel& server_weights) {
+    auto sim = make(small(strategy));
+    ASSERT_TRUE(sim);
+    ServerDecision server(sim->lookup());
+    int compared = 0, handed_out = 0;
+    sim->on_decision([&](const DecisionRecord& d) {
+        const auto decision =
+            server.allocator->decide(d.now, d.request, d.snapshot, server_weights, {});
+        ++compared;
+        if (decision.kind == allocator::DecisionKind::kIdle || !decision.offer) {
+            EXPECT_EQ(d.assignment.kind, allocator::DecisionKind::kIdle)
+                << "request " << compared << " of " << d.request.robot_id;
+            return;
+        }
+        ++handed_out;
+        ASSERT_EQ(d.assignment.kind, decision.kind) << "request " << compared;
+        EXPECT_DOUBLE_EQ(d.assignment.cost, decision.offer->cost) << "request " << compared;
+        ASSERT_EQ(d.assignment.goals.size(), decision.offer->goals.size());
+        for (std::size_t i = 0; i < decision.offer->goals.size(); ++i) {
+            EXPECT_EQ(d.assignment.goals[i].target_id, decision.offer->goals[i].target_id);
+        }
+        if (decision.offer->type == domain::TaskType::kExecute) {
+            std::vector<domain::TaskId> ids;
+            for (const auto& t : d.assignment.tasks) ids.push_back(t.id);
+            EXPECT_EQ(ids, decision.offer->task_ids) << "request " << compared;
+        }
+    });
+    sim->run_day(1, monday_morning());
+    EXPECT_GT(compared, 30);
+    EXPECT_GT(handed_out, 20);
+}
+
+TEST(WhatifFaithfulness, AwareDecisionsAreTheServersDefaultWeights) {
+    // roomwise-eval's aware: the server's weights as stored (no row: domain::CostModel{}).
+    expect_server_decisions("aware", domain::CostModel{});
+}
+
+TEST(WhatifFaithfulness, BlindDecisionsAreTheServersWithRoomwiseEvalsBlindWeights) {
+    // roomwise-eval's blind edits the server's weights: both possibility weights 0, no gathering.
+    domain::CostModel blind;
+    blind.execute.possibility = 0;
+    blind.door.possibility = 0;
+    blind.thresholds.gather_enabled = false;
+    expect_server_decisions("blind", blind);
+}
+
+TEST(WhatifStrategy, WeightsAsRoomwiseEvalSetsThem) {
+    const domain::CostModel d;
+    EXPECT_EQ(weights_for("aware", d)->execute.possibility, d.execute.possibility);
+    EXPECT_EQ(weights_for("oracle", d)->thresholds.gather_enabled, true);
+    const auto nearest = *weights_for("nearest", d);
+    EXPECT_EQ(nearest.execute.waiting, 0);
+    EXPECT_EQ(nearest.execute.threshold, 1000000);
+    EXPECT_FALSE(nearest.thresholds.gather_enabled);
+    EXPECT_EQ(weights_for("sweep-p20", d)->execute.possibility, 20);
+    EXPECT_TRUE(weights_for("sweep-p20", d)->thresholds.gather_enabled);
+    EXPECT_FALSE(weights_for("sweep-px", d).ok());
+    EXPECT_FALSE(weights_for("cheapest", d).ok());
+}
+
+TEST(WhatifEngine, RefusesWhatTheServerRefuses) {
+    auto o = small("oracle");
+    o.server.predictor = "auto";
+    EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
+    o = small();
+    o.server.predictor = "no-such-model";
+    EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
+}
+
+}  // namespace
+}  // namespace roomwise::whatif
