@@ -5,6 +5,7 @@ add_library(roomwise_sim_core
   charging_station.cpp
   door_schedule.cpp
   door_simulator.cpp
+  ground_truth.cpp
   workload.cpp
 )
 target_include_directories(roomwise_sim_core PUBLIC ${PROJECT_SOURCE_DIR})

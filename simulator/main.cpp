@@ -19,6 +19,7 @@
 #include "roomwise/v1/tasks.grpc.pb.h"
 #include "simulator/door_schedule.hpp"
 #include "simulator/door_simulator.hpp"
+#include "simulator/ground_truth.hpp"
 #include "simulator/sim_services.hpp"
 #include "simulator/submission_queue.hpp"
 #include "simulator/workload.hpp"
@@ -67,16 +68,9 @@ bool retry_until_up(const char* what, const std::string& address, Call call) {
 void write_truth(const std::string& path, const sim::DoorSchedule& schedule, const common::Building& b) {
     std::ofstream out(path);
     out << "door_id,room_id,room_kind,weekday,hour,open_probability\n";
-    for (const auto& d : b.doors) {
-        const auto* room = b.room(d.room_id);
-        const std::string kind = room != nullptr ? room->kind : "";
-        const auto& profile = schedule.profile_for(d.id, kind);
-        for (int wd = 1; wd <= 7; ++wd) {
-            for (int h = 0; h < 24; ++h) {
-                out << d.id << ',' << d.room_id << ',' << kind << ',' << wd << ',' << h << ','
-                    << profile.at({wd, h}) << '\n';
-            }
-        }
+    for (const auto& r : sim::ground_truth(schedule, b)) {
+        out << r.door_id << ',' << r.room_id << ',' << r.room_kind << ',' << r.iso_weekday << ','
+            << r.hour << ',' << r.open_probability << '\n';
     }
     if (!out) spdlog::error("could not write the ground truth to {}", path);
 }

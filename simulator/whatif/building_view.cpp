@@ -36,23 +36,7 @@ common::Building building_view(const world::World& world) {
     return b;
 }
 
-std::vector<TruthRow> ground_truth(const sim::DoorSchedule& schedule,
-                                   const common::Building& building) {
-    std::vector<TruthRow> rows;
-    for (const auto& d : building.doors) {
-        const auto* room = building.room(d.room_id);
-        const std::string kind = room != nullptr ? room->kind : "";
-        const auto& profile = schedule.profile_for(d.id, kind);
-        for (int w = 1; w <= 7; ++w) {
-            for (int h = 0; h < 24; ++h) {
-                rows.push_back({d.id, w, h, profile.at({w, h})});
-            }
-        }
-    }
-    return rows;
-}
-
-std::vector<domain::OpenPossibility> oracle_rows(const std::vector<TruthRow>& truth) {
+std::vector<domain::OpenPossibility> oracle_rows(const std::vector<sim::TruthRow>& truth) {
     std::vector<domain::OpenPossibility> out;
     out.reserve(truth.size());
     for (const auto& r : truth) {

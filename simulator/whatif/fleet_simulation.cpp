@@ -146,7 +146,7 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     table_ = std::make_unique<allocator::OpenPossibilityTable>(tc);
     table_->set_priors(world_.building);
     if (oracle) {
-        for (const auto& row : oracle_rows(ground_truth(schedule_, building_))) {
+        for (const auto& row : oracle_rows(sim::ground_truth(schedule_, building_))) {
             (void)table_->load(row);
         }
         // The database goes on learning under the oracle; the learning metrics read that.
@@ -217,15 +217,22 @@ void FleetSimulation::submit(const std::vector<common::Point>& points, int prior
         if (auto t = submission_->submit_chain(ps, priority, std::nullopt,
                                                "roomwise-sim workload chain");
             t.ok()) {
-            created = t->size();
+            created = 1;  // a chain goes to one robot
         }
     }
-    // New work wakes as many idle robots as tasks were stored (api TaskService on_new_work).
-    for (auto& r : robots_) {
+    // New work wakes one idle robot per submission (api TaskService on_new_work), in the
+    // order of the server's session map (robot ids).
+    std::vector<Robot*> by_id;
+    for (auto& r : robots_) by_id.push_back(r.get());
+    std::sort(by_id.begin(), by_id.end(), [](const Robot* a, const Robot* b) { return a->id < b->id; });
+    for (auto* r : by_id) {
         if (created == 0) break;
         if (r->idle) {
+            // A nudge is a NoTask with retry 0: the agent asks again after its least retry
+            // (200 ms of wall time).
             r->idle = false;
-            r->next_request = clock_.now();
+            r->next_request = std::min(r->next_request,
+                                       after(clock_.now(), Seconds(0.2 * options_.speed)));
             --created;
         }
     }
@@ -494,7 +501,7 @@ std::vector<eval::PossibilitySlot> FleetSimulation::possibility_slots() const {
 
 eval::Truth FleetSimulation::truth() const {
     eval::Truth t;
-    for (const auto& row : ground_truth(schedule_, building_)) {
+    for (const auto& row : sim::ground_truth(schedule_, building_)) {
         t[{row.door_id, row.iso_weekday, row.hour}] = row.open_probability;
     }
     return t;

@@ -4,6 +4,9 @@
 // (OUT/results/<strategy>-s<seed>.json, OUT/timings.tsv), which roomwise-eval-metrics report
 // reads. With --robots A..B it sizes the fleet instead: one run per fleet size, a table of
 // throughput and completion time against the number of robots.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -210,6 +213,7 @@ int main(int argc, char** argv) {
     }
     const bool sizing = fleet.size() > 1;
     std::filesystem::create_directories(std::filesystem::path(f.out) / "results");
+    std::filesystem::create_directories(std::filesystem::path(f.out) / "work");
     std::ofstream timings(std::filesystem::path(f.out) / "timings.tsv");
     timings << "seed\tstrategy\tday\twall_s\tsubmissions_not_sent\tmax_submissions_waiting\n";
     std::ofstream sizing_out;
@@ -242,13 +246,51 @@ int main(int argc, char** argv) {
                     o.idle_retry_floor_s = f.idle_retry_sim_s;
                     o.answer_delay_ticks = f.answer_delay_ticks;
                     o.server.predictor = f.predictor;
-                    std::vector<double> wall_per_day;
-                    const auto r = run_one(*world, *schedule, o, f, monday, &wall_per_day);
-                    const auto& mx = r.document["metrics"];
                     const std::string name = sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
                                                     : absl::StrFormat("%s-s%d", strategy, seed);
-                    std::ofstream(std::filesystem::path(f.out) / "results" / (name + ".json"))
-                        << r.document.dump(2) << "\n";
+                    const auto result_path = std::filesystem::path(f.out) / "results" / (name + ".json");
+                    const auto days_path = std::filesystem::path(f.out) / "work" / (name + ".days");
+                    // Every run in a fresh process, as roomwise-eval runs the real fleet: the
+                    // planner's trajectory smoothing draws from OMPL's process-wide random
+                    // sequence, so a run in a process that planned before would depend on the
+                    // runs before it (docs/planner.md, "Determinism").
+                    const auto run_from = std::chrono::steady_clock::now();
+                    std::cout.flush();  // the child must not inherit (and repeat) our output
+                    timings.flush();
+                    if (sizing) sizing_out.flush();
+                    const pid_t child = fork();
+                    if (child < 0) throw std::runtime_error("fork failed");
+                    if (child == 0) {
+                        int code = 0;
+                        try {
+                            std::vector<double> walls;
+                            const auto r = run_one(*world, *schedule, o, f, monday, &walls);
+                            std::ofstream(result_path) << r.document.dump(2) << "\n";
+                            std::ofstream days_out(days_path);
+                            for (double w : walls) days_out << w << "\n";
+                        } catch (const std::exception& e) {
+                            std::cerr << "roomwise-whatif: " << name << ": " << e.what() << "\n";
+                            code = 1;
+                        }
+                        _exit(code);  // no destructors: the parent's streams are not ours
+                    }
+                    int status = 0;
+                    waitpid(child, &status, 0);
+                    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+                        throw std::runtime_error("run " + name + " failed");
+                    }
+                    RunResult r;
+                    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_from).count();
+                    {
+                        std::ifstream in(result_path);
+                        r.document = json::parse(in);
+                    }
+                    std::vector<double> wall_per_day;
+                    {
+                        std::ifstream in(days_path);
+                        for (double w; in >> w;) wall_per_day.push_back(w);
+                    }
+                    const auto& mx = r.document["metrics"];
                     for (std::size_t dd = 0; dd < wall_per_day.size(); ++dd) {
                         timings << seed << '\t' << strategy << '\t' << dd + 1 << '\t'
                                 << absl::StrFormat("%.2f", wall_per_day[dd]) << "\t0\t0\n";

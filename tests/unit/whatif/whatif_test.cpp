@@ -1,10 +1,13 @@
 // roomwise-whatif's engine (docs/evaluation.md, "Fast engine"): determinism, the accounting of
 // a small run, and that its decisions are the server's for the same snapshot.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "allocator/allocator.hpp"
@@ -74,21 +77,49 @@ std::string fingerprint(const FleetSimulation& sim) {
     return out.str();
 }
 
+/// Runs one day of `o` in a child process and returns its tasks' fingerprint and metrics. A
+/// fresh process per run, as roomwise-whatif runs them: the planner's trajectory smoothing draws
+/// from OMPL's process-wide random sequence (docs/planner.md, "Determinism").
+std::string run_in_child(const FleetOptions& o) {
+    int fds[2];
+    if (pipe(fds) != 0) return "pipe failed";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        std::string out = "create failed";
+        if (auto sim = FleetSimulation::create(office().world, office().schedule, o); sim.ok()) {
+            (*sim)->run_day(1, monday_morning());
+            eval::RunInfo run;
+            run.robots = o.robots;
+            run.hours = o.day_hours;
+            out = fingerprint(**sim) + eval::run_metrics((*sim)->task_records(), run).dump();
+        }
+        for (std::size_t off = 0; off < out.size();) {
+            const auto n = write(fds[1], out.data() + off, out.size() - off);
+            if (n <= 0) break;
+            off += static_cast<std::size_t>(n);
+        }
+        close(fds[1]);
+        _exit(0);
+    }
+    close(fds[1]);
+    std::string got;
+    char buf[65536];
+    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    return got;
+}
+
 TEST(WhatifEngine, SameSeedSameResultsOtherSeedOtherResults) {
-    auto a = make(small("aware", 1));
-    auto b = make(small("aware", 1));
-    auto c = make(small("aware", 2));
-    ASSERT_TRUE(a && b && c);
-    for (auto* s : {a.get(), b.get(), c.get()}) s->run_day(1, monday_morning());
-    const auto fa = fingerprint(*a);
-    EXPECT_FALSE(fa.empty());
-    EXPECT_EQ(fa, fingerprint(*b));
-    EXPECT_NE(fa, fingerprint(*c));
-    eval::RunInfo run;
-    run.robots = 3;
-    run.hours = 1.5;
-    EXPECT_EQ(eval::run_metrics(a->task_records(), run).dump(),
-              eval::run_metrics(b->task_records(), run).dump());
+    const auto a = run_in_child(small("aware", 1));
+    const auto b = run_in_child(small("aware", 1));
+    const auto c = run_in_child(small("aware", 2));
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
 }
 
 TEST(WhatifEngine, SmallRunCompletesTasksWithConsistentAccounting) {
@@ -97,14 +128,15 @@ TEST(WhatifEngine, SmallRunCompletesTasksWithConsistentAccounting) {
     const auto start = monday_morning();
     sim->run_day(1, start);
     const auto end = start + std::chrono::minutes(90);
-    long execute = 0, completed = 0, attempts = 0, running = 0;
+    long execute = 0, completed = 0, attempts = 0;
+    std::map<std::string, std::set<std::int64_t>> held;  // robot -> attempt tokens it runs
     for (const auto& t : sim->store().all_tasks()) {
         EXPECT_GE(t.created_at, start);
         EXPECT_LE(t.created_at, end);
         if (t.type != domain::TaskType::kExecute) continue;
         ++execute;
         attempts += t.attempts;
-        if (t.status == domain::TaskStatus::kRunning) ++running;
+        if (t.status == domain::TaskStatus::kRunning) held[t.robot_id.value_or("")].insert(t.attempt_token);
         if (t.status != domain::TaskStatus::kRanToCompletion) continue;
         ++completed;
         // A completed task was started and finished inside the day, by a robot, after driving.
@@ -118,7 +150,13 @@ TEST(WhatifEngine, SmallRunCompletesTasksWithConsistentAccounting) {
     // About 90 submissions (60 per hour, a fifth of them chains of 2-4 tasks).
     EXPECT_GT(execute, 50);
     EXPECT_GT(completed, 20);
-    EXPECT_LE(running, 3);  // at most one assignment per robot (a chain counts its tasks once)
+    // At the end every robot holds at most one assignment (one attempt token, a chain's tasks
+    // share it), and only the fleet's robots hold tasks.
+    EXPECT_LE(held.size(), 3u);
+    for (const auto& [robot, tokens] : held) {
+        EXPECT_NE(robot, "");
+        EXPECT_EQ(tokens.size(), 1u) << robot;
+    }
     const auto& c = sim->counters();
     EXPECT_GT(c.submissions, 40u);
     EXPECT_GT(c.measurements, 0u);
