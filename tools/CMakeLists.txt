@@ -1,7 +1,3 @@
-add_executable(roomwise_status roomwise_status.cpp)
-set_target_properties(roomwise_status PROPERTIES OUTPUT_NAME roomwise-status)
-target_link_libraries(roomwise_status PRIVATE roomwise::proto roomwise::warnings)
-
 find_package(nlohmann_json REQUIRED)
 # The results documents of roomwise-eval (one per run), shared by the metrics tool (real fleet)
 # and roomwise-whatif (fast engine), so the report reads both.
@@ -10,6 +6,10 @@ target_include_directories(roomwise_eval_results PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(roomwise_eval_results PUBLIC nlohmann_json::nlohmann_json
   PRIVATE roomwise::warnings)
 add_library(roomwise::eval_results ALIAS roomwise_eval_results)
+
+add_executable(roomwise_status roomwise_status.cpp)
+set_target_properties(roomwise_status PROPERTIES OUTPUT_NAME roomwise-status)
+target_link_libraries(roomwise_status PRIVATE roomwise::proto roomwise::eval_results roomwise::warnings)
 
 add_executable(roomwise_eval_metrics roomwise_eval_metrics.cpp)
 set_target_properties(roomwise_eval_metrics PROPERTIES OUTPUT_NAME roomwise-eval-metrics)

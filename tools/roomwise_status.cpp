@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "eval_results/run_results.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "roomwise/v1/tasks.grpc.pb.h"
 
@@ -88,18 +89,7 @@ int main(int argc, char** argv) {
         ctx.set_deadline(deadline());
         v1::ListOpenPossibilitiesResponse resp;
         if (env->ListOpenPossibilities(&ctx, {}, &resp).ok()) {
-            std::map<std::tuple<int, int, int>, double> truth;
-            std::ifstream in(truth_path);
-            std::string line;
-            while (std::getline(in, line)) {
-                int door, room, weekday, hour;
-                char kind[64];
-                double p;
-                if (std::sscanf(line.c_str(), "%d,%d,%63[^,],%d,%d,%lf", &door, &room, kind, &weekday,
-                                &hour, &p) == 6) {
-                    truth[{door, weekday, hour}] = p;
-                }
-            }
+            const auto truth = roomwise::eval::read_truth_csv(truth_path);
             double sum_all = 0, sum_meas = 0, sum_prior = 0;
             long n_all = 0, n_meas = 0;
             for (const auto& row : resp.possibilities()) {

@@ -5,6 +5,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "domain/truth_slot.hpp"
 
 namespace roomwise::app {
 
@@ -41,14 +42,7 @@ std::vector<domain::OpenPossibility> as_open_possibilities(const std::vector<Gro
     std::vector<domain::OpenPossibility> out;
     out.reserve(rows.size());
     for (const auto& r : rows) {
-        domain::OpenPossibility p;
-        p.door_id = r.door_id;
-        p.iso_weekday = r.iso_weekday;
-        p.slot_start = std::chrono::hours(r.hour);
-        p.slot_end = std::chrono::hours(r.hour + 1);
-        p.init_possibility = r.open_probability;
-        p.possibility = r.open_probability;
-        out.push_back(p);
+        out.push_back(domain::truth_slot(r.door_id, r.iso_weekday, r.hour, r.open_probability));
     }
     return out;
 }

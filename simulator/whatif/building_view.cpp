@@ -1,6 +1,6 @@
 #include "whatif/building_view.hpp"
 
-#include <chrono>
+#include "domain/truth_slot.hpp"
 
 namespace roomwise::whatif {
 
@@ -40,14 +40,7 @@ std::vector<domain::OpenPossibility> oracle_rows(const std::vector<sim::TruthRow
     std::vector<domain::OpenPossibility> out;
     out.reserve(truth.size());
     for (const auto& r : truth) {
-        domain::OpenPossibility p;
-        p.door_id = r.door_id;
-        p.iso_weekday = r.iso_weekday;
-        p.slot_start = std::chrono::hours(r.hour);
-        p.slot_end = std::chrono::hours(r.hour + 1);
-        p.init_possibility = r.open_probability;
-        p.possibility = r.open_probability;
-        out.push_back(p);
+        out.push_back(domain::truth_slot(r.door_id, r.iso_weekday, r.hour, r.open_probability));
     }
     return out;
 }
