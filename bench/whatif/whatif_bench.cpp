@@ -97,6 +97,6 @@ int main(int argc, char** argv) {
     std::printf("| real-fleet mode (docs/evaluation.md: ~%.0f s per day, not measured here) | %.0f s |\n",
                 kRealFleetPerDayS, real);
     std::printf("| speed-up over the real fleet (wall) | %.1fx |\n", real / wall);
-    std::printf("| %s |\n", wall <= kTargetS * days / 5.0 ? "PASS" : "FAIL (see docs/benchmarks.md: machine load)");
+    std::printf("| target met | %s (busy machine? see docs/benchmarks.md) |\n", wall <= kTargetS * days / 5.0 ? "PASS" : "MISS");
     return 0;
 }
