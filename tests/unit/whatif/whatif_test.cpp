@@ -199,43 +199,62 @@ struct ServerDecision {
     std::unique_ptr<allocator::Allocator> allocator;
 };
 
-/// For every task request of a run, the server's allocator given the same snapshot, request,
-/// time and weights must choose what the engine's Dispatcher handed out.
-void expect_server_decisions(const std::string& strategy, const domain::CostModel& server_weights) {
+struct Comparison {
+    int compared = 0, handed_out = 0, mismatched = 0;
+    std::string first_mismatch;
+};
+
+/// For every task request of a run of `strategy`, what the server's allocator chooses given the
+/// same snapshot, request, time and `server_weights`, against what the engine's Dispatcher
+/// handed out (kind, cost, goals, tasks).
+Comparison compare_with_server(const std::string& strategy, const domain::CostModel& server_weights) {
+    Comparison c;
     auto sim = make(small(strategy));
-    ASSERT_TRUE(sim);
+    if (!sim) return c;
     ServerDecision server(sim->lookup());
-    int compared = 0, handed_out = 0;
     sim->on_decision([&](const DecisionRecord& d) {
         const auto decision =
             server.allocator->decide(d.now, d.request, d.snapshot, server_weights, {});
-        ++compared;
-        if (decision.kind == allocator::DecisionKind::kIdle || !decision.offer) {
-            EXPECT_EQ(d.assignment.kind, allocator::DecisionKind::kIdle)
-                << "request " << compared << " of " << d.request.robot_id;
-            return;
-        }
-        ++handed_out;
-        ASSERT_EQ(d.assignment.kind, decision.kind) << "request " << compared;
-        EXPECT_DOUBLE_EQ(d.assignment.cost, decision.offer->cost) << "request " << compared;
-        ASSERT_EQ(d.assignment.goals.size(), decision.offer->goals.size());
-        for (std::size_t i = 0; i < decision.offer->goals.size(); ++i) {
-            EXPECT_EQ(d.assignment.goals[i].target_id, decision.offer->goals[i].target_id);
-        }
-        if (decision.offer->type == domain::TaskType::kExecute) {
+        ++c.compared;
+        std::ostringstream why;
+        const bool server_idle = decision.kind == allocator::DecisionKind::kIdle || !decision.offer;
+        if (server_idle || d.assignment.kind == allocator::DecisionKind::kIdle) {
+            if (server_idle != (d.assignment.kind == allocator::DecisionKind::kIdle)) {
+                why << "one side idle";
+            }
+        } else {
+            ++c.handed_out;
             std::vector<domain::TaskId> ids;
             for (const auto& t : d.assignment.tasks) ids.push_back(t.id);
-            EXPECT_EQ(ids, decision.offer->task_ids) << "request " << compared;
+            std::vector<domain::TargetId> targets, server_targets;
+            for (const auto& g : d.assignment.goals) targets.push_back(g.target_id);
+            for (const auto& g : decision.offer->goals) server_targets.push_back(g.target_id);
+            if (d.assignment.kind != decision.kind) why << "kind differs; ";
+            if (d.assignment.cost != decision.offer->cost) {
+                why << "cost " << d.assignment.cost << " vs " << decision.offer->cost << "; ";
+            }
+            if (targets != server_targets) why << "goals differ; ";
+            if (decision.offer->type == domain::TaskType::kExecute && ids != decision.offer->task_ids) {
+                why << "tasks differ";
+            }
+        }
+        if (!why.str().empty()) {
+            if (c.mismatched++ == 0) {
+                c.first_mismatch = "request " + std::to_string(c.compared) + " of " +
+                                   d.request.robot_id + ": " + why.str();
+            }
         }
     });
     sim->run_day(1, monday_morning());
-    EXPECT_GT(compared, 30);
-    EXPECT_GT(handed_out, 20);
+    return c;
 }
 
 TEST(WhatifFaithfulness, AwareDecisionsAreTheServersDefaultWeights) {
     // roomwise-eval's aware: the server's weights as stored (no row: domain::CostModel{}).
-    expect_server_decisions("aware", domain::CostModel{});
+    const auto c = compare_with_server("aware", domain::CostModel{});
+    EXPECT_GT(c.compared, 30);
+    EXPECT_GT(c.handed_out, 20);
+    EXPECT_EQ(c.mismatched, 0) << c.first_mismatch;
 }
 
 TEST(WhatifFaithfulness, BlindDecisionsAreTheServersWithRoomwiseEvalsBlindWeights) {
@@ -244,7 +263,17 @@ TEST(WhatifFaithfulness, BlindDecisionsAreTheServersWithRoomwiseEvalsBlindWeight
     blind.execute.possibility = 0;
     blind.door.possibility = 0;
     blind.thresholds.gather_enabled = false;
-    expect_server_decisions("blind", blind);
+    const auto c = compare_with_server("blind", blind);
+    EXPECT_GT(c.compared, 30);
+    EXPECT_GT(c.handed_out, 20);
+    EXPECT_EQ(c.mismatched, 0) << c.first_mismatch;
+}
+
+TEST(WhatifFaithfulness, TheComparisonSeesOtherWeights) {
+    // The check above is not vacuous: blind's decisions are not the server's with aware weights.
+    const auto c = compare_with_server("blind", domain::CostModel{});
+    EXPECT_GT(c.handed_out, 20);
+    EXPECT_GT(c.mismatched, 0);
 }
 
 TEST(WhatifStrategy, WeightsAsRoomwiseEvalSetsThem) {
