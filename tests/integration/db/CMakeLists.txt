@@ -10,6 +10,7 @@ add_executable(roomwise_db_tests
   task_repository_test.cpp
   task_repository_contract_test.cpp
   change_listener_test.cpp
+  measurement_store_contract_test.cpp
   measurement_repository_test.cpp
   environment_repository_test.cpp
 )

@@ -1,0 +1,303 @@
+// roomwise-whatif's engine (docs/evaluation.md, "Fast engine"): determinism, the accounting of
+// a small run, and that its decisions are the server's for the same snapshot.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "allocator/allocator.hpp"
+#include "app/config.hpp"
+#include "planner/planner.hpp"
+#include "whatif/fleet_simulation.hpp"
+#include "whatif/strategy.hpp"
+#include "world/world.hpp"
+
+namespace roomwise::whatif {
+namespace {
+
+const std::string kOffice = std::string(ROOMWISE_SOURCE_DIR) + "/simulator/worlds/office/";
+
+struct Office {
+    Office() {
+        auto w = world::load_world(kOffice + "building.yaml");
+        EXPECT_TRUE(w.ok()) << w.status();
+        world = std::move(*w);
+        std::ifstream in(kOffice + "door_schedule.yaml");
+        std::stringstream s;
+        s << in.rdbuf();
+        auto sch = sim::DoorSchedule::parse(s.str());
+        EXPECT_TRUE(sch.ok()) << sch.status();
+        schedule = std::move(*sch);
+    }
+    world::World world;
+    sim::DoorSchedule schedule;
+};
+
+Office& office() {
+    static Office o;
+    return o;
+}
+
+/// Monday 2027-01-04 08:00 UTC.
+domain::Timestamp monday_morning() {
+    using namespace std::chrono;
+    return domain::Timestamp(sys_days{year{2027} / January / 4} + hours{8});
+}
+
+FleetOptions small(const std::string& strategy = "aware", int seed = 1) {
+    FleetOptions o;
+    o.robots = 3;
+    o.day_hours = 1.5;
+    o.rate_per_hour = 60;
+    o.seed = seed;
+    o.strategy = strategy;
+    return o;
+}
+
+std::unique_ptr<FleetSimulation> make(const FleetOptions& o) {
+    auto sim = FleetSimulation::create(office().world, office().schedule, o);
+    EXPECT_TRUE(sim.ok()) << sim.status();
+    return sim.ok() ? std::move(*sim) : nullptr;
+}
+
+std::string fingerprint(const FleetSimulation& sim) {
+    std::ostringstream out;
+    for (const auto& t : sim.store().all_tasks()) {
+        out << t.id << ' ' << static_cast<int>(t.type) << ' ' << static_cast<int>(t.status) << ' '
+            << t.robot_id.value_or("-") << ' ' << t.attempts << ' '
+            << t.created_at.time_since_epoch().count() << ' '
+            << (t.finish_time ? t.finish_time->time_since_epoch().count() : 0) << ' '
+            << (t.odometry ? t.odometry->distance_m : -1.0) << '\n';
+    }
+    return out.str();
+}
+
+/// Runs one day of `o` in a child process and returns its tasks' fingerprint and metrics. A
+/// fresh process per run, as roomwise-whatif runs them: the planner's trajectory smoothing draws
+/// from OMPL's process-wide random sequence (docs/planner.md, "Determinism").
+std::string run_in_child(const FleetOptions& o) {
+    int fds[2];
+    if (pipe(fds) != 0) return "pipe failed";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        std::string out = "create failed";
+        if (auto sim = FleetSimulation::create(office().world, office().schedule, o); sim.ok()) {
+            (*sim)->run_day(1, monday_morning());
+            eval::RunInfo run;
+            run.robots = o.robots;
+            run.hours = o.day_hours;
+            out = fingerprint(**sim) + eval::run_metrics((*sim)->task_records(), run).dump();
+        }
+        for (std::size_t off = 0; off < out.size();) {
+            const auto n = write(fds[1], out.data() + off, out.size() - off);
+            if (n <= 0) break;
+            off += static_cast<std::size_t>(n);
+        }
+        close(fds[1]);
+        _exit(0);
+    }
+    close(fds[1]);
+    std::string got;
+    char buf[65536];
+    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    return got;
+}
+
+TEST(WhatifEngine, SameSeedSameResultsOtherSeedOtherResults) {
+    const auto a = run_in_child(small("aware", 1));
+    const auto b = run_in_child(small("aware", 1));
+    const auto c = run_in_child(small("aware", 2));
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+}
+
+TEST(WhatifEngine, SmallRunCompletesTasksWithConsistentAccounting) {
+    auto sim = make(small());
+    ASSERT_TRUE(sim);
+    const auto start = monday_morning();
+    sim->run_day(1, start);
+    const auto end = start + std::chrono::minutes(90);
+    long execute = 0, completed = 0, attempts = 0;
+    std::map<std::string, std::set<std::int64_t>> held;  // robot -> attempt tokens it runs
+    for (const auto& t : sim->store().all_tasks()) {
+        EXPECT_GE(t.created_at, start);
+        EXPECT_LE(t.created_at, end);
+        if (t.type != domain::TaskType::kExecute) continue;
+        ++execute;
+        attempts += t.attempts;
+        if (t.status == domain::TaskStatus::kRunning) held[t.robot_id.value_or("")].insert(t.attempt_token);
+        if (t.status != domain::TaskStatus::kRanToCompletion) continue;
+        ++completed;
+        // A completed task was started and finished inside the day, by a robot, after driving.
+        ASSERT_TRUE(t.start_time && t.finish_time && t.robot_id);
+        EXPECT_LE(*t.start_time, *t.finish_time);
+        EXPECT_LE(*t.finish_time, end);
+        ASSERT_TRUE(t.odometry);
+        EXPECT_GT(t.odometry->distance_m, 0.0);
+        EXPECT_GT(t.odometry->energy_pct, 0.0);
+    }
+    // About 90 submissions (60 per hour, a fifth of them chains of 2-4 tasks).
+    EXPECT_GT(execute, 50);
+    EXPECT_GT(completed, 20);
+    // At the end every robot holds at most one assignment (one attempt token, a chain's tasks
+    // share it), and only the fleet's robots hold tasks.
+    EXPECT_LE(held.size(), 3u);
+    for (const auto& [robot, tokens] : held) {
+        EXPECT_NE(robot, "");
+        EXPECT_EQ(tokens.size(), 1u) << robot;
+    }
+    const auto& c = sim->counters();
+    EXPECT_GT(c.submissions, 40u);
+    EXPECT_GT(c.measurements, 0u);
+    EXPECT_GE(c.requests, c.assignments);
+
+    eval::RunInfo run;
+    run.robots = 3;
+    run.hours = 1.5;
+    run.day_hours = 1.5;
+    run.day_starts = {std::chrono::duration<double>(start.time_since_epoch()).count()};
+    const auto m = eval::run_metrics(sim->task_records(), run);
+    EXPECT_EQ(m["execute_submitted"].get<long>(), execute);
+    EXPECT_EQ(m["execute_completed"].get<long>(), completed);
+    EXPECT_EQ(m["failed_trips"].get<long>(), attempts);
+    EXPECT_EQ(m["completed_with_odometry"].get<long>(), completed);
+    EXPECT_GT(m["fleet_distance_m"].get<double>(), 0.0);
+    EXPECT_GE(m["first_attempt_success"].get<double>(), 0.0);
+    EXPECT_LE(m["first_attempt_success"].get<double>(), 1.0);
+    // The robots' measurements taught the table something about Monday's morning slots.
+    const auto learning = eval::learning_metrics(sim->truth(), sim->possibility_slots(), 1);
+    EXPECT_GT(learning["measured_working_slots"].get<long>(), 0);
+}
+
+/// The server's allocator as roomwise-server builds it from its default configuration
+/// (app/server_app.cpp: PlannerConfig from the config, the building's robot radius), built here
+/// independently of the engine.
+struct ServerDecision {
+    explicit ServerDecision(const domain::OpenPossibilityLookup& lookup) {
+        const app::Config config;
+        planner::PlannerConfig pc;
+        pc.robot_radius_m = office().world.robot.radius_m.value_or(config.robot_radius_m);
+        pc.speed_mps = config.robot_speed_mps;
+        pc.turn_rate_radps = config.robot_turn_rate_radps;
+        pc.battery = {config.battery_w_position, config.battery_w_angle};
+        pc.seed = config.planner_seed;
+        planner = std::make_unique<planner::Planner>(office().world, pc);
+        allocator = std::make_unique<allocator::Allocator>(office().world.building, *planner, lookup);
+    }
+    std::unique_ptr<planner::Planner> planner;
+    std::unique_ptr<allocator::Allocator> allocator;
+};
+
+struct Comparison {
+    int compared = 0, handed_out = 0, mismatched = 0;
+    std::string first_mismatch;
+};
+
+/// For every task request of a run of `strategy`, what the server's allocator chooses given the
+/// same snapshot, request, time and `server_weights`, against what the engine's Dispatcher
+/// handed out (kind, cost, goals, tasks).
+Comparison compare_with_server(const std::string& strategy, const domain::CostModel& server_weights) {
+    Comparison c;
+    auto sim = make(small(strategy));
+    if (!sim) return c;
+    ServerDecision server(sim->lookup());
+    sim->on_decision([&](const DecisionRecord& d) {
+        const auto decision =
+            server.allocator->decide(d.now, d.request, d.snapshot, server_weights, {});
+        ++c.compared;
+        std::ostringstream why;
+        const bool server_idle = decision.kind == allocator::DecisionKind::kIdle || !decision.offer;
+        if (server_idle || d.assignment.kind == allocator::DecisionKind::kIdle) {
+            if (server_idle != (d.assignment.kind == allocator::DecisionKind::kIdle)) {
+                why << "one side idle";
+            }
+        } else {
+            ++c.handed_out;
+            std::vector<domain::TaskId> ids;
+            for (const auto& t : d.assignment.tasks) ids.push_back(t.id);
+            std::vector<domain::TargetId> targets, server_targets;
+            for (const auto& g : d.assignment.goals) targets.push_back(g.target_id);
+            for (const auto& g : decision.offer->goals) server_targets.push_back(g.target_id);
+            if (d.assignment.kind != decision.kind) why << "kind differs; ";
+            if (d.assignment.cost != decision.offer->cost) {
+                why << "cost " << d.assignment.cost << " vs " << decision.offer->cost << "; ";
+            }
+            if (targets != server_targets) why << "goals differ; ";
+            if (decision.offer->type == domain::TaskType::kExecute && ids != decision.offer->task_ids) {
+                why << "tasks differ";
+            }
+        }
+        if (!why.str().empty()) {
+            if (c.mismatched++ == 0) {
+                c.first_mismatch = "request " + std::to_string(c.compared) + " of " +
+                                   d.request.robot_id + ": " + why.str();
+            }
+        }
+    });
+    sim->run_day(1, monday_morning());
+    return c;
+}
+
+TEST(WhatifFaithfulness, AwareDecisionsAreTheServersDefaultWeights) {
+    // roomwise-eval's aware: the server's weights as stored (no row: domain::CostModel{}).
+    const auto c = compare_with_server("aware", domain::CostModel{});
+    EXPECT_GT(c.compared, 30);
+    EXPECT_GT(c.handed_out, 20);
+    EXPECT_EQ(c.mismatched, 0) << c.first_mismatch;
+}
+
+TEST(WhatifFaithfulness, BlindDecisionsAreTheServersWithRoomwiseEvalsBlindWeights) {
+    // roomwise-eval's blind edits the server's weights: both possibility weights 0, no gathering.
+    domain::CostModel blind;
+    blind.execute.possibility = 0;
+    blind.door.possibility = 0;
+    blind.thresholds.gather_enabled = false;
+    const auto c = compare_with_server("blind", blind);
+    EXPECT_GT(c.compared, 30);
+    EXPECT_GT(c.handed_out, 20);
+    EXPECT_EQ(c.mismatched, 0) << c.first_mismatch;
+}
+
+TEST(WhatifFaithfulness, TheComparisonSeesOtherWeights) {
+    // The check above is not vacuous: blind's decisions are not the server's with aware weights.
+    const auto c = compare_with_server("blind", domain::CostModel{});
+    EXPECT_GT(c.handed_out, 20);
+    EXPECT_GT(c.mismatched, 0);
+}
+
+TEST(WhatifStrategy, WeightsAsRoomwiseEvalSetsThem) {
+    const domain::CostModel d;
+    EXPECT_EQ(weights_for("aware", d)->execute.possibility, d.execute.possibility);
+    EXPECT_EQ(weights_for("oracle", d)->thresholds.gather_enabled, true);
+    const auto nearest = *weights_for("nearest", d);
+    EXPECT_EQ(nearest.execute.waiting, 0);
+    EXPECT_EQ(nearest.execute.threshold, 1000000);
+    EXPECT_FALSE(nearest.thresholds.gather_enabled);
+    EXPECT_EQ(weights_for("sweep-p20", d)->execute.possibility, 20);
+    EXPECT_TRUE(weights_for("sweep-p20", d)->thresholds.gather_enabled);
+    EXPECT_FALSE(weights_for("sweep-px", d).ok());
+    EXPECT_FALSE(weights_for("cheapest", d).ok());
+}
+
+TEST(WhatifEngine, RefusesWhatTheServerRefuses) {
+    auto o = small("oracle");
+    o.server.predictor = "auto";
+    EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
+    o = small();
+    o.server.predictor = "no-such-model";
+    EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
+}
+
+}  // namespace
+}  // namespace roomwise::whatif
