@@ -5,7 +5,7 @@
 //       one line: the learned open possibilities' mean absolute error against the truth.
 //   roomwise-eval-metrics collect --server ADDR --db URL --strategy NAME --seed S --robots N
 //       --hours H --days D --day-starts T1,T2,.. --day-hours H --building FILE
-//       --mae-log mae.jsonl --mode real --out result.json
+//       --mae-log mae.jsonl --mode real [--predictor NAME] [--dispatch-policy P] --out result.json
 //       metrics of one run (a strategy, a seed, D days) from the tasks table, including the
 //       robots' odometry, stored in exe_rs and in result.json.
 // The report (Markdown tables and plots from result.json files) is tools/roomwise_eval_report.py.
@@ -137,6 +137,8 @@ json collect(const std::map<std::string, std::string>& f) {
     run.seed = f.count("seed") ? std::stoi(f.at("seed")) : 1;
     run.building = f.count("building") ? f.at("building") : "";
     run.mode = f.count("mode") ? f.at("mode") : "real";
+    if (f.count("predictor")) run.predictor = f.at("predictor");
+    if (f.count("dispatch-policy")) run.dispatch_policy = f.at("dispatch-policy");
     run.robots = std::stoi(f.at("robots"));
     run.hours = std::stod(f.at("hours"));
     run.days = f.count("days") ? std::stod(f.at("days")) : 1.0;
@@ -198,7 +200,8 @@ int main(int argc, char** argv) {
         names = {"server", "truth", "day"};
     } else if (cmd == "collect") {
         names = {"server", "db",        "strategy",  "seed",     "robots",  "hours",
-                 "days",   "day-starts", "day-hours", "building", "mae-log", "mode", "out"};
+                 "days",   "day-starts", "day-hours", "building", "mae-log", "mode", "out",
+                 "predictor", "dispatch-policy"};
     } else {
         std::cerr << "roomwise-eval-metrics: unknown command " << cmd
                   << " (learning or collect; the report is tools/roomwise_eval_report.py)\n";

@@ -364,10 +364,4 @@ absl::StatusOr<Config> parse_config(int argc, const char* const* argv,
     return config;
 }
 
-allocator::AllocatorConfig allocator_config(const Config& config) {
-    allocator::AllocatorConfig out;
-    out.policy = config.dispatch_policy;
-    return out;
-}
-
 }  // namespace roomwise::app

@@ -87,7 +87,12 @@ struct Config {
 };
 
 /// The allocator's settings from `config` (its dispatch policy; the rest default).
-[[nodiscard]] allocator::AllocatorConfig allocator_config(const Config& config);
+/// (Inline: roomwise-whatif builds the server's allocator from a Config without the app library.)
+[[nodiscard]] inline allocator::AllocatorConfig allocator_config(const Config& config) {
+    allocator::AllocatorConfig out;
+    out.policy = config.dispatch_policy;
+    return out;
+}
 
 /// Parses argv, then the environment (ROOMWISE_<NAME>), then the YAML file given by --config or
 /// ROOMWISE_CONFIG. Errors name the setting and the value. `--help` yields a NotFound status

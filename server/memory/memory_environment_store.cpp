@@ -31,4 +31,16 @@ std::optional<MemoryEnvironmentStore::Robot> MemoryEnvironmentStore::robot(
     return it->second;
 }
 
+long MemoryEnvironmentStore::mark_stale_robots_disconnected(domain::Timestamp seen_before) {
+    std::lock_guard lock(mu_);
+    long n = 0;
+    for (auto& [id, r] : robots_) {
+        if (r.connected && r.last_seen < seen_before) {
+            r.connected = false;
+            ++n;
+        }
+    }
+    return n;
+}
+
 }  // namespace roomwise::memory

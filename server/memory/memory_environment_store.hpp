@@ -11,7 +11,9 @@ namespace roomwise::memory {
 
 /// services::EnvironmentStore in process memory, with the semantics of
 /// db::EnvironmentRepository (tests/contract): upsert_robot inserts or replaces a robot,
-/// update_heartbeats changes only robots already known and counts them. Thread-safe.
+/// update_heartbeats changes only robots already known and counts them,
+/// mark_stale_robots_disconnected disconnects the connected robots last seen before the
+/// given time and counts them. Thread-safe.
 class MemoryEnvironmentStore final : public services::EnvironmentStore {
 public:
     struct Robot {
@@ -26,6 +28,7 @@ public:
                               domain::Timestamp now) override;
     absl::StatusOr<long> update_heartbeats(std::span<const services::RobotHeartbeat> beats,
                                            domain::Timestamp now) override;
+    long mark_stale_robots_disconnected(domain::Timestamp seen_before) override;
 
     /// The robot as last written; nullopt for an unknown id.
     [[nodiscard]] std::optional<Robot> robot(const domain::RobotId& id) const;

@@ -161,7 +161,9 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
         predictor_ = std::make_unique<prediction::SharedPredictor>(std::move(*model));
         predictor_->rebuild({});
     }
-    allocator_ = std::make_unique<allocator::Allocator>(world_.building, *planner_, lookup());
+    // The server's allocator settings (app::allocator_config), the dispatch policy among them.
+    allocator_ = std::make_unique<allocator::Allocator>(world_.building, *planner_, lookup(),
+                                                        app::allocator_config(config));
 
     store_ = std::make_unique<memory::MemoryTaskStore>(world_.building);
     measurements_ = std::make_unique<memory::MemoryMeasurementStore>(

@@ -43,6 +43,7 @@ struct Flags {
     double idle_retry_sim_s = 60;
     int answer_delay_ticks = 1;
     std::string predictor = "table";
+    std::string dispatch_policy = "thesis";
     std::string first_monday = "2027-01-04";
     std::string out = "var/whatif";
     std::string log_level = "warn";
@@ -114,6 +115,8 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
     run.seed = options.seed;
     run.building = f.building;
     run.mode = "fast";
+    run.predictor = options.server.predictor;
+    run.dispatch_policy = std::string(allocator::to_string(options.server.dispatch_policy));
     run.robots = options.robots;
     run.hours = f.days * f.day_hours;
     run.days = f.days;
@@ -157,11 +160,19 @@ int main(int argc, char** argv) {
     parser.add("idle-retry-sim-s", &f.idle_retry_sim_s, "the server's idle retry floor, simulated s");
     parser.add("answer-delay-ticks", &f.answer_delay_ticks, "ticks from a task request to its answer");
     parser.add("predictor", &f.predictor, "the server's --predictor (table, auto, slot, ...)");
+    parser.add("dispatch-policy", &f.dispatch_policy,
+               "the server's --dispatch-policy (thesis or expected, docs/cost-model.md)");
     parser.add("first-monday", &f.first_monday, "the first Monday of the run, YYYY-MM-DD");
     parser.add("out", &f.out, "output folder (results/, timings.tsv, sizing.tsv)");
     parser.add("log-level", &f.log_level, "spdlog level");
     if (auto s = parser.parse(argc, argv); !s.ok()) {
         std::cerr << "roomwise-whatif: " << s.message() << "\n";
+        return 2;
+    }
+    const auto policy = allocator::dispatch_policy_from_string(f.dispatch_policy);
+    if (!policy) {
+        std::cerr << "roomwise-whatif: --dispatch-policy must be thesis or expected, got '"
+                  << f.dispatch_policy << "'\n";
         return 2;
     }
     if (parser.help_requested()) {
@@ -246,6 +257,7 @@ int main(int argc, char** argv) {
                     o.idle_retry_floor_s = f.idle_retry_sim_s;
                     o.answer_delay_ticks = f.answer_delay_ticks;
                     o.server.predictor = f.predictor;
+                    o.server.dispatch_policy = *policy;
                     const std::string name = sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
                                                     : absl::StrFormat("%s-s%d", strategy, seed);
                     const auto result_path = std::filesystem::path(f.out) / "results" / (name + ".json");

@@ -121,9 +121,21 @@ TYPED_TEST_P(MeasurementStoreContract, HeartbeatsChangeOnlyKnownRobots) {
     EXPECT_EQ(this->backend_.robot("r2"), std::nullopt);
 }
 
+TYPED_TEST_P(MeasurementStoreContract, StaleConnectedRobotsAreMarkedDisconnected) {
+    auto& env = this->backend_.environment();
+    ASSERT_TRUE(env.upsert_robot("old", 50.0, {1, 1, 0}, true, at(1)).ok());
+    ASSERT_TRUE(env.upsert_robot("fresh", 60.0, {2, 2, 0}, true, at(10)).ok());
+    ASSERT_TRUE(env.upsert_robot("gone", 70.0, {3, 3, 0}, false, at(1)).ok());
+    EXPECT_EQ(env.mark_stale_robots_disconnected(at(5)), 1);
+    EXPECT_EQ(this->backend_.robot("old"), std::optional(std::pair(50.0, false)));
+    EXPECT_EQ(this->backend_.robot("fresh"), std::optional(std::pair(60.0, true)));
+    EXPECT_EQ(env.mark_stale_robots_disconnected(at(5)), 0);
+}
+
 REGISTER_TYPED_TEST_SUITE_P(MeasurementStoreContract, IngestStoresKnownDoorsCountsUnknownAndSlots,
                             DoorStatusFollowsTheNewestMeasurement,
                             ImportedHistoryIsStoredOncePerSourceAndId,
-                            HeartbeatsChangeOnlyKnownRobots);
+                            HeartbeatsChangeOnlyKnownRobots,
+                            StaleConnectedRobotsAreMarkedDisconnected);
 
 }  // namespace roomwise::contract

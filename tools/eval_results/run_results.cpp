@@ -204,6 +204,8 @@ json run_document(const RunInfo& run, const json& weights, const json& metrics) 
             {"seed", run.seed},
             {"building", run.building},
             {"mode", run.mode},
+            {"predictor", run.predictor},
+            {"dispatch_policy", run.dispatch_policy},
             {"robots", run.robots},
             {"hours", run.hours},
             {"days", run.learning_curve.size()},

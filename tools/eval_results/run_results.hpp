@@ -31,6 +31,8 @@ struct RunInfo {
     int seed = 1;
     std::string building;
     std::string mode = "real";  ///< "real" (the fleet as processes) or "fast" (roomwise-whatif)
+    std::string predictor = "table";       ///< the server's --predictor
+    std::string dispatch_policy = "thesis";  ///< the server's --dispatch-policy
     int robots = 1;
     double hours = 0;           ///< simulated hours of the run (days x day hours)
     double days = 1;

@@ -73,7 +73,7 @@ class ServerMetrics(unittest.TestCase):
         self.assertEqual(value(h, n + "_count"), 4)
         self.assertAlmostEqual(value(h, n + "_sum"), 7.0335, places=9)
         buckets = [s for s in h.samples if s.name == n + "_bucket"]
-        self.assertEqual(len(buckets), 13)  # twelve bounds and +Inf
+        self.assertEqual(len(buckets), 49)  # the 48 bounds of kLatencyBounds and +Inf
         counts = [s.value for s in buckets]
         self.assertEqual(counts, sorted(counts), "buckets are cumulative")
 
