@@ -76,6 +76,11 @@ absl::Status validate(const AllocatorConfig& c) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator expected.outlook good_p must be in 0..1, got %g", e.outlook.good_p));
     }
+    if (bad(e.waive_backoff_min_p, 0.0) || e.waive_backoff_min_p > 1.0) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator expected waive_backoff_min_p must be in 0..1, got %g",
+            e.waive_backoff_min_p));
+    }
     if (bad(e.outlook.observation_hold_s, 0.0) || bad(e.delay_value, 0.0) ||
         bad(e.priority_factor, 1.0) || bad(e.aging_s, 1e-9) || bad(e.pass_over_s, 0.0) ||
         bad(e.deadline_slack_s, 0.0) || bad(e.deadline_miss_s, 0.0)) {

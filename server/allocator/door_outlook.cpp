@@ -73,6 +73,11 @@ std::optional<domain::Timestamp> DoorOutlook::next_good(domain::DoorId door,
     return std::nullopt;
 }
 
+double DoorOutlook::max_p(domain::DoorId door) const {
+    const auto& s = samples(door);
+    return s.empty() ? 0.0 : *std::max_element(s.begin(), s.end());
+}
+
 std::vector<OpenWindow> DoorOutlook::windows(domain::DoorId door) const {
     const auto& s = samples(door);
     std::vector<OpenWindow> out;

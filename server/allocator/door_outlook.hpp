@@ -55,6 +55,12 @@ public:
     [[nodiscard]] std::optional<domain::Timestamp> next_good(domain::DoorId door,
                                                               domain::Timestamp at) const;
 
+    /// The highest sampled open probability of `door` within the horizon (0 for a door whose
+    /// samples are all 0).
+    [[nodiscard]] double max_p(domain::DoorId door) const;
+
+    [[nodiscard]] bool informed() const { return informed_; }
+
     /// The good windows of `door` within the horizon, in time order.
     [[nodiscard]] std::vector<OpenWindow> windows(domain::DoorId door) const;
 

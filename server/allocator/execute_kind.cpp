@@ -16,30 +16,34 @@ using domain::TravelCost;
 
 void ExecuteKind::collect(const DecisionContext& ctx, Decision& d, std::vector<Point2>& targets) {
     const bool expected = ctx.config.policy == DispatchPolicy::kExpected;
-    // Expected policy: a retry whose door was last seen closed (the likely cause of the
-    // failure) waits for the door's predicted reopening, not for the store's back-off; other
-    // failures (a goal not reached, a lost lease) keep the back-off.
-    std::unordered_set<domain::DoorId> seen_closed;
-    if (expected) {
-        for (const auto& ds : ctx.snapshot.doors) {
-            if (ds.open && !*ds.open) seen_closed.insert(ds.door.id);
-        }
-    }
-    const auto waive = [&](const domain::Task& t) {
-        if (!t.target_room) return false;
-        const auto* door = ctx.building.door_of_room(*t.target_room);
-        return door != nullptr && seen_closed.contains(door->id);
-    };
-    chains_ = form_chains(ctx.now, ctx.snapshot.pending_execute, ctx.snapshot.unfinished_ids,
-                          ctx.options.excluded_tasks,
-                          expected ? std::function<bool(const domain::Task&)>(waive)
-                                   : std::function<bool(const domain::Task&)>());
     if (expected) {
         // Occupancy-blind (no possibility weight): every door equally likely open, and no use
         // of fresh measurements, so the comparison measures the knowledge (issue 18).
         outlook_.emplace(ctx.now, ctx.lookup, ctx.snapshot.doors, ctx.config.expected.outlook,
                          ctx.model.execute.possibility > 0.0);
     }
+    // Expected policy: a retry whose door was last seen closed (the likely cause of the
+    // failure) waits for the door's predicted reopening instead of the store's back-off, when
+    // the predictor is confident it reopens (ExpectedCostConfig::waive_backoff_min_p); other
+    // failures (a goal not reached, a lost lease) and uncertain doors keep the back-off.
+    std::unordered_set<domain::DoorId> waived_doors;
+    if (expected && outlook_->informed()) {
+        for (const auto& ds : ctx.snapshot.doors) {
+            if (ds.open && !*ds.open &&
+                outlook_->max_p(ds.door.id) >= ctx.config.expected.waive_backoff_min_p) {
+                waived_doors.insert(ds.door.id);
+            }
+        }
+    }
+    const auto waive = [&](const domain::Task& t) {
+        if (!t.target_room) return false;
+        const auto* door = ctx.building.door_of_room(*t.target_room);
+        return door != nullptr && waived_doors.contains(door->id);
+    };
+    chains_ = form_chains(ctx.now, ctx.snapshot.pending_execute, ctx.snapshot.unfinished_ids,
+                          ctx.options.excluded_tasks,
+                          waived_doors.empty() ? std::function<bool(const domain::Task&)>()
+                                               : std::function<bool(const domain::Task&)>(waive));
     d.stats.chains = chains_.size();
     d.stats.ineligible_tasks = chains_.ineligible;
     const auto& tasks = ctx.snapshot.pending_execute;

@@ -34,6 +34,13 @@ struct ExpectedCostConfig {
     double deadline_slack_s = 120.0;
     /// What missing a deadline costs, in robot seconds (>= 0).
     double deadline_miss_s = 3600.0;
+    /// A retry whose door was last seen closed skips the store's back-off only when the
+    /// predictor is confident the door reopens: some sample of its outlook within the horizon
+    /// has p >= this (0..1). An uncertain prediction (the 0.5 prior, the occupancy-blind view)
+    /// keeps the back-off: without this floor robots went back to closed doors every
+    /// observation_hold_s (the fast engine, office, 3 seeds x 3 days: 11.5 failed trips per
+    /// completed task against the thesis policy's 2.9; docs/evaluation.md).
+    double waive_backoff_min_p = 0.8;
 };
 
 /// The inputs of one chain's expected cost for one start.

@@ -47,7 +47,11 @@ protected:
     }
     Decision decide(Timestamp now, const domain::AllocationSnapshot& s,
                     const AllocatorConfig& c) const {
-        return Allocator(building, estimator, lookup, c).decide(now, robot, s, model);
+        return decide(now, s, c, model);
+    }
+    Decision decide(Timestamp now, const domain::AllocationSnapshot& s, const AllocatorConfig& c,
+                    const domain::CostModel& m) const {
+        return Allocator(building, estimator, lookup, c).decide(now, robot, s, m);
     }
     Decision decide(Timestamp now, const domain::AllocationSnapshot& s) const {
         return decide(now, s, config);
@@ -160,6 +164,34 @@ TEST_F(ExpectedPolicyTest, ARetryComesAtTheReopeningEvenBeforeALongBackOff) {
     AllocatorConfig thesis = config;
     thesis.policy = DispatchPolicy::kThesis;
     EXPECT_EQ(decide(plan->planned_start, snap, thesis).kind, DecisionKind::kIdle);
+}
+
+// The retry storm the fast engine found (docs/evaluation.md): with the back-off waived for any
+// door seen closed, a door the predictor knows nothing about (p = 0.5 after the observation
+// hold) was retried every observation_hold_s. Only a confident prediction skips the back-off;
+// the occupancy-blind view never does.
+TEST_F(ExpectedPolicyTest, AnUncertainOrBlindPredictionKeepsTheBackOff) {
+    const Timestamp failed = monday_10am();
+    lookup.fn = [](domain::DoorId, Timestamp) { return 0.5; };
+    auto task = task_in_room_2(1, failed - 1h, 4);
+    task.attempts = 5;
+    task.earliest_start = failed + 16min;  // 30 s x 2^5
+    auto snap = snapshot(failed, {task});
+    snap.doors[1].open = false;
+    snap.doors[1].last_update = failed;
+    for (const Timestamp at : {failed + 11min, failed + 15min}) {
+        const auto d = decide(at, snap);
+        EXPECT_EQ(d.kind, DecisionKind::kIdle) << d.reason;
+        EXPECT_EQ(d.stats.chains, 0u) << "held back by the store's back-off";
+    }
+    EXPECT_EQ(decide(failed + 17min, snap).kind, DecisionKind::kExecute);
+
+    // Confident (0.9), the same failure is retried at the reopening (the test above); blind,
+    // with the same confident lookup, it is not.
+    lookup.fn = [](domain::DoorId, Timestamp) { return 0.9; };
+    domain::CostModel blind = model;
+    blind.execute.possibility = 0.0;
+    EXPECT_EQ(decide(failed + 11min, snap, config, blind).stats.chains, 0u);
 }
 
 TEST_F(ExpectedPolicyTest, AFailureNotCausedByTheDoorKeepsTheBackOff) {
