@@ -17,6 +17,44 @@ int cell_value(world::CellState s) {
     return -1;
 }
 
+/// The readings of an import or a sensor report as the service's values; a reading whose time
+/// is unreadable is answered in `response` as bad_time (and counted), the rest are returned.
+template <typename Readings, typename Response>
+std::vector<services::HistoryReading> readings_from_proto(const Readings& readings,
+                                                          services::FleetEvents& events,
+                                                          Response* response) {
+    std::vector<services::HistoryReading> batch;
+    batch.reserve(static_cast<std::size_t>(readings.size()));
+    for (int i = 0; i < readings.size(); ++i) {
+        const auto& r = readings.Get(i);
+        if (auto st = validate_timestamp(r.measured_at(),
+                                         absl::StrCat("readings[", i, "].measured_at"));
+            !st.ok()) {
+            auto* x = response->add_rejected();
+            x->set_id(r.id());
+            x->set_reason(std::string(services::to_string(services::MeasurementRejection::kBadTime)));
+            x->set_message(std::string(st.message()));
+            events.count_rejected(services::MeasurementRejection::kBadTime);
+            continue;
+        }
+        batch.push_back({r.id(), r.door_id(), from_proto(r.measured_at()), r.open()});
+    }
+    return batch;
+}
+
+/// What the recorder did with the readings, into `response`.
+template <typename Response>
+void outcome_to_proto(const services::ImportOutcome& outcome, Response* response) {
+    response->set_stored(static_cast<std::int32_t>(outcome.stored));
+    response->set_duplicates(static_cast<std::int32_t>(outcome.duplicates));
+    for (const auto& r : outcome.rejected) {
+        auto* x = response->add_rejected();
+        x->set_id(r.id);
+        x->set_reason(std::string(services::to_string(r.reason)));
+        x->set_message(r.message);
+    }
+}
+
 }  // namespace
 
 EnvironmentServiceImpl::EnvironmentServiceImpl(db::EnvironmentRepository& env,
@@ -111,48 +149,6 @@ grpc::Status EnvironmentServiceImpl::ListMeasurements(grpc::ServerContext*,
         return grpc::Status::OK;
     });
 }
-
-namespace {
-
-/// The readings of an import or a sensor report as the service's values; a reading whose time
-/// is unreadable is answered in `response` as bad_time (and counted), the rest are returned.
-template <typename Readings, typename Response>
-std::vector<services::HistoryReading> readings_from_proto(const Readings& readings,
-                                                          services::FleetEvents& events,
-                                                          Response* response) {
-    std::vector<services::HistoryReading> batch;
-    batch.reserve(static_cast<std::size_t>(readings.size()));
-    for (int i = 0; i < readings.size(); ++i) {
-        const auto& r = readings.Get(i);
-        if (auto st = validate_timestamp(r.measured_at(),
-                                         absl::StrCat("readings[", i, "].measured_at"));
-            !st.ok()) {
-            auto* x = response->add_rejected();
-            x->set_id(r.id());
-            x->set_reason(std::string(services::to_string(services::MeasurementRejection::kBadTime)));
-            x->set_message(std::string(st.message()));
-            events.count_rejected(services::MeasurementRejection::kBadTime);
-            continue;
-        }
-        batch.push_back({r.id(), r.door_id(), from_proto(r.measured_at()), r.open()});
-    }
-    return batch;
-}
-
-/// What the recorder did with the readings, into `response`.
-template <typename Response>
-void outcome_to_proto(const services::ImportOutcome& outcome, Response* response) {
-    response->set_stored(static_cast<std::int32_t>(outcome.stored));
-    response->set_duplicates(static_cast<std::int32_t>(outcome.duplicates));
-    for (const auto& r : outcome.rejected) {
-        auto* x = response->add_rejected();
-        x->set_id(r.id);
-        x->set_reason(std::string(services::to_string(r.reason)));
-        x->set_message(r.message);
-    }
-}
-
-}  // namespace
 
 grpc::Status EnvironmentServiceImpl::ImportMeasurements(grpc::ServerContext*,
                                                         const v1::ImportMeasurementsRequest* req,

@@ -56,6 +56,20 @@ protected:
     Decision decide(Timestamp now, const domain::AllocationSnapshot& s) const {
         return decide(now, s, config);
     }
+    /// Task 1 (room 2) after its fifth failure at `failed`: the store's back-off is 30 s x 2^5.
+    domain::Task fifth_failure(Timestamp failed) const {
+        auto task = task_in_room_2(1, failed - 1h, 4);
+        task.attempts = 5;
+        task.earliest_start = failed + 16min;
+        return task;
+    }
+    /// The snapshot after `task`'s robot found its door closed at `failed`.
+    domain::AllocationSnapshot found_closed(Timestamp failed, const domain::Task& task) const {
+        auto snap = snapshot(failed, {task});
+        snap.doors[1].open = false;
+        snap.doors[1].last_update = failed;
+        return snap;
+    }
     static const TaskPlan* plan_of(const Decision& d, domain::TaskId id) {
         for (const auto& p : d.plans) {
             if (p.task_id == id) return &p;
@@ -140,12 +154,8 @@ TEST_F(ExpectedPolicyTest, AFailedAttemptIsRetriedAtThePredictedReopening) {
 TEST_F(ExpectedPolicyTest, ARetryComesAtTheReopeningEvenBeforeALongBackOff) {
     const Timestamp failed = monday_10am();
     lookup.fn = [](domain::DoorId, Timestamp) { return 0.9; };
-    auto task = task_in_room_2(1, failed - 1h, 4);
-    task.attempts = 5;
-    task.earliest_start = failed + 16min;  // 30 s x 2^5
-    auto snap = snapshot(failed, {task});
-    snap.doors[1].open = false;
-    snap.doors[1].last_update = failed;
+    const auto task = fifth_failure(failed);
+    const auto snap = found_closed(failed, task);
     // Seen closed at 10:00, the door is taken as closed for observation_hold_s (10 min), then
     // its prediction (0.9) applies: likely open from 10:10 on, before the back-off ends.
     const Timestamp now = failed + 1min;
@@ -173,12 +183,7 @@ TEST_F(ExpectedPolicyTest, ARetryComesAtTheReopeningEvenBeforeALongBackOff) {
 TEST_F(ExpectedPolicyTest, AnUncertainOrBlindPredictionKeepsTheBackOff) {
     const Timestamp failed = monday_10am();
     lookup.fn = [](domain::DoorId, Timestamp) { return 0.5; };
-    auto task = task_in_room_2(1, failed - 1h, 4);
-    task.attempts = 5;
-    task.earliest_start = failed + 16min;  // 30 s x 2^5
-    auto snap = snapshot(failed, {task});
-    snap.doors[1].open = false;
-    snap.doors[1].last_update = failed;
+    const auto snap = found_closed(failed, fifth_failure(failed));
     for (const Timestamp at : {failed + 11min, failed + 15min}) {
         const auto d = decide(at, snap);
         EXPECT_EQ(d.kind, DecisionKind::kIdle) << d.reason;
@@ -197,10 +202,7 @@ TEST_F(ExpectedPolicyTest, AnUncertainOrBlindPredictionKeepsTheBackOff) {
 TEST_F(ExpectedPolicyTest, AFailureNotCausedByTheDoorKeepsTheBackOff) {
     const Timestamp failed = monday_10am();
     lookup.fn = [](domain::DoorId, Timestamp) { return 0.9; };
-    auto task = task_in_room_2(1, failed - 1h, 4);
-    task.attempts = 5;
-    task.earliest_start = failed + 16min;
-    auto snap = snapshot(failed, {task});  // its door was last seen open
+    auto snap = snapshot(failed, {fifth_failure(failed)});  // its door was last seen open
     const auto d = decide(failed + 1min, snap);
     EXPECT_EQ(d.kind, DecisionKind::kIdle) << d.reason;
     EXPECT_EQ(d.stats.chains, 0u);
