@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <unordered_set>
 
@@ -165,6 +166,23 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
         }
         return out;
     };
+    // Too unlikely now: wait for the first start (a minute grid) whose chance reaches
+    // min_attempt_p, unless the deadline cannot wait.
+    if (outlook_->informed() && p0 < e.min_attempt_p && latest_start_s >= e.pass_over_s) {
+        double start_s = std::numeric_limits<double>::quiet_NaN();
+        const double horizon_s = domain::Seconds(outlook_->horizon_end() - ctx.now).count();
+        for (double s = 60.0; s <= horizon_s; s += 60.0) {
+            if (p_success(ctx, passes, s) >= e.min_attempt_p) {
+                start_s = s;
+                break;
+            }
+        }
+        const bool found = !std::isnan(start_s);
+        plans_[c] = plan(found ? start_s : horizon_s, found ? p_success(ctx, passes, start_s) : p0,
+                         true);
+        deferred_[c] = true;
+        return std::nullopt;
+    }
     if (may_defer) {
         const double p1 = p_success(ctx, passes, delay_s);
         const double d1 = retry_wait(ctx, passes, delay_s).first;

@@ -90,6 +90,10 @@ struct FleetSimulation::Robot {
     std::optional<agent::TaskAssignment> incoming;  ///< an answer on its way
     int incoming_ticks = 0;
     std::optional<int> station;  ///< the station it is charging at
+    std::optional<agent::TaskAssignment> running;  ///< what it works on (for the attempt trace)
+    domain::Timestamp started{};
+    std::optional<bool> door_seen_open;  ///< the store's view of the first door when sent
+    double door_seen_age_s = 0.0;
 };
 
 absl::StatusOr<std::unique_ptr<FleetSimulation>> FleetSimulation::create(
@@ -262,11 +266,27 @@ void FleetSimulation::request(Robot& r, domain::Timestamp now) {
         return;
     }
     ++counters_.assignments;
+    r.door_seen_open.reset();
+    if (attempt_hook_ && !a->goal_doors.empty() && a->goal_doors.front()) {
+        for (const auto& d : store_->load_snapshot().doors) {
+            if (d.door.id != *a->goal_doors.front() || !d.last_update) continue;
+            r.door_seen_open = d.open;
+            r.door_seen_age_s = std::chrono::duration<double>(now - *d.last_update).count();
+        }
+    }
     r.incoming = assignment_for_robot(*a);
     r.incoming_ticks = options_.answer_delay_ticks;
 }
 
 void FleetSimulation::record_outcome(Robot& r, const agent::TaskOutcome& o, domain::Timestamp now) {
+    if (attempt_hook_) {
+        AttemptRecord rec{r.started, now, r.id, o, {}, r.door_seen_open, r.door_seen_age_s};
+        if (r.running) {
+            for (const auto& g : r.running->goals) rec.goal_doors.push_back(g.door_id);
+        }
+        attempt_hook_(rec);
+    }
+    r.running.reset();
     for (std::size_t i = 0; i < o.task_ids.size(); ++i) {
         const auto co = services::chain_task_outcome(o.succeeded, o.description, o.goals_reached,
                                                      static_cast<int>(i));
@@ -383,6 +403,8 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
             if (!r->incoming || r->incoming_ticks-- > 0) continue;
             auto task = std::move(*r->incoming);
             r->incoming.reset();
+            r->running = task;
+            r->started = now;
             if (auto st = r->core->assign(task, now); !st.ok()) {
                 record_outcome(*r,
                                {task.task_ids, task.kind, false, std::string(st.message()),

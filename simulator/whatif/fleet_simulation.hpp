@@ -60,6 +60,20 @@ struct DecisionRecord {
     services::Assignment assignment;
 };
 
+/// One finished attempt of a robot (for tracing: where trips fail and why).
+struct AttemptRecord {
+    domain::Timestamp dispatched;  ///< when the robot started it
+    domain::Timestamp finished;
+    std::string robot;
+    agent::TaskOutcome outcome;
+    /// The door of each goal (0: none), in goal order; outcome.goals_reached says how far it got.
+    std::vector<int> goal_doors;
+    /// What the server's store knew of the first goal's door when the robot was sent: its last
+    /// measured state and that measurement's age (nullopt: never measured, or no door).
+    std::optional<bool> door_seen_open;
+    double door_seen_age_s = 0.0;
+};
+
 /// The what-if engine: the production decision path (services::Dispatcher over the allocator,
 /// the OMPL planner and the predictor or table, on the in-memory stores, with FleetRecorder
 /// learning from the robots' measurements), robots made of the agent's RobotCore (motion,
@@ -91,6 +105,8 @@ public:
 
     /// Called after every task request the Dispatcher answered.
     void on_decision(std::function<void(const DecisionRecord&)> hook) { hook_ = std::move(hook); }
+    /// Called after every attempt a robot finished (succeeded or not).
+    void on_attempt(std::function<void(const AttemptRecord&)> hook) { attempt_hook_ = std::move(hook); }
     /// The lookup the allocator reads door possibilities from (table or predictor).
     [[nodiscard]] const domain::OpenPossibilityLookup& lookup() const;
     [[nodiscard]] const planner::Planner& planner() const { return *planner_; }
@@ -131,6 +147,7 @@ private:
     std::unique_ptr<services::FleetRecorder> recorder_;
     std::vector<std::unique_ptr<Robot>> robots_;
     std::function<void(const DecisionRecord&)> hook_;
+    std::function<void(const AttemptRecord&)> attempt_hook_;
     Counters counters_;
     std::uint64_t next_measurement_id_ = 1;
 };

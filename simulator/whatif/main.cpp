@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "common/flags.hpp"
 #include "simulator/door_schedule.hpp"
@@ -47,6 +49,7 @@ struct Flags {
     std::string first_monday = "2027-01-04";
     std::string out = "var/whatif";
     std::string log_level = "warn";
+    bool trace = false;
 };
 
 std::vector<std::string> split(const std::string& v) {
@@ -68,6 +71,10 @@ std::string read_file(const std::string& path) {
 
 /// Morning (08:00 UTC) of the d-th working day from `monday` (with same_weekday: of the d-th
 /// Monday), as roomwise-eval's day_epoch.
+double unix_seconds(domain::Timestamp t) {
+    return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
+
 domain::Timestamp day_start(std::chrono::sys_days monday, int d, bool same_weekday) {
     const int offset = same_weekday ? (d - 1) * 7 : (d - 1) / 5 * 7 + (d - 1) % 5;
     return domain::Timestamp(monday + std::chrono::days(offset) + std::chrono::hours(8));
@@ -98,6 +105,29 @@ json weights_json(const domain::CostModel& m) {
     return {{"execute", e}, {"door", d}, {"station", s}, {"thresholds", t}};
 }
 
+/// One CSV row of the attempt trace (--trace): `door` is the door the attempt failed at or,
+/// for a success, the last goal's door (0: none).
+void write_attempt(std::ostream& out, const whatif::AttemptRecord& a) {
+    const auto& o = a.outcome;
+    const std::size_t at = static_cast<std::size_t>(std::max(0, o.goals_reached));
+    int door = 0;
+    if (!o.succeeded && at < a.goal_doors.size()) {
+        door = a.goal_doors[at];
+    } else if (o.succeeded && !a.goal_doors.empty()) {
+        door = a.goal_doors.back();
+    }
+    std::string tasks;
+    for (const auto id : o.task_ids) absl::StrAppend(&tasks, tasks.empty() ? "" : ";", id);
+    std::string description = o.description;
+    std::replace(description.begin(), description.end(), ',', ';');
+    out << absl::StrFormat("%.1f,%.1f,%s,%s,%d,%d,%d,%d,%s,%s,%s,%s\n", unix_seconds(a.dispatched),
+                           unix_seconds(a.finished), a.robot, agent::to_string(o.kind),
+                           o.succeeded ? 1 : 0, a.goal_doors.size(), o.goals_reached, door, tasks,
+                           description,
+                           a.door_seen_open ? (*a.door_seen_open ? "1" : "0") : "",
+                           a.door_seen_open ? absl::StrFormat("%.0f", a.door_seen_age_s) : "");
+}
+
 struct RunResult {
     json document;
     double wall_s = 0;
@@ -105,10 +135,16 @@ struct RunResult {
 
 RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
                   whatif::FleetOptions options, const Flags& f, std::chrono::sys_days monday,
-                  std::vector<double>* wall_per_day) {
+                  std::vector<double>* wall_per_day, const std::filesystem::path& trace_path) {
     const auto started = std::chrono::steady_clock::now();
     auto sim = whatif::FleetSimulation::create(world, schedule, options);
     if (!sim.ok()) throw std::runtime_error(std::string(sim.status().message()));
+    std::ofstream trace;
+    if (!trace_path.empty()) {
+        trace.open(trace_path);
+        trace << "dispatched_s,finished_s,robot,kind,succeeded,goals,goals_reached,door,tasks,description,seen_open,seen_age_s\n";
+        (*sim)->on_attempt([&trace](const whatif::AttemptRecord& a) { write_attempt(trace, a); });
+    }
     const auto truth = (*sim)->truth();
     eval::RunInfo run;
     run.strategy = options.strategy;
@@ -165,6 +201,7 @@ int main(int argc, char** argv) {
     parser.add("first-monday", &f.first_monday, "the first Monday of the run, YYYY-MM-DD");
     parser.add("out", &f.out, "output folder (results/, timings.tsv, sizing.tsv)");
     parser.add("log-level", &f.log_level, "spdlog level");
+    parser.add("trace", &f.trace, "write every attempt to <out>/attempts/<run>.csv (where trips fail)");
     if (auto s = parser.parse(argc, argv); !s.ok()) {
         std::cerr << "roomwise-whatif: " << s.message() << "\n";
         return 2;
@@ -225,6 +262,7 @@ int main(int argc, char** argv) {
     const bool sizing = fleet.size() > 1;
     std::filesystem::create_directories(std::filesystem::path(f.out) / "results");
     std::filesystem::create_directories(std::filesystem::path(f.out) / "work");
+    if (f.trace) std::filesystem::create_directories(std::filesystem::path(f.out) / "attempts");
     std::ofstream timings(std::filesystem::path(f.out) / "timings.tsv");
     timings << "seed\tstrategy\tday\twall_s\tsubmissions_not_sent\tmax_submissions_waiting\n";
     std::ofstream sizing_out;
@@ -276,7 +314,10 @@ int main(int argc, char** argv) {
                         int code = 0;
                         try {
                             std::vector<double> walls;
-                            const auto r = run_one(*world, *schedule, o, f, monday, &walls);
+                            const auto r = run_one(
+                                *world, *schedule, o, f, monday, &walls,
+                                f.trace ? std::filesystem::path(f.out) / "attempts" / (name + ".csv")
+                                        : std::filesystem::path());
                             std::ofstream(result_path) << r.document.dump(2) << "\n";
                             std::ofstream days_out(days_path);
                             for (double w : walls) days_out << w << "\n";

@@ -234,6 +234,63 @@ TEST_F(ExpectedPolicyTest, ATaskNearItsDeadlineIsTriedDespiteALowProbability) {
     EXPECT_FALSE(plan_of(with, 1)->deferred);
 }
 
+// The waste the fast engine's attempt trace found (docs/evaluation.md, "Where trips fail"):
+// after one robot found a door closed, the next robot was sent to the same door seconds later,
+// for another task behind it, because a door with no good window ahead (a storage room at 0.3)
+// was never deferred. A trip whose chance is below min_attempt_p waits, whatever its priority.
+TEST_F(ExpectedPolicyTest, NoRobotIsSentToADoorJustSeenClosed) {
+    const Timestamp failed = monday_10am();
+    lookup.fn = [](domain::DoorId, Timestamp) { return 0.3; };  // never a good window (0.5)
+    const auto fresh = task_in_room_2(7, failed - 5min, 4);     // another task behind the door
+    const auto snap = found_closed(failed, fresh);
+
+    const auto d = decide(failed + 10s, snap);
+    EXPECT_EQ(d.kind, DecisionKind::kIdle) << d.reason;
+    EXPECT_EQ(d.stats.deferred, 1u);
+    const TaskPlan* plan = plan_of(d, 7);
+    ASSERT_NE(plan, nullptr);
+    ASSERT_TRUE(plan->deferred);
+    // Held closed for observation_hold_s (10 min), then the prediction (0.3) applies.
+    EXPECT_GE(door_arrival(plan->planned_start), failed + 10min);
+    EXPECT_LT(door_arrival(plan->planned_start), failed + 12min);
+    EXPECT_NEAR(plan->p_success, 0.3, 1e-9);
+
+    const auto later = decide(plan->planned_start, snap);
+    ASSERT_EQ(later.kind, DecisionKind::kExecute) << later.reason;
+    EXPECT_EQ(later.offer->task_ids, (std::vector<domain::TaskId>{7}));
+
+    // Blind uses no measurement and sends it at once; so does the thesis policy.
+    domain::CostModel blind = model;
+    blind.execute.possibility = 0.0;
+    EXPECT_EQ(decide(failed + 10s, snap, config, blind).kind, DecisionKind::kExecute);
+    AllocatorConfig thesis = config;
+    thesis.policy = DispatchPolicy::kThesis;
+    EXPECT_EQ(decide(failed + 10s, snap, thesis).kind, DecisionKind::kExecute);
+}
+
+TEST_F(ExpectedPolicyTest, AShutRoomWaitsUntilItsPredictionRisesAboveTheFloor) {
+    const Timestamp ten = monday_10am();
+    const Timestamp noon = ten + 2h;
+    lookup.fn = [noon](domain::DoorId door, Timestamp at) {
+        if (door != kDoor) return 0.5;
+        return at >= noon ? 0.3 : 0.02;
+    };
+    const auto snap = snapshot(ten, {task_in_room_2(1, ten - 5min)});
+    const auto d = decide(ten, snap);
+    EXPECT_EQ(d.kind, DecisionKind::kIdle) << d.reason;
+    const TaskPlan* plan = plan_of(d, 1);
+    ASSERT_NE(plan, nullptr);
+    ASSERT_TRUE(plan->deferred);
+    EXPECT_GE(door_arrival(plan->planned_start), noon);
+    EXPECT_LT(door_arrival(plan->planned_start), noon + 2min);
+
+    // The floor is a setting: at 0 the expected cost alone decides, and it sends the robot.
+    AllocatorConfig no_floor = config;
+    no_floor.expected.min_attempt_p = 0.0;
+    no_floor.expected.outlook.horizon_s = 3600.0;  // no good window within the horizon
+    EXPECT_EQ(decide(ten, snap, no_floor).kind, DecisionKind::kExecute);
+}
+
 TEST_F(ExpectedPolicyTest, BlindDefersNothing) {
     const Timestamp ten = monday_10am();
     lookup.fn = [ten](domain::DoorId door, Timestamp at) {
@@ -268,6 +325,9 @@ TEST(ExpectedCostTest, PolicyNamesAndValidation) {
     EXPECT_FALSE(validate(c).ok());
     c = AllocatorConfig{};
     c.expected.priority_factor = 0.5;
+    EXPECT_FALSE(validate(c).ok());
+    c = AllocatorConfig{};
+    c.expected.min_attempt_p = -0.1;
     EXPECT_FALSE(validate(c).ok());
 }
 
