@@ -170,6 +170,15 @@ std::vector<Setting> settings() {
                      c.dispatch_policy = *p;
                      return absl::OkStatus();
                  }});
+    s.push_back({"expected-min-attempt-p",
+                 "expected policy: no trip whose chance of finding its doors open is below this "
+                 "(0..1, default 0.1); it waits until the prediction reaches it",
+                 double_setter("expected-min-attempt-p", &Config::expected_min_attempt_p, 0.0, 1.0)});
+    s.push_back({"expected-observation-hold-s",
+                 "expected policy: a door's last measurement stands for this many simulated "
+                 "seconds (0 ignores fresh measurements; default 600)",
+                 double_setter("expected-observation-hold-s", &Config::expected_observation_hold_s,
+                               0.0, 86400.0)});
     s.push_back({"measurement-max-future-s",
                  "refuse measurements dated more than this many seconds after the server's clock",
                  int_setter("measurement-max-future-s", &Config::measurement_max_future_s, 0,

@@ -49,6 +49,10 @@ struct Config {
     /// How the allocator costs execute tasks: thesis (eq. 3.2, the default) or expected
     /// (expected robot seconds with open windows, docs/cost-model.md "The expected policy").
     allocator::DispatchPolicy dispatch_policy = allocator::DispatchPolicy::kThesis;
+    /// The expected policy's attempt floor and observation hold (allocator::ExpectedCostConfig
+    /// min_attempt_p and OutlookConfig::observation_hold_s; docs/cost-model.md).
+    double expected_min_attempt_p = allocator::ExpectedCostConfig{}.min_attempt_p;
+    double expected_observation_hold_s = allocator::OutlookConfig{}.observation_hold_s;
     /// Clock sanity of measurements (services::MeasurementClockPolicy): refused when dated
     /// more than this after the server's clock, or before `measurement_horizon`.
     int measurement_max_future_s = 300;
@@ -86,11 +90,14 @@ struct Config {
     double rate_limit_burst = 100.0;
 };
 
-/// The allocator's settings from `config` (its dispatch policy; the rest default).
+/// The allocator's settings from `config` (its dispatch policy and the expected policy's floor
+/// and hold; the rest default).
 /// (Inline: roomwise-whatif builds the server's allocator from a Config without the app library.)
 [[nodiscard]] inline allocator::AllocatorConfig allocator_config(const Config& config) {
     allocator::AllocatorConfig out;
     out.policy = config.dispatch_policy;
+    out.expected.min_attempt_p = config.expected_min_attempt_p;
+    out.expected.outlook.observation_hold_s = config.expected_observation_hold_s;
     return out;
 }
 

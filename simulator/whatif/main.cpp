@@ -46,6 +46,8 @@ struct Flags {
     int answer_delay_ticks = 1;
     std::string predictor = "table";
     std::string dispatch_policy = "thesis";
+    double min_attempt_p = app::Config{}.expected_min_attempt_p;
+    double observation_hold_s = app::Config{}.expected_observation_hold_s;
     std::string first_monday = "2027-01-04";
     std::string out = "var/whatif";
     std::string log_level = "warn";
@@ -153,6 +155,10 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
     run.mode = "fast";
     run.predictor = options.server.predictor;
     run.dispatch_policy = std::string(allocator::to_string(options.server.dispatch_policy));
+    if (options.server.dispatch_policy == allocator::DispatchPolicy::kExpected) {
+        run.policy_settings = {{"min_attempt_p", options.server.expected_min_attempt_p},
+                               {"observation_hold_s", options.server.expected_observation_hold_s}};
+    }
     run.robots = options.robots;
     run.hours = f.days * f.day_hours;
     run.days = f.days;
@@ -198,6 +204,10 @@ int main(int argc, char** argv) {
     parser.add("predictor", &f.predictor, "the server's --predictor (table, auto, slot, ...)");
     parser.add("dispatch-policy", &f.dispatch_policy,
                "the server's --dispatch-policy (thesis or expected, docs/cost-model.md)");
+    parser.add("expected-min-attempt-p", &f.min_attempt_p,
+               "the server's --expected-min-attempt-p (the expected policy's attempt floor)");
+    parser.add("expected-observation-hold-s", &f.observation_hold_s,
+               "the server's --expected-observation-hold-s (how long a door's last measurement stands)");
     parser.add("first-monday", &f.first_monday, "the first Monday of the run, YYYY-MM-DD");
     parser.add("out", &f.out, "output folder (results/, timings.tsv, sizing.tsv)");
     parser.add("log-level", &f.log_level, "spdlog level");
@@ -210,6 +220,12 @@ int main(int argc, char** argv) {
     if (!policy) {
         std::cerr << "roomwise-whatif: --dispatch-policy must be thesis or expected, got '"
                   << f.dispatch_policy << "'\n";
+        return 2;
+    }
+    if (!(f.min_attempt_p >= 0.0 && f.min_attempt_p <= 1.0) || !(f.observation_hold_s >= 0.0)) {
+        std::cerr << "roomwise-whatif: --expected-min-attempt-p must be in 0..1 and "
+                     "--expected-observation-hold-s >= 0, got "
+                  << f.min_attempt_p << " and " << f.observation_hold_s << "\n";
         return 2;
     }
     if (parser.help_requested()) {
@@ -296,6 +312,8 @@ int main(int argc, char** argv) {
                     o.answer_delay_ticks = f.answer_delay_ticks;
                     o.server.predictor = f.predictor;
                     o.server.dispatch_policy = *policy;
+                    o.server.expected_min_attempt_p = f.min_attempt_p;
+                    o.server.expected_observation_hold_s = f.observation_hold_s;
                     const std::string name = sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
                                                     : absl::StrFormat("%s-s%d", strategy, seed);
                     const auto result_path = std::filesystem::path(f.out) / "results" / (name + ".json");

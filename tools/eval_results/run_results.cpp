@@ -200,7 +200,7 @@ json run_metrics(const std::vector<TaskRecord>& tasks, const RunInfo& run) {
 }
 
 json run_document(const RunInfo& run, const json& weights, const json& metrics) {
-    return {{"strategy", run.strategy},
+    json out = {{"strategy", run.strategy},
             {"seed", run.seed},
             {"building", run.building},
             {"mode", run.mode},
@@ -211,6 +211,8 @@ json run_document(const RunInfo& run, const json& weights, const json& metrics) 
             {"days", run.learning_curve.size()},
             {"weights", weights},
             {"metrics", metrics}};
+    if (!run.policy_settings.empty()) out["policy_settings"] = run.policy_settings;
+    return out;
 }
 
 Truth read_truth_csv(const std::string& path) {

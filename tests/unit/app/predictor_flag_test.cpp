@@ -45,6 +45,22 @@ TEST(ConfigDispatchPolicy, ThesisByDefaultExpectedOnRequest) {
     EXPECT_NE(bad.status().message().find("'greedy'"), std::string::npos) << bad.status();
 }
 
+TEST(ConfigPredictor, ExpectedPolicySettingsReachTheAllocator) {
+    auto c = parse({});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.min_attempt_p, 0.1);
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.outlook.observation_hold_s, 600.0);
+    c = parse({"--expected-min-attempt-p", "0", "--expected-observation-hold-s", "120"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.min_attempt_p, 0.0);
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.outlook.observation_hold_s, 120.0);
+    EXPECT_TRUE(allocator::validate(allocator_config(*c)).ok());
+    auto bad = parse({"--expected-min-attempt-p", "1.5"});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.status().message().find("expected-min-attempt-p"), std::string::npos);
+    EXPECT_FALSE(parse({"--expected-observation-hold-s", "-1"}).ok());
+}
+
 TEST(ConfigPredictor, MeasurementClockSettings) {
     auto c = parse(
         {"--measurement-max-future-s", "60", "--measurement-horizon", "2026-01-01T00:00:00Z"});
