@@ -162,8 +162,8 @@ std::vector<Setting> settings() {
                      return absl::OkStatus();
                  }});
     s.push_back({"dispatch-policy",
-                 "how execute tasks are costed: thesis (eq. 3.2) or expected (expected robot "
-                 "seconds with the doors' open windows; docs/cost-model.md)",
+                 "how execute tasks are costed: expected (the default: expected robot seconds "
+                 "with the doors' open windows) or thesis (eq. 3.2); docs/cost-model.md",
                  [](Config& c, const std::string& v) {
                      const auto p = allocator::dispatch_policy_from_string(v);
                      if (!p) return bad("dispatch-policy", v, "expected thesis or expected");

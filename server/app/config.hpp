@@ -46,9 +46,9 @@ struct Config {
     /// a model of server/prediction (docs/prediction.md: auto, slot, pooled, periodic,
     /// persistence, constant), rebuilt from the stored measurements on start.
     std::string predictor = "table";
-    /// How the allocator costs execute tasks: thesis (eq. 3.2, the default) or expected
-    /// (expected robot seconds with open windows, docs/cost-model.md "The expected policy").
-    allocator::DispatchPolicy dispatch_policy = allocator::DispatchPolicy::kThesis;
+    /// How the allocator costs execute tasks: expected (the default: expected robot seconds
+    /// with open windows, docs/cost-model.md "The expected policy") or thesis (eq. 3.2).
+    allocator::DispatchPolicy dispatch_policy = allocator::DispatchPolicy::kExpected;
     /// The expected policy's attempt floor and observation hold (allocator::ExpectedCostConfig
     /// min_attempt_p and OutlookConfig::observation_hold_s; docs/cost-model.md).
     double expected_min_attempt_p = allocator::ExpectedCostConfig{}.min_attempt_p;

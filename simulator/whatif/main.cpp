@@ -45,7 +45,7 @@ struct Flags {
     double idle_retry_sim_s = 60;
     int answer_delay_ticks = 1;
     std::string predictor = "table";
-    std::string dispatch_policy = "thesis";
+    std::string dispatch_policy = "expected";
     double min_attempt_p = app::Config{}.expected_min_attempt_p;
     double observation_hold_s = app::Config{}.expected_observation_hold_s;
     std::string first_monday = "2027-01-04";

@@ -32,7 +32,7 @@ struct RunInfo {
     std::string building;
     std::string mode = "real";  ///< "real" (the fleet as processes) or "fast" (roomwise-whatif)
     std::string predictor = "table";       ///< the server's --predictor
-    std::string dispatch_policy = "thesis";  ///< the server's --dispatch-policy
+    std::string dispatch_policy = "expected";  ///< the server's --dispatch-policy
     /// The expected policy's settings (name -> value, e.g. min_attempt_p); written when not empty.
     std::map<std::string, double> policy_settings;
     int robots = 1;

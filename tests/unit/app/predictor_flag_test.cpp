@@ -36,10 +36,10 @@ TEST(ConfigPredictor, AcceptsTheModelsAndRefusesOthers) {
 TEST(ConfigDispatchPolicy, ThesisByDefaultExpectedOnRequest) {
     auto c = parse({});
     ASSERT_TRUE(c.ok()) << c.status();
-    EXPECT_EQ(allocator_config(*c).policy, allocator::DispatchPolicy::kThesis);
-    c = parse({"--dispatch-policy", "expected"});
-    ASSERT_TRUE(c.ok()) << c.status();
     EXPECT_EQ(allocator_config(*c).policy, allocator::DispatchPolicy::kExpected);
+    c = parse({"--dispatch-policy", "thesis"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(allocator_config(*c).policy, allocator::DispatchPolicy::kThesis);
     auto bad = parse({"--dispatch-policy", "greedy"});
     ASSERT_FALSE(bad.ok());
     EXPECT_NE(bad.status().message().find("'greedy'"), std::string::npos) << bad.status();

@@ -193,7 +193,8 @@ struct ServerDecision {
         pc.battery = {config.battery_w_position, config.battery_w_angle};
         pc.seed = config.planner_seed;
         planner = std::make_unique<planner::Planner>(office().world, pc);
-        allocator = std::make_unique<allocator::Allocator>(office().world.building, *planner, lookup);
+        allocator = std::make_unique<allocator::Allocator>(office().world.building, *planner, lookup,
+                                                           app::allocator_config(config));
     }
     std::unique_ptr<planner::Planner> planner;
     std::unique_ptr<allocator::Allocator> allocator;
