@@ -8,10 +8,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -52,6 +54,7 @@ struct Flags {
     std::string out = "var/whatif";
     std::string log_level = "warn";
     bool trace = false;
+    int jobs = 1;
 };
 
 std::vector<std::string> split(const std::string& v) {
@@ -211,6 +214,7 @@ int main(int argc, char** argv) {
     parser.add("first-monday", &f.first_monday, "the first Monday of the run, YYYY-MM-DD");
     parser.add("out", &f.out, "output folder (results/, timings.tsv, sizing.tsv)");
     parser.add("log-level", &f.log_level, "spdlog level");
+    parser.add("jobs", &f.jobs, "runs at once, one process each (e.g. the number of cores)");
     parser.add("trace", &f.trace, "write every attempt to <out>/attempts/<run>.csv (where trips fail)");
     if (auto s = parser.parse(argc, argv); !s.ok()) {
         std::cerr << "roomwise-whatif: " << s.message() << "\n";
@@ -271,8 +275,9 @@ int main(int argc, char** argv) {
     } else {
         fleet.push_back(std::stoi(f.robots));
     }
-    if (strategies.empty() || seeds.empty() || fleet.empty() || f.days < 1 || fleet.front() < 1) {
-        std::cerr << "roomwise-whatif: need strategies, seeds, --days >= 1 and --robots >= 1\n";
+    if (strategies.empty() || seeds.empty() || fleet.empty() || f.days < 1 || fleet.front() < 1 ||
+        f.jobs < 1) {
+        std::cerr << "roomwise-whatif: need strategies, seeds, --days >= 1, --robots >= 1 and --jobs >= 1\n";
         return 2;
     }
     const bool sizing = fleet.size() > 1;
@@ -293,105 +298,136 @@ int main(int argc, char** argv) {
     // The oracle after the others, as roomwise-eval orders them.
     std::stable_partition(strategies.begin(), strategies.end(),
                           [](const std::string& s) { return s != "oracle"; });
-    const std::size_t total = strategies.size() * seeds.size() * fleet.size();
-    std::size_t done = 0;
-    const auto all_from = std::chrono::steady_clock::now();
-    try {
-        for (int n : fleet) {
-            for (int seed : seeds) {
-                for (const auto& strategy : strategies) {
-                    whatif::FleetOptions o;
-                    o.robots = n;
-                    o.day_hours = f.day_hours;
-                    o.rate_per_hour = f.rate;
-                    o.chain_fraction = f.chain_fraction;
-                    o.seed = seed;
-                    o.strategy = strategy;
-                    o.speed = f.speed;
-                    o.idle_retry_floor_s = f.idle_retry_sim_s;
-                    o.answer_delay_ticks = f.answer_delay_ticks;
-                    o.server.predictor = f.predictor;
-                    o.server.dispatch_policy = *policy;
-                    o.server.expected_min_attempt_p = f.min_attempt_p;
-                    o.server.expected_observation_hold_s = f.observation_hold_s;
-                    const std::string name = sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
-                                                    : absl::StrFormat("%s-s%d", strategy, seed);
-                    const auto result_path = std::filesystem::path(f.out) / "results" / (name + ".json");
-                    const auto days_path = std::filesystem::path(f.out) / "work" / (name + ".days");
-                    // Every run in a fresh process, as roomwise-eval runs the real fleet: the
-                    // planner's trajectory smoothing draws from OMPL's process-wide random
-                    // sequence, so a run in a process that planned before would depend on the
-                    // runs before it (docs/planner.md, "Determinism").
-                    const auto run_from = std::chrono::steady_clock::now();
-                    std::cout.flush();  // the child must not inherit (and repeat) our output
-                    timings.flush();
-                    if (sizing) sizing_out.flush();
-                    const pid_t child = fork();
-                    if (child < 0) throw std::runtime_error("fork failed");
-                    if (child == 0) {
-                        int code = 0;
-                        try {
-                            std::vector<double> walls;
-                            const auto r = run_one(
-                                *world, *schedule, o, f, monday, &walls,
-                                f.trace ? std::filesystem::path(f.out) / "attempts" / (name + ".csv")
-                                        : std::filesystem::path());
-                            std::ofstream(result_path) << r.document.dump(2) << "\n";
-                            std::ofstream days_out(days_path);
-                            for (double w : walls) days_out << w << "\n";
-                        } catch (const std::exception& e) {
-                            std::cerr << "roomwise-whatif: " << name << ": " << e.what() << "\n";
-                            code = 1;
-                        }
-                        _exit(code);  // no destructors: the parent's streams are not ours
-                    }
-                    int status = 0;
-                    waitpid(child, &status, 0);
-                    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-                        throw std::runtime_error("run " + name + " failed");
-                    }
-                    RunResult r;
-                    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_from).count();
-                    {
-                        std::ifstream in(result_path);
-                        r.document = json::parse(in);
-                    }
-                    std::vector<double> wall_per_day;
-                    {
-                        std::ifstream in(days_path);
-                        for (double w; in >> w;) wall_per_day.push_back(w);
-                    }
-                    const auto& mx = r.document["metrics"];
-                    for (std::size_t dd = 0; dd < wall_per_day.size(); ++dd) {
-                        timings << seed << '\t' << strategy << '\t' << dd + 1 << '\t'
-                                << absl::StrFormat("%.2f", wall_per_day[dd]) << "\t0\t0\n";
-                    }
-                    if (sizing) {
-                        sizing_out << absl::StrFormat(
-                            "%d\t%s\t%d\t%d\t%d\t%.1f\t%.1f\t%.1f\t%.3f\n", n, strategy, seed,
-                            mx["execute_submitted"].get<long>(), mx["execute_completed"].get<long>(),
-                            mx["execute_completed"].get<double>() / (f.days * f.day_hours),
-                            mx["completion_mean_s"].get<double>() / 60.0,
-                            mx["completion_p95_s"].get<double>() / 60.0,
-                            mx["first_attempt_success"].get<double>());
-                        sizing_out.flush();
-                    }
-                    ++done;
-                    const double elapsed =
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - all_from).count();
-                    std::cout << absl::StrFormat(
-                        "roomwise-whatif: run %d/%d done (%s seed %d, %d robots): %d of %d execute tasks completed, first attempt %.3f, %.1f s wall; elapsed %.0f s, about %.0f s left\n",
-                        done, total, strategy, seed, n, mx["execute_completed"].get<long>(),
-                        mx["execute_submitted"].get<long>(), mx["first_attempt_success"].get<double>(),
-                        r.wall_s, elapsed, elapsed / done * (total - done));
-                    std::cout.flush();
-                }
+    // Every run in a fresh process, as roomwise-eval runs the real fleet: the planner's
+    // trajectory smoothing draws from OMPL's process-wide random sequence, so a run in a
+    // process that planned before would depend on the runs before it (docs/planner.md,
+    // "Determinism"). Up to --jobs runs at once; each is deterministic, so the results do not
+    // depend on how many run side by side (whatif_test checks the documents are identical).
+    struct Run {
+        whatif::FleetOptions options;
+        std::string name;
+        std::filesystem::path result_path, days_path;
+        std::chrono::steady_clock::time_point started;
+        double wall_s = 0;
+        json document;
+        std::vector<double> wall_per_day;
+    };
+    std::vector<Run> runs;
+    for (int n : fleet) {
+        for (int seed : seeds) {
+            for (const auto& strategy : strategies) {
+                Run r;
+                auto& o = r.options;
+                o.robots = n;
+                o.day_hours = f.day_hours;
+                o.rate_per_hour = f.rate;
+                o.chain_fraction = f.chain_fraction;
+                o.seed = seed;
+                o.strategy = strategy;
+                o.speed = f.speed;
+                o.idle_retry_floor_s = f.idle_retry_sim_s;
+                o.answer_delay_ticks = f.answer_delay_ticks;
+                o.server.predictor = f.predictor;
+                o.server.dispatch_policy = *policy;
+                o.server.expected_min_attempt_p = f.min_attempt_p;
+                o.server.expected_observation_hold_s = f.observation_hold_s;
+                r.name = sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
+                                : absl::StrFormat("%s-s%d", strategy, seed);
+                r.result_path = std::filesystem::path(f.out) / "results" / (r.name + ".json");
+                r.days_path = std::filesystem::path(f.out) / "work" / (r.name + ".days");
+                runs.push_back(std::move(r));
             }
+        }
+    }
+    const std::size_t total = runs.size();
+    std::size_t done = 0, next = 0;
+    std::map<pid_t, std::size_t> running;  // child -> index into runs
+    const auto all_from = std::chrono::steady_clock::now();
+    const auto start_run = [&](std::size_t i) {
+        Run& r = runs[i];
+        r.started = std::chrono::steady_clock::now();
+        std::cout.flush();  // the child must not inherit (and repeat) our output
+        timings.flush();
+        if (sizing) sizing_out.flush();
+        const pid_t child = fork();
+        if (child < 0) throw std::runtime_error("fork failed");
+        if (child == 0) {
+            int code = 0;
+            try {
+                std::vector<double> walls;
+                const auto res = run_one(
+                    *world, *schedule, r.options, f, monday, &walls,
+                    f.trace ? std::filesystem::path(f.out) / "attempts" / (r.name + ".csv")
+                            : std::filesystem::path());
+                std::ofstream(r.result_path) << res.document.dump(2) << "\n";
+                std::ofstream days_out(r.days_path);
+                for (double w : walls) days_out << w << "\n";
+            } catch (const std::exception& e) {
+                std::cerr << "roomwise-whatif: " << r.name << ": " << e.what() << "\n";
+                code = 1;
+            }
+            _exit(code);  // no destructors: the parent's streams are not ours
+        }
+        running.emplace(child, i);
+    };
+    try {
+        while (done < total) {
+            while (running.size() < static_cast<std::size_t>(f.jobs) && next < total) start_run(next++);
+            int status = 0;
+            const pid_t child = waitpid(-1, &status, 0);
+            const auto it = running.find(child);
+            if (it == running.end()) continue;
+            Run& r = runs[it->second];
+            running.erase(it);
+            if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+                for (const auto& [pid, idx] : running) kill(pid, SIGTERM);
+                throw std::runtime_error("run " + r.name + " failed");
+            }
+            r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
+            {
+                std::ifstream in(r.result_path);
+                r.document = json::parse(in);
+            }
+            {
+                std::ifstream in(r.days_path);
+                for (double w; in >> w;) r.wall_per_day.push_back(w);
+            }
+            const auto& mx = r.document["metrics"];
+            ++done;
+            const double elapsed =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - all_from).count();
+            std::cout << absl::StrFormat(
+                "roomwise-whatif: run %d/%d done (%s seed %d, %d robots): %d of %d execute tasks completed, first attempt %.3f, %.1f s wall; elapsed %.0f s, about %.0f s left\n",
+                done, total, r.options.strategy, r.options.seed, r.options.robots,
+                mx["execute_completed"].get<long>(), mx["execute_submitted"].get<long>(),
+                mx["first_attempt_success"].get<double>(), r.wall_s, elapsed,
+                elapsed / done * (total - done));
+            std::cout.flush();
         }
     } catch (const std::exception& e) {
         std::cerr << "roomwise-whatif: " << e.what() << "\n";
         return 1;
     }
+    // The tables in run order, whatever order the runs finished in.
+    for (const Run& r : runs) {
+        for (std::size_t dd = 0; dd < r.wall_per_day.size(); ++dd) {
+            timings << r.options.seed << '\t' << r.options.strategy << '\t' << dd + 1 << '\t'
+                    << absl::StrFormat("%.2f", r.wall_per_day[dd]) << "\t0\t0\n";
+        }
+        if (sizing) {
+            const auto& mx = r.document["metrics"];
+            sizing_out << absl::StrFormat(
+                "%d\t%s\t%d\t%d\t%d\t%.1f\t%.1f\t%.1f\t%.3f\n", r.options.robots,
+                r.options.strategy, r.options.seed, mx["execute_submitted"].get<long>(),
+                mx["execute_completed"].get<long>(),
+                mx["execute_completed"].get<double>() / (f.days * f.day_hours),
+                mx["completion_mean_s"].get<double>() / 60.0,
+                mx["completion_p95_s"].get<double>() / 60.0,
+                mx["first_attempt_success"].get<double>());
+        }
+    }
+    timings.flush();
+    if (sizing) sizing_out.close();
     if (sizing) {
         std::cout << "\nFleet sizing (" << f.out << "/sizing.tsv)\n\n";
         std::cout << "| robots | strategy | seed | submitted | completed | completed per hour | completion mean (min) | completion p95 (min) | first-attempt success |\n|---|---|---|---|---|---|---|---|---|\n";
