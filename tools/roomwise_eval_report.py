@@ -29,7 +29,8 @@ from scipy import stats  # noqa: E402
 
 NAN = float("nan")
 COLOURS = ["#2b8a3e", "#c92a2a", "#1971c2", "#e67700", "#862e9c", "#495057"]
-PAIRS = [("aware", "blind"), ("aware", "nearest"), ("oracle", "aware"), ("oracle", "blind")]
+PAIRS = [("aware", "blind"), ("aware", "nearest"), ("oracle", "aware"), ("oracle", "blind"),
+         ("state-oracle", "aware"), ("state-oracle", "blind")]
 WEEKDAYS = ["", "Mon", "Tue", "Wed", "Thu", "Fri", "Sat", "Sun"]
 
 

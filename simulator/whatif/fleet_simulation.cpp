@@ -397,6 +397,15 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
                 readings.push_back({s.door_id, s.position, s.open, now});
             }
             for (auto& r : robots_) r->core->set_doors(readings);
+            if (is_state_oracle(options_.strategy)) {
+                std::vector<services::HistoryReading> sensed;
+                for (const auto& s : door_sim.states()) {
+                    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                        now.time_since_epoch()).count();
+                    sensed.push_back({absl::StrCat(s.door_id, "@", ms), s.door_id, now, s.open});
+                }
+                (void)recorder_->report_sensor_readings("door-contacts", sensed);
+            }
         }
         // Answers arriving: the robot starts the task (a refusal is its failed result).
         for (auto& r : robots_) {

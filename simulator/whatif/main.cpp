@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
     common::FlagParser parser("roomwise-whatif");
     parser.add("building", &f.building, "building file (docs/building-format.md)");
     parser.add("schedule", &f.schedule, "door schedule (default: door_schedule.yaml next to the building)");
-    parser.add("strategies", &f.strategies, "comma-separated: aware, blind, nearest, oracle");
+    parser.add("strategies", &f.strategies, "comma-separated: aware, blind, nearest, oracle, state-oracle");
     parser.add("sweep", &f.sweep, "execute.possibility values: adds strategies sweep-pN");
     parser.add("seeds", &f.seeds, "comma-separated seeds");
     parser.add("robots", &f.robots, "fleet size, or A..B: one run per size (fleet sizing)");

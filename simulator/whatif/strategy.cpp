@@ -10,7 +10,7 @@ namespace roomwise::whatif {
 absl::StatusOr<domain::CostModel> weights_for(const std::string& strategy,
                                               const domain::CostModel& defaults) {
     domain::CostModel m = defaults;
-    if (strategy == "aware" || strategy == "oracle") return m;
+    if (strategy == "aware" || strategy == "oracle" || strategy == "state-oracle") return m;
     if (strategy == "blind") {
         m.execute.possibility = 0.0;
         m.door.possibility = 0.0;
@@ -32,7 +32,7 @@ absl::StatusOr<domain::CostModel> weights_for(const std::string& strategy,
         }
     }
     return absl::InvalidArgumentError(absl::StrCat(
-        "unknown strategy '", strategy, "' (aware, blind, nearest, oracle or sweep-pN)"));
+        "unknown strategy '", strategy, "' (aware, blind, nearest, oracle, state-oracle or sweep-pN)"));
 }
 
 }  // namespace roomwise::whatif

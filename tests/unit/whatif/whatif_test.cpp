@@ -291,6 +291,33 @@ TEST(WhatifStrategy, WeightsAsRoomwiseEvalSetsThem) {
     EXPECT_FALSE(weights_for("cheapest", d).ok());
 }
 
+/// The metrics document at the end of run_in_child's output.
+nlohmann::json metrics_of(const std::string& run) {
+    const auto at = run.rfind("\n{");
+    return at == std::string::npos ? nlohmann::json::object()
+                                   : nlohmann::json::parse(run.substr(at + 1));
+}
+
+// issue 18's true upper bound: the state-oracle knows every door's state (a contact sensor on
+// each door reports at every broadcast, through the fixed-sensor path) and so fails hardly any
+// trip; aware, which sees doors only when its robots pass them, fails more.
+TEST(WhatifStrategy, TheStateOracleKnowsEveryDoorAndFailsFewerTrips) {
+    EXPECT_EQ(weights_for("state-oracle", domain::CostModel{})->execute.possibility,
+              domain::CostModel{}.execute.possibility);
+    auto o = small("state-oracle");
+    o.server.dispatch_policy = allocator::DispatchPolicy::kExpected;
+    const auto sensed = metrics_of(run_in_child(o));
+    o.strategy = "aware";
+    const auto aware = metrics_of(run_in_child(o));
+    ASSERT_TRUE(sensed.contains("first_attempt_success")) << sensed.dump();
+    ASSERT_TRUE(aware.contains("first_attempt_success")) << aware.dump();
+    EXPECT_GT(sensed["execute_completed"].get<long>(), 20);
+    EXPECT_GE(sensed["first_attempt_success"].get<double>(), 0.9) << sensed.dump();
+    EXPECT_GT(sensed["first_attempt_success"].get<double>(),
+              aware["first_attempt_success"].get<double>());
+    EXPECT_LT(sensed["failed_trips"].get<long>(), aware["failed_trips"].get<long>());
+}
+
 TEST(WhatifEngine, RefusesWhatTheServerRefuses) {
     auto o = small("oracle");
     o.server.predictor = "auto";
