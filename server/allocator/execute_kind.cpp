@@ -104,6 +104,17 @@ double ExecuteKind::p_success(const DecisionContext& ctx, std::span<const DoorPa
     return prod;
 }
 
+double ExecuteKind::weakest_door(const DecisionContext& ctx, std::span<const DoorPass> passes,
+                                 double delay_s) const {
+    double lowest = 1.0;
+    for (const auto& p : passes) {
+        const double eta_s = delay_s + p.eta_s;
+        lowest = std::min(lowest, outlook_->p_open(p.door, after(ctx.now, eta_s),
+                                                   ctx.arrival_half_width(p.eta_s)));
+    }
+    return lowest;
+}
+
 std::pair<double, bool> ExecuteKind::retry_wait(const DecisionContext& ctx,
                                                 std::span<const DoorPass> passes,
                                                 double delay_s) const {
@@ -166,13 +177,15 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
         }
         return out;
     };
-    // Too unlikely now: wait for the first start (a minute grid) whose chance reaches
-    // min_attempt_p, unless the deadline cannot wait.
-    if (outlook_->informed() && p0 < e.min_attempt_p && latest_start_s >= e.pass_over_s) {
+    // A door too unlikely open now: wait for the first start (a minute grid) at which every
+    // door of the chain reaches min_attempt_p, unless the deadline cannot wait. (Per door, not
+    // the chain's product: four doors at the 0.5 prior are worth a try, one shut door is not.)
+    if (outlook_->informed() && weakest_door(ctx, passes, 0.0) < e.min_attempt_p &&
+        latest_start_s >= e.pass_over_s) {
         double start_s = std::numeric_limits<double>::quiet_NaN();
         const double horizon_s = domain::Seconds(outlook_->horizon_end() - ctx.now).count();
         for (double s = 60.0; s <= horizon_s; s += 60.0) {
-            if (p_success(ctx, passes, s) >= e.min_attempt_p) {
+            if (weakest_door(ctx, passes, s) >= e.min_attempt_p) {
                 start_s = s;
                 break;
             }

@@ -41,9 +41,9 @@ struct ExpectedCostConfig {
     /// observation_hold_s (the fast engine, office, 3 seeds x 3 days: 11.5 failed trips per
     /// completed task against the thesis policy's 2.9; docs/evaluation.md).
     double waive_backoff_min_p = 0.8;
-    /// A chain whose doors are all passed open with probability below this (0..1) is not
-    /// handed out now but deferred until the outlook reaches it (a door just seen closed, a
-    /// room that is shut at this hour); a chain at risk of missing its deadline is tried
+    /// A chain with a door whose open probability at its arrival is below this (0..1) is not
+    /// handed out now but deferred until every door reaches it (a door just seen closed, a
+    /// room that is shut at this hour); the floor is per door, not on the chain's product; a chain at risk of missing its deadline is tried
     /// anyway (priority alone does not make a trip to a shut door worth it). The occupancy-blind view never defers (p = 0.5).
     double min_attempt_p = 0.1;
 };

@@ -268,6 +268,30 @@ TEST_F(ExpectedPolicyTest, NoRobotIsSentToADoorJustSeenClosed) {
     EXPECT_EQ(decide(failed + 10s, snap, thesis).kind, DecisionKind::kExecute);
 }
 
+// The floor is per door: a chain through three rooms whose doors are each 0.4 likely open has
+// a product far below 0.1 (every door is passed, some twice), and is still worth a try (the
+// real-server test robot_link_test's chains found this); one shut door defers it.
+TEST_F(ExpectedPolicyTest, TheAttemptFloorIsPerDoorNotOnTheChainsProduct) {
+    const Timestamp now = monday_10am();
+    lookup.fn = [](domain::DoorId, Timestamp) { return 0.4; };
+    auto first = execute_task(1, {2.0, 4.0}, now - 5min);
+    first.target_room = 1;
+    auto second = execute_task(2, {12.0, 4.0}, now - 5min, 2, 1);
+    second.target_room = 2;
+    auto third = execute_task(3, {22.0, 4.0}, now - 5min, 2, 2);
+    third.target_room = 3;
+    const auto snap = snapshot(now, {first, second, third});
+    const auto d = decide(now, snap);
+    ASSERT_EQ(d.kind, DecisionKind::kExecute) << d.reason;
+    EXPECT_EQ(d.offer->task_ids, (std::vector<domain::TaskId>{1, 2, 3}));
+    EXPECT_LT(d.offer->inputs.possibility, 0.1);
+
+    lookup.fn = [](domain::DoorId door, Timestamp) { return door == 3 ? 0.05 : 0.4; };
+    const auto shut = decide(now, snap);
+    EXPECT_EQ(shut.kind, DecisionKind::kIdle) << shut.reason;
+    EXPECT_EQ(shut.stats.deferred, 1u);
+}
+
 TEST_F(ExpectedPolicyTest, AShutRoomWaitsUntilItsPredictionRisesAboveTheFloor) {
     const Timestamp ten = monday_10am();
     const Timestamp noon = ten + 2h;
