@@ -1,11 +1,14 @@
 #include "services/chain_result.hpp"
 
+#include <algorithm>
+
 namespace roomwise::services {
 
 ChainTaskOutcome chain_task_outcome(bool succeeded, std::string_view description,
                                     int goals_reached, int index) {
     ChainTaskOutcome out{TaskOutcome::kSucceeded, std::string(description)};
     if (succeeded) return out;
+    goals_reached = std::max(goals_reached, 0);  // a robot's negative count means none
     if (index < goals_reached) return out;  // reached before the chain failed
     out.outcome = TaskOutcome::kFailed;
     if (description == "canceled") {

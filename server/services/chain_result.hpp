@@ -17,8 +17,8 @@ struct ChainTaskOutcome {
 /// `succeeded` with `description` after `goals_reached` goals: a task whose goal was reached
 /// before the chain failed succeeded; after a cancel the tasks still held go back to the queue
 /// ("not attempted: ..."); the tasks after the failing goal are "not attempted: an earlier goal
-/// failed (...)". This is the rule api/robot_link_service.cpp applies (issue 15 moves it
-/// here); roomwise-whatif records its robots' results with it.
+/// failed (...)". The one rule: services::RobotSessions (the server's robot streams) and
+/// roomwise-whatif record results with it.
 [[nodiscard]] ChainTaskOutcome chain_task_outcome(bool succeeded, std::string_view description,
                                                   int goals_reached, int index);
 

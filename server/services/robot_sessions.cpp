@@ -30,20 +30,8 @@ absl::Status check_result_owner(TaskStore& tasks, domain::TaskId id, const domai
 }  // namespace
 
 TaskEnding ending_of(const RobotResult& result, std::size_t index) {
-    TaskEnding e{TaskOutcome::kSucceeded, result.description};
-    if (result.succeeded) return e;
-    const auto reached = static_cast<std::size_t>(std::max(result.goals_reached, 0));
-    if (index < reached) return e;  // reached before the chain failed
-    e.outcome = TaskOutcome::kFailed;
-    if (result.description == "canceled") {
-        // The robot stopped its assignment because the server canceled a task of it. The
-        // canceled ones have a new token (this result is stale for them); one still Running was
-        // not canceled: it goes back to the queue, not to Canceled.
-        e.reason = "not attempted: the robot's assignment was stopped by a cancel";
-    } else if (index > reached) {
-        e.reason = absl::StrCat("not attempted: an earlier goal failed (", result.description, ")");
-    }
-    return e;
+    return chain_task_outcome(result.succeeded, result.description, result.goals_reached,
+                              static_cast<int>(index));
 }
 
 TaskAnswer no_task_after(const absl::Status& error) {

@@ -13,6 +13,7 @@
 #include "domain/fleet_state.hpp"
 #include "domain/geometry.hpp"
 #include "domain/task.hpp"
+#include "services/chain_result.hpp"
 #include "services/dispatcher.hpp"
 #include "services/fleet_events.hpp"
 #include "services/ports/task_store.hpp"
@@ -37,10 +38,8 @@ struct RobotResult {
 /// at goal k succeeds its first k tasks, fails task k with the robot's reason and hands the rest
 /// back as "not attempted" (a cancel stopping the assignment fails the uncanceled ones, so they
 /// go back to the queue rather than to Canceled).
-struct TaskEnding {
-    TaskOutcome outcome = TaskOutcome::kSucceeded;
-    std::string reason;
-};
+/// (services::chain_task_outcome, the one rule, applied to a RobotResult.)
+using TaskEnding = ChainTaskOutcome;
 [[nodiscard]] TaskEnding ending_of(const RobotResult& result, std::size_t index);
 
 /// The server's view of one connected robot, kept per stream by the adapter and changed only by

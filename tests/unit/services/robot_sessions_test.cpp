@@ -110,6 +110,14 @@ TEST(TaskEnding, AChainFailingAtAGoalSucceedsTheReachedFailsItAndHandsBackTheRes
                   "not attempted: the robot's assignment was stopped by a cancel");
     }
 
+    // A negative goal count (a robot's bug) reads as none reached: the first task failed with
+    // the robot's reason, not "not attempted" (the what-if engine's copy of the rule said so).
+    r.goals_reached = -1;
+    r.description = "door closed";
+    EXPECT_EQ(ending_of(r, 0).reason, "door closed");
+    EXPECT_EQ(ending_of(r, 1).reason, "not attempted: an earlier goal failed (door closed)");
+    EXPECT_EQ(chain_task_outcome(false, "door closed", -1, 0).reason, "door closed");
+
     r.succeeded = true;
     r.description = "done";
     for (std::size_t i : {0U, 1U, 2U}) {
