@@ -1,5 +1,6 @@
 // The Planner's implementation: everything that touches OMPL lives in this file.
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -157,6 +158,9 @@ unsigned ensure_ompl_initialised(unsigned seed) {
     return effective;
 }
 
+/// A target this close to the start in line of sight is routed straight, without the roadmap.
+constexpr double kDirectCheckM = 10.0;
+
 class Planner::Impl {
 public:
     Impl(const world::World& world, PlannerConfig config);
@@ -179,12 +183,19 @@ public:
 
 private:
     struct Search {
+        static constexpr int kUnknown = -2;
         Point2 from;
         Roadmap::Tree tree;
         // Per reached vertex, the farthest tree ancestor in line of sight (-1: the start point),
         // Theta*-style: the string-pulled prefix every candidate behind this vertex shares.
-        std::vector<int> anchor;
+        // Computed on first use (anchor_of): a request costs a few targets' tree paths, not a
+        // segment check per roadmap vertex (the what-if engine's profile had segment checks at
+        // 30 % of its time). A search is shared between request threads; every thread computes
+        // the same value for a vertex, so relaxed atomics are enough.
+        std::unique_ptr<std::atomic<int>[]> anchor;
     };
+    /// The anchor of `v` in `s` (see Search), computing it and its missing ancestors' once.
+    int anchor_of(const Search& s, int v) const;
 
     absl::Status check_point(Point2 p, const char* what) const;
     absl::StatusOr<Point2> resolve_start(Point2 from) const;
@@ -380,18 +391,35 @@ Planner::Impl::Search Planner::Impl::search_from(Point2 start) const {
     std::vector<Roadmap::Source> sources;
     for (const auto& a : attachment(start, false)) sources.push_back({a.vertex, a.dist_m});
     s.tree = roadmap_.shortest_paths(sources);
-    // Anchors in settling order, so a parent's anchor is known before its children's.
     const std::size_t n = roadmap_.vertex_count();
-    s.anchor.assign(n, -1);
-    for (int v : s.tree.settled) {
-        const int parent = s.tree.parent[static_cast<std::size_t>(v)];
-        if (parent < 0) continue;  // a source: attached to the start in line of sight
-        const int a = s.anchor[static_cast<std::size_t>(parent)];
-        const Point2 ap = a < 0 ? s.from : roadmap_.point(a);
-        s.anchor[static_cast<std::size_t>(v)] =
-            grid_.segment_free(ap, roadmap_.point(v)) ? a : parent;
-    }
+    s.anchor = std::make_unique<std::atomic<int>[]>(n);
+    for (std::size_t v = 0; v < n; ++v) s.anchor[v].store(Search::kUnknown, std::memory_order_relaxed);
     return s;
+}
+
+int Planner::Impl::anchor_of(const Search& s, int v) const {
+    const auto known = [&](int u) { return s.anchor[static_cast<std::size_t>(u)].load(std::memory_order_relaxed); };
+    if (const int a = known(v); a != Search::kUnknown) return a;
+    // Up to the first ancestor whose anchor is known (or a source: attached to the start in
+    // line of sight, anchor -1), then down again: a parent's anchor before its children's.
+    std::vector<int> chain;
+    for (int u = v; u >= 0 && known(u) == Search::kUnknown; u = s.tree.parent[static_cast<std::size_t>(u)]) {
+        chain.push_back(u);
+    }
+    int a = -1;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+        const int u = *it;
+        const int parent = s.tree.parent[static_cast<std::size_t>(u)];
+        if (parent < 0) {
+            a = -1;
+        } else {
+            const int pa = known(parent);
+            const Point2 ap = pa < 0 ? s.from : roadmap_.point(pa);
+            a = grid_.segment_free(ap, roadmap_.point(u)) ? pa : parent;
+        }
+        s.anchor[static_cast<std::size_t>(u)].store(a, std::memory_order_relaxed);
+    }
+    return a;
 }
 
 std::shared_ptr<const Planner::Impl::Search> Planner::Impl::search_cached(Point2 start) const {
@@ -471,7 +499,6 @@ std::optional<std::vector<Point2>> Planner::Impl::route(const Search& s, Point2 
                                                         const std::vector<Attachment>& att) const {
     if (domain::distance_m(s.from, target) < 1e-9) return std::vector<Point2>{s.from, target};
     // Nearby targets in line of sight need no roadmap at all.
-    constexpr double kDirectCheckM = 10.0;
     if (domain::distance_m(s.from, target) <= kDirectCheckM && grid_.segment_free(s.from, target)) {
         return std::vector<Point2>{s.from, target};
     }
@@ -490,10 +517,10 @@ std::optional<std::vector<Point2>> Planner::Impl::route(const Search& s, Point2 
     std::vector<Point2> rev{target};
     int v = best_v;
     const auto point_of = [&](int u) { return u < 0 ? s.from : roadmap_.point(u); };
-    if (!grid_.segment_free(point_of(s.anchor[static_cast<std::size_t>(v)]), target)) {
+    if (!grid_.segment_free(point_of(anchor_of(s, v)), target)) {
         rev.push_back(roadmap_.point(v));
     }
-    for (int u = s.anchor[static_cast<std::size_t>(v)]; u >= 0; u = s.anchor[static_cast<std::size_t>(u)]) {
+    for (int u = anchor_of(s, v); u >= 0; u = anchor_of(s, u)) {
         rev.push_back(roadmap_.point(u));
     }
     rev.push_back(s.from);
@@ -640,12 +667,20 @@ absl::Status Planner::Impl::check_reachable(Point2 from, Point2 to) const {
     auto start = resolve_start(from);
     if (!start.ok()) return start.status();
     if (auto st = check_point(to, "goal"); !st.ok()) return st;
-    const Search s = search_from(*start);
-    if (!route(s, to, attachment(to, true))) {
-        return absl::NotFoundError(
-            absl::StrCat("goal ", show(to), " is not reachable from ", show(from)));
+    // What route() finds a route for, without the search: the same point, a nearby goal in line
+    // of sight, or a goal attached to a roadmap component the start is attached to (Dijkstra
+    // from the start's attachments reaches exactly their components).
+    const double d = domain::distance_m(*start, to);
+    if (d < 1e-9 || (d <= kDirectCheckM && grid_.segment_free(*start, to))) return absl::OkStatus();
+    const auto goal_att = attachment(to, true);
+    for (const auto& a : attachment(*start, false)) {
+        const int c = roadmap_.component(a.vertex);
+        for (const auto& b : goal_att) {
+            if (roadmap_.component(b.vertex) == c) return absl::OkStatus();
+        }
     }
-    return absl::OkStatus();
+    return absl::NotFoundError(
+        absl::StrCat("goal ", show(to), " is not reachable from ", show(from)));
 }
 
 // --- Planner: forwards to Impl ---------------------------------------------------------------

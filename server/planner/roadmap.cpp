@@ -10,7 +10,14 @@ namespace roomwise::planner {
 int Roadmap::add_vertex(domain::Point2 p) {
     points_.push_back(p);
     adj_.emplace_back();
+    uf_parent_.push_back(static_cast<int>(points_.size() - 1));
+    uf_size_.push_back(1);
     return static_cast<int>(points_.size() - 1);
+}
+
+int Roadmap::component(int v) const {
+    while (uf_parent_[static_cast<std::size_t>(v)] != v) v = uf_parent_[static_cast<std::size_t>(v)];
+    return v;
 }
 
 bool Roadmap::has_edge(int a, int b) const {
@@ -24,6 +31,11 @@ void Roadmap::add_edge(int a, int b) {
     adj_[static_cast<std::size_t>(a)].push_back({b, len});
     adj_[static_cast<std::size_t>(b)].push_back({a, len});
     ++edge_count_;
+    int ra = component(a), rb = component(b);
+    if (ra == rb) return;
+    if (uf_size_[static_cast<std::size_t>(ra)] < uf_size_[static_cast<std::size_t>(rb)]) std::swap(ra, rb);
+    uf_parent_[static_cast<std::size_t>(rb)] = ra;
+    uf_size_[static_cast<std::size_t>(ra)] += uf_size_[static_cast<std::size_t>(rb)];
 }
 
 std::vector<int> Roadmap::nearest(domain::Point2 p, std::size_t k) const {

@@ -38,6 +38,10 @@ public:
     [[nodiscard]] domain::Point2 point(int v) const { return points_[static_cast<std::size_t>(v)]; }
     [[nodiscard]] std::span<const Edge> edges(int v) const { return adj_[static_cast<std::size_t>(v)]; }
 
+    /// The connected component of `v` (equal for two vertices iff a path joins them), kept by
+    /// union-find as edges are added: a reachability check needs no search.
+    [[nodiscard]] int component(int v) const;
+
     /// Up to `k` vertices nearest to `p`, nearest first.
     [[nodiscard]] std::vector<int> nearest(domain::Point2 p, std::size_t k) const;
 
@@ -51,6 +55,8 @@ private:
     std::vector<domain::Point2> points_;
     std::vector<std::vector<Edge>> adj_;
     std::size_t edge_count_ = 0;
+    std::vector<int> uf_parent_;  ///< union-find over the vertices (union by size)
+    std::vector<int> uf_size_;
 };
 
 }  // namespace roomwise::planner

@@ -25,5 +25,20 @@ TEST(Roadmap, MultiSourceDijkstra) {
     EXPECT_EQ(g.nearest({0.9, 0.9}, 2), (std::vector<int>{c, b}));
 }
 
+TEST(Roadmap, ComponentsFollowTheEdges) {
+    Roadmap g;
+    const int a = g.add_vertex({0, 0});
+    const int b = g.add_vertex({1, 0});
+    const int c = g.add_vertex({2, 0});
+    const int d = g.add_vertex({3, 0});
+    g.add_edge(a, b);
+    g.add_edge(c, d);
+    EXPECT_EQ(g.component(a), g.component(b));
+    EXPECT_EQ(g.component(c), g.component(d));
+    EXPECT_NE(g.component(a), g.component(c));
+    g.add_edge(b, c);  // joins the two
+    EXPECT_EQ(g.component(a), g.component(d));
+}
+
 }  // namespace
 }  // namespace roomwise::planner
