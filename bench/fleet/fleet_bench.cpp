@@ -7,8 +7,11 @@
 //        [workload: execute tasks per simulated hour, default 60] [keep: keep the logs]
 //    or: roomwise_bench_fleet [--seconds S | --minutes N] [--robots R] [--workload W] [--keep]
 //        [--server-flag=--name=value ...]
-// --minutes N is the soak: a sample every minute (RSS, CPU) and a PASS/FAIL line on the growth
-// of the server's resident memory over the last five minutes (<= 2 MiB).
+//        [--speed X (simulated seconds per wall second, default 120)]
+// --minutes N is the soak: a sample every minute (RSS, CPU, pending tasks, simulated time) and a
+// PASS/FAIL line on the growth of the server's resident memory over the last five minutes
+// (<= 2 MiB), or BACKLOG when the pending tasks grew over that window: then the fleet fell behind
+// its workload and the RSS growth is no verdict on the server's memory (fleet/soak_verdict.hpp).
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <grpcpp/grpcpp.h>
@@ -32,6 +35,8 @@
 #include <thread>
 #include <vector>
 
+#include "absl/time/time.h"
+#include "fleet/soak_verdict.hpp"
 #include "roomwise/v1/robot_link.grpc.pb.h"
 #include "services/latency_histogram.hpp"
 #include "world/world.hpp"
@@ -49,8 +54,6 @@ constexpr int kBaselineS = 20;
 constexpr double kLatencyTargetMs = 20.0;      // probe p99, 200 robots (issue 19)
 constexpr double kGoalTargetMs = 25.0;         // TaskGoal answers' p99, 200 robots
 constexpr double kLatencyTarget500Ms = 50.0;   // probe p99, 500 robots
-constexpr double kSoakGrowthLimitMiB = 2.0;    // RSS growth over the soak's last five minutes
-constexpr int kSoakWindowS = 300;
 
 pid_t spawn(const std::vector<std::string>& args, const std::filesystem::path& log) {
     const pid_t pid = fork();
@@ -119,6 +122,67 @@ double metric(const std::string& body, const std::string& name) {
         if (line.rfind(name + " ", 0) == 0) return std::atof(line.c_str() + name.size() + 1);
     }
     return -1.0;
+}
+
+/// Execute tasks by status: all of them, and those that ended (ran to completion, error,
+/// canceled).
+struct ExecuteCounts {
+    double total = 0, ended = 0;
+};
+
+ExecuteCounts execute_counts(const std::string& body) {
+    std::istringstream in(body);
+    std::string line;
+    ExecuteCounts c;
+    while (std::getline(in, line)) {
+        if (line.rfind("roomwise_tasks{", 0) != 0 ||
+            line.find("type=\"Execute\"") == std::string::npos) {
+            continue;
+        }
+        const double n = std::atof(line.c_str() + line.rfind(' ') + 1);
+        c.total += n;
+        if (line.find("status=\"Pending\"") == std::string::npos &&
+            line.find("status=\"Running\"") == std::string::npos) {
+            c.ended += n;
+        }
+    }
+    return c;
+}
+
+/// The server's simulated clock (GET /v1/clock): time = epoch + speed * (wall - wall_anchor).
+struct SimClock {
+    bool known = false;
+    absl::Time epoch, wall_anchor;
+    double speed = 1.0;
+
+    /// "Mon 09:12" at wall time `wall`, or "?" when the clock could not be read.
+    [[nodiscard]] std::string at(absl::Time wall) const {
+        if (!known) return "?";
+        return absl::FormatTime("%a %H:%M", epoch + speed * (wall - wall_anchor),
+                                absl::UTCTimeZone());
+    }
+};
+
+/// The string value of `"key":"..."` in a flat JSON object, or empty.
+std::string json_string(const std::string& body, const std::string& key) {
+    const std::string k = "\"" + key + "\":\"";
+    const auto at = body.find(k);
+    if (at == std::string::npos) return "";
+    const auto end = body.find('"', at + k.size());
+    return end == std::string::npos ? "" : body.substr(at + k.size(), end - at - k.size());
+}
+
+SimClock sim_clock(int port) {
+    const std::string body = http_get(port, "/v1/clock");
+    SimClock c;
+    std::string err;
+    const auto speed_at = body.find("\"speed\":");
+    c.known = absl::ParseTime(absl::RFC3339_full, json_string(body, "epoch"), &c.epoch, &err) &&
+              absl::ParseTime(absl::RFC3339_full, json_string(body, "wallAnchor"),
+                              &c.wall_anchor, &err) &&
+              speed_at != std::string::npos;
+    if (c.known) c.speed = std::atof(body.c_str() + speed_at + 8);
+    return c;
 }
 
 /// The buckets of one series of a Prometheus histogram: (le seconds, cumulative count), +Inf
@@ -338,6 +402,7 @@ struct Options {
     int run_s = 120;
     int robots = 200;
     std::string workload = "60";  // execute tasks per simulated hour
+    std::string speed = "120";    // simulated seconds per wall second
     bool keep_logs = false;
     bool soak = false;            // --minutes: a sample a minute and the RSS verdict
     std::vector<std::string> server_flags;
@@ -354,7 +419,8 @@ bool parse_options(int argc, char** argv, Options& o) {
             }
             return argv[++i];
         };
-        if (a == "--minutes" || a == "--seconds" || a == "--robots" || a == "--workload") {
+        if (a == "--minutes" || a == "--seconds" || a == "--robots" || a == "--workload" ||
+            a == "--speed") {
             const char* v = value(a.c_str());
             if (v == nullptr) return false;
             if (a == "--minutes") {
@@ -364,6 +430,8 @@ bool parse_options(int argc, char** argv, Options& o) {
                 o.run_s = std::atoi(v);
             } else if (a == "--robots") {
                 o.robots = std::atoi(v);
+            } else if (a == "--speed") {
+                o.speed = v;
             } else {
                 o.workload = v;
             }
@@ -380,7 +448,7 @@ bool parse_options(int argc, char** argv, Options& o) {
             std::fprintf(stderr,
                          "usage: roomwise_bench_fleet [wall s] [robots] [workload/h] [keep]\n"
                          "       roomwise_bench_fleet [--seconds S | --minutes N] [--robots R] "
-                         "[--workload W] [--keep] [--server-flag=--name=value ...]\n"
+                         "[--workload W] [--speed X] [--keep] [--server-flag=--name=value ...]\n"
                          "unknown argument '%s'\n",
                          a.c_str());
             return false;
@@ -418,7 +486,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> server_args{
         ROOMWISE_SERVER_BIN, "--grpc-listen", kGrpc, "--http-listen",
         "127.0.0.1:" + std::to_string(kHttpPort), "--data-dir", (root / "var").string(),
-        "--embedded-pg-port", "54391", "--speed", "120", "--log-level", "warn"};
+        "--embedded-pg-port", "54391", "--speed", opt.speed, "--log-level", "warn"};
     server_args.insert(server_args.end(), opt.server_flags.begin(), opt.server_flags.end());
     const pid_t server = spawn(server_args, root / "server.log");
     bool up = false;
@@ -432,6 +500,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     const ProcSample s_start = proc_sample(server);
+    const SimClock clock = sim_clock(kHttpPort);
     const pid_t sim =
         spawn({ROOMWISE_SIM_BIN, "--server", kGrpc, "--listen", kSimListen, "--schedule",
                ROOMWISE_DOOR_SCHEDULE, "--workload-rate", workload, "--log-level", "warn"},
@@ -497,21 +566,26 @@ int main(int argc, char** argv) {
         double measurements;
         double robots;
         double pending;
+        ExecuteCounts execute;
     };
     std::vector<Row> rows;
     std::string first_metrics;
     std::string last_metrics;
     // The header first and every sample as it is taken, so a soak shows its progress.
     std::printf(
-        "Fleet benchmark: roomwise-server --speed 120 (embedded PostgreSQL), roomwise-sim "
+        "Fleet benchmark: roomwise-server --speed %s (embedded PostgreSQL), roomwise-sim "
         "--workload-rate %s, roomwise-agent --count %d (one process), %d probe streams, %d s "
         "loaded%s\n",
-        workload.c_str(), robots, kProbes, run_s, opt.soak ? " (soak: a sample a minute)" : "");
+        opt.speed.c_str(), workload.c_str(), robots, kProbes, run_s, opt.soak ? " (soak: a sample a minute)" : "");
     for (const auto& f : opt.server_flags) std::printf("extra server flag: %s\n", f.c_str());
-    std::printf("\n%-10s %10s %10s %14s %14s %10s %10s %12s\n", "t (s)", "CPU (s)", "RSS (MiB)",
-                "CPU % (interval)", "measurements", "streams", "pending", "agents CPU %");
-    std::printf("%-10s %10.2f %10.1f %14s %14s %10s %10s %12s\n", "ready", s_start.cpu_s,
-                s_start.rss_mib, "-", "-", "-", "-", "-");
+    // pending: tasks of any kind waiting; submitted / ended: execute tasks (the workload)
+    // submitted and ended (completed, failed or canceled) in the interval; sim time: the
+    // server's simulated clock (rooms shut at night, so their tasks wait until morning).
+    std::printf("\n%-10s %10s %10s %10s %14s %14s %10s %10s %10s %8s %12s\n", "t (s)", "sim time",
+                "CPU (s)", "RSS (MiB)", "CPU % (interval)", "measurements", "streams", "pending",
+                "submitted", "ended", "agents CPU %");
+    std::printf("%-10s %10s %10.2f %10.1f %14s %14s %10s %10s %10s %8s %12s\n", "ready", "-",
+                s_start.cpu_s, s_start.rss_mib, "-", "-", "-", "-", "-", "-", "-");
     std::fflush(stdout);
     const auto t0 = Steady::now();
     double agent_cpu_prev = proc_sample(agent).cpu_s;
@@ -523,15 +597,23 @@ int main(int argc, char** argv) {
         rows.push_back({static_cast<double>(t), proc_sample(server),
                         metric(body, "roomwise_measurements_ingested_total"),
                         metric(body, "roomwise_connected_robots"),
-                        metric_sum(body, "roomwise_tasks{status=\"Pending\"")});
+                        metric_sum(body, "roomwise_tasks{status=\"Pending\""),
+                        execute_counts(body)});
         const auto& r = rows.back();
         const double agent_cpu = proc_sample(agent).cpu_s;
         const double dt = rows.size() > 1 ? r.t_s - rows[rows.size() - 2].t_s : 0.0;
         const double pct = dt > 0 ? 100.0 * (r.p.cpu_s - rows[rows.size() - 2].p.cpu_s) / dt : 0.0;
         const double agent_pct = dt > 0 ? 100.0 * (agent_cpu - agent_cpu_prev) / dt : 0.0;
         agent_cpu_prev = agent_cpu;
-        std::printf("%-10.0f %10.2f %10.1f %14.0f %14.0f %10.0f %10.0f %12.0f\n", r.t_s, r.p.cpu_s,
-                    r.p.rss_mib, pct, r.measurements, r.robots, r.pending, agent_pct);
+        const auto* before = rows.size() > 1 ? &rows[rows.size() - 2] : nullptr;
+        const std::string submitted =
+            before ? std::to_string(static_cast<long>(r.execute.total - before->execute.total)) : "-";
+        const std::string ended =
+            before ? std::to_string(static_cast<long>(r.execute.ended - before->execute.ended)) : "-";
+        std::printf("%-10.0f %10s %10.2f %10.1f %14.0f %14.0f %10.0f %10.0f %10s %8s %12.0f\n",
+                    r.t_s, clock.at(absl::Now()).c_str(), r.p.cpu_s, r.p.rss_mib, pct,
+                    r.measurements, r.robots, r.pending, submitted.c_str(), ended.c_str(),
+                    agent_pct);
         std::fflush(stdout);
     }
     const CpuMark cpu_to = cpu_mark();
@@ -639,23 +721,18 @@ int main(int argc, char** argv) {
         "RSS start %.1f MiB, middle %.1f MiB, end %.1f MiB; growth middle->end %.1f MiB "
         "(bounded if small vs. start->middle %.1f MiB)\n",
         first.p.rss_mib, mid.p.rss_mib, last.p.rss_mib, growth, mid.p.rss_mib - first.p.rss_mib);
-    bool soak_failed = false;
+    std::printf(
+        "execute tasks over the loaded phase: %.0f submitted, %.0f ended; pending (all kinds) "
+        "%.0f -> %.0f\n",
+        last.execute.total - first.execute.total, last.execute.ended - first.execute.ended,
+        first.pending, last.pending);
+    auto soak_outcome = roomwise::bench::SoakOutcome::kPass;
     if (opt.soak) {
-        // The sample five minutes before the last (or the first, in a soak shorter than that).
-        const Row* from = &first;
-        for (const auto& r : rows) {
-            if (r.t_s <= last.t_s - kSoakWindowS) from = &r;
-        }
-        const double window_s = last.t_s - from->t_s;
-        const double soak_growth = last.p.rss_mib - from->p.rss_mib;
-        soak_failed = soak_growth > kSoakGrowthLimitMiB;
-        std::printf(
-            "soak: server RSS %.1f MiB at t=%.0f s, %.1f MiB at t=%.0f s: growth %.2f MiB over the "
-            "last %.0f s (limit %.1f MiB over the last %d s%s)   %s\n",
-            from->p.rss_mib, from->t_s, last.p.rss_mib, last.t_s, soak_growth, window_s,
-            kSoakGrowthLimitMiB, kSoakWindowS,
-            window_s < kSoakWindowS ? "; this run is shorter than the window" : "",
-            soak_failed ? "FAIL" : "PASS");
+        std::vector<roomwise::bench::SoakSample> samples;
+        for (const auto& r : rows) samples.push_back({r.t_s, r.p.rss_mib, r.pending});
+        const auto v = roomwise::bench::soak_verdict(samples);
+        soak_outcome = v.outcome;
+        std::printf("%s\n", roomwise::bench::soak_line(v).c_str());
     }
     std::printf("logs: %s (%s)\n", root.c_str(), keep_logs ? "kept" : "removed on success");
     std::error_code ec;
@@ -669,5 +746,13 @@ int main(int argc, char** argv) {
         std::filesystem::remove_all(root, ec);
     }
     if (leftovers) return 1;
-    return soak_failed ? 3 : 0;
+    switch (soak_outcome) {
+        case roomwise::bench::SoakOutcome::kFail:
+            return 3;
+        case roomwise::bench::SoakOutcome::kBacklog:
+            return 4;
+        case roomwise::bench::SoakOutcome::kPass:
+            break;
+    }
+    return 0;
 }
