@@ -6,6 +6,7 @@ add_library(roomwise_services
   snapshot_cache.cpp
   task_submission.cpp
   fleet_recorder.cpp
+  recent_ids.cpp
   measurement_admission.cpp
   robot_sessions.cpp
   housekeeping.cpp

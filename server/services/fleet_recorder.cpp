@@ -30,8 +30,10 @@ absl::StatusOr<IngestOutcome> FleetRecorder::ingest(std::span<const DoorObservat
     {
         std::lock_guard lock(mu_);
         for (const auto& o : me.batch) {
-            auto& seen = seen_[o.robot_id];
-            if (o.measurement_id != 0 && seen.ids.contains(o.measurement_id)) continue;
+            if (o.measurement_id != 0) {
+                const auto it = seen_.find(o.robot_id);
+                if (it != seen_.end() && it->second.contains(o.measurement_id)) continue;
+            }
             domain::Measurement m;
             m.door_id = o.door_id;
             m.robot_id = o.robot_id;
@@ -88,14 +90,7 @@ void FleetRecorder::commit_group(const std::vector<Pending*>& group) {
     for (const auto* p : group) {
         for (const auto& o : p->batch) {
             if (o.measurement_id == 0) continue;
-            auto& seen = seen_[o.robot_id];
-            if (seen.ids.insert(o.measurement_id).second) {
-                seen.order.push_back(o.measurement_id);
-                if (seen.order.size() > kRememberPerRobot) {
-                    seen.ids.erase(seen.order.front());
-                    seen.order.pop_front();
-                }
-            }
+            seen_.try_emplace(o.robot_id, kRememberPerRobot).first->second.add(o.measurement_id);
         }
     }
     ingested_ += static_cast<std::uint64_t>(report->stored);

@@ -3,18 +3,17 @@
 #include <array>
 #include <atomic>
 #include <condition_variable>
-#include <deque>
 #include <exception>
 #include <functional>
 #include <span>
 #include <map>
 #include <mutex>
-#include <set>
 #include <vector>
 
 #include "allocator/open_possibility_table.hpp"
 #include "domain/clock.hpp"
 #include "services/fleet_events.hpp"
+#include "services/recent_ids.hpp"
 #include "services/ports/environment_store.hpp"
 #include "services/ports/measurement_store.hpp"
 
@@ -64,10 +63,6 @@ public:
     [[nodiscard]] std::uint64_t rejected(MeasurementRejection reason) const;
 
 private:
-    struct Seen {
-        std::set<std::uint64_t> ids;
-        std::deque<std::uint64_t> order;
-    };
     MeasurementStore& measurements_;
     EnvironmentStore& env_;
     allocator::OpenPossibilityTable& table_;
@@ -91,7 +86,8 @@ private:
     void commit_group(const std::vector<Pending*>& group);
 
     mutable std::mutex mu_;  // guards seen_, ingested_ and the table updates
-    std::map<domain::RobotId, Seen> seen_;
+    /// Per robot, its last kRememberPerRobot measurement ids (a fixed buffer each).
+    std::map<domain::RobotId, RecentIds> seen_;
     std::uint64_t ingested_ = 0;
 
     std::mutex group_mu_;  // guards queue_ and leader_
