@@ -7,7 +7,7 @@
 //        [workload: execute tasks per simulated hour, default 60] [keep: keep the logs]
 //    or: roomwise_bench_fleet [--seconds S | --minutes N] [--robots R] [--workload W] [--keep]
 //        [--server-flag=--name=value ...]
-//        [--speed X (simulated seconds per wall second, default 120)]
+//        [--speed X (simulated seconds per wall second, default 120; 40 for --minutes)]
 // --minutes N is the soak: a sample every minute (RSS, CPU, pending tasks, simulated time) and a
 // PASS/FAIL line on the growth of the server's resident memory over the last five minutes
 // (<= 2 MiB), or BACKLOG when the pending tasks grew over that window: then the fleet fell behind
@@ -51,6 +51,8 @@ constexpr const char* kSimListen = "127.0.0.1:51061";
 constexpr int kHttpPort = 18081;
 constexpr int kProbes = 20;
 constexpr int kBaselineS = 20;
+constexpr int kSoakSpeed = 40;             // --minutes without --speed / --workload
+constexpr int kSoakWorkloadPerHour = 180;
 constexpr double kLatencyTargetMs = 20.0;      // probe p99, 200 robots (issue 19)
 constexpr double kGoalTargetMs = 25.0;         // TaskGoal answers' p99, 200 robots
 constexpr double kLatencyTarget500Ms = 50.0;   // probe p99, 500 robots
@@ -297,6 +299,16 @@ double tree_cpu_s(pid_t root) {
     return sum;
 }
 
+/// The value of `name` in the environment `pid` runs with (/proc/<pid>/environ), or "unset".
+std::string environment_value(pid_t pid, const std::string& name) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/environ");
+    std::string entry;
+    while (std::getline(in, entry, '\0')) {
+        if (entry.rfind(name + "=", 0) == 0) return entry.substr(name.size() + 1);
+    }
+    return "unset";
+}
+
 /// The embedded cluster's postmaster pid (first line of postmaster.pid), or -1.
 pid_t postmaster_pid(const std::filesystem::path& pgdata) {
     std::ifstream in(pgdata / "postmaster.pid");
@@ -403,6 +415,7 @@ struct Options {
     int robots = 200;
     std::string workload = "60";  // execute tasks per simulated hour
     std::string speed = "120";    // simulated seconds per wall second
+    bool speed_given = false, workload_given = false;
     bool keep_logs = false;
     bool soak = false;            // --minutes: a sample a minute and the RSS verdict
     std::vector<std::string> server_flags;
@@ -432,8 +445,10 @@ bool parse_options(int argc, char** argv, Options& o) {
                 o.robots = std::atoi(v);
             } else if (a == "--speed") {
                 o.speed = v;
+                o.speed_given = true;
             } else {
                 o.workload = v;
+                o.workload_given = true;
             }
         } else if (a == "--keep" || a == "keep") {
             o.keep_logs = true;
@@ -442,7 +457,10 @@ bool parse_options(int argc, char** argv, Options& o) {
         } else if (!a.empty() && std::isdigit(static_cast<unsigned char>(a[0])) && positional < 3) {
             if (positional == 0) o.run_s = std::atoi(a.c_str());
             if (positional == 1) o.robots = std::atoi(a.c_str());
-            if (positional == 2) o.workload = a;
+            if (positional == 2) {
+                o.workload = a;
+                o.workload_given = true;
+            }
             ++positional;
         } else {
             std::fprintf(stderr,
@@ -458,6 +476,14 @@ bool parse_options(int argc, char** argv, Options& o) {
         std::fprintf(stderr, "need at least 10 s and 1 robot (got %d s, %d robots)\n", o.run_s,
                      o.robots);
         return false;
+    }
+    if (o.soak && !o.speed_given && !o.workload_given) {
+        // The same two submissions per wall second as --speed 120 --workload 60, but ten wall
+        // minutes are 6.7 simulated hours of one working day (about 08:20-15:00): at 120x they
+        // run to 05:00, rooms shut at night, their tasks wait for the morning, and the queue
+        // (not the server) grows (docs/benchmarks.md, soak).
+        o.speed = std::to_string(kSoakSpeed);
+        o.workload = std::to_string(kSoakWorkloadPerHour);
     }
     return true;
 }
@@ -501,6 +527,7 @@ int main(int argc, char** argv) {
     }
     const ProcSample s_start = proc_sample(server);
     const SimClock clock = sim_clock(kHttpPort);
+    const std::string server_tunables = environment_value(server, "GLIBC_TUNABLES");
     const pid_t sim =
         spawn({ROOMWISE_SIM_BIN, "--server", kGrpc, "--listen", kSimListen, "--schedule",
                ROOMWISE_DOOR_SCHEDULE, "--workload-rate", workload, "--log-level", "warn"},
@@ -577,7 +604,15 @@ int main(int argc, char** argv) {
         "--workload-rate %s, roomwise-agent --count %d (one process), %d probe streams, %d s "
         "loaded%s\n",
         opt.speed.c_str(), workload.c_str(), robots, kProbes, run_s, opt.soak ? " (soak: a sample a minute)" : "");
+    if (opt.soak && !opt.speed_given && !opt.workload_given) {
+        std::printf(
+            "soak defaults: --speed %d --workload %d (two submissions per wall second, within one "
+            "simulated working day, so the fleet can keep up; pass --speed/--workload to change)\n",
+            kSoakSpeed, kSoakWorkloadPerHour);
+    }
     for (const auto& f : opt.server_flags) std::printf("extra server flag: %s\n", f.c_str());
+    // The server turns glibc's per-thread malloc cache off (app/malloc_tuning.hpp).
+    std::printf("server GLIBC_TUNABLES: %s\n", server_tunables.c_str());
     // pending: tasks of any kind waiting; submitted / ended: execute tasks (the workload)
     // submitted and ended (completed, failed or canceled) in the interval; sim time: the
     // server's simulated clock (rooms shut at night, so their tasks wait until morning).

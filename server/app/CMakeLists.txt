@@ -3,6 +3,7 @@ add_library(roomwise_server_app
   config.cpp
   dashboard_snapshot.cpp
   ground_truth.cpp
+  malloc_tuning.cpp
   metrics.cpp
   operational_routes.cpp
   predictor_setup.cpp

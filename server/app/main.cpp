@@ -4,11 +4,14 @@
 #include <iostream>
 
 #include "app/config.hpp"
+#include "app/malloc_tuning.hpp"
 #include "app/server_app.hpp"
 
 extern char** environ;
 
 int main(int argc, char** argv) {
+    // Before anything allocates much: glibc's thread cache off (may re-execute this process).
+    roomwise::app::run_without_thread_cache(argv);
     std::vector<std::string> env;
     for (char** e = environ; *e != nullptr; ++e) env.emplace_back(*e);
     auto config = roomwise::app::parse_config(argc, argv, env);

@@ -4,6 +4,7 @@ add_executable(roomwise_app_tests
   background_loop_test.cpp
   dashboard_snapshot_test.cpp
   config_test.cpp
+  malloc_tuning_test.cpp
   metrics_test.cpp
   sim_clock_start_test.cpp
   predictor_flag_test.cpp
