@@ -41,6 +41,7 @@ struct SimFlags {
     double workload_rate = 0.0;
     bool workload_from_epoch = false;
     double chain_fraction = 0.2;
+    double room_fraction = 0.7;
     int tick = 50;
     std::string log_level = "info";
 };
@@ -124,6 +125,8 @@ int main(int argc, char** argv) {
     parser.add("broadcast-ms", &f.broadcast_ms, "door broadcast period, wall ms");
     parser.add("workload-rate", &f.workload_rate, "execute tasks submitted per simulated hour (0: none)");
     parser.add("chain-fraction", &f.chain_fraction, "share of submissions that are chains");
+    parser.add("room-fraction", &f.room_fraction,
+               "share of task points in rooms, the rest in the corridor (0: no task waits for a door)");
     parser.add("workload-from-epoch", &f.workload_from_epoch,
                "count workload arrivals from the clock's epoch (same tasks whatever the start-up delay)");
     parser.add("tick", &f.tick, "simulation step, wall ms");
@@ -139,10 +142,11 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (!(f.charge_rate > 0) || f.broadcast_ms < 1 || f.tick < 1 || f.workload_rate < 0 ||
-        f.chain_fraction < 0 || f.chain_fraction > 1) {
+        f.chain_fraction < 0 || f.chain_fraction > 1 || f.room_fraction < 0 || f.room_fraction > 1) {
         std::cerr << "roomwise-sim: need --charge-rate > 0 (got " << f.charge_rate << "), --broadcast-ms >= 1 ("
                   << f.broadcast_ms << "), --tick >= 1 (" << f.tick << "), --workload-rate >= 0 ("
-                  << f.workload_rate << "), --chain-fraction in [0, 1] (" << f.chain_fraction << ")\n";
+                  << f.workload_rate << "), --chain-fraction in [0, 1] (" << f.chain_fraction
+                  << "), --room-fraction in [0, 1] (" << f.room_fraction << ")\n";
         return 2;
     }
     spdlog::set_level(spdlog::level::from_str(f.log_level));
@@ -248,6 +252,7 @@ int main(int argc, char** argv) {
     sim::WorkloadConfig wc;
     wc.tasks_per_hour = f.workload_rate;
     wc.chain_fraction = f.chain_fraction;
+    wc.room_fraction = f.room_fraction;
     wc.seed = static_cast<uint64_t>(f.seed) * 7919 + 1;
     if (f.workload_from_epoch) wc.start = clock.epoch();
     sim::WorkloadGenerator workload(wc, *building);

@@ -7,7 +7,8 @@
 //        [workload: execute tasks per simulated hour, default 60] [keep: keep the logs]
 //    or: roomwise_bench_fleet [--seconds S | --minutes N] [--robots R] [--workload W] [--keep]
 //        [--server-flag=--name=value ...]
-//        [--speed X (simulated seconds per wall second, default 120; 40 for --minutes)]
+//        [--speed X (simulated seconds per wall second, default 120)]
+//        [--room-fraction F (roomwise-sim's share of task points in rooms; 0 for --minutes)]
 // --minutes N is the soak: a sample every minute (RSS, CPU, pending tasks, simulated time) and a
 // PASS/FAIL line on the growth of the server's resident memory over the last five minutes
 // (<= 2 MiB), or BACKLOG when the pending tasks grew over that window: then the fleet fell behind
@@ -51,8 +52,7 @@ constexpr const char* kSimListen = "127.0.0.1:51061";
 constexpr int kHttpPort = 18081;
 constexpr int kProbes = 20;
 constexpr int kBaselineS = 20;
-constexpr int kSoakSpeed = 40;             // --minutes without --speed / --workload
-constexpr int kSoakWorkloadPerHour = 180;
+constexpr const char* kSoakRoomFraction = "0";  // --minutes without --room-fraction
 constexpr double kLatencyTargetMs = 20.0;      // probe p99, 200 robots (issue 19)
 constexpr double kGoalTargetMs = 25.0;         // TaskGoal answers' p99, 200 robots
 constexpr double kLatencyTarget500Ms = 50.0;   // probe p99, 500 robots
@@ -415,7 +415,7 @@ struct Options {
     int robots = 200;
     std::string workload = "60";  // execute tasks per simulated hour
     std::string speed = "120";    // simulated seconds per wall second
-    bool speed_given = false, workload_given = false;
+    std::string room_fraction;    // roomwise-sim --room-fraction; empty: the simulator's default
     bool keep_logs = false;
     bool soak = false;            // --minutes: a sample a minute and the RSS verdict
     std::vector<std::string> server_flags;
@@ -433,7 +433,7 @@ bool parse_options(int argc, char** argv, Options& o) {
             return argv[++i];
         };
         if (a == "--minutes" || a == "--seconds" || a == "--robots" || a == "--workload" ||
-            a == "--speed") {
+            a == "--speed" || a == "--room-fraction") {
             const char* v = value(a.c_str());
             if (v == nullptr) return false;
             if (a == "--minutes") {
@@ -445,10 +445,10 @@ bool parse_options(int argc, char** argv, Options& o) {
                 o.robots = std::atoi(v);
             } else if (a == "--speed") {
                 o.speed = v;
-                o.speed_given = true;
+            } else if (a == "--room-fraction") {
+                o.room_fraction = v;
             } else {
                 o.workload = v;
-                o.workload_given = true;
             }
         } else if (a == "--keep" || a == "keep") {
             o.keep_logs = true;
@@ -457,16 +457,14 @@ bool parse_options(int argc, char** argv, Options& o) {
         } else if (!a.empty() && std::isdigit(static_cast<unsigned char>(a[0])) && positional < 3) {
             if (positional == 0) o.run_s = std::atoi(a.c_str());
             if (positional == 1) o.robots = std::atoi(a.c_str());
-            if (positional == 2) {
-                o.workload = a;
-                o.workload_given = true;
-            }
+            if (positional == 2) o.workload = a;
             ++positional;
         } else {
             std::fprintf(stderr,
                          "usage: roomwise_bench_fleet [wall s] [robots] [workload/h] [keep]\n"
                          "       roomwise_bench_fleet [--seconds S | --minutes N] [--robots R] "
-                         "[--workload W] [--speed X] [--keep] [--server-flag=--name=value ...]\n"
+                         "[--workload W] [--speed X] [--room-fraction F] [--keep] "
+                         "[--server-flag=--name=value ...]\n"
                          "unknown argument '%s'\n",
                          a.c_str());
             return false;
@@ -477,13 +475,11 @@ bool parse_options(int argc, char** argv, Options& o) {
                      o.robots);
         return false;
     }
-    if (o.soak && !o.speed_given && !o.workload_given) {
-        // The same two submissions per wall second as --speed 120 --workload 60, but ten wall
-        // minutes are 6.7 simulated hours of one working day (about 08:20-15:00): at 120x they
-        // run to 05:00, rooms shut at night, their tasks wait for the morning, and the queue
-        // (not the server) grows (docs/benchmarks.md, soak).
-        o.speed = std::to_string(kSoakSpeed);
-        o.workload = std::to_string(kSoakWorkloadPerHour);
+    if (o.soak && o.room_fraction.empty()) {
+        // Ten wall minutes at 120x are 20 simulated hours, into the night: rooms shut, their
+        // tasks wait for the morning and the queue (not the server) grows. The soak's tasks are
+        // in the corridor, which the fleet can serve day and night (docs/benchmarks.md, soak).
+        o.room_fraction = kSoakRoomFraction;
     }
     return true;
 }
@@ -528,10 +524,13 @@ int main(int argc, char** argv) {
     const ProcSample s_start = proc_sample(server);
     const SimClock clock = sim_clock(kHttpPort);
     const std::string server_tunables = environment_value(server, "GLIBC_TUNABLES");
-    const pid_t sim =
-        spawn({ROOMWISE_SIM_BIN, "--server", kGrpc, "--listen", kSimListen, "--schedule",
-               ROOMWISE_DOOR_SCHEDULE, "--workload-rate", workload, "--log-level", "warn"},
-              root / "sim.log");
+    std::vector<std::string> sim_args{ROOMWISE_SIM_BIN, "--server", kGrpc, "--listen", kSimListen,
+                                      "--schedule", ROOMWISE_DOOR_SCHEDULE, "--workload-rate",
+                                      workload, "--log-level", "warn"};
+    if (!opt.room_fraction.empty()) {
+        sim_args.insert(sim_args.end(), {"--room-fraction", opt.room_fraction});
+    }
+    const pid_t sim = spawn(sim_args, root / "sim.log");
     std::this_thread::sleep_for(std::chrono::seconds(2));
     if (waitpid(sim, nullptr, WNOHANG) == sim) {
         std::fprintf(stderr, "roomwise-sim exited; see %s\n", (root / "sim.log").c_str());
@@ -604,11 +603,12 @@ int main(int argc, char** argv) {
         "--workload-rate %s, roomwise-agent --count %d (one process), %d probe streams, %d s "
         "loaded%s\n",
         opt.speed.c_str(), workload.c_str(), robots, kProbes, run_s, opt.soak ? " (soak: a sample a minute)" : "");
-    if (opt.soak && !opt.speed_given && !opt.workload_given) {
-        std::printf(
-            "soak defaults: --speed %d --workload %d (two submissions per wall second, within one "
-            "simulated working day, so the fleet can keep up; pass --speed/--workload to change)\n",
-            kSoakSpeed, kSoakWorkloadPerHour);
+    if (!opt.room_fraction.empty()) {
+        std::printf("roomwise-sim --room-fraction %s%s\n", opt.room_fraction.c_str(),
+                    opt.soak && opt.room_fraction == kSoakRoomFraction
+                        ? " (the soak's default: every task in the corridor, so no task waits "
+                          "for a room shut at night and the fleet can keep up)"
+                        : "");
     }
     for (const auto& f : opt.server_flags) std::printf("extra server flag: %s\n", f.c_str());
     // The server turns glibc's per-thread malloc cache off (app/malloc_tuning.hpp).

@@ -121,6 +121,29 @@ TEST(WorkloadGenerator, PoissonRateChainsAndPriorities) {
     EXPECT_NEAR(static_cast<double>(chains) / static_cast<double>(n), 0.2, 0.06);
 }
 
+// The fleet bench's soak (--room-fraction 0): no task waits for a door.
+TEST(WorkloadGenerator, RoomFractionZeroPutsEveryPointInTheCorridor) {
+    const auto b = small_building();
+    for (const double fraction : {0.0, 1.0}) {
+        WorkloadConfig c;
+        c.tasks_per_hour = 120;
+        c.room_fraction = fraction;
+        WorkloadGenerator gen(c, b);
+        const common::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
+        (void)gen.due(t0);
+        std::size_t points = 0;
+        for (int minute = 1; minute <= 120; ++minute) {
+            for (const auto& s : gen.due(t0 + std::chrono::minutes{minute})) {
+                for (const auto& p : s.points) {
+                    ++points;
+                    EXPECT_EQ(b.room_at(p) != nullptr, fraction == 1.0) << p.x_m << ", " << p.y_m;
+                }
+            }
+        }
+        EXPECT_GT(points, 100U);
+    }
+}
+
 TEST(WorkloadGenerator, FromAFixedStartALateOrSlowCallerGetsEveryArrival) {
     // The same seed polled every minute, or once after 10 h and then in bursts: the same tasks.
     const auto b = small_building();
