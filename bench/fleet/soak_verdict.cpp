@@ -18,8 +18,8 @@ SoakVerdict soak_verdict(std::span<const SoakSample> samples, const SoakLimits& 
     if (v.backlog_growth() > allowed_backlog) {
         v.outcome = SoakOutcome::kBacklog;
     } else {
-        v.outcome = v.growth_mib() > limits.growth_limit_mib ? SoakOutcome::kFail
-                                                             : SoakOutcome::kPass;
+        v.outcome =
+            v.growth_mib() > limits.growth_limit_mib ? SoakOutcome::kFail : SoakOutcome::kPass;
     }
     return v;
 }

@@ -14,8 +14,8 @@ struct SoakSample {
 };
 
 struct SoakLimits {
-    double window_s = 300.0;         ///< the last five minutes
-    double growth_limit_mib = 2.0;   ///< issue 19: RSS growth over the window
+    double window_s = 300.0;        ///< the last five minutes
+    double growth_limit_mib = 2.0;  ///< issue 19: RSS growth over the window
     /// The backlog is flat when pending grew over the window by at most this many tasks, or by
     /// at most `backlog_growth_share` of the pending at the window's start, whichever is larger
     /// (a flat queue still moves by tens of tasks as robots take and return work).

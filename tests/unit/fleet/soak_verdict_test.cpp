@@ -8,7 +8,8 @@ namespace roomwise::bench {
 namespace {
 
 // A sample a minute for ten minutes; rss and pending as given per minute.
-std::vector<SoakSample> minutes(const std::vector<double>& rss, const std::vector<double>& pending) {
+std::vector<SoakSample> minutes(const std::vector<double>& rss,
+                                const std::vector<double>& pending) {
     std::vector<SoakSample> out;
     for (std::size_t i = 0; i < rss.size(); ++i) {
         out.push_back({60.0 * static_cast<double>(i), rss[i], pending[i]});
