@@ -39,6 +39,8 @@ struct SimFlags {
     double charge_rate = 100.0 / 1800.0;
     int broadcast_ms = 500;
     double workload_rate = 0.0;
+    double deadline_fraction = 0.0;
+    double deadline_min = 30.0;
     bool workload_from_epoch = false;
     double chain_fraction = 0.2;
     int tick = 50;
@@ -84,6 +86,7 @@ void submit(v1::TaskService::Stub& tasks, const sim::Submission& s) {
         *req.mutable_target() = common::to_proto(s.points[0]);
         req.set_priority(s.priority);
         req.set_description("roomwise-sim workload");
+        if (s.deadline) *req.mutable_deadline() = common::to_proto(*s.deadline);
         v1::Task t;
         status = tasks.SubmitTask(&ctx, req, &t);
         if (status.ok()) {
@@ -95,6 +98,7 @@ void submit(v1::TaskService::Stub& tasks, const sim::Submission& s) {
         for (const auto& p : s.points) *req.add_points() = common::to_proto(p);
         req.set_priority(s.priority);
         req.set_description("roomwise-sim workload chain");
+        if (s.deadline) *req.mutable_deadline() = common::to_proto(*s.deadline);
         v1::SubmitChainResponse r;
         status = tasks.SubmitChain(&ctx, req, &r);
         if (status.ok()) {
@@ -124,6 +128,9 @@ int main(int argc, char** argv) {
     parser.add("broadcast-ms", &f.broadcast_ms, "door broadcast period, wall ms");
     parser.add("workload-rate", &f.workload_rate, "execute tasks submitted per simulated hour (0: none)");
     parser.add("chain-fraction", &f.chain_fraction, "share of submissions that are chains");
+    parser.add("deadline-fraction", &f.deadline_fraction,
+               "share of submissions given a deadline (0: none; docs/api.md)");
+    parser.add("deadline-min", &f.deadline_min, "minutes from a submission's arrival to its deadline");
     parser.add("workload-from-epoch", &f.workload_from_epoch,
                "count workload arrivals from the clock's epoch (same tasks whatever the start-up delay)");
     parser.add("tick", &f.tick, "simulation step, wall ms");
@@ -139,10 +146,13 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (!(f.charge_rate > 0) || f.broadcast_ms < 1 || f.tick < 1 || f.workload_rate < 0 ||
-        f.chain_fraction < 0 || f.chain_fraction > 1) {
+        f.chain_fraction < 0 || f.chain_fraction > 1 || f.deadline_fraction < 0 ||
+        f.deadline_fraction > 1 || !(f.deadline_min > 0)) {
         std::cerr << "roomwise-sim: need --charge-rate > 0 (got " << f.charge_rate << "), --broadcast-ms >= 1 ("
                   << f.broadcast_ms << "), --tick >= 1 (" << f.tick << "), --workload-rate >= 0 ("
-                  << f.workload_rate << "), --chain-fraction in [0, 1] (" << f.chain_fraction << ")\n";
+                  << f.workload_rate << "), --chain-fraction in [0, 1] (" << f.chain_fraction
+                  << "), --deadline-fraction in [0, 1] (" << f.deadline_fraction
+                  << "), --deadline-min > 0 (" << f.deadline_min << ")\n";
         return 2;
     }
     spdlog::set_level(spdlog::level::from_str(f.log_level));
@@ -248,6 +258,8 @@ int main(int argc, char** argv) {
     sim::WorkloadConfig wc;
     wc.tasks_per_hour = f.workload_rate;
     wc.chain_fraction = f.chain_fraction;
+    wc.deadline_fraction = f.deadline_fraction;
+    wc.deadline_min = f.deadline_min;
     wc.seed = static_cast<uint64_t>(f.seed) * 7919 + 1;
     if (f.workload_from_epoch) wc.start = clock.epoch();
     sim::WorkloadGenerator workload(wc, *building);

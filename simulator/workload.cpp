@@ -110,10 +110,15 @@ std::optional<common::Point> FreePointSampler::sample(std::mt19937_64& rng, doub
 }
 
 WorkloadGenerator::WorkloadGenerator(WorkloadConfig config, const common::Building& building)
-    : config_(config), sampler_(building, config.clearance_m), rng_(config.seed) {}
+    : config_(config), sampler_(building, config.clearance_m), rng_(config.seed),
+      deadline_rng_(config.seed ^ 0x9e3779b97f4a7c15ULL) {}
 
-Submission WorkloadGenerator::make() {
+Submission WorkloadGenerator::make(common::Timestamp arrival) {
     Submission s;
+    if (config_.deadline_fraction > 0.0 &&
+        std::bernoulli_distribution(std::min(1.0, config_.deadline_fraction))(deadline_rng_)) {
+        s.deadline = common::add(arrival, common::Seconds{config_.deadline_min * 60.0});
+    }
     s.priority = std::uniform_int_distribution<int>(2, 4)(rng_);
     int n = 1;
     if (std::bernoulli_distribution(config_.chain_fraction)(rng_)) {
@@ -137,7 +142,7 @@ std::vector<Submission> WorkloadGenerator::due(common::Timestamp now) {
     // (the evaluation) the rest comes with the next calls, so every run gets every arrival;
     // otherwise the process restarts from `now`.
     while (*next_ <= now && out.size() < kMaxPerCall) {
-        out.push_back(make());
+        out.push_back(make(*next_));
         next_ = common::add(*next_, common::Seconds{gap(rng_)});
     }
     if (*next_ <= now && !config_.start) next_ = common::add(now, common::Seconds{gap(rng_)});

@@ -50,12 +50,18 @@ struct WorkloadConfig {
     /// never dropped): runs with the same seed then submit the same tasks whatever their
     /// start-up delay or a slow server (the evaluation).
     std::optional<common::Timestamp> start;
+    /// Share of submissions (0..1) given a deadline `deadline_min` minutes after their arrival.
+    /// Drawn from a stream of its own, so the tasks themselves (points, priorities, arrival
+    /// times) are the same whatever the share; 0 (the default) draws nothing.
+    double deadline_fraction = 0.0;
+    double deadline_min = 30.0;  ///< minutes from arrival to deadline (> 0)
 };
 
 /// One submission: SubmitTask (one point) or SubmitChain (several), priority 2..4.
 struct Submission {
     std::vector<common::Point> points;
     int priority = 2;
+    std::optional<common::Timestamp> deadline;  ///< SubmitTask/SubmitChain deadline; none: unset
 };
 
 /// Poisson arrivals of execute tasks in simulated time.
@@ -69,10 +75,11 @@ public:
     [[nodiscard]] std::vector<Submission> due(common::Timestamp now);
 
 private:
-    [[nodiscard]] Submission make();
+    [[nodiscard]] Submission make(common::Timestamp arrival);
     WorkloadConfig config_;
     FreePointSampler sampler_;
     std::mt19937_64 rng_;
+    std::mt19937_64 deadline_rng_;  ///< only for deadlines: the tasks stay the same
     std::optional<common::Timestamp> next_;
 };
 

@@ -110,6 +110,7 @@ eval::TaskRecord record_of(const v1::Task& t) {
     r.created_s = seconds_of(t.created_at());
     if (t.has_start_time()) r.start_s = seconds_of(t.start_time());
     if (t.has_finish_time()) r.finish_s = seconds_of(t.finish_time());
+    if (t.has_deadline()) r.deadline_s = seconds_of(t.deadline());
     r.has_odometry = t.has_distance_m();
     r.distance_m = t.distance_m();
     r.energy_pct = t.energy_pct();

@@ -315,6 +315,16 @@ def markdown(all_runs, left_out, excluded, max_unsent):
                   f"{fmt(sr.stat('charging_h_per_robot_day'), 2)} | "
                   f"{fmt(sr.stat('gathering_h_per_robot_day'), 2)} | "
                   f"{fmt(sr.stat('idle_h_per_robot_day'), 2)} |\n")
+    # Deadlines (issue 18): only when some run gave tasks a deadline (--deadline-fraction).
+    if any(num(r["metrics"], "deadline_tasks") > 0 for sr in all_runs for r in sr.runs):
+        md.append("\n**Deadlines** (execute tasks submitted with a deadline; a miss finished after "
+                  "it or was unfinished when it passed)\n\n| strategy | runs | tasks with a "
+                  "deadline | deadline misses | share missed |\n|---|---|---|---|---|\n")
+        for sr in all_runs:
+            share = stat_of(num(r["metrics"], "deadline_misses") / num(r["metrics"], "deadline_tasks")
+                            for r in sr.runs if num(r["metrics"], "deadline_tasks") > 0)
+            md.append(f"| {sr.strategy} | {len(sr.runs)} | {fmt(sr.stat('deadline_tasks'), 1)} | "
+                      f"{fmt(sr.stat('deadline_misses'), 1)} | {fmt(share)} |\n")
     by_name = {sr.strategy: sr for sr in all_runs}
     pairs = [(a, b) for a, b in PAIRS if a in by_name and b in by_name]
     if pairs:

@@ -119,6 +119,21 @@ void to_proto(const domain::Task& t, v1::Task* out) {
         out->set_energy_pct(t.odometry->energy_pct);
         out->set_drive_seconds(t.odometry->drive_s);
     }
+    if (t.deadline) to_proto(*t.deadline, out->mutable_deadline());
+}
+
+void to_proto(const services::PostedPlan& p, v1::DispatchPlan* out) {
+    out->set_p_success(p.plan.p_success);
+    to_proto(p.plan.planned_start, out->mutable_planned_start());
+    to_proto(p.plan.eta, out->mutable_eta());
+    out->set_deferred(p.plan.deferred);
+    to_proto(p.planned_at, out->mutable_planned_at());
+}
+
+void to_proto(const domain::Task& t, const services::PlanBoard* plans, v1::Task* out) {
+    to_proto(t, out);
+    if (plans == nullptr) return;
+    if (const auto p = plans->plan_for(t)) to_proto(*p, out->mutable_plan());
 }
 
 void to_proto(const domain::Room& r, v1::Room* out) {

@@ -12,6 +12,7 @@
 #include "roomwise/v1/environment.pb.h"
 #include "roomwise/v1/tasks.pb.h"
 #include "roomwise/v1/weights.pb.h"
+#include "services/plan_board.hpp"
 
 /// Translation between the roomwise.v1 wire types and the domain, in one place.
 namespace roomwise::api {
@@ -32,6 +33,9 @@ void to_proto(domain::Timestamp t, google::protobuf::Timestamp* out);
 [[nodiscard]] std::optional<domain::StationStatus> from_proto(v1::StationStatus s);
 
 void to_proto(const domain::Task& t, v1::Task* out);
+void to_proto(const services::PostedPlan& p, v1::DispatchPlan* out);
+/// The task with its latest dispatch plan from `plans` while it is pending (null: no board).
+void to_proto(const domain::Task& t, const services::PlanBoard* plans, v1::Task* out);
 void to_proto(const domain::Room& r, v1::Room* out);
 void to_proto(const domain::DoorState& d, v1::Door* out);
 void to_proto(const domain::StationState& s, v1::ChargingStation* out);

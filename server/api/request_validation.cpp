@@ -85,12 +85,18 @@ absl::Status validate(const v1::SubmitTaskRequest& r) {
     if (r.has_earliest_start()) {
         if (auto st = validate_timestamp(r.earliest_start(), "earliest_start"); !st.ok()) return st;
     }
+    if (r.has_deadline()) {
+        if (auto st = validate_timestamp(r.deadline(), "deadline"); !st.ok()) return st;
+    }
     return absl::OkStatus();
 }
 
 absl::Status validate(const v1::SubmitChainRequest& r) {
     if (r.has_earliest_start()) {
         if (auto st = validate_timestamp(r.earliest_start(), "earliest_start"); !st.ok()) return st;
+    }
+    if (r.has_deadline()) {
+        if (auto st = validate_timestamp(r.deadline(), "deadline"); !st.ok()) return st;
     }
     return absl::OkStatus();
 }

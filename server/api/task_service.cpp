@@ -25,9 +25,10 @@ grpc::Status guarded(const char* method, const std::function<grpc::Status()>& bo
 
 TaskServiceImpl::TaskServiceImpl(services::TaskSubmission& submission, db::TaskRepository& tasks,
                                  const domain::Clock& clock, CancelNotifier notify,
-                                 std::function<void(std::size_t)> on_new_work)
+                                 std::function<void(std::size_t)> on_new_work,
+                                 const services::PlanBoard* plans)
     : submission_(submission), tasks_(tasks), clock_(clock), notify_(std::move(notify)),
-      on_new_work_(std::move(on_new_work)) {}
+      on_new_work_(std::move(on_new_work)), plans_(plans) {}
 
 grpc::Status TaskServiceImpl::SubmitTask(grpc::ServerContext*, const v1::SubmitTaskRequest* req,
                                          v1::Task* out) {
@@ -39,6 +40,7 @@ grpc::Status TaskServiceImpl::SubmitTask(grpc::ServerContext*, const v1::SubmitT
         if (req->has_earliest_start()) r.earliest_start = from_proto(req->earliest_start());
         if (req->dependency() != 0) r.dependency = req->dependency();
         r.description = req->description();
+        if (req->has_deadline()) r.deadline = from_proto(req->deadline());
         auto task = submission_.submit(r);
         if (!task.ok()) return to_grpc(task.status());
         to_proto(*task, out);
@@ -55,7 +57,10 @@ grpc::Status TaskServiceImpl::SubmitChain(grpc::ServerContext*, const v1::Submit
         for (const auto& p : req->points()) points.push_back({p.x(), p.y()});
         std::optional<domain::Timestamp> earliest;
         if (req->has_earliest_start()) earliest = from_proto(req->earliest_start());
-        auto tasks = submission_.submit_chain(points, req->priority(), earliest, req->description());
+        std::optional<domain::Timestamp> deadline;
+        if (req->has_deadline()) deadline = from_proto(req->deadline());
+        auto tasks = submission_.submit_chain(points, req->priority(), earliest, req->description(),
+                                              deadline);
         if (!tasks.ok()) return to_grpc(tasks.status());
         for (const auto& t : *tasks) to_proto(t, out->add_tasks());
         if (on_new_work_) on_new_work_(1);  // a chain goes to one robot
@@ -68,7 +73,7 @@ grpc::Status TaskServiceImpl::GetTask(grpc::ServerContext*, const v1::GetTaskReq
     return guarded("GetTask", [&] {
         auto task = tasks_.get(req->id());
         if (!task.ok()) return to_grpc(task.status());
-        to_proto(*task, out);
+        to_proto(*task, plans_, out);
         return grpc::Status::OK;
     });
 }
@@ -80,7 +85,7 @@ grpc::Status TaskServiceImpl::ListTasks(grpc::ServerContext*, const v1::ListTask
         if (!f.ok()) return to_grpc(f.status());
         auto page = tasks_.list(*f, req->page_size(), req->page_token());
         if (!page.ok()) return to_grpc(page.status());
-        for (const auto& t : page->tasks) to_proto(t, out->add_tasks());
+        for (const auto& t : page->tasks) to_proto(t, plans_, out->add_tasks());
         out->set_next_page_token(page->next_page_token);
         return grpc::Status::OK;
     });

@@ -15,10 +15,12 @@ using CancelNotifier = std::function<void(const domain::RobotId&, std::vector<do
 /// roomwise.v1.TaskService over the task repository: proto <-> domain and status mapping only.
 class TaskServiceImpl final : public v1::TaskService::Service {
 public:
-    /// `on_new_work(n)` is told when n tasks were submitted (to wake idle robots).
+    /// `on_new_work(n)` is told when n tasks were submitted (to wake idle robots). `plans`, when
+    /// given, adds each pending task's latest dispatch plan to GetTask and ListTasks.
     TaskServiceImpl(services::TaskSubmission& submission, db::TaskRepository& tasks,
                     const domain::Clock& clock, CancelNotifier notify,
-                    std::function<void(std::size_t)> on_new_work = {});
+                    std::function<void(std::size_t)> on_new_work = {},
+                    const services::PlanBoard* plans = nullptr);
 
     grpc::Status SubmitTask(grpc::ServerContext*, const v1::SubmitTaskRequest*, v1::Task*) override;
     grpc::Status SubmitChain(grpc::ServerContext*, const v1::SubmitChainRequest*,
@@ -34,6 +36,7 @@ private:
     const domain::Clock& clock_;
     CancelNotifier notify_;
     std::function<void(std::size_t)> on_new_work_;
+    const services::PlanBoard* plans_;
 };
 
 /// Runs `body`, turning infrastructure exceptions into statuses: database loss -> UNAVAILABLE,

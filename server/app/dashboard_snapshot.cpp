@@ -20,9 +20,10 @@ std::string to_json(const v1::DashboardSnapshot& snapshot) {
 
 DashboardFeed::DashboardFeed(db::EnvironmentRepository& env, db::TaskRepository& tasks,
                              const domain::Clock& clock, double speed,
-                             std::function<std::size_t()> open_streams)
+                             std::function<std::size_t()> open_streams,
+                             const services::PlanBoard* plans)
     : env_(env), tasks_(tasks), clock_(clock), speed_(speed),
-      open_streams_(std::move(open_streams)) {}
+      open_streams_(std::move(open_streams)), plans_(plans) {}
 
 std::string DashboardFeed::json() {
     std::lock_guard lock(mu_);
@@ -87,7 +88,7 @@ v1::DashboardSnapshot DashboardFeed::build(std::optional<domain::Timestamp>& wat
     if (!recent.empty()) watermark = recent.front().created_at;
     auto* recent_proto = s.mutable_recent_tasks();
     for (auto it = recent.rbegin(); it != recent.rend(); ++it) {
-        api::to_proto(*it, recent_proto->add_tasks());  // newest first
+        api::to_proto(*it, plans_, recent_proto->add_tasks());  // newest first
     }
 
     auto& by_status = *s.mutable_task_counts();

@@ -9,6 +9,7 @@
 #include "db/task_repository.hpp"
 #include "domain/clock.hpp"
 #include "roomwise/v1/dashboard.pb.h"
+#include "services/plan_board.hpp"
 
 namespace roomwise::app {
 
@@ -24,10 +25,12 @@ public:
     static constexpr std::size_t kRecentTasks = 50;
 
     /// `speed`: simulated seconds per wall second, as the clock info says; `open_streams`: how
-    /// many /events streams are open (reported in the snapshot).
+    /// many /events streams are open (reported in the snapshot); `plans`, when given, adds each
+    /// pending task's latest dispatch plan to the recent tasks.
     DashboardFeed(db::EnvironmentRepository& env, db::TaskRepository& tasks,
                   const domain::Clock& clock, double speed,
-                  std::function<std::size_t()> open_streams);
+                  std::function<std::size_t()> open_streams,
+                  const services::PlanBoard* plans = nullptr);
 
     /// The latest snapshot's JSON, built now if there is none yet (throws while the database
     /// is away, for the stream to report).
@@ -44,6 +47,7 @@ private:
     const domain::Clock& clock_;
     double speed_;
     std::function<std::size_t()> open_streams_;
+    const services::PlanBoard* plans_;
 
     std::mutex mu_;
     std::string json_;

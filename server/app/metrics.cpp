@@ -97,6 +97,12 @@ std::string Metrics::render(const MetricsSample& sample) const {
                 gauge(static_cast<double>(t.count), {{"status", t.status}, {"type", t.type}}));
         }
         families.push_back(std::move(f));
+        // Derived from the database, so every server reports the fleet's count and it survives
+        // restarts; it only grows (a missed task stays missed).
+        families.push_back(single("roomwise_task_deadline_misses_total",
+                                  "Tasks finished after their deadline or unfinished past it.",
+                                  MetricType::Counter,
+                                  static_cast<double>(sample.deadline_misses)));
     }
     // The serializer escapes label values and help text as the exposition format requires.
     return prometheus::TextSerializer{}.Serialize(families);

@@ -25,6 +25,8 @@ struct MetricsSample {
     std::size_t event_streams = 0;  ///< open dashboard streams (GET /events)
     bool tasks_known = false;       ///< false: the database could not be asked
     std::vector<TaskCountSample> tasks;
+    /// Tasks that missed their deadline (domain::missed_deadline); read with `tasks`.
+    std::int64_t deadline_misses = 0;
     std::size_t robot_streams = 0;             ///< open RobotLink streams
     std::uint64_t database_errors = 0;         ///< db::infrastructure_errors_total()
     const services::LatencyHistogram* task_request_latency = nullptr;

@@ -45,6 +45,7 @@ MetricsSample sample(const OperationalParts& p, std::size_t event_streams) {
             s.tasks.push_back({std::string(domain::to_string(c.status)),
                                std::string(domain::to_string(c.type)), c.count});
         }
+        s.deadline_misses = p.tasks.count_deadline_misses(p.clock.now());
         s.tasks_known = true;
     } catch (...) {
         s.tasks_known = false;  // database away: the other metrics still count

@@ -24,6 +24,7 @@ struct OperationalParts {
     const Metrics& metrics;
     DashboardFeed& dashboard;
     const security::RequestAuthorizer& authorizer;
+    const domain::Clock& clock;  ///< the server's (simulated) time, for deadline misses
     std::string truth_file;  ///< empty: no ground truth configured
 };
 

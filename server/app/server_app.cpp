@@ -142,6 +142,8 @@ struct ServerApp::Parts {
     std::mutex model_mu;
     domain::CostModel model;
 
+    /// The dispatcher's latest plan per pending task (derived, per server, not persisted).
+    services::PlanBoard plans;
     std::unique_ptr<services::Dispatcher> dispatcher;
     std::unique_ptr<services::TaskSubmission> submission;
     std::unique_ptr<services::FleetRecorder> recorder;
@@ -422,7 +424,7 @@ void start_services(Parts* p, const Config& config) {
             std::lock_guard lock(parts->model_mu);
             return parts->model;
         },
-        dopt);
+        dopt, &p->plans);
     p->submission =
         std::make_unique<services::TaskSubmission>(*p->tasks, p->world, *p->planner, *p->clock);
     services::FleetRecorder::Options recorder_options;
@@ -450,7 +452,7 @@ void start_services(Parts* p, const Config& config) {
         *p->submission, *p->tasks, *p->clock,
         [parts](const domain::RobotId& robot, std::vector<domain::TaskId> ids,
                 const std::string& reason) { parts->robot_link->notify_cancel(robot, ids, reason); },
-        [parts](std::size_t n) { parts->robot_link->nudge_idle(n); });
+        [parts](std::size_t n) { parts->robot_link->nudge_idle(n); }, &p->plans);
     p->environment_service = std::make_unique<api::EnvironmentServiceImpl>(
         *p->env, *p->measurements, *p->recorder, p->world, *p->clock, clock_info);
     p->weights_service = std::make_unique<api::WeightsServiceImpl>(
@@ -515,10 +517,10 @@ absl::Status start_http(Parts* p, const Config& config) {
     auto* parts = p;
     p->dashboard = std::make_unique<DashboardFeed>(
         *p->env, *p->tasks, *p->clock, p->clock_info.speed(),
-        [parts] { return parts->http->open_streams(); });
+        [parts] { return parts->http->open_streams(); }, &p->plans);
     p->operational = std::make_unique<OperationalParts>(OperationalParts{
         [parts] { return parts->housekeeping->ready(); }, *p->robot_link, *p->recorder,
-        *p->dispatcher, *p->tasks, p->metrics, *p->dashboard, *p->authorizer,
+        *p->dispatcher, *p->tasks, p->metrics, *p->dashboard, *p->authorizer, *p->clock,
         config.truth_file});
     add_operational_routes(*p->http, *p->operational);
     auto [host, port] = split_host_port(config.http_listen);

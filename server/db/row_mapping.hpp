@@ -14,7 +14,7 @@ namespace roomwise::db::detail {
 #define ROOMWISE_TASK_COLUMNS                                                                  \
     "id, type, status, priority, target_id, target_x_m, target_y_m, target_room_id, robot_id," \
     " dependency, description, attempts, last_error, created_at, earliest_start, start_time,"  \
-    " finish_time, attempt_token, distance_m, energy_pct, drive_seconds"
+    " finish_time, attempt_token, distance_m, energy_pct, drive_seconds, deadline"
 #define ROOMWISE_DOOR_STATE_COLUMNS \
     "id, name, x_m, y_m, room_id, init_open_possibility, status, last_update, is_used"
 #define ROOMWISE_STATION_STATE_COLUMNS \
@@ -46,6 +46,7 @@ inline domain::Task task_from_row(const Row& row) {
         t.odometry = domain::TaskOdometry{*distance, row.get<std::optional<double>>(19).value_or(0.0),
                                           row.get<std::optional<double>>(20).value_or(0.0)};
     }
+    t.deadline = row.get<std::optional<domain::Timestamp>>(21);
     return t;
 }
 

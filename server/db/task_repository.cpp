@@ -27,14 +27,15 @@ inline constexpr Statement kSelectTaskForUpdate{"select_task_for_update",
 inline constexpr Statement kLockDependency{"lock_dependency",
                                            "SELECT type FROM tasks WHERE id = $1 FOR SHARE"};
 
-// $1 x, $2 y, $3 room, $4 priority, $5 dependency, $6 description, $7 earliest_start, $8 now.
+// $1 x, $2 y, $3 room, $4 priority, $5 dependency, $6 description, $7 earliest_start, $8 now,
+// $9 deadline.
 inline constexpr Statement kInsertExecuteTask{
     "insert_execute_task",
     "WITH pos AS (INSERT INTO positions (x_m, y_m, room_id) VALUES ($1, $2, $3) RETURNING id),"
     " cp AS (INSERT INTO custom_points (position_id) SELECT id FROM pos RETURNING id)"
     " INSERT INTO tasks (type, status, priority, custom_point_id, target_x_m, target_y_m,"
-    "  target_room_id, dependency, description, earliest_start, created_at, updated_at)"
-    " SELECT 'Execute', 'Pending', $4, cp.id, $1, $2, $3, $5, $6, $7, $8, $8 FROM cp"
+    "  target_room_id, dependency, description, earliest_start, created_at, updated_at, deadline)"
+    " SELECT 'Execute', 'Pending', $4, cp.id, $1, $2, $3, $5, $6, $7, $8, $8, $9 FROM cp"
     " RETURNING " ROOMWISE_TASK_COLUMNS};
 
 // $1 status, $2 type, $3 robot, $4 created_after, $5 created_before, $6/$7 cursor, $8 limit.
@@ -52,6 +53,12 @@ inline constexpr Statement kListTasks{
 inline constexpr Statement kCountTasksByStatusAndType{
     "count_tasks_by_status_and_type",
     "SELECT status, type, count(*) FROM tasks GROUP BY status, type ORDER BY status, type"};
+
+// domain::missed_deadline in SQL. $1 now.
+inline constexpr Statement kCountDeadlineMisses{
+    "count_deadline_misses",
+    "SELECT count(*) FROM tasks WHERE deadline IS NOT NULL AND deadline < $1"
+    " AND (status IN ('Pending', 'Running') OR finish_time > deadline)"};
 
 // A canceled running task gets a new attempt token so the robot's late result is stale.
 inline constexpr Statement kCancelTask{
@@ -119,7 +126,7 @@ inline constexpr Statement kClaimExecute{
     " SELECT started.*, (SELECT count(*) FROM locked) FROM (SELECT 1) AS one"
     " LEFT JOIN started ON true"};
 /// Column of kClaimExecute's row that holds the number of tasks it locked.
-constexpr int kClaimLockedColumn = 21;
+constexpr int kClaimLockedColumn = 22;
 
 inline constexpr Statement kUseDoor{
     "use_door", "UPDATE doors SET is_used = true WHERE id = $1 AND NOT is_used RETURNING x_m, y_m"};
@@ -221,7 +228,7 @@ absl::StatusOr<Task> insert_execute(Transaction& tx, const NewExecuteTask& t,
         if (auto s = check_dependency(tx, *dependency); !s.ok()) return s;
     }
     const auto r = tx.exec(kInsertExecuteTask, t.target.x_m, t.target.y_m, t.target_room,
-                           t.priority, dependency, t.description, t.earliest_start, now);
+                           t.priority, dependency, t.description, t.earliest_start, now, t.deadline);
     return detail::task_from_row(r[0]);
 }
 
@@ -312,6 +319,11 @@ std::vector<TaskCount> TaskRepository::count_by_status_and_type() {
         out.push_back({*status, *type, row.get<std::int64_t>(2)});
     }
     return out;
+}
+
+std::int64_t TaskRepository::count_deadline_misses(Timestamp now) {
+    auto conn = pool_.acquire();
+    return conn->exec(kCountDeadlineMisses, now)[0].get<std::int64_t>(0);
 }
 
 absl::StatusOr<CancelResult> TaskRepository::cancel(domain::TaskId id, Timestamp now) {

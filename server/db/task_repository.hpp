@@ -76,6 +76,10 @@ public:
     /// Serves /metrics and the dashboard's counters.
     std::vector<TaskCount> count_by_status_and_type();
 
+    /// How many tasks have missed their deadline as of `now` (domain::missed_deadline): finished
+    /// after it, or unfinished with it passed. Serves /metrics.
+    std::int64_t count_deadline_misses(domain::Timestamp now);
+
     /// Pending -> Canceled. Running -> Canceled with `notify_robot` set (its result will be
     /// stale); a gather/charging task frees its door/station. Finished -> FAILED_PRECONDITION.
     /// Its unfinished dependents (the rest of a chain) are canceled too, with a last_error

@@ -44,5 +44,11 @@ std::optional<TaskStatus> task_status_from_string(std::string_view s) {
     return std::nullopt;
 }
 
+bool missed_deadline(const Task& t, Timestamp now) {
+    if (!t.deadline || *t.deadline >= now) return false;
+    if (!is_final(t.status)) return true;
+    return t.finish_time && *t.finish_time > *t.deadline;
+}
+
 }  // namespace roomwise::domain
 

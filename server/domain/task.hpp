@@ -71,4 +71,10 @@ struct Task {
     std::optional<Timestamp> deadline;
 };
 
+/// Whether `t` missed its deadline as of `now`: it has one, and it finished (completed,
+/// canceled or failed) after it, or is still unfinished when it has passed. A task finished by
+/// its deadline, or without one, never misses; once missed, a task stays missed, so a count of
+/// misses only grows (the /metrics counter, docs/api.md).
+[[nodiscard]] bool missed_deadline(const Task& t, Timestamp now);
+
 }  // namespace roomwise::domain

@@ -87,6 +87,7 @@ absl::StatusOr<Task> MemoryTaskStore::insert_execute(const services::NewExecuteT
     task.description = t.description;
     task.created_at = now;
     task.earliest_start = t.earliest_start;
+    task.deadline = t.deadline;
     rows_[task.id] = Row{task, std::nullopt};
     return task;
 }

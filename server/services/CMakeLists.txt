@@ -3,6 +3,7 @@ add_library(roomwise_services
   claim_reservations.cpp
   dispatcher.cpp
   offer_claim.cpp
+  plan_board.cpp
   snapshot_cache.cpp
   task_submission.cpp
   fleet_recorder.cpp

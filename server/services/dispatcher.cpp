@@ -10,9 +10,11 @@ namespace roomwise::services {
 
 Dispatcher::Dispatcher(TaskStore& tasks, const allocator::Allocator& allocator,
                        const PathPlanner& planner, const domain::Building& building,
-                       const domain::Clock& clock, CostModelSource model, Options options)
+                       const domain::Clock& clock, CostModelSource model, Options options,
+                       PlanBoard* plans)
     : tasks_(tasks), allocator_(allocator), planner_(planner), building_(building), clock_(clock),
-      model_(std::move(model)), options_(options), reservations_(options.reservation_hold),
+      model_(std::move(model)), options_(options), plans_(plans),
+      reservations_(options.reservation_hold),
       snapshots_({[this] { return tasks_.load_snapshot(); }, [this] { return tasks_.changes(); },
                   [] { return domain::steady_now(); }},
                  options.snapshot_max_age) {}
@@ -42,6 +44,7 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
         stages_.decide.record(domain::steady_now() - decide_from);
         if (!decided) continue;  // every offer was taken by concurrent decisions: reload
         auto& decision = decided->decision;
+        if (plans_) plans_->post(now, decision.plans, snapshot.pending_execute);
         if (decision.kind == allocator::DecisionKind::kIdle || !decision.offer) {
             Assignment idle;
             idle.kind = allocator::DecisionKind::kIdle;
@@ -154,6 +157,11 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
         return claimed.status();
     }
     a.tasks = std::move(*claimed);
+    if (plans_ && !a.tasks.empty()) {
+        std::vector<domain::TaskId> handed_out;
+        for (const auto& t : a.tasks) handed_out.push_back(t.id);
+        plans_->forget(handed_out);
+    }
     a.attempt_token = a.tasks.empty() ? 0 : a.tasks.front().attempt_token;
     for (auto& g : a.goals) {
         if (!g.task_id && !a.tasks.empty()) g.task_id = a.tasks.front().id;

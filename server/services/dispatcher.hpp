@@ -16,6 +16,7 @@
 #include "domain/fleet_state.hpp"
 #include "services/claim_reservations.hpp"
 #include "services/latency_histogram.hpp"
+#include "services/plan_board.hpp"
 #include "services/ports/path_planner.hpp"
 #include "services/ports/task_store.hpp"
 #include "services/snapshot_cache.hpp"
@@ -77,9 +78,11 @@ public:
         std::chrono::milliseconds snapshot_max_age{100};
     };
 
+    /// `plans`, when given, receives every decision's task plans (PlanBoard) and loses the
+    /// plans of the tasks a claim hands out; it must outlive the dispatcher.
     Dispatcher(TaskStore& tasks, const allocator::Allocator& allocator, const PathPlanner& planner,
                const domain::Building& building, const domain::Clock& clock, CostModelSource model,
-               Options options);
+               Options options, PlanBoard* plans = nullptr);
 
     /// Answers a robot's task request. Store loss surfaces as the store's exception
     /// (db::DatabaseUnavailable for PostgreSQL).
@@ -121,6 +124,7 @@ private:
     const domain::Clock& clock_;
     CostModelSource model_;
     Options options_;
+    PlanBoard* plans_;
     std::mutex reservations_mu_;  ///< guards reservations_ (held for bookkeeping only)
     ClaimReservations reservations_;
     SnapshotCache snapshots_;

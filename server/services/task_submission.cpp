@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/time/time.h"
 
 namespace roomwise::services {
 
@@ -52,8 +53,34 @@ absl::Status TaskSubmission::validate_common(int priority, const std::string& de
     return absl::OkStatus();
 }
 
+namespace {
+
+std::string utc(domain::Timestamp t) {
+    return absl::FormatTime("%Y-%m-%dT%H:%M:%E*SZ", absl::FromChrono(t), absl::UTCTimeZone());
+}
+
+}  // namespace
+
+absl::Status TaskSubmission::validate_deadline(std::optional<domain::Timestamp> deadline,
+                                               std::optional<domain::Timestamp> earliest_start,
+                                               domain::Timestamp now) const {
+    if (!deadline) return absl::OkStatus();
+    if (*deadline < now) {
+        return absl::InvalidArgumentError(absl::StrCat("deadline ", utc(*deadline),
+                                                       " is in the past (now ", utc(now), ")"));
+    }
+    if (earliest_start && *deadline < *earliest_start) {
+        return absl::InvalidArgumentError(absl::StrCat("deadline ", utc(*deadline),
+                                                       " is before earliest_start ",
+                                                       utc(*earliest_start)));
+    }
+    return absl::OkStatus();
+}
+
 absl::StatusOr<domain::Task> TaskSubmission::submit(const ExecuteRequest& r) {
     if (auto st = validate_common(r.priority, r.description); !st.ok()) return st;
+    const auto now = clock_.now();
+    if (auto st = validate_deadline(r.deadline, r.earliest_start, now); !st.ok()) return st;
     if (auto st = validate_point(r.target, "target"); !st.ok()) return st;
     NewExecuteTask t;
     t.target = r.target;
@@ -62,18 +89,22 @@ absl::StatusOr<domain::Task> TaskSubmission::submit(const ExecuteRequest& r) {
     t.earliest_start = r.earliest_start;
     t.dependency = r.dependency;
     t.description = r.description;
-    return tasks_.create_execute_task(t, clock_.now());
+    t.deadline = r.deadline;
+    return tasks_.create_execute_task(t, now);
 }
 
 absl::StatusOr<std::vector<domain::Task>> TaskSubmission::submit_chain(
     std::span<const domain::Point2> points, int priority,
-    std::optional<domain::Timestamp> earliest_start, const std::string& description) {
+    std::optional<domain::Timestamp> earliest_start, const std::string& description,
+    std::optional<domain::Timestamp> deadline) {
     if (points.empty()) return absl::InvalidArgumentError("points must hold at least one point");
     if (points.size() > kMaxChainLength) {
         return absl::InvalidArgumentError(absl::StrCat("a chain holds at most ", kMaxChainLength,
                                                        " points, got ", points.size()));
     }
     if (auto st = validate_common(priority, description); !st.ok()) return st;
+    const auto now = clock_.now();
+    if (auto st = validate_deadline(deadline, earliest_start, now); !st.ok()) return st;
     std::vector<NewExecuteTask> tasks;
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (auto st = validate_point(points[i], absl::StrCat("points[", i, "]")); !st.ok()) return st;
@@ -83,9 +114,10 @@ absl::StatusOr<std::vector<domain::Task>> TaskSubmission::submit_chain(
         t.priority = priority;
         t.earliest_start = earliest_start;
         t.description = description;
+        t.deadline = deadline;
         tasks.push_back(std::move(t));
     }
-    return tasks_.create_chain(tasks, clock_.now());
+    return tasks_.create_chain(tasks, now);
 }
 
 }  // namespace roomwise::services

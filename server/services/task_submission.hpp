@@ -21,10 +21,13 @@ struct ExecuteRequest {
     std::optional<domain::Timestamp> earliest_start;
     std::optional<domain::TaskId> dependency;
     std::string description;
+    /// Finish by then if at all possible; not in the past, not before earliest_start.
+    std::optional<domain::Timestamp> deadline;
 };
 
 /// Validates and stores users' execute tasks and chains: priority 2..4, description at most
 /// kMaxDescriptionBytes without NUL bytes, every point finite, on the map, free and reachable.
+/// A deadline must not be in the past (by the injected clock) nor before earliest_start.
 /// Every rejection is INVALID_ARGUMENT (or NOT_FOUND for a missing dependency) with the offending
 /// value in the message; a chain with one bad point stores none.
 class TaskSubmission {
@@ -39,13 +42,18 @@ public:
     absl::StatusOr<std::vector<domain::Task>> submit_chain(std::span<const domain::Point2> points,
                                                            int priority,
                                                            std::optional<domain::Timestamp> earliest_start,
-                                                           const std::string& description);
+                                                           const std::string& description,
+                                                           std::optional<domain::Timestamp> deadline =
+                                                               std::nullopt);
 
     /// Checks one target point: finite, on the map, in a free cell, reachable from the corridor.
     [[nodiscard]] absl::Status validate_point(domain::Point2 p, const std::string& field) const;
 
 private:
     [[nodiscard]] absl::Status validate_common(int priority, const std::string& description) const;
+    [[nodiscard]] absl::Status validate_deadline(std::optional<domain::Timestamp> deadline,
+                                                 std::optional<domain::Timestamp> earliest_start,
+                                                 domain::Timestamp now) const;
 
     TaskStore& tasks_;
     const world::World& world_;

@@ -120,6 +120,12 @@ absl::StatusOr<std::unique_ptr<FleetSimulation>> FleetSimulation::create(
             "need robots >= 1 (got ", options.robots, "), day hours > 0 (", options.day_hours,
             "), speed > 0 (", options.speed, ") and rate >= 0 (", options.rate_per_hour, ")"));
     }
+    if (!(options.deadline_fraction >= 0 && options.deadline_fraction <= 1) ||
+        !(options.deadline_min > 0)) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "need deadline fraction in [0, 1] (got ", options.deadline_fraction,
+            ") and deadline minutes > 0 (", options.deadline_min, ")"));
+    }
     return std::unique_ptr<FleetSimulation>(new FleetSimulation(world, schedule, std::move(options)));
 }
 
@@ -208,7 +214,8 @@ const domain::OpenPossibilityLookup& FleetSimulation::lookup() const {
     return *table_;
 }
 
-void FleetSimulation::submit(const std::vector<common::Point>& points, int priority) {
+void FleetSimulation::submit(const std::vector<common::Point>& points, int priority,
+                             std::optional<domain::Timestamp> deadline) {
     ++counters_.submissions;
     std::size_t created = 0;
     if (points.size() == 1) {
@@ -216,12 +223,13 @@ void FleetSimulation::submit(const std::vector<common::Point>& points, int prior
         req.target = {points[0].x_m, points[0].y_m};
         req.priority = priority;
         req.description = "roomwise-sim workload";
+        req.deadline = deadline;
         if (submission_->submit(req).ok()) created = 1;
     } else {
         std::vector<domain::Point2> ps;
         for (const auto& p : points) ps.push_back({p.x_m, p.y_m});
         if (auto t = submission_->submit_chain(ps, priority, std::nullopt,
-                                               "roomwise-sim workload chain");
+                                               "roomwise-sim workload chain", deadline);
             t.ok()) {
             created = 1;  // a chain goes to one robot
         }
@@ -358,6 +366,8 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
     sim::WorkloadConfig wc;
     wc.tasks_per_hour = options_.rate_per_hour;
     wc.chain_fraction = options_.chain_fraction;
+    wc.deadline_fraction = options_.deadline_fraction;
+    wc.deadline_min = options_.deadline_min;
     wc.seed = day_seed * 7919 + 1;
     wc.start = start;
     sim::WorkloadGenerator workload(wc, building_);
@@ -457,7 +467,7 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
                                         r->core->pose().yaw_rad});
         }
         // Workload arrivals (the first call only started the process).
-        for (const auto& s : workload.due(now)) submit(s.points, s.priority);
+        for (const auto& s : workload.due(now)) submit(s.points, s.priority, s.deadline);
         // Housekeeping: leases of the robots that hold tasks are renewed (their state
         // messages), expired ones requeued, heartbeats written.
         if (now >= next_housekeeping) {
@@ -491,6 +501,7 @@ std::vector<eval::TaskRecord> FleetSimulation::task_records() const {
         r.created_s = unix_s(t.created_at);
         if (t.start_time) r.start_s = unix_s(*t.start_time);
         if (t.finish_time) r.finish_s = unix_s(*t.finish_time);
+        if (t.deadline) r.deadline_s = unix_s(*t.deadline);
         if (t.odometry) {
             r.has_odometry = true;
             r.distance_m = t.odometry->distance_m;

@@ -36,6 +36,10 @@ struct FleetOptions {
     double day_hours = 10.0;
     double rate_per_hour = 60.0;   ///< execute submissions per simulated hour (roomwise-sim)
     double chain_fraction = 0.2;
+    /// Share of submissions given a deadline deadline_min minutes after arrival
+    /// (sim::WorkloadConfig; 0: none, the tasks are the same either way).
+    double deadline_fraction = 0.0;
+    double deadline_min = 30.0;
     int seed = 1;                  ///< the run's seed; day d uses seed x 100 + d (roomwise-eval)
     std::string strategy = "aware";
     /// The real fleet's clock speed being mirrored: the agents' 50 ms tick, the simulator's
@@ -124,7 +128,8 @@ private:
     void request(Robot& r, domain::Timestamp now);
     void record_outcome(Robot& r, const agent::TaskOutcome& o, domain::Timestamp now);
     void flush_measurements(Robot& r, domain::Timestamp now);
-    void submit(const std::vector<common::Point>& points, int priority);
+    void submit(const std::vector<common::Point>& points, int priority,
+                std::optional<domain::Timestamp> deadline);
 
     const world::World& world_;
     const sim::DoorSchedule& schedule_;

@@ -41,6 +41,8 @@ struct Flags {
     double day_hours = 10;
     double rate = 60;
     double chain_fraction = 0.2;
+    double deadline_fraction = 0;  // share of submissions with a deadline (issue 18)
+    double deadline_min = 30;      // minutes from arrival to deadline
     double speed = 300;
     double idle_retry_sim_s = 60;
     int answer_delay_ticks = 1;
@@ -192,6 +194,8 @@ int main(int argc, char** argv) {
     parser.add("day-hours", &f.day_hours, "simulated hours per day (from 08:00 UTC)");
     parser.add("rate", &f.rate, "execute submissions per simulated hour");
     parser.add("chain-fraction", &f.chain_fraction, "share of submissions that are chains");
+    parser.add("deadline-fraction", &f.deadline_fraction, "share of submissions given a deadline (0: none)");
+    parser.add("deadline-min", &f.deadline_min, "minutes from a submission's arrival to its deadline");
     parser.add("speed", &f.speed, "the real fleet's clock speed mirrored (ticks, broadcasts, lease)");
     parser.add("idle-retry-sim-s", &f.idle_retry_sim_s, "the server's idle retry floor, simulated s");
     parser.add("answer-delay-ticks", &f.answer_delay_ticks, "ticks from a task request to its answer");
@@ -289,6 +293,8 @@ int main(int argc, char** argv) {
                     o.day_hours = f.day_hours;
                     o.rate_per_hour = f.rate;
                     o.chain_fraction = f.chain_fraction;
+                    o.deadline_fraction = f.deadline_fraction;
+                    o.deadline_min = f.deadline_min;
                     o.seed = seed;
                     o.strategy = strategy;
                     o.speed = f.speed;

@@ -551,6 +551,41 @@ TYPED_TEST_P(TaskStoreContract, RunningTasksAreTheRobotsRunningOnesInCreationOrd
     (void)pending;
 }
 
+TYPED_TEST_P(TaskStoreContract, ADeadlineIsStoredReturnedAndReachesTheSnapshot) {
+    auto& s = this->store();
+    services::NewExecuteTask n{{1.0, 2.0}, 1, 3, {}, {}, "by noon"};
+    n.deadline = at(3 * 3600);
+    auto with = s.create_execute_task(n, at());
+    ASSERT_TRUE(with.ok()) << with.status();
+    EXPECT_EQ(with->deadline, at(3 * 3600));
+    const auto without = this->create();
+    EXPECT_EQ(without.deadline, std::nullopt);
+    EXPECT_EQ(this->reread(with->id).deadline, at(3 * 3600));
+
+    // Every task of a chain keeps its own deadline.
+    std::vector<services::NewExecuteTask> chain{{{1, 1}, 1, 2, {}, {}, "a"},
+                                                {{2, 2}, 2, 2, {}, {}, "b"}};
+    chain[0].deadline = at(600);
+    chain[1].deadline = at(600);
+    auto stored = s.create_chain(chain, at(1));
+    ASSERT_TRUE(stored.ok()) << stored.status();
+    EXPECT_EQ((*stored)[1].deadline, at(600));
+
+    // The allocator sees it; a failed attempt keeps it; a claim and a result keep it.
+    std::map<domain::TaskId, std::optional<domain::Timestamp>> seen;
+    for (const auto& t : s.load_snapshot().pending_execute) seen[t.id] = t.deadline;
+    EXPECT_EQ(seen.at(with->id), at(3 * 3600));
+    EXPECT_EQ(seen.at(without.id), std::nullopt);
+    EXPECT_EQ(seen.at((*stored)[0].id), at(600));
+    const auto claimed = this->claim("r1", {with->id}, 2);
+    ASSERT_EQ(claimed.size(), 1u);
+    EXPECT_EQ(claimed.front().deadline, at(3 * 3600));
+    auto failed = s.record_result(with->id, claimed.front().attempt_token, TaskOutcome::kFailed,
+                                  "door closed", at(3));
+    ASSERT_TRUE(failed.ok()) << failed.status();
+    EXPECT_EQ(failed->deadline, at(3 * 3600));
+}
+
 REGISTER_TYPED_TEST_SUITE_P(
     TaskStoreContract, CreateGetAndUnknownIds, BadInputIsRejected,
     AChainLinksEachToThePreviousAllOrNothing, SnapshotHoldsPendingTasksPrerequisitesDoorsStations,
@@ -560,6 +595,7 @@ REGISTER_TYPED_TEST_SUITE_P(
     ExpiredLeasesAreRequeuedOrEnded, CancelPendingRunningAndFinished,
     CancelingAPrerequisiteCancelsTheRestOfItsChain, OdometryIsSummedAndAStaleResultAddsNothing,
     EveryWriteThatCanChangeTheSnapshotIsCounted,
-    RunningTasksAreTheRobotsRunningOnesInCreationOrder);
+    RunningTasksAreTheRobotsRunningOnesInCreationOrder,
+    ADeadlineIsStoredReturnedAndReachesTheSnapshot);
 
 }  // namespace roomwise::contract

@@ -106,6 +106,27 @@ json run_metrics(const std::vector<TaskRecord>& tasks, const RunInfo& run) {
             gathering_s += run_finish - run_start;
         }
     }
+    // Deadlines (issue 18): a task finished after its deadline, or unfinished when the run ended
+    // with the deadline passed, missed it.
+    double end_s = -INFINITY;
+    if (run.end_s) {
+        end_s = *run.end_s;
+    } else if (!day_starts.empty() && run.day_hours > 0) {
+        end_s = day_starts.back() + run.day_hours * 3600.0;
+    } else {
+        for (const auto& t : tasks) {
+            end_s = std::max({end_s, t.created_s, t.start_s.value_or(-INFINITY),
+                              t.finish_s.value_or(-INFINITY)});
+        }
+    }
+    long deadline_tasks = 0, deadline_misses = 0;
+    for (const auto& t : tasks) {
+        if (t.type != Type::kExecute || !t.deadline_s) continue;
+        ++deadline_tasks;
+        const bool late = t.completed ? t.finish_s.value_or(INFINITY) > *t.deadline_s
+                                      : *t.deadline_s < end_s;
+        if (late) ++deadline_misses;
+    }
     // Busy time: the union of each robot's task intervals (a chain's tasks share a start).
     double busy_s = 0;
     for (auto& [robot, iv] : busy) {
@@ -183,6 +204,8 @@ json run_metrics(const std::vector<TaskRecord>& tasks, const RunInfo& run) {
         {"first_attempt_success", attempted ? double(first_attempt) / attempted : NAN},
         {"failed_trips", failed_trips},
         {"failed_trips_per_completed", completed ? double(failed_trips) / completed : NAN},
+        {"deadline_tasks", deadline_tasks},
+        {"deadline_misses", deadline_misses},
         {"completion_mean_s", completion_s.empty() ? NAN : mean},
         {"completion_p50_s", percentile(completion_s, 0.5)},
         {"completion_p95_s", percentile(completion_s, 0.95)},

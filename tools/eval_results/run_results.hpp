@@ -21,6 +21,7 @@ struct TaskRecord {
     double created_s = 0;
     std::optional<double> start_s;
     std::optional<double> finish_s;
+    std::optional<double> deadline_s;  ///< execute tasks submitted with a deadline
     bool has_odometry = false;  ///< an attempt reported odometry
     double distance_m = 0, energy_pct = 0, drive_s = 0;
 };
@@ -38,6 +39,10 @@ struct RunInfo {
     double days = 1;
     std::vector<double> day_starts;  ///< Unix seconds of each day's start; empty: one span
     double day_hours = 0;            ///< 0: no day clamping
+    /// When the run ended (Unix seconds, simulated): an unfinished task whose deadline is
+    /// before it missed it. Unset: the end of the last day (day_starts, day_hours), or else the
+    /// last time any task of the run started or finished.
+    std::optional<double> end_s;
     nlohmann::json learning_curve = nlohmann::json::array();  ///< one `learning` line per day
 };
 

@@ -11,7 +11,10 @@ interface Robot { id: string; battery: number; pose?: { x: number; y: number; ya
 interface Task {
   id: string; type: string; status: string; priority: number; targetId: string; target?: Point; roomId: number;
   robotId: string; dependency: string; description: string; attempts: number; lastError: string; createdAt?: string;
+  deadline?: string; plan?: DispatchPlan;
 }
+/// The dispatcher's latest plan for a pending task (expected policy only; docs/api.md).
+interface DispatchPlan { pSuccess: number; plannedStart?: string; eta?: string; deferred: boolean; plannedAt?: string }
 interface Building {
   name: string; originX: number; originY: number; resolution: number; width: number; height: number;
   occupancyRle: number[]; rooms: Room[]; doors: Door[]; stations: Station[];
@@ -210,6 +213,9 @@ function typeLabel(s: string): string {
 }
 
 // ---- tables ------------------------------------------------------------------------------
+/// A wire timestamp as the simulated clock's time of day (UTC, HH:MM:SS), as the clock shows it.
+function clockTime(iso: string): string { return new Date(iso).toISOString().slice(11, 19); }
+
 function cell(tr: HTMLTableRowElement, text: string, cls?: string) {
   const td = tr.insertCell(); td.textContent = text; if (cls) td.className = cls;
 }
@@ -256,6 +262,10 @@ function renderTables() {
     cell(tr, t.target ? `(${t.target.x.toFixed(1)}, ${t.target.y.toFixed(1)})` : '–');
     cell(tr, t.robotId || '–');
     cell(tr, String(t.attempts));
+    cell(tr, t.plan ? `${(100 * t.plan.pSuccess).toFixed(0)} %` : '–', 'plan-p');
+    cell(tr, t.plan?.plannedStart ? `${clockTime(t.plan.plannedStart)}${t.plan.deferred ? ' (deferred)' : ''}` : '–', 'plan-start');
+    cell(tr, t.plan?.eta ? clockTime(t.plan.eta) : '–', 'plan-eta');
+    cell(tr, t.deadline ? clockTime(t.deadline) : '–', 'deadline');
     cell(tr, t.lastError, 'err');
   }
   tasks.dataset.rows = String(shown.length);

@@ -22,6 +22,8 @@ struct NewExecuteTask {
     std::optional<domain::Timestamp> earliest_start;
     std::optional<domain::TaskId> dependency;  ///< an existing execute task
     std::string description;
+    /// Finish by then if at all possible (domain::Task::deadline); nullopt: none.
+    std::optional<domain::Timestamp> deadline;
 };
 
 /// Result of `cancel`: the task after the change, and the robot to tell when it was running.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <set>
 
@@ -317,6 +318,80 @@ TEST_F(TaskServiceTest, FarTimestampsSaturateInsteadOfWrappingIntoThePast) {
     ASSERT_TRUE(st.ok()) << st.error_message();
     EXPECT_GT(t.earliest_start().seconds(), kYear2262);
     EXPECT_GT(existing.id(), 0);
+}
+
+TEST_F(TaskServiceTest, ADeadlineIsStoredAndReturnedOnTheTaskAndItsChain) {
+    const auto in_an_hour = std::time(nullptr) + 3600;
+    v1::SubmitTaskRequest req;
+    req.mutable_target()->set_x(kRoom1X);
+    req.mutable_target()->set_y(kRoom1Y);
+    req.set_priority(3);
+    req.mutable_deadline()->set_seconds(in_an_hour);
+    v1::Task t;
+    auto st = stub_->SubmitTask(context().get(), req, &t);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(t.deadline().seconds(), in_an_hour);
+    v1::GetTaskRequest get;
+    get.set_id(t.id());
+    v1::Task got;
+    ASSERT_TRUE(stub_->GetTask(context().get(), get, &got).ok());
+    EXPECT_EQ(got.deadline().seconds(), in_an_hour);
+    EXPECT_FALSE(got.has_plan());  // the thesis policy (the default) plans nothing
+    EXPECT_FALSE(submit_ok().has_deadline());
+
+    v1::SubmitChainRequest chain;
+    for (double x : {2.0, 4.0}) {
+        auto* p = chain.add_points();
+        p->set_x(x);
+        p->set_y(kRoom1Y);
+    }
+    chain.set_priority(2);
+    chain.mutable_deadline()->set_seconds(in_an_hour + 60);
+    v1::SubmitChainResponse resp;
+    st = stub_->SubmitChain(context().get(), chain, &resp);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    ASSERT_EQ(resp.tasks_size(), 2);
+    for (const auto& c : resp.tasks()) EXPECT_EQ(c.deadline().seconds(), in_an_hour + 60);
+
+    v1::ListTasksRequest list;
+    list.set_page_size(1000);
+    v1::ListTasksResponse page;
+    ASSERT_TRUE(stub_->ListTasks(context().get(), list, &page).ok());
+    bool seen = false;
+    for (const auto& l : page.tasks()) {
+        if (l.id() == t.id()) seen = l.deadline().seconds() == in_an_hour;
+    }
+    EXPECT_TRUE(seen);
+}
+
+TEST_F(TaskServiceTest, ADeadlineInThePastOrOutOfRangeIsInvalidAndNamed) {
+    v1::SubmitTaskRequest req;
+    req.mutable_target()->set_x(kRoom1X);
+    req.mutable_target()->set_y(kRoom1Y);
+    req.set_priority(3);
+    req.mutable_deadline()->set_seconds(std::time(nullptr) - 60);
+    v1::Task t;
+    auto st = stub_->SubmitTask(context().get(), req, &t);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("deadline"));
+    EXPECT_THAT(st.error_message(), HasSubstr("in the past"));
+
+    req.mutable_deadline()->set_seconds(std::time(nullptr) + 60);
+    req.mutable_deadline()->set_nanos(-1);
+    st = stub_->SubmitTask(context().get(), req, &t);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("deadline"));
+
+    v1::SubmitChainRequest chain;
+    auto* p = chain.add_points();
+    p->set_x(kRoom1X);
+    p->set_y(kRoom1Y);
+    chain.set_priority(3);
+    chain.mutable_deadline()->set_seconds(std::time(nullptr) - 60);
+    v1::SubmitChainResponse resp;
+    st = stub_->SubmitChain(context().get(), chain, &resp);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), HasSubstr("deadline"));
 }
 
 TEST_F(TaskServiceTest, CancelPendingThenAgainThenUnknown) {

@@ -343,6 +343,62 @@ TEST_F(GatewayTest, HealthAndMetrics) {
     EXPECT_THAT(metrics->body, HasSubstr("roomwise_connected_robots"));
 }
 
+/// RFC 3339 of Unix seconds `s` (UTC), as the proto3 JSON mapping writes a Timestamp.
+std::string rfc3339(std::time_t s) {
+    std::tm tm{};
+    gmtime_r(&s, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
+}
+
+TEST_F(GatewayTest, DeadlinesOverJsonAndTheirMissesOnMetrics) {
+    const auto in_an_hour = std::time(nullptr) + 3600;
+    auto r = post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}},
+                                    {"priority", 3},
+                                    {"deadline", rfc3339(in_an_hour)}});
+    ASSERT_EQ(r.status, 200) << r.raw;
+    EXPECT_EQ(r.body.value("deadline", ""), rfc3339(in_an_hour));
+    const auto id = r.body["id"].get<std::string>();
+    auto got = get("/v1/tasks/" + id);
+    EXPECT_EQ(got.body.value("deadline", ""), rfc3339(in_an_hour)) << got.raw;
+    EXPECT_FALSE(got.body.contains("plan")) << got.raw;  // the thesis policy plans nothing
+
+    auto chain = post("/v1/tasks:chain", json{{"points", {{{"x", 2.0}, {"y", 4.0}}, {{"x", 4.0}, {"y", 4.0}}}},
+                                              {"priority", 2},
+                                              {"deadline", rfc3339(in_an_hour)}});
+    ASSERT_EQ(chain.status, 200) << chain.raw;
+    for (const auto& t : chain.body["tasks"]) EXPECT_EQ(t.value("deadline", ""), rfc3339(in_an_hour));
+
+    expect_error(post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}},
+                                        {"priority", 3},
+                                        {"deadline", rfc3339(std::time(nullptr) - 60)}}),
+                 400, "INVALID_ARGUMENT", "deadline");
+    expect_error(post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}},
+                                        {"priority", 3},
+                                        {"deadline", "next tuesday"}}),
+                 400, "INVALID_ARGUMENT", "deadline");
+
+    // A task whose deadline passes while it is pending is a miss on /metrics.
+    const auto misses = [&] {
+        const auto m = client_->Get("/metrics");
+        EXPECT_TRUE(m);
+        const std::string key = "\nroomwise_task_deadline_misses_total ";
+        const auto at = m ? m->body.find(key) : std::string::npos;
+        EXPECT_NE(at, std::string::npos) << (m ? m->body : "");
+        return at == std::string::npos ? -1.0 : std::stod(m->body.substr(at + key.size()));
+    };
+    const double before = misses();
+    const auto soon = std::time(nullptr) + 2;
+    ASSERT_EQ(post("/v1/tasks", json{{"target", {{"x", 3.0}, {"y", 4.0}}},
+                                     {"priority", 3},
+                                     {"deadline", rfc3339(soon)}})
+                  .status,
+              200);
+    std::this_thread::sleep_for(std::chrono::seconds(soon - std::time(nullptr) + 1));
+    EXPECT_GE(misses(), before + 1);
+}
+
 TEST_F(GatewayTest, PaginationSeesEachTaskOnceWhileTasksAreAdded) {
     std::set<std::int64_t> before;
     for (int i = 0; i < 6; ++i) before.insert(submit(9.0, 15.0));

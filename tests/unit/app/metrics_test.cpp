@@ -55,5 +55,17 @@ TEST(MetricsTest, StagesAreLabelledSeries) {
     EXPECT_EQ(text.find("# TYPE roomwise_task_request_stage_seconds", first + 1), std::string::npos);
 }
 
+TEST(MetricsTest, DeadlineMissesAreACounterBesideTheTaskCounts) {
+    MetricsSample s;
+    s.tasks_known = true;
+    s.deadline_misses = 4;
+    const auto text = Metrics{}.render(s);
+    EXPECT_THAT(text, HasSubstr("# TYPE roomwise_task_deadline_misses_total counter\n"));
+    EXPECT_THAT(text, HasSubstr("roomwise_task_deadline_misses_total 4\n"));
+    // Not reported while the database could not be asked.
+    s.tasks_known = false;
+    EXPECT_THAT(Metrics{}.render(s), Not(HasSubstr("roomwise_task_deadline_misses_total")));
+}
+
 }  // namespace
 }  // namespace roomwise::app

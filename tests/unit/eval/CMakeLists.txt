@@ -2,3 +2,10 @@
 add_test(NAME eval_report
   COMMAND ${ROOMWISE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/eval_report_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(eval_report PROPERTIES LABELS unit TIMEOUT 120)
+
+# The results document's metrics (tools/eval_results): deadline misses.
+include(GoogleTest)
+add_executable(roomwise_eval_results_tests run_results_test.cpp)
+target_link_libraries(roomwise_eval_results_tests PRIVATE roomwise::eval_results roomwise::warnings
+  GTest::gtest GTest::gtest_main)
+gtest_discover_tests(roomwise_eval_results_tests PROPERTIES LABELS unit)

@@ -129,6 +129,33 @@ class Report(unittest.TestCase):
             with open(os.path.join(self.out, name + ".svg"), encoding="utf-8") as f:
                 self.assertIn("<svg", f.read(), name)
 
+    def test_no_deadline_table_without_deadlines(self):
+        self.assertNotIn("**Deadlines**", self.md)
+
+    def test_deadline_misses_when_present(self):
+        results = tempfile.mkdtemp(prefix="eval-report-deadlines-")
+        misses = {}
+        for path in glob.glob(os.path.join(FIXTURE, "results", "*.json")):
+            with open(path, encoding="utf-8") as f:
+                doc = json.load(f)
+            doc["metrics"]["deadline_tasks"] = 20
+            doc["metrics"]["deadline_misses"] = doc["seed"] + (0 if doc["strategy"] == "aware" else 5)
+            misses.setdefault(doc["strategy"], []).append(doc["metrics"]["deadline_misses"])
+            with open(os.path.join(results, os.path.basename(path)), "w", encoding="utf-8") as f:
+                json.dump(doc, f)
+        out = tempfile.mkdtemp(prefix="eval-report-out-")
+        subprocess.run(
+            [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),
+             "--results", results, "--out-dir", out], capture_output=True, text=True, check=True)
+        with open(os.path.join(out, "results.md"), encoding="utf-8") as f:
+            md = f.read()
+        rows = {r[0]: r for r in table_rows(md, "| strategy | runs | tasks with a deadline |")}
+        self.assertEqual(set(rows), {"aware", "blind"})
+        for name, v in misses.items():
+            mean, half = scipy_interval(v)
+            self.assertEqual(rows[name][3], f"{mean:.1f} ± {half:.1f}", name)
+            self.assertEqual(rows[name][2], "20.0 ± 0.0", name)
+
     def test_unknown_flag_is_an_error(self):
         done = subprocess.run(
             [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),

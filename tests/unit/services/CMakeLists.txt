@@ -6,11 +6,13 @@ add_executable(roomwise_services_tests
   housekeeping_test.cpp
   latency_histogram_test.cpp
   measurement_admission_test.cpp
+  plan_board_test.cpp
   robot_sessions_test.cpp
   snapshot_cache_test.cpp
+  task_submission_test.cpp
 )
 target_include_directories(roomwise_services_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/allocator)
 target_link_libraries(roomwise_services_tests PRIVATE roomwise::services roomwise::memory_stores
   roomwise::warnings
-  GTest::gtest GTest::gtest_main Threads::Threads)
+  GTest::gtest GTest::gmock GTest::gtest_main Threads::Threads)
 gtest_discover_tests(roomwise_services_tests PROPERTIES LABELS unit)

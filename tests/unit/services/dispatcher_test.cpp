@@ -156,5 +156,39 @@ TEST_F(DispatcherTest, ALowBatteryClaimsTheStation) {
     EXPECT_EQ(snap.stations.front().robot_id, "r1");
 }
 
+TEST_F(DispatcherTest, TheExpectedPolicysPlansArePostedAndAClaimedTaskLosesItsPlan) {
+    allocator::AllocatorConfig config;
+    config.policy = allocator::DispatchPolicy::kExpected;
+    allocator::Allocator expected{building, estimator, lookup, config};
+    PlanBoard board;
+    Dispatcher::Options options;
+    options.snapshot_max_age = 0ms;
+    Dispatcher planning(store, expected, planner, building, clock,
+                        [] { return domain::CostModel{}; }, options, &board);
+    const auto near = add_task({3.0, 0.0});
+    const auto far = add_task({40.0, 0.0});
+    auto a = planning.request_task(request("r1"));
+    ASSERT_TRUE(a.ok()) << a.status();
+    ASSERT_EQ(a->kind, DecisionKind::kExecute) << a->explanation;
+    ASSERT_EQ(a->tasks.front().id, near);
+    // The task handed out has no plan any more; the one left pending shows the decision's.
+    EXPECT_FALSE(board.plan_for(*store.get(near)));
+    const auto plan = board.plan_for(*store.get(far));
+    ASSERT_TRUE(plan);
+    EXPECT_EQ(plan->planned_at, clock.now());
+    EXPECT_EQ(plan->plan.task_id, far);
+    EXPECT_GE(plan->plan.eta, plan->plan.planned_start);
+    EXPECT_GT(plan->plan.p_success, 0.0);
+    EXPECT_EQ(board.size(), 1u);
+
+    // The thesis policy plans nothing: the dispatcher over it posts no plans.
+    PlanBoard thesis_board;
+    Dispatcher thesis(store, allocator_, planner, building, clock,
+                      [] { return domain::CostModel{}; }, options, &thesis_board);
+    add_task({5.0, 0.0});
+    ASSERT_TRUE(thesis.request_task(request("r2")).ok());
+    EXPECT_EQ(thesis_board.size(), 0u);
+}
+
 }  // namespace
 }  // namespace roomwise::services

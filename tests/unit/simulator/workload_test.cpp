@@ -149,6 +149,42 @@ TEST(WorkloadGenerator, FromAFixedStartALateOrSlowCallerGetsEveryArrival) {
     }
 }
 
+TEST(WorkloadGenerator, AShareOfSubmissionsGetsADeadlineAndTheTasksStayTheSame) {
+    const auto b = small_building();
+    const common::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
+    WorkloadConfig c;
+    c.tasks_per_hour = 120;
+    c.seed = 9;
+    c.start = t0;
+    WorkloadConfig with = c;
+    with.deadline_fraction = 0.3;
+    with.deadline_min = 20;
+    WorkloadGenerator plain(c, b), timed(with, b);
+    std::vector<Submission> a, z;
+    for (int minute = 1; minute <= 600; ++minute) {
+        const auto now = t0 + std::chrono::minutes{minute};
+        for (auto& s : plain.due(now)) a.push_back(std::move(s));
+        for (auto& s : timed.due(now)) {
+            if (s.deadline) {
+                // 20 minutes after its arrival, which is in the minute before this call.
+                EXPECT_GT(*s.deadline, now + std::chrono::minutes{19});
+                EXPECT_LE(*s.deadline, now + std::chrono::minutes{20});
+            }
+            z.push_back(std::move(s));
+        }
+    }
+    ASSERT_EQ(a.size(), z.size());
+    std::size_t with_deadline = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_FALSE(a[i].deadline);  // the default gives none
+        if (z[i].deadline) ++with_deadline;
+        ASSERT_EQ(a[i].points.size(), z[i].points.size());
+        EXPECT_EQ(a[i].priority, z[i].priority);
+        EXPECT_DOUBLE_EQ(a[i].points[0].x_m, z[i].points[0].x_m);
+    }
+    EXPECT_NEAR(static_cast<double>(with_deadline) / static_cast<double>(z.size()), 0.3, 0.06);
+}
+
 }  // namespace
 }  // namespace roomwise::sim
 

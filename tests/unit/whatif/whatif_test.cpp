@@ -297,6 +297,53 @@ TEST(WhatifEngine, RefusesWhatTheServerRefuses) {
     o = small();
     o.server.predictor = "no-such-model";
     EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
+    o = small();
+    o.deadline_fraction = 1.5;
+    EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
+    o = small();
+    o.deadline_min = 0;
+    EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
+}
+
+TEST(WhatifEngine, DeadlinesChangeNothingTheThesisPolicyDecidesAndAreCounted) {
+    // The thesis policy ignores deadlines: the same tasks, decisions and outcomes with and
+    // without them (the default, 0, gives none); the results document counts them.
+    auto with = small();
+    with.deadline_fraction = 0.5;
+    with.deadline_min = 15;
+    const auto a = run_in_child(small());
+    const auto b = run_in_child(with);
+    const auto split = [](const std::string& s) {
+        const auto brace = s.find('{');
+        return std::make_pair(s.substr(0, brace),
+                              brace == std::string::npos ? nlohmann::json{}
+                                                         : nlohmann::json::parse(s.substr(brace)));
+    };
+    const auto [tasks_a, metrics_a] = split(a);
+    const auto [tasks_b, metrics_b] = split(b);
+    EXPECT_GT(tasks_a.size(), 1000u);
+    EXPECT_EQ(tasks_a, tasks_b);
+    EXPECT_EQ(metrics_a["deadline_tasks"].get<long>(), 0);
+    EXPECT_EQ(metrics_a["deadline_misses"].get<long>(), 0);
+    const long n = metrics_b["deadline_tasks"].get<long>();
+    EXPECT_GT(n, 10);
+    EXPECT_LT(n, metrics_b["execute_submitted"].get<long>());
+    EXPECT_GE(metrics_b["deadline_misses"].get<long>(), 0);
+    EXPECT_LE(metrics_b["deadline_misses"].get<long>(), n);
+    EXPECT_EQ(metrics_a["failed_trips"], metrics_b["failed_trips"]);
+
+    // In the store: 15 minutes after the arrival, at most 15 minutes after the task was stored.
+    auto sim = make(with);
+    ASSERT_TRUE(sim);
+    sim->run_day(1, monday_morning());
+    long seen = 0;
+    for (const auto& t : sim->store().all_tasks()) {
+        if (!t.deadline) continue;
+        ++seen;
+        EXPECT_GT(*t.deadline, t.created_at);
+        EXPECT_LE(*t.deadline, t.created_at + std::chrono::minutes(15));
+    }
+    EXPECT_GT(seen, 10);
 }
 
 }  // namespace
