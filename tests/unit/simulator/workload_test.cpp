@@ -121,14 +121,22 @@ TEST(WorkloadGenerator, PoissonRateChainsAndPriorities) {
     EXPECT_NEAR(static_cast<double>(chains) / static_cast<double>(n), 0.2, 0.06);
 }
 
-TEST(WorkloadGenerator, FromAFixedStartALateOrSlowCallerGetsEveryArrival) {
-    // The same seed polled every minute, or once after 10 h and then in bursts: the same tasks.
-    const auto b = small_building();
-    const common::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
+common::Timestamp june_first() { return std::chrono::sys_days{std::chrono::year{2020} / 6 / 1}; }
+
+/// 120 submissions per hour, seed 9, arrivals counted from `t0`.
+WorkloadConfig from_fixed_start(common::Timestamp t0) {
     WorkloadConfig c;
     c.tasks_per_hour = 120;
     c.seed = 9;
     c.start = t0;
+    return c;
+}
+
+TEST(WorkloadGenerator, FromAFixedStartALateOrSlowCallerGetsEveryArrival) {
+    // The same seed polled every minute, or once after 10 h and then in bursts: the same tasks.
+    const auto b = small_building();
+    const common::Timestamp t0 = june_first();
+    const WorkloadConfig c = from_fixed_start(t0);
     WorkloadGenerator steady(c, b), late(c, b);
     std::vector<Submission> a, z;
     const auto end = t0 + std::chrono::hours{10};
@@ -151,11 +159,8 @@ TEST(WorkloadGenerator, FromAFixedStartALateOrSlowCallerGetsEveryArrival) {
 
 TEST(WorkloadGenerator, AShareOfSubmissionsGetsADeadlineAndTheTasksStayTheSame) {
     const auto b = small_building();
-    const common::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
-    WorkloadConfig c;
-    c.tasks_per_hour = 120;
-    c.seed = 9;
-    c.start = t0;
+    const common::Timestamp t0 = june_first();
+    const WorkloadConfig c = from_fixed_start(t0);
     WorkloadConfig with = c;
     with.deadline_fraction = 0.3;
     with.deadline_min = 20;
