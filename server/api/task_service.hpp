@@ -4,6 +4,7 @@
 
 #include "db/task_repository.hpp"
 #include "roomwise/v1/tasks.grpc.pb.h"
+#include "services/plan_board.hpp"
 #include "services/task_submission.hpp"
 
 namespace roomwise::api {
