@@ -17,3 +17,13 @@ add_executable(roomwise_api_tests
 target_link_libraries(roomwise_api_tests PRIVATE roomwise_api_test_server roomwise::warnings)
 add_test(NAME api_pg COMMAND roomwise_api_tests)
 set_tests_properties(api_pg PROPERTIES LABELS pg TIMEOUT 120)
+
+# The expected dispatch policy's plans on Task (its own server: --dispatch-policy expected).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB_API REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(nlohmann_json REQUIRED)
+add_executable(roomwise_api_plan_tests dispatch_plan_test.cpp)
+target_link_libraries(roomwise_api_plan_tests PRIVATE roomwise_api_test_server
+  PkgConfig::HTTPLIB_API nlohmann_json::nlohmann_json roomwise::warnings)
+add_test(NAME api_plan_pg COMMAND roomwise_api_plan_tests)
+set_tests_properties(api_plan_pg PROPERTIES LABELS pg TIMEOUT 120)

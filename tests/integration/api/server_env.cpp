@@ -10,6 +10,11 @@ namespace {
 
 ServerEnvironment* g_env = nullptr;
 
+std::function<void(app::Config&)>& config_hook() {
+    static std::function<void(app::Config&)> hook;  // constructed on first use: no init order
+    return hook;
+}
+
 }  // namespace
 
 app::Config ServerEnvironment::config() const {
@@ -21,6 +26,7 @@ app::Config ServerEnvironment::config() const {
     c.speed = 1.0;
     c.log_level = "warn";
     c.db_pool_size = 4;
+    if (config_hook()) config_hook()(c);
     return c;
 }
 
@@ -57,6 +63,8 @@ std::shared_ptr<grpc::Channel> ServerEnvironment::channel() const {
 }
 
 ServerEnvironment& ServerEnvironment::get() { return *g_env; }
+
+void set_config_hook(std::function<void(app::Config&)> hook) { config_hook() = std::move(hook); }
 
 std::unique_ptr<grpc::ClientContext> context(int timeout_s) {
     auto ctx = std::make_unique<grpc::ClientContext>();

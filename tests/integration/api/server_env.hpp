@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -35,6 +36,10 @@ private:
     std::filesystem::path root_;
     std::unique_ptr<app::ServerApp> app_;
 };
+
+/// Changes the configuration the environment starts its server with (e.g. another dispatch
+/// policy). Call it before the tests run: from a namespace-scope initializer of the test file.
+void set_config_hook(std::function<void(app::Config&)> hook);
 
 /// A client context with a deadline (seconds from now), so a hung server fails the test.
 std::unique_ptr<grpc::ClientContext> context(int timeout_s = 10);

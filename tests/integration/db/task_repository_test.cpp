@@ -453,5 +453,55 @@ TEST_F(TaskRepositoryTest, EveryWriteThatCanChangeTheSnapshotIsCounted) {
     EXPECT_EQ(repo.changes(), n) << "reads";
 }
 
+TEST_F(TaskRepositoryTest, DeadlineMissesAreCountedAsDomainMissedDeadlineSaysAndOnlyGrow) {
+    // Deadline at t = 100 s for each; the cases of domain::missed_deadline.
+    const auto with_deadline = [&](double created) {
+        NewExecuteTask n{{1.0, 2.0}, 1, 3, std::nullopt, std::nullopt, "timed"};
+        n.deadline = at(100);
+        auto t = repo.create_execute_task(n, at(created));
+        EXPECT_TRUE(t.ok()) << t.status();
+        return *t;
+    };
+    const auto on_time = with_deadline(0), late = with_deadline(1), pending = with_deadline(2);
+    const auto canceled_late = with_deadline(3);
+    (void)create();  // no deadline: never a miss
+    const auto finish = [&](const domain::Task& t, double when) {
+        const auto claimed = repo.claim_execute("r1", std::vector{t.id}, at(when - 1), 60s);
+        ASSERT_TRUE(claimed.ok()) << claimed.status();
+        ASSERT_TRUE(repo.record_result(t.id, claimed->front().attempt_token,
+                                       TaskOutcome::kSucceeded, "", at(when))
+                        .ok());
+    };
+    finish(on_time, 50);
+    EXPECT_EQ(repo.count_deadline_misses(at(99)), 0);
+    finish(late, 150);
+    ASSERT_TRUE(repo.cancel(canceled_late.id, at(160)).ok());
+    // At 200: late (finished at 150), pending (unfinished past 100), canceled at 160.
+    EXPECT_EQ(repo.count_deadline_misses(at(200)), 3);
+    std::int64_t by_domain = 0;
+    for (auto id : {on_time.id, late.id, pending.id, canceled_late.id}) {
+        by_domain += domain::missed_deadline(*repo.get(id), at(200)) ? 1 : 0;
+    }
+    EXPECT_EQ(by_domain, 3);
+    // Completing the pending one now keeps it a miss.
+    finish(pending, 210);
+    EXPECT_EQ(repo.count_deadline_misses(at(220)), 3);
+}
+
+TEST_F(TaskRepositoryTest, OnlyExecuteTasksCarryADeadline) {
+    constexpr Statement kDeadlineOnGather{
+        "deadline_on_gather", "UPDATE tasks SET deadline = now() WHERE id = $1"};
+    const auto gather = repo.create_and_claim_gather("r1", 1, at(), 60s);
+    ASSERT_TRUE(gather.ok()) << gather.status();
+    auto conn = pool().acquire();
+    try {
+        conn->exec(kDeadlineOnGather, gather->id);
+        ADD_FAILURE() << "a gather task took a deadline";
+    } catch (const DatabaseError& e) {
+        EXPECT_EQ(e.sqlstate(), "23514");
+        EXPECT_NE(std::string(e.what()).find("tasks_deadline_execute_only"), std::string::npos);
+    }
+}
+
 }  // namespace
 }  // namespace roomwise::db::testing
