@@ -37,14 +37,7 @@ protected:
         EXPECT_FALSE(t.has_plan());  // no decision has seen it yet
         return t.id();
     }
-    v1::Task get(std::int64_t id) {
-        v1::GetTaskRequest req;
-        req.set_id(id);
-        v1::Task t;
-        auto st = tasks_->GetTask(context().get(), req, &t);
-        EXPECT_TRUE(st.ok()) << st.error_message();
-        return t;
-    }
+    v1::Task get(std::int64_t id) { return get_task(*tasks_, id); }
 
     std::unique_ptr<v1::TaskService::Stub> tasks_;
     std::unique_ptr<v1::RobotLink::Stub> link_;

@@ -1,6 +1,6 @@
 #pragma once
 
-// A fake robot on the RobotLink stream and the messages it sends, for the API tests.
+// A fake robot on the RobotLink stream and the messages it sends, and GetTask, for the API tests.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "roomwise/v1/robot_link.grpc.pb.h"
+#include "roomwise/v1/tasks.grpc.pb.h"
 #include "server_env.hpp"
 
 namespace roomwise::api::testing {
@@ -75,6 +76,16 @@ inline v1::RobotMessage task_request(const std::string& id, double battery) {
     m.mutable_task_request()->mutable_pose()->set_x(10.0);  // the corridor in front of door 2
     m.mutable_task_request()->mutable_pose()->set_y(10.0);
     return m;
+}
+
+/// GetTask of `id`, expected to succeed.
+inline v1::Task get_task(v1::TaskService::Stub& tasks, std::int64_t id) {
+    v1::GetTaskRequest req;
+    req.set_id(id);
+    v1::Task t;
+    auto st = tasks.GetTask(context().get(), req, &t);
+    EXPECT_TRUE(st.ok()) << st.error_message();
+    return t;
 }
 
 }  // namespace roomwise::api::testing

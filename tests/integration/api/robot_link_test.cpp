@@ -125,14 +125,7 @@ protected:
         return ids;
     }
 
-    v1::Task get(std::int64_t id) {
-        v1::GetTaskRequest req;
-        req.set_id(id);
-        v1::Task t;
-        auto st = tasks_->GetTask(context().get(), req, &t);
-        EXPECT_TRUE(st.ok()) << st.error_message();
-        return t;
-    }
+    v1::Task get(std::int64_t id) { return get_task(*tasks_, id); }
 
     std::unique_ptr<v1::RobotLink::Stub> link_;
     std::unique_ptr<v1::TaskService::Stub> tasks_;
