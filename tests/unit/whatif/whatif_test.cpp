@@ -336,10 +336,12 @@ TEST(WhatifEngine, RefusesWhatTheServerRefuses) {
 TEST(WhatifEngine, DeadlinesChangeNothingTheThesisPolicyDecidesAndAreCounted) {
     // The thesis policy ignores deadlines: the same tasks, decisions and outcomes with and
     // without them (the default, 0, gives none); the results document counts them.
-    auto with = small();
+    auto without = small();
+    without.server.dispatch_policy = allocator::DispatchPolicy::kThesis;  // not the default
+    auto with = without;
     with.deadline_fraction = 0.5;
     with.deadline_min = 15;
-    const auto a = run_in_child(small());
+    const auto a = run_in_child(without);
     const auto b = run_in_child(with);
     const auto split = [](const std::string& s) {
         const auto brace = s.find('{');
