@@ -81,9 +81,12 @@ absl::Status validate(const AllocatorConfig& c) {
             "allocator expected waive_backoff_min_p must be in 0..1, got %g",
             e.waive_backoff_min_p));
     }
-    if (bad(e.min_attempt_p, 0.0) || e.min_attempt_p > 1.0) {
+    if (bad(e.min_attempt_p, 0.0) || e.min_attempt_p > 1.0 || bad(e.deadline_min_attempt_p, 0.0) ||
+        e.deadline_min_attempt_p > 1.0) {
         return absl::InvalidArgumentError(absl::StrFormat(
-            "allocator expected min_attempt_p must be in 0..1, got %g", e.min_attempt_p));
+            "allocator expected min_attempt_p and deadline_min_attempt_p must be in 0..1, got %g "
+            "and %g",
+            e.min_attempt_p, e.deadline_min_attempt_p));
     }
     if (bad(e.outlook.observation_hold_s, 0.0) || bad(e.delay_value, 0.0) ||
         bad(e.priority_factor, 1.0) || bad(e.aging_s, 1e-9) || bad(e.pass_over_s, 0.0) ||

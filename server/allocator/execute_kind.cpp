@@ -145,9 +145,16 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
     }
     // Latest departure (seconds from now) that still finishes before the deadline's slack.
     // (+infinity without a deadline.)
-    const double latest_start_s =
+    double latest_start_s =
         deadline ? domain::Seconds(*deadline - ctx.now).count() - e.deadline_slack_s - travel_s
                  : std::numeric_limits<double>::infinity();
+    // A deadline that cannot be met any more (even leaving now arrives after it) is lost: the
+    // chain is then treated as one without a deadline. Otherwise it would stay "at risk" for
+    // ever, skip the attempt floor and the deferral, and be sent into closed doors again and
+    // again.
+    if (latest_start_s + e.deadline_slack_s < 0.0) {
+        latest_start_s = std::numeric_limits<double>::infinity();
+    }
 
     const double p0 = sc.inputs.possibility;
     const auto [d0, windows_ahead] = retry_wait(ctx, passes, 0.0);
@@ -178,14 +185,17 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
         return out;
     };
     // A door too unlikely open now: wait for the first start (a minute grid) at which every
-    // door of the chain reaches min_attempt_p, unless the deadline cannot wait. (Per door, not
-    // the chain's product: four doors at the 0.5 prior are worth a try, one shut door is not.)
-    if (outlook_->informed() && weakest_door(ctx, passes, 0.0) < e.min_attempt_p &&
-        latest_start_s >= e.pass_over_s) {
+    // door of the chain reaches the floor. (Per door, not the chain's product: four doors at
+    // the 0.5 prior are worth a try, one shut door is not.) A deadline that cannot wait lowers
+    // the floor to deadline_min_attempt_p: tried at a low chance, but not into a door just
+    // seen closed, which cannot meet the deadline either.
+    const double floor =
+        latest_start_s < e.pass_over_s ? e.deadline_min_attempt_p : e.min_attempt_p;
+    if (outlook_->informed() && weakest_door(ctx, passes, 0.0) < floor) {
         double start_s = std::numeric_limits<double>::quiet_NaN();
         const double horizon_s = domain::Seconds(outlook_->horizon_end() - ctx.now).count();
         for (double s = 60.0; s <= horizon_s; s += 60.0) {
-            if (weakest_door(ctx, passes, s) >= e.min_attempt_p) {
+            if (weakest_door(ctx, passes, s) >= floor) {
                 start_s = s;
                 break;
             }

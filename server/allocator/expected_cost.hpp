@@ -43,9 +43,14 @@ struct ExpectedCostConfig {
     double waive_backoff_min_p = 0.8;
     /// A chain with a door whose open probability at its arrival is below this (0..1) is not
     /// handed out now but deferred until every door reaches it (a door just seen closed, a
-    /// room that is shut at this hour); the floor is per door, not on the chain's product; a chain at risk of missing its deadline is tried
-    /// anyway (priority alone does not make a trip to a shut door worth it). The occupancy-blind view never defers (p = 0.5).
+    /// room that is shut at this hour); the floor is per door, not on the chain's product; a
+    /// chain at risk of missing its deadline has the lower deadline_min_attempt_p instead
+    /// (priority alone does not make a trip to a shut door worth it). The occupancy-blind view never defers (p = 0.5).
     double min_attempt_p = 0.1;
+    /// The floor for a chain at risk of missing a deadline that can still be met (0..1): low,
+    /// so that it is tried at a small chance, but above 0, so that it is not sent into a door
+    /// just seen closed (p = 0 for the observation hold).
+    double deadline_min_attempt_p = 0.02;
 };
 
 /// The inputs of one chain's expected cost for one start.

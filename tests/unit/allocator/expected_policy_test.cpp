@@ -315,6 +315,29 @@ TEST_F(ExpectedPolicyTest, AShutRoomWaitsUntilItsPredictionRisesAboveTheFloor) {
     EXPECT_EQ(decide(ten, snap, no_floor).kind, DecisionKind::kExecute);
 }
 
+// A deadline that can still be met lowers the attempt floor (to deadline_min_attempt_p), but a
+// door just seen closed (p = 0 for the hold) stays below it: no deadline is met through it. A
+// deadline already lost is no reason to hurry: the chain is treated as one without a deadline
+// (before, it stayed "at risk" for ever and was sent into closed doors again and again).
+TEST_F(ExpectedPolicyTest, ADeadlineLowersTheAttemptFloorOnlyWhileItCanBeMet) {
+    const Timestamp now = monday_10am();
+    lookup.fn = [](domain::DoorId, Timestamp) { return 0.05; };  // below the floor (0.1)
+    auto task = task_in_room_2(7, now - 30min);
+    task.deadline = now + 4min;  // reachable: 60 s of travel, 120 s of slack
+    const auto at_risk = decide(now, snapshot(now, {task}));
+    ASSERT_EQ(at_risk.kind, DecisionKind::kExecute) << at_risk.reason;
+    EXPECT_EQ(at_risk.offer->task_ids, (std::vector<domain::TaskId>{7}));
+
+    const auto seen_closed = decide(now + 10s, found_closed(now, task));
+    EXPECT_EQ(seen_closed.kind, DecisionKind::kIdle) << seen_closed.reason;
+    EXPECT_EQ(seen_closed.stats.deferred, 1u);
+
+    task.deadline = now - 10min;  // missed ten minutes ago
+    const auto lost = decide(now, snapshot(now, {task}));
+    EXPECT_EQ(lost.kind, DecisionKind::kIdle) << lost.reason;
+    EXPECT_EQ(lost.stats.deferred, 1u);
+}
+
 TEST_F(ExpectedPolicyTest, BlindDefersNothing) {
     const Timestamp ten = monday_10am();
     lookup.fn = [ten](domain::DoorId door, Timestamp at) {
