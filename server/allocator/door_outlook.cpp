@@ -62,13 +62,19 @@ const std::vector<double>& DoorOutlook::samples(domain::DoorId door) const {
 
 std::optional<domain::Timestamp> DoorOutlook::next_good(domain::DoorId door,
                                                         domain::Timestamp at) const {
+    return next_at_least(door, at, config_.good_p);
+}
+
+std::optional<domain::Timestamp> DoorOutlook::next_at_least(domain::DoorId door,
+                                                            domain::Timestamp at,
+                                                            double p_min) const {
     const auto& s = samples(door);
     at = std::max(at, now_);
     // Sample k holds for [t_k, t_k + step): `at` itself is good if its own sample is.
     const auto first = static_cast<std::size_t>(
         std::floor(domain::Seconds(at - base_).count() / config_.step_s));
     for (std::size_t k = first; k < s.size(); ++k) {
-        if (s[k] >= config_.good_p) return k == first ? at : sample_time(k);
+        if (s[k] >= p_min) return k == first ? at : sample_time(k);
     }
     return std::nullopt;
 }

@@ -54,6 +54,12 @@ public:
     /// none.
     [[nodiscard]] std::optional<domain::Timestamp> next_good(domain::DoorId door,
                                                               domain::Timestamp at) const;
+    /// The first sample time >= `at` (within the horizon) whose probability is at least
+    /// `p_min`; `at` itself when its own sample is. nullopt if none. next_good is this with
+    /// good_p; the attempt floor uses it with its floor (cached samples: cheap per chain).
+    [[nodiscard]] std::optional<domain::Timestamp> next_at_least(domain::DoorId door,
+                                                                  domain::Timestamp at,
+                                                                  double p_min) const;
 
     /// The highest sampled open probability of `door` within the horizon (0 for a door whose
     /// samples are all 0).

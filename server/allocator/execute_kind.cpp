@@ -104,17 +104,6 @@ double ExecuteKind::p_success(const DecisionContext& ctx, std::span<const DoorPa
     return prod;
 }
 
-double ExecuteKind::weakest_door(const DecisionContext& ctx, std::span<const DoorPass> passes,
-                                 double delay_s) const {
-    double lowest = 1.0;
-    for (const auto& p : passes) {
-        const double eta_s = delay_s + p.eta_s;
-        lowest = std::min(lowest, outlook_->p_open(p.door, after(ctx.now, eta_s),
-                                                   ctx.arrival_half_width(p.eta_s)));
-    }
-    return lowest;
-}
-
 std::pair<double, bool> ExecuteKind::retry_wait(const DecisionContext& ctx,
                                                 std::span<const DoorPass> passes,
                                                 double delay_s) const {
@@ -184,23 +173,35 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
         }
         return out;
     };
-    // A door too unlikely open now: wait for the first start (a minute grid) at which every
-    // door of the chain reaches the floor. (Per door, not the chain's product: four doors at
-    // the 0.5 prior are worth a try, one shut door is not.) A deadline that cannot wait lowers
-    // the floor to deadline_min_attempt_p: tried at a low chance, but not into a door just
-    // seen closed, which cannot meet the deadline either.
+    // A door too unlikely open now: wait for the first start at which every door of the
+    // chain reaches the floor at its arrival. (Per door, not the chain's product: four doors
+    // at the 0.5 prior are worth a try, one shut door is not.) A deadline that cannot wait
+    // lowers the floor to deadline_min_attempt_p: tried at a small chance, but not into a door
+    // just seen closed, which meets no deadline either. Both the check and the search read the
+    // outlook's samples (cached per door and decision: cheap for 1,000 chains), so a chain
+    // deferred to a start is not deferred again when that start comes.
     const double floor =
         latest_start_s < e.pass_over_s ? e.deadline_min_attempt_p : e.min_attempt_p;
-    if (outlook_->informed() && weakest_door(ctx, passes, 0.0) < floor) {
-        double start_s = std::numeric_limits<double>::quiet_NaN();
-        const double horizon_s = domain::Seconds(outlook_->horizon_end() - ctx.now).count();
-        for (double s = 60.0; s <= horizon_s; s += 60.0) {
-            if (weakest_door(ctx, passes, s) >= floor) {
-                start_s = s;
-                break;
+    double start_s = 0.0;
+    bool found = true;
+    if (outlook_->informed()) {
+        for (int round = 0; round < 4; ++round) {  // a later door may push an earlier one's arrival
+            const double before = start_s;
+            for (const auto& p : passes) {
+                const auto arrival = after(ctx.now, start_s + p.eta_s);
+                const auto ok = outlook_->next_at_least(p.door, arrival, floor);
+                if (!ok) {
+                    found = false;
+                    break;
+                }
+                start_s += domain::Seconds(*ok - arrival).count();
             }
+            if (!found || start_s == before) break;
         }
-        const bool found = !std::isnan(start_s);
+    }
+    if (!found || start_s > 0.0) {
+        const double horizon_s = domain::Seconds(outlook_->horizon_end() - ctx.now).count();
+        found = found && start_s <= horizon_s;
         plans_[c] = plan(found ? start_s : horizon_s, found ? p_success(ctx, passes, start_s) : p0,
                          true);
         deferred_[c] = true;

@@ -39,10 +39,6 @@ private:
                                          domain::Point2 to, double depart_s, double duration_s,
                                          std::vector<DoorPass>* passes) const;
     /// The product of the doors' open probabilities when the chain leaves `delay_s` from now.
-    /// The lowest open probability of any door of `passes` at its arrival after `delay_s`
-    /// (1 without doors): what the attempt floor (min_attempt_p) is checked against.
-    [[nodiscard]] double weakest_door(const DecisionContext& ctx, std::span<const DoorPass> passes,
-                                      double delay_s) const;
     [[nodiscard]] double p_success(const DecisionContext& ctx, std::span<const DoorPass> passes,
                                    double delay_s) const;
     /// After a failure with departure `delay_s` from now: the longest wait, over the doors

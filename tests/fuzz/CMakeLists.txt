@@ -71,6 +71,7 @@ add_library(fuzz_request_checks
   ${ROOMWISE_ROOT}/server/api/request_validation.cpp
   ${ROOMWISE_ROOT}/server/api/convert.cpp
   ${ROOMWISE_ROOT}/server/db/page_token.cpp
+  ${ROOMWISE_ROOT}/server/services/plan_board.cpp
 )
 target_include_directories(fuzz_request_checks PUBLIC ${ROOMWISE_ROOT}/server)
 target_link_libraries(fuzz_request_checks
