@@ -256,14 +256,25 @@ void FleetSimulation::request(Robot& r, domain::Timestamp now) {
     ++counters_.requests;
     domain::TaskRequest req{r.id, r.core->battery_pct(),
                             {r.core->pose().x_m, r.core->pose().y_m, r.core->pose().yaw_rad}};
+    // The store's snapshot as the decision will see it: for the decision hook, and for the
+    // attempt trace's view of the door (one load for both; a request changes no door).
     std::optional<domain::AllocationSnapshot> before;
-    if (hook_) before = store_->load_snapshot();
+    if (hook_ || attempt_hook_) before = store_->load_snapshot();
     r.idle = false;
     auto a = dispatcher_->request_task(req);
     const Seconds least_retry{0.2 * options_.speed};  // the agent waits at least 200 ms wall
     if (!a.ok()) {
         r.next_request = after(now, std::max(least_retry, Seconds(5.0)));
         return;
+    }
+    r.door_seen_open.reset();
+    if (attempt_hook_ && a->kind != allocator::DecisionKind::kIdle && !a->goal_doors.empty() &&
+        a->goal_doors.front()) {
+        for (const auto& d : before->doors) {
+            if (d.door.id != *a->goal_doors.front() || !d.last_update) continue;
+            r.door_seen_open = d.open;
+            r.door_seen_age_s = std::chrono::duration<double>(now - *d.last_update).count();
+        }
     }
     if (hook_) hook_({now, req, std::move(*before), *a});
     if (a->kind == allocator::DecisionKind::kIdle) {
@@ -274,14 +285,6 @@ void FleetSimulation::request(Robot& r, domain::Timestamp now) {
         return;
     }
     ++counters_.assignments;
-    r.door_seen_open.reset();
-    if (attempt_hook_ && !a->goal_doors.empty() && a->goal_doors.front()) {
-        for (const auto& d : store_->load_snapshot().doors) {
-            if (d.door.id != *a->goal_doors.front() || !d.last_update) continue;
-            r.door_seen_open = d.open;
-            r.door_seen_age_s = std::chrono::duration<double>(now - *d.last_update).count();
-        }
-    }
     r.incoming = assignment_for_robot(*a);
     r.incoming_ticks = options_.answer_delay_ticks;
 }
@@ -409,9 +412,9 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
             for (auto& r : robots_) r->core->set_doors(readings);
             if (is_state_oracle(options_.strategy)) {
                 std::vector<services::HistoryReading> sensed;
+                const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                    now.time_since_epoch()).count();
                 for (const auto& s : door_sim.states()) {
-                    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
-                                        now.time_since_epoch()).count();
                     sensed.push_back({absl::StrCat(s.door_id, "@", ms), s.door_id, now, s.open});
                 }
                 (void)recorder_->report_sensor_readings("door-contacts", sensed);
