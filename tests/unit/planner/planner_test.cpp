@@ -81,11 +81,12 @@ std::unique_ptr<world::World> OfficePlanner::world_;
 std::unique_ptr<Planner> OfficePlanner::planner_;
 
 // check_reachable answers from the roadmap's components, without a search: it must agree with
-// the estimate (a search and a route) on every pair, reachable or not.
+// the estimate (a search and a route) on every pair. Every free point of the office is
+// reachable; the unreachable side (both refuse) is Planner.DisconnectedRegionIsNotFound below.
 TEST_F(OfficePlanner, ReachabilityAgreesWithTheEstimate) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> x(0.0, 50.0), y(0.0, 20.0);
-    int reachable = 0, refused = 0;
+    int reachable = 0;
     for (int i = 0; i < 200; ++i) {
         const Point2 a{x(rng), y(rng)}, b{x(rng), y(rng)};
         const auto st = planner_->check_reachable(a, b);
@@ -93,7 +94,7 @@ TEST_F(OfficePlanner, ReachabilityAgreesWithTheEstimate) {
         const bool estimated = planner_->estimate(a, b).has_value();
         EXPECT_EQ(st.ok(), estimated) << st << " from (" << a.x_m << ", " << a.y_m << ") to ("
                                       << b.x_m << ", " << b.y_m << ")";
-        (st.ok() ? reachable : refused) += 1;
+        if (st.ok()) ++reachable;
     }
     EXPECT_GT(reachable, 20);
 }
