@@ -16,7 +16,8 @@ constexpr long kEveryMeasurementUpTo = 32;
 UnitCounts PooledModel::by_dates(const Sums& s, double scale) {
     // One unit of evidence per date, with that date's share open.
     if (s.total <= 0.0) return {};
-    return {scale * s.dates * (s.opened / s.total), scale * s.dates};
+    const double current = s.date_total > 0.0 ? s.date_weight * s.date_opened / s.date_total : 0.0;
+    return {scale * (s.finished_date_shares + current), scale * s.dates};
 }
 
 PooledModel::PooledModel(const PredictorConfig& config)
@@ -52,10 +53,17 @@ void PooledModel::rescale(double factor) {
             s.opened *= factor;
             s.total *= factor;
             s.dates *= factor;
+            s.finished_date_shares *= factor;
+            s.date_weight *= factor;
+            s.date_opened *= factor;
+            s.date_total *= factor;
         }
     };
     for (auto& [_, g] : groups_) {
-        scale_all(g.by_class);
+        for (auto& u : g.door_dates) {
+            u.opened *= factor;
+            u.total *= factor;
+        }
     }
     for (auto& [_, d] : doors_) {
         scale_all(d.by_class);
@@ -69,23 +77,30 @@ void PooledModel::observe(domain::DoorId door, domain::Timestamp at, bool open) 
     const Place p = place_of(at);
     const auto spd = static_cast<std::size_t>(slots_per_day_);
     const long date = static_cast<long>(std::floor(t_s / 86400.0));
+    // Measurements arrive in time order (rebuild sorts them), so a new date closes the last.
     auto add = [w, open, date](Sums& s) {
         s.total += w;
         if (open) s.opened += w;
         if (date != s.last_date) {
+            if (s.date_total > 0.0) {
+                s.finished_date_shares += s.date_weight * s.date_opened / s.date_total;
+            }
+            s.date_weight = w;
+            s.date_opened = s.date_total = 0.0;
             s.dates += w;
             s.last_date = date;
         }
+        s.date_total += w;
+        if (open) s.date_opened += w;
     };
 
     auto [git, g_new] = groups_.try_emplace(group_of(door));
     GroupState& g = git->second;
     if (g_new) {
-        g.by_class.resize(2 * spd);
+        g.door_dates.resize(2 * spd);
         g.latest_s = t_s;
     }
     g.latest_s = std::max(g.latest_s, t_s);
-    add(g.by_class[static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot)]);
 
     auto [dit, d_new] = doors_.try_emplace(door);
     DoorState& d = dit->second;
@@ -95,7 +110,12 @@ void PooledModel::observe(domain::DoorId door, domain::Timestamp at, bool open) 
         d.latest_s = t_s;
     }
     d.latest_s = std::max(d.latest_s, t_s);
-    add(d.by_class[static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot)]);
+    const auto cell = static_cast<std::size_t>(p.cls) * spd + static_cast<std::size_t>(p.slot);
+    const UnitCounts before = by_dates(d.by_class[cell], 1.0);
+    add(d.by_class[cell]);
+    const UnitCounts after = by_dates(d.by_class[cell], 1.0);
+    g.door_dates[cell].opened += after.opened - before.opened;
+    g.door_dates[cell].total += after.total - before.total;
     add(d.by_weekday[static_cast<std::size_t>(p.weekday_index) * spd +
                      static_cast<std::size_t>(p.slot)]);
     if (d_new) g.doors.push_back(door);
@@ -150,11 +170,16 @@ PooledModel::Estimate PooledModel::estimate(domain::DoorId door, domain::Timesta
     // where nothing near was measured. Not the class mean: a fleet that only measures 08-18
     // knows nothing about 22:00, and the daytime mean is a bad guess for the night.
     const auto cls0 = static_cast<std::size_t>(p.cls) * spd;
-    const Sums& before = g.by_class[cls0 + (static_cast<std::size_t>(p.slot) + spd - 1) % spd];
-    const Sums& after = g.by_class[cls0 + (static_cast<std::size_t>(p.slot) + 1) % spd];
+    const UnitCounts& before =
+        g.door_dates[cls0 + (static_cast<std::size_t>(p.slot) + spd - 1) % spd];
+    const UnitCounts& after = g.door_dates[cls0 + (static_cast<std::size_t>(p.slot) + 1) % spd];
+    // Every count below is in dates (by_dates): ten measurements of one slot on one day are
+    // one look at that day (a door's state lasts minutes), so a densely measured day does not
+    // outweigh the other days; the pseudo-counts are estimated in the same unit.
+    // The group's evidence is the sum of its doors' (door-dates).
     const double near = shrink(prior_, 1.0, 0.5 * sg * (before.opened + after.opened),
                                0.5 * sg * (before.total + after.total));
-    const Sums& gs = g.by_class[class_cell];
+    const UnitCounts& gs = g.door_dates[class_cell];
     e.p = shrink(near, config_.group_pseudo_count, sg * gs.opened, sg * gs.total);
     const auto ci = static_cast<std::size_t>(p.cls);
     const double k_door = g.door_k[ci].value_or(config_.door_pseudo_count);
@@ -165,15 +190,16 @@ PooledModel::Estimate PooledModel::estimate(domain::DoorId door, domain::Timesta
     if (dit == doors_.end()) return e;
     const DoorState& d = dit->second;
     const double sd = forgetting_.scale(d.latest_s);
-    const Sums& dc = d.by_class[class_cell];
+    const UnitCounts dc = by_dates(d.by_class[class_cell], sd);
     const double k_weekday = d.weekday_k[ci].value_or(config_.weekday_pseudo_count);
-    const double p_class = shrink(e.p, k_door, sd * dc.opened, sd * dc.total);
-    const Sums& dw = d.by_weekday[static_cast<std::size_t>(p.weekday_index) * spd +
-                                  static_cast<std::size_t>(p.slot)];
-    e.p = shrink(p_class, k_weekday, sd * dw.opened, sd * dw.total);
-    // Evidence behind the estimate: the weekday's own measurements plus what the shared
-    // profile contributes, at most the weight the prior chain gives it.
-    e.n_eff = sd * dw.total + std::min(k_weekday, sd * dc.total + e.n_eff);
+    const double p_class = shrink(e.p, k_door, dc.opened, dc.total);
+    const UnitCounts dw = by_dates(d.by_weekday[static_cast<std::size_t>(p.weekday_index) * spd +
+                                                static_cast<std::size_t>(p.slot)],
+                                   sd);
+    e.p = shrink(p_class, k_weekday, dw.opened, dw.total);
+    // Evidence behind the estimate: the weekday's own dates plus what the shared profile
+    // contributes, at most the weight the prior chain gives it.
+    e.n_eff = dw.total + std::min(k_weekday, dc.total + e.n_eff);
     return e;
 }
 

@@ -47,10 +47,17 @@ private:
         /// day are strongly correlated.
         double dates = 0.0;
         long last_date = -1;
+        /// Per-date evidence: the sum over the finished dates of (date's weight x the share of
+        /// its measurements that were open), and the current date's weight and counts. A date
+        /// counts by its own share, so sixty measurements of one closed spell weigh as one
+        /// closed look at that date.
+        double finished_date_shares = 0.0;
+        double date_weight = 0.0, date_opened = 0.0, date_total = 0.0;
     };
     struct GroupState {
         double latest_s = 0.0;
-        std::vector<Sums> by_class;  ///< 2 * slots_per_day_
+        /// The sum of its doors' by_dates(by_class) per cell: the group's evidence in door-dates.
+        std::vector<UnitCounts> door_dates;  ///< 2 * slots_per_day_
         std::vector<domain::DoorId> doors;
         long observations = 0;
         std::array<std::optional<double>, 2> door_k;  ///< estimated, per class

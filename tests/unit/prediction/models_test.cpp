@@ -58,6 +58,18 @@ TEST(PooledModel, ANewDoorStartsFromItsGroup) {
     EXPECT_NEAR(m.p_open(3, at(7, 11)), 0.5, 1e-9);  // another kind
 }
 
+TEST(PooledModel, ADenselyMeasuredDayDoesNotOutweighTheOtherDays) {
+    // Monday to Thursday: the door open 10-12, measured every 10 minutes. Friday 10-11: a
+    // closed spell, measured every minute (a fleet passing the door all the time). One look at
+    // one Friday is one date of evidence, not sixty: next Friday 10:30 stays likely open.
+    PooledModel m({});
+    feed(m, 1, at(0, 0), at(4, 0), minutes(10), open_10_to_12_on_weekdays);
+    for (int minute = 0; minute < 60; ++minute) m.observe(1, at(4, 10, minute), false);
+    EXPECT_GT(m.p_open(1, at(11, 10, 30)), 0.6);
+    // Monday: its own open date, and the shared profile of four open dates and one closed.
+    EXPECT_GT(m.p_open(1, at(7, 10, 30)), 0.7);
+}
+
 TEST(PooledModel, FollowsDriftWithinItsHalfLife) {
     auto open_14_to_16 = [](domain::Timestamp t) {
         const auto wt = domain::week_time_of(t);
@@ -160,12 +172,13 @@ TEST(AutoModel, PicksPersistenceOnPersistentDoorsAndLearnsProfiles) {
 TEST(Predictor, OpenOverAWindowIsTheMeanOverTheArrival) {
     PooledModel m({});
     feed(m, 1, at(0, 0), at(5, 0), minutes(10), open_10_to_12_on_weekdays);
-    const double inside = m.p_open(1, at(7, 11));
-    const double outside = m.p_open(1, at(7, 13));
+    const double inside = m.p_open(1, at(7, 11, 30));   // the slot 11:00-12:00
+    const double outside = m.p_open(1, at(7, 12, 30));  // the slot 12:00-13:00
+    ASSERT_GT(inside - outside, 0.5);
     // Arrival anywhere in 11:00-13:00: half inside the open window, half outside.
     EXPECT_NEAR(m.p_open_over(1, at(7, 11), at(7, 13)), 0.5 * (inside + outside), 0.02);
-    EXPECT_DOUBLE_EQ(m.p_open_over(1, at(7, 11), at(7, 11)), inside);
-    EXPECT_DOUBLE_EQ(m.p_open_over(1, at(7, 11), at(7, 10)), inside);
+    EXPECT_DOUBLE_EQ(m.p_open_over(1, at(7, 11), at(7, 11)), m.p_open(1, at(7, 11)));
+    EXPECT_DOUBLE_EQ(m.p_open_over(1, at(7, 11), at(7, 10)), m.p_open(1, at(7, 11)));
 }
 
 TEST(Predictor, UncertaintyShrinksWithEvidence) {
