@@ -525,6 +525,17 @@ std::vector<eval::TaskRecord> FleetSimulation::task_records() const {
     return out;
 }
 
+namespace {
+
+/// The first time at or after `now` with the same weekday and time of day as `slot_start`.
+domain::Timestamp next_occurrence(domain::Timestamp now, domain::Timestamp slot_start) {
+    constexpr auto week = std::chrono::days(7);
+    const auto offset = (slot_start - now) % week;  // in (-week, week)
+    return now + (offset < domain::Timestamp::duration::zero() ? offset + week : offset);
+}
+
+}  // namespace
+
 std::vector<eval::PossibilitySlot> FleetSimulation::possibility_slots() const {
     using namespace std::chrono;
     const auto& table = learned_ ? *learned_ : *table_;
@@ -538,8 +549,15 @@ std::vector<eval::PossibilitySlot> FleetSimulation::possibility_slots() const {
                 const auto at = domain::Timestamp(monday + days(w - 1)) + s * slot;
                 const auto row = table.row(d.id, at);
                 if (!row) continue;
-                out.push_back({d.id, w, static_cast<int>(row->slot_start.count() / 3600),
-                               row->possibility, row->init_possibility, row->total});
+                double p = row->possibility;
+                // A model other than the table: its forecast for the middle of the slot's next
+                // occurrence after now (the learning curve then measures the active model,
+                // the way roomwise-predict-eval's --truth MAE does).
+                if (predictor_ && !learned_) {
+                    p = predictor_->possibility(d.id, next_occurrence(clock_.now(), at) + slot / 2);
+                }
+                out.push_back({d.id, w, static_cast<int>(row->slot_start.count() / 3600), p,
+                               row->init_possibility, row->total});
             }
         }
     }

@@ -99,7 +99,9 @@ public:
 
     /// Every task of the run so far, as the results document counts them.
     [[nodiscard]] std::vector<eval::TaskRecord> task_records() const;
-    /// The open-possibility slots as the server's table holds them (ListOpenPossibilities).
+    /// The open-possibility slots as the server's table holds them (ListOpenPossibilities);
+    /// with a predictor other than the table, each slot's possibility is the model's forecast
+    /// for the middle of that slot's next occurrence (the counts stay the table's).
     [[nodiscard]] std::vector<eval::PossibilitySlot> possibility_slots() const;
     /// The simulator's ground truth for the learning metrics.
     [[nodiscard]] eval::Truth truth() const;
