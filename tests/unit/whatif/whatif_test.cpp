@@ -180,6 +180,30 @@ TEST(WhatifEngine, SmallRunCompletesTasksWithConsistentAccounting) {
     EXPECT_GT(learning["measured_working_slots"].get<long>(), 0);
 }
 
+TEST(WhatifEngine, TheLearningCurveScoresTheActiveModel) {
+    // Monday's measurements leave the table's Tuesday slots at their prior; the pooled model
+    // carries Monday's profile over to Tuesday, and the learning curve must show the model.
+    for (const std::string predictor : {"table", "pooled"}) {
+        auto o = small();
+        o.server.predictor = predictor;
+        auto sim = make(o);
+        ASSERT_TRUE(sim);
+        sim->run_day(1, monday_morning());
+        long tuesday_moved = 0;
+        for (const auto& s : sim->possibility_slots()) {
+            if (s.weekday == 2 && s.hour >= 8 && s.hour < 10 &&
+                std::abs(s.possibility - s.init_possibility) > 0.05) {
+                ++tuesday_moved;
+            }
+        }
+        if (predictor == "table") {
+            EXPECT_EQ(tuesday_moved, 0);
+        } else {
+            EXPECT_GT(tuesday_moved, 0);
+        }
+    }
+}
+
 /// The server's allocator as roomwise-server builds it from its default configuration
 /// (app/server_app.cpp: PlannerConfig from the config, the building's robot radius), built here
 /// independently of the engine.
