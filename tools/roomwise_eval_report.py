@@ -326,6 +326,24 @@ def markdown(all_runs, left_out, excluded, max_unsent):
                             for r in sr.runs if num(r["metrics"], "deadline_tasks") > 0)
             md.append(f"| {sr.strategy} | {len(sr.runs)} | {fmt(sr.stat('deadline_tasks'), 1)} | "
                       f"{fmt(sr.stat('deadline_misses'), 1)} | {fmt(share)} |\n")
+    # The attempt-floor audit (issues 16, 18): fast-engine runs only (the real fleet's results
+    # have no such field).
+    def audit(r, key):
+        return num(r["metrics"].get("attempt_floor_audit"), key)
+    if any(finite(audit(r, "goals")) for sr in all_runs for r in sr.runs):
+        floors = sorted({audit(r, "floor") for sr in all_runs for r in sr.runs
+                         if finite(audit(r, "floor"))})
+        md.append("\n**Attempt floor audit** (fast engine: execute goals behind a door the robot "
+                  "had to pass, and those the active prediction gave less than "
+                  f"{', '.join(fmt(f, 2) for f in floors)} at the expected arrival, by what allowed "
+                  "them)\n\n| strategy | runs | goals behind a door | below: door seen open within "
+                  "the hold | below: deadline | below: unexplained |\n|---|---|---|---|---|---|\n")
+        for sr in all_runs:
+            def st(key):
+                return stat_of(audit(r, key) for r in sr.runs)
+            md.append(f"| {sr.strategy} | {len(sr.runs)} | {fmt(st('goals'), 1)} | "
+                      f"{fmt(st('below_seen_open'), 1)} | {fmt(st('below_deadline'), 1)} | "
+                      f"{fmt(st('below_unexplained'), 1)} |\n")
     by_name = {sr.strategy: sr for sr in all_runs}
     pairs = [(a, b) for a, b in PAIRS if a in by_name and b in by_name]
     if pairs:

@@ -49,6 +49,10 @@ struct AllocatorConfig {
     ExpectedCostConfig expected;  ///< used by DispatchPolicy::kExpected
 };
 
+/// Half the arrival window of a door reached `eta_s` seconds from now:
+/// max(arrival_window_min_s, arrival_window_fraction * eta_s).
+[[nodiscard]] domain::Duration arrival_half_width(const AllocatorConfig& config, double eta_s);
+
 /// Checks `config`; the error names the field and its value.
 [[nodiscard]] absl::Status validate(const AllocatorConfig& config);
 

@@ -8,10 +8,14 @@
 
 namespace roomwise::allocator {
 
-domain::Duration DecisionContext::arrival_half_width(double eta_s) const {
+domain::Duration arrival_half_width(const AllocatorConfig& config, double eta_s) {
     const double half_s =
         std::max(config.arrival_window_min_s, config.arrival_window_fraction * eta_s);
     return std::chrono::duration_cast<domain::Duration>(std::chrono::duration<double>(half_s));
+}
+
+domain::Duration DecisionContext::arrival_half_width(double eta_s) const {
+    return allocator::arrival_half_width(config, eta_s);
 }
 
 double DecisionContext::arrival_possibility(domain::DoorId door, double eta_s) const {

@@ -200,6 +200,10 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     ropt.admission.horizon = config.measurement_horizon;
     ropt.on_stored = [this](std::span<const domain::Measurement> stored) {
         counters_.measurements += stored.size();
+        for (const auto& m : stored) {
+            auto [it, fresh] = last_seen_.try_emplace(m.door_id, m.open, m.measured_at);
+            if (!fresh && it->second.second <= m.measured_at) it->second = {m.open, m.measured_at};
+        }
         if (predictor_) predictor_->observe(stored);
         if (learned_) {
             for (const auto& m : stored) learned_->record(m.door_id, m.measured_at, m.open);
@@ -285,8 +289,38 @@ void FleetSimulation::request(Robot& r, domain::Timestamp now) {
         return;
     }
     ++counters_.assignments;
+    if (a->kind == allocator::DecisionKind::kExecute) audit(*a, now, req.pose.position());
     r.incoming = assignment_for_robot(*a);
     r.incoming_ticks = options_.answer_delay_ticks;
+}
+
+void FleetSimulation::audit(const services::Assignment& a, domain::Timestamp now,
+                            domain::Point2 here) {
+    const auto& config = allocator_->config();
+    audit_.floor = config.expected.min_attempt_p;
+    const auto hold = std::chrono::duration<double>(config.expected.outlook.observation_hold_s);
+    for (std::size_t i = 0; i < a.goals.size() && i < a.goal_doors.size(); ++i) {
+        const auto from = i == 0 ? here : a.goals[i - 1].position;
+        if (!a.goal_doors[i]) continue;
+        const auto door = *a.goal_doors[i];
+        // A robot already in the goal's room (the last goal was there) passes no door.
+        const auto passed = world_.building.doors_between(from, a.goals[i].position);
+        if (std::find(passed.begin(), passed.end(), door) == passed.end()) continue;
+        ++audit_.goals;
+        const auto arrival = a.goals[i].expected_arrival;
+        const double eta_s = std::chrono::duration<double>(arrival - now).count();
+        const double p = lookup().possibility_around(
+            door, arrival, allocator::arrival_half_width(config, eta_s));
+        if (p >= audit_.floor) continue;
+        const auto seen = last_seen_.find(door);
+        if (seen != last_seen_.end() && seen->second.first && now - seen->second.second <= hold) {
+            ++audit_.below_seen_open;
+        } else if (i < a.tasks.size() && a.tasks[i].deadline) {
+            ++audit_.below_deadline;
+        } else {
+            ++audit_.below_unexplained;
+        }
+    }
 }
 
 void FleetSimulation::record_outcome(Robot& r, const agent::TaskOutcome& o, domain::Timestamp now) {

@@ -7,6 +7,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "allocator/allocator.hpp"
@@ -120,6 +122,17 @@ public:
     struct Counters {
         std::uint64_t requests = 0, assignments = 0, submissions = 0, measurements = 0;
     };
+    /// The attempt-floor audit (issue 16/18): every goal of every execute hand-out whose room
+    /// has a door the robot must pass to reach it, and those the active lookup gave less than the expected policy's floor
+    /// (config expected_min_attempt_p) at the goal's expected arrival, over the allocator's
+    /// arrival window. Those are split by what allows them: the door seen open within the
+    /// observation hold before the hand-out, a deadline on the task, or nothing.
+    struct FloorAudit {
+        double floor = 0.0;
+        std::uint64_t goals = 0;
+        std::uint64_t below_seen_open = 0, below_deadline = 0, below_unexplained = 0;
+    };
+    [[nodiscard]] const FloorAudit& floor_audit() const { return audit_; }
     [[nodiscard]] const Counters& counters() const { return counters_; }
 
 private:
@@ -129,6 +142,7 @@ private:
 
     void request(Robot& r, domain::Timestamp now);
     void record_outcome(Robot& r, const agent::TaskOutcome& o, domain::Timestamp now);
+    void audit(const services::Assignment& a, domain::Timestamp now, domain::Point2 here);
     void flush_measurements(Robot& r, domain::Timestamp now);
     void submit(const std::vector<common::Point>& points, int priority,
                 std::optional<domain::Timestamp> deadline);
@@ -156,6 +170,9 @@ private:
     std::function<void(const DecisionRecord&)> hook_;
     std::function<void(const AttemptRecord&)> attempt_hook_;
     Counters counters_;
+    FloorAudit audit_;
+    /// Each door's latest stored measurement (open, when), for the audit.
+    std::unordered_map<domain::DoorId, std::pair<bool, domain::Timestamp>> last_seen_;
     std::uint64_t next_measurement_id_ = 1;
 };
 

@@ -181,8 +181,14 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
         }
     }
     RunResult r;
-    r.document = eval::run_document(run, weights_json((*sim)->model()),
-                                    eval::run_metrics((*sim)->task_records(), run));
+    auto metrics = eval::run_metrics((*sim)->task_records(), run);
+    const auto& audit = (*sim)->floor_audit();
+    metrics["attempt_floor_audit"] = {{"floor", audit.floor},
+                                      {"goals", audit.goals},
+                                      {"below_seen_open", audit.below_seen_open},
+                                      {"below_deadline", audit.below_deadline},
+                                      {"below_unexplained", audit.below_unexplained}};
+    r.document = eval::run_document(run, weights_json((*sim)->model()), std::move(metrics));
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return r;
 }

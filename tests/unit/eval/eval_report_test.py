@@ -156,6 +156,34 @@ class Report(unittest.TestCase):
             self.assertEqual(rows[name][3], f"{mean:.1f} ± {half:.1f}", name)
             self.assertEqual(rows[name][2], "20.0 ± 0.0", name)
 
+    def test_no_attempt_floor_table_without_the_audit(self):
+        # The real fleet's documents (the fixture) carry no audit.
+        self.assertNotIn("**Attempt floor audit**", self.md)
+
+    def test_attempt_floor_audit_when_present(self):
+        results = tempfile.mkdtemp(prefix="eval-report-audit-")
+        for path in glob.glob(os.path.join(FIXTURE, "results", "*.json")):
+            with open(path, encoding="utf-8") as f:
+                doc = json.load(f)
+            below = 0 if doc["strategy"] == "aware" else 10 * doc["seed"]
+            doc["metrics"]["attempt_floor_audit"] = {
+                "floor": 0.1, "goals": 100, "below_seen_open": 2, "below_deadline": 1,
+                "below_unexplained": below}
+            with open(os.path.join(results, os.path.basename(path)), "w", encoding="utf-8") as f:
+                json.dump(doc, f)
+        out = tempfile.mkdtemp(prefix="eval-report-out-")
+        subprocess.run(
+            [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),
+             "--results", results, "--out-dir", out], capture_output=True, text=True, check=True)
+        with open(os.path.join(out, "results.md"), encoding="utf-8") as f:
+            md = f.read()
+        self.assertIn("less than 0.10 at the expected arrival", md)
+        rows = {r[0]: r for r in table_rows(md, "| strategy | runs | goals behind a door |")}
+        self.assertEqual(rows["aware"][5], "0.0 ± 0.0")
+        mean, half = scipy_interval([10 * s for s in sorted({d["seed"] for d in runs_of("blind")})])
+        self.assertEqual(rows["blind"][5], f"{mean:.1f} ± {half:.1f}")
+        self.assertEqual(rows["blind"][3], "2.0 ± 0.0")
+
     def test_unknown_flag_is_an_error(self):
         done = subprocess.run(
             [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),

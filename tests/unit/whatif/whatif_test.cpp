@@ -204,6 +204,29 @@ TEST(WhatifEngine, TheLearningCurveScoresTheActiveModel) {
     }
 }
 
+TEST(WhatifEngine, TheExpectedPolicySendsNoRobotBelowTheAttemptFloor) {
+    // The audit counts, for each execute goal behind a door, the active lookup's probability
+    // at the expected arrival. The expected policy's floor leaves none below it that neither a
+    // fresh open observation nor a deadline explains; the thesis policy, which has no floor,
+    // sends robots there, so the audit can see a violation.
+    for (const auto policy : {allocator::DispatchPolicy::kExpected, allocator::DispatchPolicy::kThesis}) {
+        auto o = small();
+        o.server.dispatch_policy = policy;
+        o.day_hours = 3;
+        auto sim = make(o);
+        ASSERT_TRUE(sim);
+        sim->run_day(1, monday_morning());
+        const auto& audit = sim->floor_audit();
+        EXPECT_GT(audit.goals, 50u);
+        EXPECT_DOUBLE_EQ(audit.floor, 0.1);
+        if (policy == allocator::DispatchPolicy::kExpected) {
+            EXPECT_EQ(audit.below_unexplained, 0u);
+        } else {
+            EXPECT_GT(audit.below_unexplained, 0u);
+        }
+    }
+}
+
 /// The server's allocator as roomwise-server builds it from its default configuration
 /// (app/server_app.cpp: PlannerConfig from the config, the building's robot radius), built here
 /// independently of the engine.
