@@ -161,6 +161,10 @@ std::vector<Setting> settings() {
                      c.predictor = v;
                      return absl::OkStatus();
                  }});
+    s.push_back({"predictor-history-days",
+                 "a predictor other than table is rebuilt on start from this many days of "
+                 "measurements before the clock (0 = all; default 56)",
+                 int_setter("predictor-history-days", &Config::predictor_history_days, 0, 100000)});
     s.push_back({"dispatch-policy",
                  "how execute tasks are costed: expected (the default: expected robot seconds "
                  "with the doors' open windows) or thesis (eq. 3.2); docs/cost-model.md",

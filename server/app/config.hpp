@@ -46,6 +46,10 @@ struct Config {
     /// a model of server/prediction (docs/prediction.md: auto, slot, pooled, periodic,
     /// persistence, constant), rebuilt from the stored measurements on start.
     std::string predictor = "table";
+    /// A predictor other than the table is rebuilt on start from the measurements of this many
+    /// days before the server's clock (0: all of them). 56 days are four of the pooled model's
+    /// 14-day half-lives: older measurements weigh less than 1/16 of the latest.
+    int predictor_history_days = 56;
     /// How the allocator costs execute tasks: expected (the default: expected robot seconds
     /// with open windows, docs/cost-model.md "The expected policy") or thesis (eq. 3.2).
     allocator::DispatchPolicy dispatch_policy = allocator::DispatchPolicy::kExpected;

@@ -15,9 +15,15 @@ prediction::PredictorConfig predictor_config_for(const Config& config,
         building, std::chrono::minutes(config.slot_minutes), config.prior_strength);
 }
 
+std::optional<domain::Timestamp> predictor_history_start(const Config& config,
+                                                        domain::Timestamp now) {
+    if (config.predictor_history_days <= 0) return std::nullopt;
+    return now - std::chrono::days(config.predictor_history_days);
+}
+
 absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predictor(
     const Config& config, const domain::Building& building,
-    db::MeasurementRepository& measurements) {
+    db::MeasurementRepository& measurements, domain::Timestamp now) {
     if (config.predictor == "table") return std::unique_ptr<prediction::SharedPredictor>{};
     if (config.oracle) {
         return absl::InvalidArgumentError(absl::StrCat(
@@ -28,18 +34,24 @@ absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predict
     auto model =
         prediction::make_predictor(config.predictor, predictor_config_for(config, building));
     if (!model.ok()) return model.status();
-    // The stored measurements are the source of truth; the model is rebuilt from all of them.
+    // The stored measurements are the source of truth; the model is rebuilt from those of the
+    // history window (older ones would weigh little and cost start-up time, about 40 us each).
+    db::MeasurementFilter since;
+    since.measured_since = predictor_history_start(config, now);
     std::vector<domain::Measurement> all;
     std::string token;
     do {
-        auto page = measurements.list_measurements({}, 5000, token);
+        auto page = measurements.list_measurements(since, 5000, token);
         if (!page.ok()) return page.status();
         all.insert(all.end(), page->measurements.begin(), page->measurements.end());
         token = page->next_page_token;
     } while (!token.empty());
     auto shared = std::make_unique<prediction::SharedPredictor>(std::move(*model));
     shared->rebuild(all);
-    spdlog::info("predictor {} rebuilt from {} measurements", shared->name(), all.size());
+    spdlog::info("predictor {} rebuilt from {} measurements ({})", shared->name(), all.size(),
+                 config.predictor_history_days > 0
+                     ? absl::StrCat("the last ", config.predictor_history_days, " days")
+                     : std::string("all of them"));
     return shared;
 }
 

@@ -17,11 +17,17 @@ namespace roomwise::app {
 [[nodiscard]] prediction::PredictorConfig predictor_config_for(const Config& config,
                                                                const domain::Building& building);
 
-/// The model --predictor names, rebuilt from every stored measurement; nullptr for "table"
-/// (the allocator reads the thesis's table as before). Errors: an unknown name or a bad
-/// setting; --oracle with a predictor other than table; the database.
+/// The start of the measurements a predictor is rebuilt from: --predictor-history-days before
+/// `now`; nullopt (all of them) for 0.
+[[nodiscard]] std::optional<domain::Timestamp> predictor_history_start(const Config& config,
+                                                                       domain::Timestamp now);
+
+/// The model --predictor names, rebuilt from the stored measurements since
+/// predictor_history_start(config, now); nullptr for "table" (the allocator reads the thesis's
+/// table as before). Errors: an unknown name or a bad setting; --oracle with a predictor other
+/// than table; the database.
 [[nodiscard]] absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predictor(
     const Config& config, const domain::Building& building,
-    db::MeasurementRepository& measurements);
+    db::MeasurementRepository& measurements, domain::Timestamp now);
 
 }  // namespace roomwise::app

@@ -396,7 +396,8 @@ absl::Status start_learning(Parts* p, const Config& config) {
         }
     }
     p->model = p->weights->get();
-    auto predictor = make_shared_predictor(config, p->world.building, *p->measurements);
+    auto predictor =
+        make_shared_predictor(config, p->world.building, *p->measurements, p->clock->now());
     if (!predictor.ok()) return predictor.status();
     p->predictor = std::move(*predictor);
     const domain::OpenPossibilityLookup& lookup =

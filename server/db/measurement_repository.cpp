@@ -67,6 +67,7 @@ inline constexpr Statement kListMeasurements{
     "list_measurements",
     "SELECT id, door_id, robot_id, measured_at, open, received_at, source FROM measurements"
     " WHERE ($1::int IS NULL OR door_id = $1) AND ($4::text IS NULL OR robot_id = $4)"
+    " AND ($5::timestamptz IS NULL OR measured_at >= $5)"
     " AND id > $2 ORDER BY id LIMIT $3"};
 
 constexpr int kDefaultPageSize = 100;
@@ -182,7 +183,8 @@ absl::StatusOr<MeasurementPage> MeasurementRepository::list_measurements(
         after_id = *id;
     }
     auto conn = pool_.acquire();
-    const auto r = conn->exec(kListMeasurements, filter.door_id, after_id, size + 1, filter.robot_id);
+    const auto r = conn->exec(kListMeasurements, filter.door_id, after_id, size + 1, filter.robot_id,
+                              filter.measured_since);
     MeasurementPage page;
     for (int i = 0; i < std::min(r.size(), size); ++i) {
         const auto row = r[i];

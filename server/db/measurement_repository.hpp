@@ -24,6 +24,7 @@ using services::IngestReport;
 struct MeasurementFilter {
     std::optional<domain::DoorId> door_id;
     std::optional<domain::RobotId> robot_id;  ///< the robot that relayed it
+    std::optional<domain::Timestamp> measured_since;  ///< measured_at >= this
 };
 
 using services::ImportedMeasurement;

@@ -74,6 +74,25 @@ TEST_F(MeasurementRepositoryTest, ListIsPaged) {
     EXPECT_EQ(repo.list_measurements({2}, 0, "")->measurements.size(), 3u);
 }
 
+// The predictor's rebuild reads only its history window (--predictor-history-days).
+TEST_F(MeasurementRepositoryTest, ListFiltersByMeasuredSince) {
+    MeasurementRepository repo(pool());
+    std::vector<domain::Measurement> batch;
+    for (int i = 0; i < 6; ++i) batch.push_back(m(1, i, true));
+    ASSERT_TRUE(repo.ingest(batch, at(10)).ok());
+    MeasurementFilter since;
+    since.measured_since = at(4);
+    auto page = repo.list_measurements(since, 1, "");
+    ASSERT_TRUE(page.ok()) << page.status();
+    ASSERT_EQ(page->measurements.size(), 1u);
+    EXPECT_EQ(page->measurements[0].measured_at, at(4));
+    auto rest = repo.list_measurements(since, 10, page->next_page_token);
+    ASSERT_TRUE(rest.ok());
+    ASSERT_EQ(rest->measurements.size(), 1u);
+    EXPECT_EQ(rest->measurements[0].measured_at, at(5));
+    EXPECT_TRUE(rest->next_page_token.empty());
+}
+
 // Issue 14: ListMeasurements with robot_id answered UNIMPLEMENTED.
 TEST_F(MeasurementRepositoryTest, ListFiltersByTheRelayingRobot) {
     MeasurementRepository repo(pool());

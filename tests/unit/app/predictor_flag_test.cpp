@@ -21,6 +21,19 @@ TEST(ConfigPredictor, DefaultsToTheTable) {
     EXPECT_EQ(c->measurement_max_future_s, 300);
 }
 
+TEST(ConfigPredictor, RebuildsFromEightWeeksOfHistoryUnlessAskedForAll) {
+    const domain::Timestamp now = std::chrono::sys_days{std::chrono::year{2027} / 3 / 1};
+    auto c = parse({});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(predictor_history_start(*c, now), now - std::chrono::days(56));
+    c = parse({"--predictor-history-days", "0"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(predictor_history_start(*c, now), std::nullopt);
+    auto bad = parse({"--predictor-history-days", "-3"});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.status().message().find("predictor-history-days"), std::string::npos);
+}
+
 TEST(ConfigPredictor, AcceptsTheModelsAndRefusesOthers) {
     for (const char* name : {"auto", "slot", "pooled", "periodic", "persistence", "table"}) {
         auto c = parse({"--predictor", name});
