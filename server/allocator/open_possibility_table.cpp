@@ -120,6 +120,20 @@ double OpenPossibilityTable::possibility(domain::DoorId door, domain::Timestamp 
     return domain::learned_possibility(c.init, c.opened, c.total, config_.pseudo_count);
 }
 
+double OpenPossibilityTable::uncertainty(domain::DoorId door, domain::Timestamp at) const {
+    const auto wt = domain::week_time_of(at);
+    const int slot = slot_of(at);
+    std::shared_lock lock(mu_);
+    const auto it = cells_.find(door);
+    const Cell c = it == cells_.end() ? Cell{config_.unknown_door_possibility, 0, 0}
+                                      : it->second[cell_index(wt.iso_weekday, slot)];
+    if (config_.pseudo_count + static_cast<double>(c.total) <= 0.0) {
+        // No prior and no measurement: nothing is known (the sd of a uniform distribution).
+        return std::sqrt(1.0 / 12.0);
+    }
+    return domain::learned_possibility_sd(c.init, c.opened, c.total, config_.pseudo_count);
+}
+
 domain::OpenPossibility OpenPossibilityTable::make_row(domain::DoorId door, int iso_weekday,
                                                        int slot, const Cell& c) const {
     const auto slot_s = std::chrono::duration_cast<std::chrono::seconds>(config_.slot_length);

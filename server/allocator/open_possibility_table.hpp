@@ -55,6 +55,10 @@ public:
     /// The learned possibility of `door` in the slot containing `at`; the config's
     /// unknown_door_possibility for a door the table does not know.
     [[nodiscard]] double possibility(domain::DoorId door, domain::Timestamp at) const override;
+    /// How uncertain that possibility is: the standard deviation of the slot's Beta posterior,
+    /// domain::learned_possibility_sd (0 for an infinitely strong prior, e.g. the oracle's truth);
+    /// for an unknown door that of the unknown_door_possibility prior with no measurements.
+    [[nodiscard]] double uncertainty(domain::DoorId door, domain::Timestamp at) const;
 
     /// The row for `door` in the slot containing `at` (to write back to the database), or
     /// nullopt for an unknown door.

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 namespace roomwise::domain {
 
 /// The learned open possibility of one door slot: the mean of a Beta prior with pseudo-count `k`
@@ -8,6 +11,15 @@ namespace roomwise::domain {
 /// approaches the observed ratio. Preconditions: 0 <= opened <= total, k >= 0, k + total > 0.
 [[nodiscard]] inline double learned_possibility(double init, long opened, long total, double k) {
     return (k * init + static_cast<double>(opened)) / (k + static_cast<double>(total));
+}
+
+/// The standard deviation of that Beta posterior, Beta(k init + opened, k (1 - init) + total -
+/// opened): sqrt(p (1 - p) / (k + total + 1)) with p = learned_possibility(...). How uncertain
+/// the slot's possibility is: 0.22 for an unmeasured slot with k = 4 and init 0.5, shrinking
+/// like 1/sqrt(total). Same preconditions.
+[[nodiscard]] inline double learned_possibility_sd(double init, long opened, long total, double k) {
+    const double p = learned_possibility(init, opened, total, k);
+    return std::sqrt(std::max(0.0, p * (1.0 - p)) / (k + static_cast<double>(total) + 1.0));
 }
 
 }  // namespace roomwise::domain

@@ -9,6 +9,7 @@ add_library(roomwise_services
   fleet_recorder.cpp
   recent_ids.cpp
   measurement_admission.cpp
+  door_forecast.cpp
   robot_sessions.cpp
   housekeeping.cpp
 )

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "domain/open_possibility_learning.hpp"
 #include "fakes.hpp"
 
@@ -39,6 +41,33 @@ TEST(OpenPossibilityTable, RecordUpdatesOnlyItsSlot) {
     EXPECT_EQ(row->slot_end, 11h);
     EXPECT_EQ(row->opened, 1);
     EXPECT_EQ(row->total, 3);
+}
+
+TEST(LearnedPossibility, PosteriorSdIsTheBetaPosteriorsStandardDeviation) {
+    // Beta(a, b): var = a b / ((a + b)^2 (a + b + 1)). k = 4, init 0.5, no data: Beta(2, 2).
+    EXPECT_DOUBLE_EQ(domain::learned_possibility_sd(0.5, 0, 0, 4.0), std::sqrt(4.0 / (16.0 * 5.0)));
+    // k = 4, init 0.8, 3 of 4 open: Beta(6.2, 1.8).
+    const double a = 6.2, b = 1.8;
+    EXPECT_NEAR(domain::learned_possibility_sd(0.8, 3, 4, 4.0),
+                std::sqrt(a * b / ((a + b) * (a + b) * (a + b + 1.0))), 1e-12);
+    // Evidence shrinks it like 1/sqrt(n); an overwhelming prior (the oracle's) leaves nothing.
+    EXPECT_LT(domain::learned_possibility_sd(0.5, 50, 100, 4.0),
+              domain::learned_possibility_sd(0.5, 5, 10, 4.0) / 2.5);
+    EXPECT_LT(domain::learned_possibility_sd(0.3, 0, 0, 1e12), 1e-6);
+}
+
+TEST(OpenPossibilityTable, UncertaintyFollowsItsSlotsCounts) {
+    OpenPossibilityTable table;
+    table.set_prior(1, 0.5);
+    const auto t = monday_10am() + 15min;
+    const double unmeasured = table.uncertainty(1, t);
+    EXPECT_DOUBLE_EQ(unmeasured, domain::learned_possibility_sd(0.5, 0, 0, 4.0));
+    for (int i = 0; i < 12; ++i) table.record(1, t + std::chrono::minutes(i), i % 3 == 0);
+    EXPECT_DOUBLE_EQ(table.uncertainty(1, t), domain::learned_possibility_sd(0.5, 4, 12, 4.0));
+    EXPECT_LT(table.uncertainty(1, t), unmeasured);
+    EXPECT_DOUBLE_EQ(table.uncertainty(1, t + 1h), unmeasured);  // 11:15 untouched
+    // A door the table does not know: its unknown_door_possibility prior, unmeasured.
+    EXPECT_DOUBLE_EQ(table.uncertainty(77, t), domain::learned_possibility_sd(0.5, 0, 0, 4.0));
 }
 
 TEST(OpenPossibilityTable, UnknownDoorAndConfigurableSlots) {

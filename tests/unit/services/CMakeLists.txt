@@ -6,6 +6,7 @@ add_executable(roomwise_services_tests
   housekeeping_test.cpp
   latency_histogram_test.cpp
   measurement_admission_test.cpp
+  door_forecast_test.cpp
   plan_board_test.cpp
   recent_ids_test.cpp
   robot_sessions_test.cpp
