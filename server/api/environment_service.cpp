@@ -1,9 +1,13 @@
 #include "api/environment_service.hpp"
 
+#include <algorithm>
+#include <chrono>
+
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
 #include "api/request_validation.hpp"
 #include "api/task_service.hpp"
+#include "services/door_forecast.hpp"
 
 namespace roomwise::api {
 namespace {
@@ -55,6 +59,26 @@ void outcome_to_proto(const services::ImportOutcome& outcome, Response* response
     }
 }
 
+constexpr int kDefaultPredictionHours = 24;
+constexpr double kDefaultThreshold = 0.5;
+constexpr int kDefaultHorizonHours = 12;
+
+void forecast_to_proto(const services::DoorForecast& f, v1::DoorPrediction* out) {
+    out->set_door_id(f.door);
+    for (const auto& h : f.hours) {
+        auto* o = out->add_hours();
+        to_proto(h.start, o->mutable_start_time());
+        to_proto(h.at, o->mutable_predicted_at());
+        const auto wt = domain::week_time_of(h.start);
+        o->set_weekday(wt.iso_weekday);
+        o->set_hour(static_cast<int>(wt.time_of_day / std::chrono::hours(1)));
+        o->set_p_open(h.p_open);
+        o->set_uncertainty(h.uncertainty);
+    }
+    if (f.next_likely_open) to_proto(*f.next_likely_open, out->mutable_next_likely_open());
+    out->set_description(f.description);
+}
+
 }  // namespace
 
 EnvironmentServiceImpl::EnvironmentServiceImpl(db::EnvironmentRepository& env,
@@ -62,9 +86,12 @@ EnvironmentServiceImpl::EnvironmentServiceImpl(db::EnvironmentRepository& env,
                                                services::FleetEvents& events,
                                                const world::World& world,
                                                const domain::Clock& clock,
-                                               std::function<v1::ClockInfo()> clock_info)
+                                               std::function<v1::ClockInfo()> clock_info,
+                                               const services::DoorPredictionSource& predictions,
+                                               double observation_hold_s)
     : env_(env), measurements_(measurements), events_(events), world_(world), clock_(clock),
-      clock_info_(std::move(clock_info)) {
+      clock_info_(std::move(clock_info)), predictions_(predictions),
+      observation_hold_s_(observation_hold_s) {
     const auto& g = world_.grid;
     building_.set_name(world_.building.name);
     building_.set_origin_x(g.origin().x_m);
@@ -122,6 +149,44 @@ grpc::Status EnvironmentServiceImpl::ListOpenPossibilities(
         if (req->door_id() != 0) f.door_id = req->door_id();
         if (req->weekday() != 0) f.iso_weekday = req->weekday();
         for (const auto& p : env_.list_open_possibilities(f)) to_proto(p, out->add_possibilities());
+        return grpc::Status::OK;
+    });
+}
+
+grpc::Status EnvironmentServiceImpl::ListDoorPredictions(grpc::ServerContext*,
+                                                         const v1::ListDoorPredictionsRequest* req,
+                                                         v1::ListDoorPredictionsResponse* out) {
+    return guarded("ListDoorPredictions", [&] {
+        if (auto st = validate(*req); !st.ok()) return to_grpc(st);
+        const auto now = clock_.now();
+        auto doors = env_.list_doors();
+        if (req->door_id() != 0) {
+            std::erase_if(doors, [&](const domain::DoorState& d) { return d.door.id != req->door_id(); });
+            if (doors.empty()) {
+                return to_grpc(absl::NotFoundError(
+                    absl::StrCat("door_id ", req->door_id(), " is no door of the building")));
+            }
+        }
+        std::sort(doors.begin(), doors.end(),
+                  [](const auto& a, const auto& b) { return a.door.id < b.door.id; });
+        const auto hours =
+            req->weekday() != 0
+                ? services::weekday_hours(now, req->weekday())
+                : services::consecutive_hours(
+                      req->has_start_time() ? from_proto(req->start_time()) : now,
+                      req->hours() != 0 ? req->hours() : kDefaultPredictionHours);
+        services::NextOpenRule rule;
+        rule.threshold = req->threshold() != 0.0 ? req->threshold() : kDefaultThreshold;
+        const int horizon_h = req->horizon_hours() != 0 ? req->horizon_hours() : kDefaultHorizonHours;
+        rule.horizon = std::chrono::hours(horizon_h);
+        rule.observation_hold_s = observation_hold_s_;
+        out->set_model(predictions_.model());
+        to_proto(now, out->mutable_now());
+        out->set_threshold(rule.threshold);
+        out->set_horizon_hours(horizon_h);
+        for (const auto& f : services::forecast_doors(now, predictions_, doors, hours, rule)) {
+            forecast_to_proto(f, out->add_doors());
+        }
         return grpc::Status::OK;
     });
 }

@@ -5,6 +5,7 @@
 #include "db/environment_repository.hpp"
 #include "db/measurement_repository.hpp"
 #include "domain/clock.hpp"
+#include "services/door_prediction_source.hpp"
 #include "services/fleet_events.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "world/world.hpp"
@@ -20,7 +21,9 @@ class EnvironmentServiceImpl final : public v1::EnvironmentService::Service {
 public:
     EnvironmentServiceImpl(db::EnvironmentRepository& env, db::MeasurementRepository& measurements,
                            services::FleetEvents& events, const world::World& world,
-                           const domain::Clock& clock, std::function<v1::ClockInfo()> clock_info);
+                           const domain::Clock& clock, std::function<v1::ClockInfo()> clock_info,
+                           const services::DoorPredictionSource& predictions,
+                           double observation_hold_s);
 
     grpc::Status ListRooms(grpc::ServerContext*, const v1::ListRoomsRequest*,
                            v1::ListRoomsResponse*) override;
@@ -28,6 +31,8 @@ public:
                            v1::ListDoorsResponse*) override;
     grpc::Status ListOpenPossibilities(grpc::ServerContext*, const v1::ListOpenPossibilitiesRequest*,
                                        v1::ListOpenPossibilitiesResponse*) override;
+    grpc::Status ListDoorPredictions(grpc::ServerContext*, const v1::ListDoorPredictionsRequest*,
+                                     v1::ListDoorPredictionsResponse*) override;
     grpc::Status ListMeasurements(grpc::ServerContext*, const v1::ListMeasurementsRequest*,
                                   v1::ListMeasurementsResponse*) override;
     grpc::Status ImportMeasurements(grpc::ServerContext*, const v1::ImportMeasurementsRequest*,
@@ -51,6 +56,9 @@ private:
     const world::World& world_;
     const domain::Clock& clock_;
     std::function<v1::ClockInfo()> clock_info_;
+    const services::DoorPredictionSource& predictions_;
+    /// A door's last measurement holds this long for next_likely_open, as in the allocator.
+    double observation_hold_s_;
     v1::Building building_;  ///< static part, built once
 };
 

@@ -62,6 +62,15 @@ grpc::Status GuardedEnvironmentService::ListOpenPossibilities(
     return inner_.ListOpenPossibilities(ctx, req, resp);
 }
 
+grpc::Status GuardedEnvironmentService::ListDoorPredictions(
+    grpc::ServerContext* ctx, const v1::ListDoorPredictionsRequest* req,
+    v1::ListDoorPredictionsResponse* resp) {
+    if (auto st = guard_.check(*ctx, "/roomwise.v1.EnvironmentService/ListDoorPredictions");
+        !st.ok())
+        return st;
+    return inner_.ListDoorPredictions(ctx, req, resp);
+}
+
 grpc::Status GuardedEnvironmentService::ListMeasurements(grpc::ServerContext* ctx,
                                                          const v1::ListMeasurementsRequest* req,
                                                          v1::ListMeasurementsResponse* resp) {

@@ -43,6 +43,8 @@ public:
     grpc::Status ListOpenPossibilities(grpc::ServerContext*,
                                        const v1::ListOpenPossibilitiesRequest*,
                                        v1::ListOpenPossibilitiesResponse*) override;
+    grpc::Status ListDoorPredictions(grpc::ServerContext*, const v1::ListDoorPredictionsRequest*,
+                                     v1::ListDoorPredictionsResponse*) override;
     grpc::Status ListMeasurements(grpc::ServerContext*, const v1::ListMeasurementsRequest*,
                                   v1::ListMeasurementsResponse*) override;
     grpc::Status ImportMeasurements(grpc::ServerContext*, const v1::ImportMeasurementsRequest*,

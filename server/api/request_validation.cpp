@@ -118,6 +118,52 @@ absl::Status validate(const v1::ListOpenPossibilitiesRequest& r) {
     return absl::OkStatus();
 }
 
+absl::Status validate(const v1::ListDoorPredictionsRequest& r) {
+    // The hours predicted must stay inside system_clock's 64-bit nanoseconds (1677..2262).
+    constexpr std::int64_t kMinPredictionSeconds = 0;              // 1970-01-01
+    constexpr std::int64_t kMaxPredictionSeconds = 7'258'118'400;  // 2200-01-01
+    constexpr int kMaxHours = 168;
+    if (r.weekday() < 0 || r.weekday() > 7) {
+        return invalid("weekday", absl::StrCat("must be 1 (Monday) .. 7 (Sunday), or 0 for the "
+                                               "hours from start_time or now, got ",
+                                               r.weekday()));
+    }
+    if (r.has_start_time()) {
+        if (r.weekday() != 0) {
+            return invalid("start_time", absl::StrCat("cannot be given with weekday (", r.weekday(),
+                                                      "): choose one"));
+        }
+        const auto& t = r.start_time();
+        if (t.seconds() < kMinPredictionSeconds || t.seconds() >= kMaxPredictionSeconds ||
+            t.nanos() < 0 || t.nanos() > 999'999'999) {
+            return invalid("start_time",
+                           absl::StrCat("must be between 1970-01-01 and 2200-01-01, got seconds ",
+                                        t.seconds(), " nanos ", t.nanos()));
+        }
+    }
+    if (r.hours() < 0 || r.hours() > kMaxHours) {
+        return invalid("hours", absl::StrCat("must be 1..", kMaxHours, " or 0 for 24, got ",
+                                             r.hours()));
+    }
+    if (r.hours() != 0 && r.weekday() != 0) {
+        return invalid("hours", absl::StrCat("cannot be given with weekday (a weekday has 24), got ",
+                                             r.hours()));
+    }
+    if (r.door_id() < 0) {
+        return invalid("door_id", absl::StrCat("must be a door id or 0 for every door, got ",
+                                               r.door_id()));
+    }
+    if (!(r.threshold() >= 0.0 && r.threshold() <= 1.0)) {
+        return invalid("threshold", absl::StrCat("must be in (0, 1], or 0 for 0.5, got ",
+                                                 r.threshold()));
+    }
+    if (r.horizon_hours() < 0 || r.horizon_hours() > kMaxHours) {
+        return invalid("horizon_hours", absl::StrCat("must be 1..", kMaxHours,
+                                                     " or 0 for 12, got ", r.horizon_hours()));
+    }
+    return absl::OkStatus();
+}
+
 absl::Status validate(const v1::ListMeasurementsRequest& r) {
     if (r.page_size() < 0) {
         return invalid("page_size", absl::StrCat("must not be negative, got ", r.page_size()));

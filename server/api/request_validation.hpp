@@ -45,6 +45,9 @@ inline constexpr std::size_t kMaxReasonBytes = 1024;
 [[nodiscard]] absl::Status validate(const v1::SubmitChainRequest& r);
 [[nodiscard]] absl::Status validate(const v1::CancelTaskRequest& r);
 [[nodiscard]] absl::Status validate(const v1::ListOpenPossibilitiesRequest& r);
+/// ListDoorPredictions: weekday 0..7, start_time (1970..2200) not with weekday, hours 0..168
+/// and not with weekday, door_id >= 0, threshold 0..1 (0 = default), horizon_hours 0..168.
+[[nodiscard]] absl::Status validate(const v1::ListDoorPredictionsRequest& r);
 [[nodiscard]] absl::Status validate(const v1::ListMeasurementsRequest& r);
 [[nodiscard]] absl::Status validate(const v1::UpdateChargingStationRequest& r);
 /// Readings in one import call; more are INVALID_ARGUMENT (split the file into calls).

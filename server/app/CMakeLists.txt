@@ -1,4 +1,5 @@
 add_library(roomwise_server_app
+  active_prediction_source.cpp
   background_loop.cpp
   config.cpp
   dashboard_snapshot.cpp

@@ -26,6 +26,7 @@
 #include "api/robot_link_service.hpp"
 #include "api/task_service.hpp"
 #include "api/weights_service.hpp"
+#include "app/active_prediction_source.hpp"
 #include "app/background_loop.hpp"
 #include "app/dashboard_snapshot.hpp"
 #include "app/ground_truth.hpp"
@@ -138,6 +139,8 @@ struct ServerApp::Parts {
     std::unique_ptr<allocator::OpenPossibilityTable> table;
     std::unique_ptr<prediction::SharedPredictor> predictor;  ///< null: the allocator reads table
     std::unique_ptr<allocator::Allocator> allocator;
+    /// What the allocator reads, as ListDoorPredictions shows it.
+    std::unique_ptr<services::DoorPredictionSource> predictions;
 
     std::mutex model_mu;
     domain::CostModel model;
@@ -453,8 +456,10 @@ void start_services(Parts* p, const Config& config) {
         [parts](const domain::RobotId& robot, std::vector<domain::TaskId> ids,
                 const std::string& reason) { parts->robot_link->notify_cancel(robot, ids, reason); },
         [parts](std::size_t n) { parts->robot_link->nudge_idle(n); }, &p->plans);
+    p->predictions = make_active_prediction_source(p->predictor.get(), *p->table, config.oracle);
     p->environment_service = std::make_unique<api::EnvironmentServiceImpl>(
-        *p->env, *p->measurements, *p->recorder, p->world, *p->clock, clock_info);
+        *p->env, *p->measurements, *p->recorder, p->world, *p->clock, clock_info, *p->predictions,
+        config.expected_observation_hold_s);
     p->weights_service = std::make_unique<api::WeightsServiceImpl>(
         *p->weights, *p->clock, [parts](const domain::CostModel& m) {
             std::lock_guard lock(parts->model_mu);

@@ -20,6 +20,7 @@ const std::vector<AccessRule> kRules = {
     {"/roomwise.v1.EnvironmentService/ListRooms",               true,  true,    false, false, true},
     {"/roomwise.v1.EnvironmentService/ListDoors",               true,  true,    false, true,  true},
     {"/roomwise.v1.EnvironmentService/ListOpenPossibilities",   true,  true,    false, false, true},
+    {"/roomwise.v1.EnvironmentService/ListDoorPredictions",     true,  true,    false, false, true},
     {"/roomwise.v1.EnvironmentService/ListMeasurements",        true,  true,    false, false, true},
     {"/roomwise.v1.EnvironmentService/ImportMeasurements",      false, true,    false, false, true},
     {"/roomwise.v1.EnvironmentService/ReportDoorStates",        false, true,    false, true,  true},

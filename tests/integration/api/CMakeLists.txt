@@ -27,3 +27,10 @@ target_link_libraries(roomwise_api_plan_tests PRIVATE roomwise_api_test_server
   PkgConfig::HTTPLIB_API nlohmann_json::nlohmann_json roomwise::warnings)
 add_test(NAME api_plan_pg COMMAND roomwise_api_plan_tests)
 set_tests_properties(api_plan_pg PROPERTIES LABELS pg TIMEOUT 120)
+
+# The active model's predictions over gRPC and REST (its own server: --predictor pooled).
+add_executable(roomwise_api_prediction_tests door_predictions_test.cpp)
+target_link_libraries(roomwise_api_prediction_tests PRIVATE roomwise_api_test_server
+  PkgConfig::HTTPLIB_API nlohmann_json::nlohmann_json roomwise::warnings)
+add_test(NAME api_prediction_pg COMMAND roomwise_api_prediction_tests)
+set_tests_properties(api_prediction_pg PROPERTIES LABELS pg TIMEOUT 120)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -96,6 +97,127 @@ TEST_F(EnvironmentServiceTest, ListOpenPossibilitiesRejectsWeekdayNine) {
     auto st = stub_->ListOpenPossibilities(context().get(), req, &resp);
     EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
     EXPECT_THAT(st.error_message(), HasSubstr("got 9"));
+}
+
+// Issue 16 item 7: with --predictor table the prediction is the table's: its possibility, its
+// Beta posterior sd, per door and hour of the weekday asked for.
+TEST_F(EnvironmentServiceTest, ListDoorPredictionsWithTheTableIsTheTablesPossibility) {
+    v1::ListDoorPredictionsRequest req;
+    req.set_weekday(3);
+    v1::ListDoorPredictionsResponse pred;
+    auto st = stub_->ListDoorPredictions(context().get(), req, &pred);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_EQ(pred.model(), "table");
+    EXPECT_DOUBLE_EQ(pred.threshold(), 0.5);
+    EXPECT_EQ(pred.horizon_hours(), 12);
+    ASSERT_EQ(pred.doors_size(), kDoors);
+
+    v1::ListOpenPossibilitiesRequest lreq;
+    lreq.set_weekday(3);
+    v1::ListOpenPossibilitiesResponse table;
+    ASSERT_TRUE(stub_->ListOpenPossibilities(context().get(), lreq, &table).ok());
+    std::map<std::pair<int, int>, v1::OpenPossibility> by_slot;
+    for (const auto& p : table.possibilities()) {
+        by_slot[{p.door_id(), std::stoi(p.start_time().substr(0, 2))}] = p;
+    }
+    int previous_door = 0;
+    for (const auto& d : pred.doors()) {
+        EXPECT_GT(d.door_id(), previous_door);  // by door id
+        previous_door = d.door_id();
+        ASSERT_EQ(d.hours_size(), 24);
+        for (int h = 0; h < 24; ++h) {
+            const auto& hp = d.hours(h);
+            EXPECT_EQ(hp.weekday(), 3);
+            EXPECT_EQ(hp.hour(), h);
+            EXPECT_EQ(hp.predicted_at().seconds(), hp.start_time().seconds() + 1800);
+            // The next occurrence: not before the middle of the hour that is now.
+            EXPECT_GE(hp.predicted_at().seconds(), pred.now().seconds());
+            EXPECT_LT(hp.start_time().seconds(), pred.now().seconds() + 7 * 86400);
+            const auto& row = by_slot.at({d.door_id(), h});
+            EXPECT_NEAR(hp.p_open(), row.possibility(), 1e-9) << d.door_id() << " " << h;
+            const double n = 4.0 + static_cast<double>(row.total());  // --prior-strength 4
+            EXPECT_NEAR(hp.uncertainty(),
+                        std::sqrt(row.possibility() * (1 - row.possibility()) / (n + 1.0)), 1e-9);
+        }
+    }
+}
+
+TEST_F(EnvironmentServiceTest, ListDoorPredictionsNextLikelyOpenWaitsForADoorJustSeenClosed) {
+    const auto now_s = std::chrono::duration_cast<std::chrono::seconds>(
+                           std::chrono::system_clock::now().time_since_epoch())
+                           .count();
+    v1::ReportDoorStatesRequest report;
+    report.set_sensor("prediction-test");
+    auto* r = report.add_readings();
+    r->set_id("6@closed");
+    r->set_door_id(6);
+    r->mutable_measured_at()->set_seconds(now_s - 30);
+    r->set_open(false);
+    v1::ReportDoorStatesResponse stored;
+    ASSERT_TRUE(stub_->ReportDoorStates(context().get(), report, &stored).ok());
+    ASSERT_EQ(stored.stored(), 1);
+
+    v1::ListDoorPredictionsRequest req;
+    req.set_threshold(0.01);  // every hour of the table reaches it
+    req.set_hours(3);
+    v1::ListDoorPredictionsResponse pred;
+    auto st = stub_->ListDoorPredictions(context().get(), req, &pred);
+    ASSERT_TRUE(st.ok()) << st.error_message();
+    EXPECT_DOUBLE_EQ(pred.threshold(), 0.01);
+    std::map<int, v1::DoorPrediction> by_door;
+    for (const auto& d : pred.doors()) by_door[d.door_id()] = d;
+    ASSERT_EQ(by_door.size(), static_cast<std::size_t>(kDoors));
+    // Three hours from the current one.
+    ASSERT_EQ(by_door[7].hours_size(), 3);
+    EXPECT_EQ(by_door[7].hours(0).start_time().seconds(), pred.now().seconds() / 3600 * 3600);
+    // Door 7 (no fresh measurement): likely open now. Door 6 was seen closed 30 s ago: held
+    // closed for --expected-observation-hold-s (600 s), then the first 5-minute step.
+    ASSERT_TRUE(by_door[7].has_next_likely_open());
+    EXPECT_EQ(by_door[7].next_likely_open().seconds(), pred.now().seconds());
+    ASSERT_TRUE(by_door[6].has_next_likely_open());
+    const auto six = by_door[6].next_likely_open().seconds();
+    EXPECT_GE(six, now_s - 30 + 600);
+    EXPECT_LE(six, now_s - 30 + 600 + 300);
+    EXPECT_EQ(six % 300, 0);
+}
+
+TEST_F(EnvironmentServiceTest, ListDoorPredictionsNamesTheWrongField) {
+    auto expect_invalid = [&](const v1::ListDoorPredictionsRequest& req, const std::string& field) {
+        v1::ListDoorPredictionsResponse resp;
+        auto st = stub_->ListDoorPredictions(context().get(), req, &resp);
+        EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << field;
+        EXPECT_THAT(st.error_message(), HasSubstr(field));
+    };
+    v1::ListDoorPredictionsRequest req;
+    req.set_weekday(8);
+    expect_invalid(req, "weekday");
+    req.set_weekday(2);
+    req.mutable_start_time()->set_seconds(1'800'000'000);
+    expect_invalid(req, "start_time");
+    req.clear_start_time();
+    req.set_hours(5);
+    expect_invalid(req, "hours");
+    req = {};
+    req.set_hours(169);
+    expect_invalid(req, "hours");
+    req = {};
+    req.set_threshold(1.5);
+    expect_invalid(req, "threshold");
+    req = {};
+    req.set_horizon_hours(-1);
+    expect_invalid(req, "horizon_hours");
+    req = {};
+    req.mutable_start_time()->set_seconds(-5);
+    expect_invalid(req, "start_time");
+    req = {};
+    req.set_door_id(-2);
+    expect_invalid(req, "door_id");
+    req = {};
+    req.set_door_id(999);
+    v1::ListDoorPredictionsResponse resp;
+    auto st = stub_->ListDoorPredictions(context().get(), req, &resp);
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::NOT_FOUND);
+    EXPECT_THAT(st.error_message(), HasSubstr("999"));
 }
 
 TEST_F(EnvironmentServiceTest, ListMeasurementsAnswersAndRejectsANegativePageSize) {

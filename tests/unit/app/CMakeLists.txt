@@ -8,6 +8,7 @@ add_executable(roomwise_app_tests
   metrics_test.cpp
   sim_clock_start_test.cpp
   predictor_flag_test.cpp
+  active_prediction_source_test.cpp
 )
 target_link_libraries(roomwise_app_tests PRIVATE roomwise::server_app roomwise::warnings nlohmann_json::nlohmann_json
   GTest::gtest GTest::gmock GTest::gtest_main)
