@@ -2,7 +2,8 @@
 // real fleet per strategy and calls this).
 //
 //   roomwise-eval-metrics learning --server ADDR --truth CSV --day N >> mae.jsonl
-//       one line: the learned open possibilities' mean absolute error against the truth.
+//       one line: the active model's mean absolute error against the truth (the predictor's
+//       ListDoorPredictions with --predictor other than table, else the learned table).
 //   roomwise-eval-metrics collect --server ADDR --db URL --strategy NAME --seed S --robots N
 //       --hours H --days D --day-starts T1,T2,.. --day-hours H --building FILE
 //       --mae-log mae.jsonl --mode real [--predictor NAME] [--dispatch-policy P] --out result.json
@@ -83,6 +84,28 @@ std::vector<v1::Task> all_tasks(v1::TaskService::Stub& stub) {
 
 namespace eval = roomwise::eval;
 
+/// The active model's open probability per (door, ISO weekday, hour) from ListDoorPredictions:
+/// each slot at the middle of its next occurrence after the server's (simulated) clock, so a
+/// model that uses the latest measurement is asked about the slot it will meet next. Also the
+/// model's name ("table", "oracle" or the predictor's).
+std::map<std::tuple<int, int, int>, double> active_predictions(v1::EnvironmentService::Stub& env,
+                                                               std::string& model) {
+    std::map<std::tuple<int, int, int>, double> out;
+    for (int weekday = 1; weekday <= 7; ++weekday) {
+        v1::ListDoorPredictionsRequest req;
+        req.set_weekday(weekday);
+        v1::ListDoorPredictionsResponse resp;
+        auto c = ctx();
+        auto st = env.ListDoorPredictions(c.get(), req, &resp);
+        if (!st.ok()) throw std::runtime_error("ListDoorPredictions: " + st.error_message());
+        model = resp.model();
+        for (const auto& d : resp.doors()) {
+            for (const auto& h : d.hours()) out[{d.door_id(), h.weekday(), h.hour()}] = h.p_open();
+        }
+    }
+    return out;
+}
+
 json learning(const std::map<std::string, std::string>& f) {
     auto ch = grpc::CreateChannel(f.at("server"), grpc::InsecureChannelCredentials());
     auto env = v1::EnvironmentService::NewStub(ch);
@@ -91,10 +114,28 @@ json learning(const std::map<std::string, std::string>& f) {
     auto c = ctx();
     auto st = env->ListOpenPossibilities(c.get(), {}, &resp);
     if (!st.ok()) throw std::runtime_error("ListOpenPossibilities: " + st.error_message());
+    // The table's rows give each slot its prior and its measurement count; the possibility is
+    // the active model's. With --predictor table (or --oracle, whose allocator reads the truth)
+    // it stays the learned table's, exactly as before.
+    std::string model;
+    const auto predicted = active_predictions(*env, model);
+    const bool table = model == "table" || model == "oracle";
     std::vector<eval::PossibilitySlot> slots;
     for (const auto& row : resp.possibilities()) {
-        slots.push_back({row.door_id(), row.weekday(), std::atoi(row.start_time().substr(0, 2).c_str()),
-                         row.possibility(), row.init_possibility(), static_cast<long>(row.total())});
+        eval::PossibilitySlot slot{row.door_id(), row.weekday(),
+                                   std::atoi(row.start_time().substr(0, 2).c_str()),
+                                   row.possibility(), row.init_possibility(),
+                                   static_cast<long>(row.total())};
+        if (!table) {
+            const auto it = predicted.find({slot.door_id, slot.weekday, slot.hour});
+            if (it == predicted.end()) {
+                throw std::runtime_error(absl::StrCat("ListDoorPredictions has no prediction for door ",
+                                                      slot.door_id, " weekday ", slot.weekday,
+                                                      " hour ", slot.hour));
+            }
+            slot.possibility = it->second;
+        }
+        slots.push_back(slot);
     }
     return eval::learning_metrics(truth, slots, std::stoi(f.count("day") ? f.at("day") : "0"));
 }
