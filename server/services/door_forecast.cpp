@@ -61,7 +61,11 @@ std::vector<DoorForecast> forecast_doors(domain::Timestamp now, const DoorPredic
         // next_at_least looks at samples up to a step past the horizon; the horizon is a promise.
         if (auto next = outlook.next_at_least(d.door.id, now, rule.threshold);
             next && *next <= now + rule.horizon) {
-            f.next_likely_open = *next;
+            // The outlook's sample times are computed in double seconds since the epoch, which
+            // leaves them up to a microsecond off the step (09:04:59.9999998 shows as 09:04);
+            // a later sample is put back on its whole second.
+            f.next_likely_open =
+                *next == now ? now : std::chrono::round<std::chrono::seconds>(*next);
         }
         f.description = source.describe(d.door.id);
         out.push_back(std::move(f));

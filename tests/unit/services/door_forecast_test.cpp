@@ -120,6 +120,19 @@ TEST(ForecastDoors, NextLikelyOpenIsTheFirstTimeTheThresholdIsReached) {
     EXPECT_FALSE(forecast_doors(now, source, doors, {}, strict)[0].next_likely_open);
 }
 
+TEST(ForecastDoors, NextLikelyOpenFallsOnTheStepWhateverTheClocksNanoseconds) {
+    FakeSource source;
+    source.p = open_between(13, 15);
+    const std::vector<domain::DoorState> doors{door(1)};
+    // A simulated clock lands anywhere: 10:02:07.123456789 on some day of 2026.
+    for (int day = 0; day < 40; ++day) {
+        const Timestamp now = monday() + days(day) + 10h + 2min + 7s + 123456789ns;
+        const auto f = forecast_doors(now, source, doors, {}, NextOpenRule{});
+        ASSERT_TRUE(f[0].next_likely_open);
+        EXPECT_EQ(*f[0].next_likely_open, monday() + days(day) + 13h) << "day " << day;
+    }
+}
+
 TEST(ForecastDoors, NextLikelyOpenStaysWithinTheHorizon) {
     FakeSource source;
     source.p = open_between(23, 24);
