@@ -66,9 +66,30 @@ try {
   const row = await page.textContent(`#tasks tr[data-task-id="${ids[1]}"]`);
   console.log(`task table row: ${row}`);
 
-  // The learned heatmap is drawn; the ground truth appears because the server has the file.
-  await page.waitForFunction(() => Number(document.getElementById('heat-learned').dataset.doors) > 0,
+  // The prediction and its uncertainty are drawn; the ground truth appears because the server
+  // has the file.
+  await page.waitForFunction(() => Number(document.getElementById('heat-predicted').dataset.doors) > 0 &&
+                                   Number(document.getElementById('heat-uncertainty').dataset.doors) > 0,
                              null, { timeout: 20000 });
+  const model = await page.textContent('#model-name');
+  console.log(`prediction heatmap: model ${model}`);
+  if (model !== 'table') fail(`the heatmap names the model '${model}', the server runs the table`);
+  // Every door has its prediction now and a next-likely-open cell in the doors table.
+  await page.waitForFunction(() => {
+    const t = document.getElementById('doors');
+    return Number(t.dataset.rows) > 0 && t.dataset.predicted === t.dataset.rows;
+  }, null, { timeout: 20000 });
+  const doorRow = await page.textContent('#doors tbody tr');
+  console.log(`doors table row: ${doorRow}`);
+  if (!/±/.test(doorRow) || !/(now|[0-9]{2}:[0-9]{2}$|not within)/.test(doorRow)) {
+    fail(`the doors table row shows no prediction or next likely open time: '${doorRow}'`);
+  }
+  // A cell's numbers under the pointer.
+  const heat = await page.$eval('#heat-predicted', (c) => { const r = c.getBoundingClientRect(); return [r.left, r.top]; });
+  await page.mouse.move(heat[0] + 70 + 10 * 20 + 5, heat[1] + 16 + 5);
+  const readout = await page.textContent('#heat-cell');
+  console.log(`heatmap cell: ${readout}`);
+  if (!/prediction \(table\) [0-9.]+ ± [0-9.]+/.test(readout)) fail(`no cell readout: '${readout}'`);
   const truthShown = await page.isVisible('#truth-figure');
   if (!truthShown) fail('the ground-truth heatmap is hidden although the server has a truth file');
   await page.waitForFunction(() => Number(document.getElementById('heat-truth').dataset.doors) > 0,

@@ -1,5 +1,6 @@
 // Roomwise dashboard: the building map, live robots/doors/stations/tasks over Server-Sent
-// Events (GET /events), task submission by clicking the map, and open-possibility heatmaps.
+// Events (GET /events), task submission by clicking the map, and heatmaps of the active
+// model's prediction (GET /v1/door-predictions) with its uncertainty beside the ground truth.
 // Wire types follow the proto3 JSON mapping of proto/roomwise/v1 (lowerCamelCase, int64 as
 // strings, enums by name); see docs/dashboard.md.
 
@@ -23,7 +24,10 @@ interface Snapshot {
   clock: string; speed: number; robots: Robot[]; doors: Door[]; stations: Station[];
   taskCounts: Record<string, number>; recentTasks: { tasks: Task[] }; runningTasks: { tasks: Task[] }; streams: number;
 }
-interface Possibility { doorId: number; weekday: number; startTime: string; possibility: number; initPossibility: number; opened: string; total: string }
+/// ListDoorPredictions (docs/api.md, "Door predictions"): the active model's prediction.
+interface HourPrediction { startTime: string; predictedAt: string; weekday: number; hour: number; pOpen?: number; uncertainty?: number }
+interface DoorPrediction { doorId: number; hours?: HourPrediction[]; nextLikelyOpen?: string; description?: string }
+interface DoorPredictions { model: string; now: string; threshold: number; horizonHours: number; doors?: DoorPrediction[] }
 interface TruthRow { doorId: number; roomId: number; roomKind: string; weekday: number; hour: number; openProbability: number }
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -61,10 +65,15 @@ let building: Building | null = null;
 let occupancy: HTMLCanvasElement | null = null;  // one pixel per grid cell
 let snapshot: Snapshot | null = null;
 const clicked: Point[] = [];
-/// door id -> slot hour -> learned possibility, for the weekday shown by the ring (sim "now").
-let ringWeekday = 0;
-let ringTable = new Map<number, Map<number, number>>();
+/// The active model now: per door its prediction for the current hour and when it is next
+/// likely open (GET /v1/door-predictions?hours=1), for the map's ring and the doors table.
+let current: DoorPredictions | null = null;
+let currentByDoor = new Map<number, DoorPrediction>();
 let truth: TruthRow[] | null = null;
+/// What the heatmaps show, for the cell readout: door -> hour -> values.
+let heatPredicted = new Map<number, Map<number, { p: number; sd: number }>>();
+let heatTruth = new Map<string, number>();
+let heatModel = '';
 
 // ---- map geometry ------------------------------------------------------------------------
 const canvas = $<HTMLCanvasElement>('map');
@@ -127,13 +136,12 @@ function draw() {
     ctx.fillText(r.name, x0 + 4, y0 + 14);
   }
 
-  const now = simNow();
-  const hour = now ? now.getUTCHours() : -1;
   const doors = snapshot?.doors ?? b.doors;
   for (const d of doors) {
     const [x, y] = toCanvas(d.position);
-    const p = ringTable.get(d.id)?.get(hour);
-    if (p !== undefined) {  // ring: learned open possibility for the current weekday + hour
+    const pred = currentByDoor.get(d.id);
+    const p = pred?.hours?.[0]?.pOpen ?? (pred?.hours?.length ? 0 : undefined);
+    if (p !== undefined) {  // ring: the active model's open probability for the current hour
       ctx.beginPath(); ctx.arc(x, y, 10, -Math.PI / 2, -Math.PI / 2 + 2 * Math.PI * p);
       ctx.strokeStyle = '#7c3aed'; ctx.lineWidth = 3; ctx.stroke();
       ctx.beginPath(); ctx.arc(x, y, 10, 0, 2 * Math.PI);
@@ -143,6 +151,12 @@ function draw() {
     ctx.fillStyle = d.open === undefined ? '#9ca3af' : d.open ? '#16a34a' : '#dc2626';
     ctx.fill();
     if (d.isUsed) { ctx.strokeStyle = '#111827'; ctx.lineWidth = 1.5; ctx.stroke(); }
+    // When a door that is not likely open now is next likely to be.
+    const next = nextOpenLabel(pred);
+    if (next && next !== 'now') {
+      ctx.fillStyle = '#7c3aed'; ctx.font = 'bold 10px system-ui, sans-serif';
+      ctx.fillText(next, x + 12, y + 12);
+    }
   }
 
   const stations = snapshot?.stations ?? b.stations;
@@ -237,6 +251,7 @@ function renderTables() {
     cell(tr, r.currentTaskId && r.currentTaskId !== '0' ? `#${r.currentTaskId}` : '–');
     cell(tr, r.connected ? 'connected' : 'offline');
   }
+  renderDoors();
   const stations = $<HTMLTableElement>('stations').tBodies[0];
   stations.replaceChildren();
   for (const s of snapshot.stations) {
@@ -271,64 +286,143 @@ function renderTables() {
   tasks.dataset.rows = String(shown.length);
 }
 
+/// A door's next likely open time as the dashboard shows it: "now", "HH:MM" (today, simulated
+/// UTC), "Tue HH:MM" (another day), or "" when none within the horizon (or not known yet).
+function nextOpenLabel(pred: DoorPrediction | undefined): string {
+  if (!pred?.nextLikelyOpen || !current) return '';
+  const next = new Date(pred.nextLikelyOpen), now = new Date(current.now);
+  if (next.getTime() <= now.getTime()) return 'now';
+  const hhmm = next.toISOString().slice(11, 16);
+  if (next.toISOString().slice(0, 10) === now.toISOString().slice(0, 10)) return hhmm;
+  return `${next.toUTCString().slice(0, 3)} ${hhmm}`;
+}
+
+function renderDoors() {
+  const table = $<HTMLTableElement>('doors');
+  const body = table.tBodies[0];
+  body.replaceChildren();
+  const rooms = new Map((building?.rooms ?? []).map(r => [r.id, r.name]));
+  const doors = [...(snapshot?.doors ?? building?.doors ?? [])].sort((a, b) => a.id - b.id);
+  for (const d of doors) {
+    const tr = body.insertRow();
+    tr.dataset.doorId = String(d.id);
+    cell(tr, d.name || String(d.id));
+    cell(tr, rooms.get(d.roomId) ?? '–');
+    cell(tr, d.open === undefined ? 'never measured'
+             : `${d.open ? 'open' : 'closed'}${d.lastUpdate ? ' ' + clockTime(d.lastUpdate) : ''}`);
+    const pred = currentByDoor.get(d.id);
+    const h = pred?.hours?.[0];
+    cell(tr, h ? `${(h.pOpen ?? 0).toFixed(2)} ± ${(h.uncertainty ?? 0).toFixed(2)}` : '–', 'p-now');
+    const next = nextOpenLabel(pred);
+    const horizon = current ? `${current.horizonHours} h` : 'the horizon';
+    cell(tr, next || (pred ? `not within ${horizon}` : '–'),
+         next === 'now' ? 'next-now' : next ? 'next-open' : 'next-none');
+    const nextCell = tr.cells[tr.cells.length - 1];
+    nextCell.title = next ? `next likely open ${next}` : `not likely open within ${horizon}`;
+    if (pred?.description) tr.title = pred.description;
+  }
+  table.dataset.rows = String(doors.length);
+  table.dataset.predicted = String(doors.filter(d => currentByDoor.has(d.id)).length);
+  $('doors-model').textContent = current ? `(${current.model})` : '';
+}
+
 // ---- heatmaps ----------------------------------------------------------------------------
 function doorOrder(): Door[] { return [...(building?.doors ?? [])].sort((a, b) => a.id - b.id); }
 
-function drawHeatmap(c: HTMLCanvasElement, value: (door: number, hour: number) => number | undefined) {
+/// 0 (white) .. 1 (dark green).
+function greens(t: number): string {
+  return `rgb(${Math.round(255 - 235 * t)},${Math.round(255 - 135 * t)},${Math.round(255 - 200 * t)})`;
+}
+/// 0 (white) .. 1 (dark orange).
+function oranges(t: number): string {
+  return `rgb(${Math.round(255 - 61 * t)},${Math.round(255 - 190 * t)},${Math.round(255 - 243 * t)})`;
+}
+/// The largest uncertainty a model reports: the standard deviation of a uniform p, sqrt(1/12).
+const kMaxSd = Math.sqrt(1 / 12);
+const kHeatLabel = 70, kHeatCellW = 20, kHeatTop = 16;
+
+function drawHeatmap(c: HTMLCanvasElement, value: (door: number, hour: number) => number | undefined,
+                     colour: (t: number) => string = greens, scaleMax = 1) {
   const doors = doorOrder();
-  const label = 70, cellW = 20, cellH = Math.max(8, Math.min(18, Math.floor(400 / Math.max(1, doors.length))));
+  const label = kHeatLabel, cellW = kHeatCellW, cellH = Math.max(8, Math.min(18, Math.floor(400 / Math.max(1, doors.length))));
   c.width = label + 24 * cellW + 2; c.height = 16 + doors.length * cellH + 2;
   const g = c.getContext('2d')!;
   g.clearRect(0, 0, c.width, c.height);
   g.font = '10px system-ui, sans-serif'; g.fillStyle = '#475569';
   for (let h = 0; h < 24; h += 3) g.fillText(String(h), label + h * cellW + 2, 11);
   doors.forEach((d, row) => {
-    const y = 16 + row * cellH;
+    const y = kHeatTop + row * cellH;
     g.fillStyle = '#475569'; g.fillText((d.name || `door ${d.id}`).slice(0, 11), 2, y + cellH - 3);
     for (let h = 0; h < 24; ++h) {
       const v = value(d.id, h);
       if (v === undefined) { g.fillStyle = '#e5e7eb'; } else {
-        const t = Math.max(0, Math.min(1, v));
-        g.fillStyle = `rgb(${Math.round(255 - 235 * t)},${Math.round(255 - 135 * t)},${Math.round(255 - 200 * t)})`;
+        g.fillStyle = colour(Math.max(0, Math.min(1, v / scaleMax)));
       }
       g.fillRect(label + h * cellW, y, cellW - 1, cellH - 1);
     }
   });
   c.dataset.doors = String(doors.length);
+  c.dataset.cellH = String(cellH);
 }
 
-async function loadPossibilities(weekday: number): Promise<Map<number, Map<number, number>>> {
-  const r = await api<{ possibilities: Possibility[] }>(`/v1/open-possibilities?weekday=${weekday}`);
-  const table = new Map<number, Map<number, number>>();
-  for (const p of r.possibilities ?? []) {
-    const hour = parseInt(p.startTime.slice(0, 2), 10);
-    if (!table.has(p.doorId)) table.set(p.doorId, new Map());
-    table.get(p.doorId)!.set(hour, p.possibility);
-  }
-  return table;
+/// The active model's prediction, `query` as GET /v1/door-predictions takes it.
+async function loadPredictions(query: string): Promise<DoorPredictions> {
+  return api<DoorPredictions>(`/v1/door-predictions?${query}`);
 }
 
 async function refreshHeatmaps() {
   const weekday = parseInt($<HTMLSelectElement>('weekday').value, 10);
   try {
-    const learned = await loadPossibilities(weekday);
-    drawHeatmap($('heat-learned'), (d, h) => learned.get(d)?.get(h));
-  } catch (e) { console.warn('open possibilities:', e); }
+    const r = await loadPredictions(`weekday=${weekday}`);
+    heatModel = r.model;
+    heatPredicted = new Map();
+    for (const d of r.doors ?? []) {
+      const hours = new Map<number, { p: number; sd: number }>();
+      for (const h of d.hours ?? []) hours.set(h.hour ?? 0, { p: h.pOpen ?? 0, sd: h.uncertainty ?? 0 });
+      heatPredicted.set(d.doorId, hours);
+    }
+    $('model-name').textContent = r.model;
+    drawHeatmap($('heat-predicted'), (d, h) => heatPredicted.get(d)?.get(h)?.p);
+    drawHeatmap($('heat-uncertainty'), (d, h) => heatPredicted.get(d)?.get(h)?.sd, oranges, kMaxSd);
+  } catch (e) { console.warn('door predictions:', e); }
   if (truth) {
-    const rows = new Map<string, number>();
-    for (const t of truth) if (t.weekday === weekday) rows.set(`${t.doorId}:${t.hour}`, t.openProbability);
-    drawHeatmap($('heat-truth'), (d, h) => rows.get(`${d}:${h}`));
+    heatTruth = new Map<string, number>();
+    for (const t of truth) if (t.weekday === weekday) heatTruth.set(`${t.doorId}:${t.hour}`, t.openProbability);
+    drawHeatmap($('heat-truth'), (d, h) => heatTruth.get(`${d}:${h}`));
   }
 }
 
-async function refreshRing() {
-  const now = simNow();
-  if (!now) return;
+/// The numbers behind the heatmap cell under the pointer.
+function showCell(ev: MouseEvent) {
+  const c = ev.currentTarget as HTMLCanvasElement;
+  const rect = c.getBoundingClientRect();
+  const x = (ev.clientX - rect.left) * (c.width / rect.width);
+  const y = (ev.clientY - rect.top) * (c.height / rect.height);
+  const cellH = Number(c.dataset.cellH) || 18;
+  const hour = Math.floor((x - kHeatLabel) / kHeatCellW), row = Math.floor((y - kHeatTop) / cellH);
+  const doors = doorOrder();
+  const out = $('heat-cell');
+  if (hour < 0 || hour > 23 || row < 0 || row >= doors.length) return;
+  const d = doors[row];
+  const day = $<HTMLSelectElement>('weekday').selectedOptions[0]?.textContent ?? '';
+  const v = heatPredicted.get(d.id)?.get(hour);
+  const t = heatTruth.get(`${d.id}:${hour}`);
+  const parts = [`${d.name || 'door ' + d.id} · ${day} ${String(hour).padStart(2, '0')}:00–${String(hour).padStart(2, '0')}:59`];
+  parts.push(v ? `prediction (${heatModel}) ${v.p.toFixed(2)} ± ${v.sd.toFixed(2)}` : 'no prediction');
+  if (truth) parts.push(t === undefined ? 'no truth' : `truth ${t.toFixed(2)}`);
+  out.textContent = parts.join(' — ');
+  c.title = out.textContent;
+}
+for (const id of ['heat-predicted', 'heat-uncertainty', 'heat-truth']) $(id).addEventListener('mousemove', showCell);
+
+/// The ring and the doors table: the current hour's prediction and the next likely open times.
+async function refreshCurrent() {
   try {
-    ringWeekday = isoWeekday(now);
-    ringTable = await loadPossibilities(ringWeekday);
+    current = await loadPredictions('hours=1');
+    currentByDoor = new Map((current.doors ?? []).map(d => [d.doorId, d]));
     draw();
-  } catch (e) { console.warn('open possibilities:', e); }
+    renderDoors();
+  } catch (e) { console.warn('door predictions:', e); }
 }
 
 // ---- live updates ------------------------------------------------------------------------
@@ -341,11 +435,10 @@ function connect() {
   es.onmessage = (ev) => {
     const first = snapshot === null;
     snapshot = JSON.parse(ev.data) as Snapshot;
-    const wd = isoWeekday(simNow()!);
-    if (first || wd !== ringWeekday) {
-      if (first) $<HTMLSelectElement>('weekday').value = String(wd);
-      void refreshRing();
-      if (first) void refreshHeatmaps();
+    if (first) {
+      $<HTMLSelectElement>('weekday').value = String(isoWeekday(simNow()!));
+      void refreshCurrent();
+      void refreshHeatmaps();
     }
     draw();
     renderTables();
@@ -427,8 +520,10 @@ async function start() {
   } catch { truth = null; /* no ground truth on this server */ }
   void refreshHeatmaps();
   connect();
-  // Learned possibilities change slowly: refresh the ring and the heatmaps now and then.
-  setInterval(() => { void refreshRing(); void refreshHeatmaps(); }, 15000);
+  void refreshCurrent();
+  // Predictions change slowly, next likely open times with the (simulated) clock.
+  setInterval(() => { void refreshCurrent(); }, 5000);
+  setInterval(() => { void refreshHeatmaps(); }, 15000);
 }
 
 start().catch(e => {
