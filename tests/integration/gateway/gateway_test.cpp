@@ -309,6 +309,7 @@ TEST_F(GatewayTest, OpenApiListsEveryRoute) {
         {"/v1/rooms", "get"},
         {"/v1/doors", "get"},
         {"/v1/open-possibilities", "get"},
+        {"/v1/door-predictions", "get"},
         {"/v1/measurements", "get"},
         {"/v1/measurements:import", "post"},
         {"/v1/door-states:report", "post"},
