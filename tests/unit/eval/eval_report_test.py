@@ -132,15 +132,14 @@ class Report(unittest.TestCase):
     def test_no_deadline_table_without_deadlines(self):
         self.assertNotIn("**Deadlines**", self.md)
 
-    def test_deadline_misses_when_present(self):
-        results = tempfile.mkdtemp(prefix="eval-report-deadlines-")
-        misses = {}
+    @staticmethod
+    def report_of_modified(modify):
+        """The report (results.md) of the fixture's documents after modify(doc) on each."""
+        results = tempfile.mkdtemp(prefix="eval-report-modified-")
         for path in glob.glob(os.path.join(FIXTURE, "results", "*.json")):
             with open(path, encoding="utf-8") as f:
                 doc = json.load(f)
-            doc["metrics"]["deadline_tasks"] = 20
-            doc["metrics"]["deadline_misses"] = doc["seed"] + (0 if doc["strategy"] == "aware" else 5)
-            misses.setdefault(doc["strategy"], []).append(doc["metrics"]["deadline_misses"])
+            modify(doc)
             with open(os.path.join(results, os.path.basename(path)), "w", encoding="utf-8") as f:
                 json.dump(doc, f)
         out = tempfile.mkdtemp(prefix="eval-report-out-")
@@ -148,7 +147,16 @@ class Report(unittest.TestCase):
             [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),
              "--results", results, "--out-dir", out], capture_output=True, text=True, check=True)
         with open(os.path.join(out, "results.md"), encoding="utf-8") as f:
-            md = f.read()
+            return f.read()
+
+    def test_deadline_misses_when_present(self):
+        misses = {}
+
+        def add_deadlines(doc):
+            doc["metrics"]["deadline_tasks"] = 20
+            doc["metrics"]["deadline_misses"] = doc["seed"] + (0 if doc["strategy"] == "aware" else 5)
+            misses.setdefault(doc["strategy"], []).append(doc["metrics"]["deadline_misses"])
+        md = self.report_of_modified(add_deadlines)
         rows = {r[0]: r for r in table_rows(md, "| strategy | runs | tasks with a deadline |")}
         self.assertEqual(set(rows), {"aware", "blind"})
         for name, v in misses.items():
@@ -161,22 +169,12 @@ class Report(unittest.TestCase):
         self.assertNotIn("**Attempt floor audit**", self.md)
 
     def test_attempt_floor_audit_when_present(self):
-        results = tempfile.mkdtemp(prefix="eval-report-audit-")
-        for path in glob.glob(os.path.join(FIXTURE, "results", "*.json")):
-            with open(path, encoding="utf-8") as f:
-                doc = json.load(f)
+        def add_audit(doc):
             below = 0 if doc["strategy"] == "aware" else 10 * doc["seed"]
             doc["metrics"]["attempt_floor_audit"] = {
                 "floor": 0.1, "goals": 100, "below_seen_open": 2, "below_deadline": 1,
                 "below_unexplained": below}
-            with open(os.path.join(results, os.path.basename(path)), "w", encoding="utf-8") as f:
-                json.dump(doc, f)
-        out = tempfile.mkdtemp(prefix="eval-report-out-")
-        subprocess.run(
-            [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),
-             "--results", results, "--out-dir", out], capture_output=True, text=True, check=True)
-        with open(os.path.join(out, "results.md"), encoding="utf-8") as f:
-            md = f.read()
+        md = self.report_of_modified(add_audit)
         self.assertIn("less than 0.10 at the expected arrival", md)
         rows = {r[0]: r for r in table_rows(md, "| strategy | runs | goals behind a door |")}
         self.assertEqual(rows["aware"][5], "0.0 ± 0.0")
