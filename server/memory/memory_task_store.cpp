@@ -88,7 +88,9 @@ absl::StatusOr<Task> MemoryTaskStore::insert_execute(const services::NewExecuteT
     task.created_at = now;
     task.earliest_start = t.earliest_start;
     task.deadline = t.deadline;
-    rows_[task.id] = Row{task, std::nullopt};
+    Row& row = rows_[task.id];
+    row = Row{task, std::nullopt};
+    track(row);
     return task;
 }
 
@@ -111,7 +113,10 @@ absl::StatusOr<std::vector<Task>> MemoryTaskStore::create_chain(
     for (const auto& t : tasks) {
         auto stored = insert_execute(t, previous, now);
         if (!stored.ok()) {
-            for (const auto& done : out) rows_.erase(done.id);
+            for (const auto& done : out) {
+                live_.erase(done.id);
+                rows_.erase(done.id);
+            }
             return stored.status();
         }
         previous = stored->id;
@@ -131,9 +136,9 @@ absl::StatusOr<std::vector<Task>> MemoryTaskStore::running_tasks(const domain::R
     std::vector<Task> out;
     {
         std::lock_guard lock(mu_);
-        for (const auto& [id, row] : rows_) {
-            if (row.task.status == TaskStatus::kRunning && row.task.robot_id == robot) {
-                out.push_back(row.task);
+        for (const auto& [id, row] : live_) {
+            if (row->task.status == TaskStatus::kRunning && row->task.robot_id == robot) {
+                out.push_back(row->task);
             }
         }
     }
@@ -158,6 +163,7 @@ absl::StatusOr<services::CancelResult> MemoryTaskStore::cancel(domain::TaskId id
     row.task.status = TaskStatus::kCanceled;
     row.task.finish_time = now;
     row.lease_expires_at.reset();
+    track(row);
     // A canceled running task gets a new attempt token so the robot's late result is stale.
     if (before.status == TaskStatus::kRunning) row.task.attempt_token = next_attempt_token_++;
     services::CancelResult out{row.task, std::nullopt, {}, {}};
@@ -189,6 +195,7 @@ absl::StatusOr<services::CancelResult> MemoryTaskStore::cancel(domain::TaskId id
         d.task.finish_time = now;
         d.task.last_error = why;
         d.lease_expires_at.reset();
+        track(d);
         if (was.status == TaskStatus::kRunning) d.task.attempt_token = next_attempt_token_++;
         out.dependents.push_back(d.task);
         if (was.status == TaskStatus::kRunning && was.robot_id) {
@@ -203,8 +210,8 @@ domain::AllocationSnapshot MemoryTaskStore::load_snapshot() {
     std::lock_guard lock(mu_);
     domain::AllocationSnapshot s;
     std::set<domain::TaskId> named;
-    for (const auto& [id, row] : rows_) {
-        const auto& t = row.task;
+    for (const auto& [id, row] : live_) {
+        const auto& t = row->task;
         if (t.type != TaskType::kExecute || t.status != TaskStatus::kPending) continue;
         s.pending_execute.push_back(t);
         if (t.dependency) named.insert(*t.dependency);
@@ -258,6 +265,7 @@ absl::StatusOr<std::vector<Task>> MemoryTaskStore::claim_execute(
         row.task.start_time = now;
         row.task.attempt_token = token;
         row.lease_expires_at = now + lease;
+        track(row);
         out.push_back(row.task);
     }
     return out;
@@ -279,6 +287,7 @@ Task& MemoryTaskStore::insert_running(TaskType type, int priority, domain::Targe
     t.attempt_token = next_attempt_token_++;
     auto& row = rows_[t.id];
     row = Row{t, now + lease};
+    track(row);
     return row.task;
 }
 
@@ -333,6 +342,7 @@ void MemoryTaskStore::requeue(Row& row, Timestamp now, const std::string& reason
     t.robot_id.reset();
     t.start_time.reset();
     row.lease_expires_at.reset();
+    track(row);
 }
 
 void MemoryTaskStore::end(Row& row, TaskStatus status, Timestamp now, const std::string& reason) {
@@ -341,6 +351,15 @@ void MemoryTaskStore::end(Row& row, TaskStatus status, Timestamp now, const std:
     row.task.last_error = reason;
     row.task.finish_time = now;
     row.lease_expires_at.reset();
+    track(row);
+}
+
+void MemoryTaskStore::track(Row& row) {
+    if (domain::is_final(row.task.status)) {
+        live_.erase(row.task.id);
+    } else {
+        live_[row.task.id] = &row;
+    }
 }
 
 void MemoryTaskStore::release_target(const Task& t) {
@@ -387,6 +406,7 @@ absl::StatusOr<Task> MemoryTaskStore::record_result(
         row.task.status = TaskStatus::kRanToCompletion;
         row.task.finish_time = now;
         row.lease_expires_at.reset();
+        track(row);
     } else if (outcome == services::TaskOutcome::kFailed && before.type == TaskType::kExecute) {
         requeue(row, now, reason);
     } else {
@@ -403,7 +423,10 @@ absl::StatusOr<long> MemoryTaskStore::requeue_expired_leases(Timestamp now) {
     CountChange counted(changes_);
     std::lock_guard lock(mu_);
     long changed = 0;
-    for (auto& [id, row] : rows_) {
+    // requeue/end may drop the row from live_: step past it first.
+    for (auto it = live_.begin(); it != live_.end();) {
+        Row& row = *it->second;
+        ++it;
         if (row.task.status != TaskStatus::kRunning || !row.lease_expires_at ||
             !(*row.lease_expires_at < now)) {
             continue;
@@ -425,9 +448,9 @@ absl::StatusOr<long> MemoryTaskStore::requeue_expired_leases(Timestamp now) {
 absl::StatusOr<long> MemoryTaskStore::renew_lease(const domain::RobotId& robot, Timestamp until) {
     std::lock_guard lock(mu_);
     long n = 0;
-    for (auto& [id, row] : rows_) {
-        if (row.task.status == TaskStatus::kRunning && row.task.robot_id == robot) {
-            row.lease_expires_at = until;
+    for (auto& [id, row] : live_) {
+        if (row->task.status == TaskStatus::kRunning && row->task.robot_id == robot) {
+            row->lease_expires_at = until;
             ++n;
         }
     }

@@ -91,12 +91,18 @@ private:
     void requeue(Row& row, domain::Timestamp now, const std::string& reason);
     void end(Row& row, domain::TaskStatus status, domain::Timestamp now, const std::string& reason);
     void release_target(const domain::Task& before);
+    /// Keeps live_ in step with the row's status (call after every status change).
+    void track(Row& row);
     domain::Task& insert_running(domain::TaskType type, int priority, domain::TargetId target,
                                  domain::Point2 position, const domain::RobotId& robot,
                                  domain::Timestamp now, std::chrono::seconds lease);
 
     mutable std::mutex mu_;
     std::map<domain::TaskId, Row> rows_;
+    /// The rows whose status is not final (Pending, Running), by id: the snapshot, the lease
+    /// renewal and the requeue walk these, not every task ever stored (a what-if week keeps
+    /// tens of thousands of finished rows).
+    std::map<domain::TaskId, Row*> live_;
     std::map<domain::DoorId, domain::DoorState> doors_;
     std::map<domain::StationId, domain::StationState> stations_;
     std::vector<domain::RoomId> rooms_;
