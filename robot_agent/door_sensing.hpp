@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <vector>
 
@@ -40,6 +41,18 @@ public:
     [[nodiscard]] std::vector<DoorObservation> observe(common::Point robot, common::Timestamp now,
                                                        const std::map<int, DoorReading>& doors);
 
+    /// The same observations, for a caller that numbers its broadcasts: `generation` changes
+    /// whenever `doors` does. While it stays the same and the robot stays within
+    /// kNearSlackM of where all doors were last checked, only the doors that were near then
+    /// are checked (a door farther than range + slack cannot have come into range, and its
+    /// track already says out of range), so a robot's sensing costs a few doors per step.
+    [[nodiscard]] std::vector<DoorObservation> observe(common::Point robot, common::Timestamp now,
+                                                       const std::map<int, DoorReading>& doors,
+                                                       std::uint64_t generation);
+
+    /// How far the robot may move before observe(..., generation) checks every door again.
+    static constexpr double kNearSlackM = 2.0;
+
     [[nodiscard]] const DoorSensingConfig& config() const { return config_; }
 
 private:
@@ -48,8 +61,28 @@ private:
         bool last_open = false;
         common::Timestamp last_measured;
     };
+    /// A door within range + slack of the last full check, with its reading then.
+    struct Near {
+        int door_id = 0;
+        common::Point position;
+        bool open = false;
+        Track* track = nullptr;
+    };
+    /// One door's rule (entered, changed while in range, stale): appends its measurement.
+    void check(int id, common::Point position, bool open, Track& track, common::Point robot,
+               common::Timestamp now, std::vector<DoorObservation>& out) const;
+    /// Every door, as observe(); when `near` is given, fills it with the doors near `robot`.
+    std::vector<DoorObservation> check_all(common::Point robot, common::Timestamp now,
+                                           const std::map<int, DoorReading>& doors,
+                                           std::vector<Near>* near);
+
     DoorSensingConfig config_;
     std::map<int, Track> tracks_;
+    // observe(..., generation)'s memory of its last full check.
+    bool near_valid_ = false;
+    std::uint64_t near_generation_ = 0;
+    common::Point near_at_;
+    std::vector<Near> near_;
 };
 
 }  // namespace roomwise::agent

@@ -108,9 +108,13 @@ RobotCore::RobotCore(RobotConfig config, common::Pose start, double battery_pct,
 void RobotCore::set_doors(std::vector<DoorReading> doors) {
     doors_.clear();
     for (auto& d : doors) doors_[d.door_id] = d;
+    ++doors_generation_;
 }
 
-void RobotCore::clear_doors() { doors_.clear(); }
+void RobotCore::clear_doors() {
+    doors_.clear();
+    ++doors_generation_;
+}
 
 absl::Status RobotCore::assign(TaskAssignment task, common::Timestamp now) {
     if (task_) {
@@ -266,7 +270,7 @@ void RobotCore::add_odometry(const MotionStep& moved, double drain_pct) {
 }
 
 void RobotCore::sense(common::Timestamp now) {
-    for (const auto& obs : sensing_.observe(follower_.pose().position(), now, doors_)) {
+    for (const auto& obs : sensing_.observe(follower_.pose().position(), now, doors_, doors_generation_)) {
         outbox_.add(obs);
     }
 }

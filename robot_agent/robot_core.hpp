@@ -112,6 +112,7 @@ private:
     DoorSensing sensing_;
     MeasurementOutbox outbox_;
     std::map<int, DoorReading> doors_;
+    std::uint64_t doors_generation_ = 0;  ///< bumped whenever doors_ changes (DoorSensing)
     bool blocked_ = false;
 
     Phase phase_ = Phase::kIdle;

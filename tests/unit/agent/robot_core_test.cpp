@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "robot_agent/robot_core.hpp"
@@ -201,6 +204,67 @@ TEST(DoorSensing, RemeasuresWhileStayingAndOnChange) {
     ASSERT_EQ(changed.size(), 1U);
     EXPECT_FALSE(changed[0].open);
     EXPECT_TRUE(s.observe({5, 0}, common::add(kT0, Seconds{62}), doors).empty()) << "out of range";
+}
+
+TEST(DoorSensing, NumberedBroadcastsObserveExactlyWhatEveryDoorWouldGive) {
+    // A robot wandering among a grid of doors in small and large steps, with broadcasts that
+    // flip doors now and then: the generation overload (which checks only the doors near its
+    // last full check) must give the measurements of checking every door, step by step.
+    DoorSensing every({1.5, Seconds{60}});
+    DoorSensing numbered({1.5, Seconds{60}});
+    std::map<int, DoorReading> doors;
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            const int id = 10 * i + j + 1;
+            doors[id] = {id, {3.0 * i, 2.5 * j}, (i + j) % 2 == 0, kT0};
+        }
+    }
+    std::uint64_t generation = 1;
+    std::uint64_t lcg = 12345;
+    const auto next = [&lcg] {
+        lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(lcg >> 11) / static_cast<double>(1ULL << 53);
+    };
+    common::Point p{0.0, 0.0};
+    Timestamp now = kT0;
+    std::size_t measured = 0;
+    std::size_t fast_steps = 0;
+    for (int step = 0; step < 20000; ++step) {
+        const double len = step % 500 < 400 ? 0.1 * next() : 3.0 * next();  // mostly small moves
+        const double dir = 2.0 * kPi * next();
+        p = {std::clamp(p.x_m + len * std::cos(dir), -2.0, 17.0),
+             std::clamp(p.y_m + len * std::sin(dir), -2.0, 10.0)};
+        if (step % 7 == 0) now = common::add(now, Seconds{5.0 * next()});
+        if (step % 150 == 0) {  // a new broadcast
+            for (auto& [id, d] : doors) {
+                if (next() < 0.3) d.open = !d.open;
+            }
+            ++generation;
+        }
+        const auto want = every.observe(p, now, doors);
+        const auto got = numbered.observe(p, now, doors, generation);
+        ASSERT_EQ(got.size(), want.size()) << "step " << step;
+        for (std::size_t k = 0; k < want.size(); ++k) {
+            EXPECT_EQ(got[k].door_id, want[k].door_id) << "step " << step;
+            EXPECT_EQ(got[k].open, want[k].open) << "step " << step;
+            EXPECT_EQ(got[k].measured_at, want[k].measured_at) << "step " << step;
+        }
+        measured += want.size();
+        if (step % 500 < 400) ++fast_steps;
+    }
+    EXPECT_GT(measured, 500U) << "the walk must pass doors often enough to test anything";
+    EXPECT_GT(fast_steps, 10000U);
+}
+
+TEST(DoorSensing, NumberedBroadcastSeesADoorThatMovedUnderANewGeneration) {
+    // The near list is the broadcast's: a new generation with a door elsewhere is checked anew.
+    DoorSensing s({1.5, Seconds{60}});
+    std::map<int, DoorReading> doors{{1, {1, {10, 0}, true, kT0}}};
+    EXPECT_TRUE(s.observe({0, 0}, kT0, doors, 1).empty());
+    doors[1].position = {0.5, 0};
+    EXPECT_TRUE(s.observe({0, 0}, common::add(kT0, Seconds{1}), doors, 1).empty())
+        << "same generation: the caller promised the doors did not change";
+    EXPECT_EQ(s.observe({0, 0}, common::add(kT0, Seconds{2}), doors, 2).size(), 1U);
 }
 
 TEST(RobotCore, ChargingTaskTakesTheStationsBattery) {
