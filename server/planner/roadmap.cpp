@@ -1,9 +1,7 @@
 #include "planner/roadmap.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <limits>
-#include <queue>
 
 namespace roomwise::planner {
 
@@ -56,30 +54,104 @@ std::vector<int> Roadmap::nearest(domain::Point2 p, std::size_t k) const {
     return out;
 }
 
+namespace {
+
+/// The open set of shortest_paths: a 4-ary min-heap of vertices keyed by (distance, vertex),
+/// each vertex at most once (its key lowered in place). It pops in exactly the order of a
+/// binary heap of (distance, vertex) pairs with stale entries skipped (both pop the least
+/// pair among the reached, unsettled vertices; keys are unique since a vertex is pushed only
+/// on a strict improvement), so trees are the same, with a heap a few times smaller.
+class OpenSet {
+public:
+    OpenSet(const std::vector<double>& dist, std::size_t n) : dist_(dist), pos_(n, -1) {
+        heap_.reserve(n);
+    }
+    [[nodiscard]] bool empty() const { return heap_.empty(); }
+    /// Adds `v` or moves it up after its distance fell.
+    void push_or_lower(int v) {
+        int i = pos_[static_cast<std::size_t>(v)];
+        if (i < 0) {
+            i = static_cast<int>(heap_.size());
+            heap_.push_back(v);
+        }
+        up(i, v);
+    }
+    int pop() {
+        const int top = heap_.front();
+        pos_[static_cast<std::size_t>(top)] = -1;
+        const int last = heap_.back();
+        heap_.pop_back();
+        if (!heap_.empty()) down(0, last);
+        return top;
+    }
+
+private:
+    [[nodiscard]] bool less(int a, int b) const {
+        const double da = dist_[static_cast<std::size_t>(a)];
+        const double db = dist_[static_cast<std::size_t>(b)];
+        return da < db || (da == db && a < b);
+    }
+    void place(int i, int v) {
+        heap_[static_cast<std::size_t>(i)] = v;
+        pos_[static_cast<std::size_t>(v)] = i;
+    }
+    void up(int i, int v) {
+        while (i > 0) {
+            const int parent = (i - 1) / 4;
+            const int pv = heap_[static_cast<std::size_t>(parent)];
+            if (!less(v, pv)) break;
+            place(i, pv);
+            i = parent;
+        }
+        place(i, v);
+    }
+    void down(int i, int v) {
+        const int n = static_cast<int>(heap_.size());
+        for (;;) {
+            const int first = 4 * i + 1;
+            if (first >= n) break;
+            int best = first;
+            const int end = std::min(first + 4, n);
+            for (int c = first + 1; c < end; ++c) {
+                if (less(heap_[static_cast<std::size_t>(c)], heap_[static_cast<std::size_t>(best)])) best = c;
+            }
+            const int bv = heap_[static_cast<std::size_t>(best)];
+            if (!less(bv, v)) break;
+            place(i, bv);
+            i = best;
+        }
+        place(i, v);
+    }
+
+    const std::vector<double>& dist_;
+    std::vector<int> pos_;  ///< index in heap_, -1 when not in it
+    std::vector<int> heap_;
+};
+
+}  // namespace
+
 Roadmap::Tree Roadmap::shortest_paths(std::span<const Source> sources) const {
     Tree t;
     t.dist_m.assign(points_.size(), std::numeric_limits<double>::infinity());
     t.parent.assign(points_.size(), -1);
     t.settled.reserve(points_.size());
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    OpenSet open(t.dist_m, points_.size());
     for (const auto& s : sources) {
         if (s.cost_m < t.dist_m[static_cast<std::size_t>(s.vertex)]) {
             t.dist_m[static_cast<std::size_t>(s.vertex)] = s.cost_m;
-            open.emplace(s.cost_m, s.vertex);
+            open.push_or_lower(s.vertex);
         }
     }
     while (!open.empty()) {
-        const auto [d, v] = open.top();
-        open.pop();
-        if (d > t.dist_m[static_cast<std::size_t>(v)]) continue;
+        const int v = open.pop();
+        const double d = t.dist_m[static_cast<std::size_t>(v)];
         t.settled.push_back(v);
         for (const auto& e : adj_[static_cast<std::size_t>(v)]) {
             const double nd = d + e.length_m;
             if (nd < t.dist_m[static_cast<std::size_t>(e.to)]) {
                 t.dist_m[static_cast<std::size_t>(e.to)] = nd;
                 t.parent[static_cast<std::size_t>(e.to)] = v;
-                open.emplace(nd, e.to);
+                open.push_or_lower(e.to);
             }
         }
     }
