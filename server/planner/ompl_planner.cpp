@@ -193,6 +193,16 @@ private:
         // 30 % of its time). A search is shared between request threads; every thread computes
         // the same value for a vertex, so relaxed atomics are enough.
         std::unique_ptr<std::atomic<int>[]> anchor;
+        // The targets' costs from this start, exact and coarse, once computed: an idle robot
+        // asking again from where it stands gets its batch back without re-routing a target
+        // (the what-if engine's profile had the per-target routes at a tenth of its time).
+        // A route depends only on the tree and the target's attachment, so a cost is the
+        // same whenever it is asked. Guarded, since a search is shared between threads.
+        struct Costs {
+            std::mutex mu;
+            std::unordered_map<PointKey, std::optional<TravelCost>, PointKeyHash> taut, coarse;
+        };
+        std::unique_ptr<Costs> costs = std::make_unique<Costs>();
     };
     /// The anchor of `v` in `s` (see Search), computing it and its missing ancestors' once.
     int anchor_of(const Search& s, int v) const;
@@ -553,12 +563,28 @@ std::vector<std::optional<TravelCost>> Planner::Impl::estimate_many(
     const auto start = resolve_start(from);
     if (!start.ok()) return out;
     const auto s = search_cached(*start);
-    for (std::size_t i = 0; i < targets.size(); ++i) {
+    auto& memo = taut ? s->costs->taut : s->costs->coarse;
+    std::vector<std::size_t> missing;
+    {
+        std::lock_guard lock(s->costs->mu);
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+            if (auto it = memo.find(key_of(targets[i])); it != memo.end()) {
+                out[i] = it->second;
+            } else {
+                missing.push_back(i);
+            }
+        }
+    }
+    if (missing.empty()) return out;
+    for (const std::size_t i : missing) {  // outside the lock: the routes are the slow part
         if (!grid_.is_free(targets[i])) continue;
         if (auto pts = route(*s, targets[i], attachment(targets[i], true))) {
             out[i] = cost_of(taut ? tighten(std::move(*pts)) : *pts);
         }
     }
+    std::lock_guard lock(s->costs->mu);
+    if (memo.size() + missing.size() > config_.roadmap.max_costs_per_search) memo.clear();
+    for (const std::size_t i : missing) memo.emplace(key_of(targets[i]), out[i]);
     return out;
 }
 

@@ -17,6 +17,9 @@ struct RoadmapConfig {
     /// fleet's idle robots asking again from where they stand reuse theirs (~20 KB each with
     /// the default samples).
     std::size_t max_cached_searches = 256;
+    /// Target costs kept per cached tree (exact and coarse each; cleared when full), so a
+    /// batch asked again from the same start is answered without routing.
+    std::size_t max_costs_per_search = 4096;
 };
 
 /// Immutable planner configuration, given once to the constructor.

@@ -292,6 +292,45 @@ TEST(Planner, DeterministicUnderASeed) {
     }
 }
 
+TEST(Planner, BatchesAskedAgainFromAStartGiveTheFirstAnswersBitForBit) {
+    // A search remembers its targets' costs: coarse and exact batches asked again from the same
+    // start, overlapping and in another order, must give what a planner asked each batch once
+    // (fresh, on the same roadmap) gives, and coarse and exact must not be mixed up.
+    const auto w = load(kOffice);
+    const Planner warm(w, test_config());
+    std::mt19937 rng(11);
+    const auto lo = w.grid.origin();
+    const auto hi = w.grid.max_corner();
+    std::uniform_real_distribution<double> ux(lo.x_m, hi.x_m);
+    std::uniform_real_distribution<double> uy(lo.y_m, hi.y_m);
+    std::vector<Point2> points;
+    while (points.size() < 60) {
+        const Point2 p{ux(rng), uy(rng)};
+        if (warm.collision_grid().is_free(p) || points.size() % 10 == 0) points.push_back(p);
+    }
+    const auto bits = [](const std::optional<domain::TravelCost>& c) {
+        return c ? std::vector<double>{c->length_m, c->rotation_rad, c->battery_pct, c->duration_s}
+                 : std::vector<double>{};
+    };
+    const Point2 from = points.front();
+    for (int round = 0; round < 4; ++round) {
+        std::vector<Point2> batch(points.begin() + 5 * round, points.begin() + 5 * round + 30);
+        if (round % 2 == 1) std::reverse(batch.begin(), batch.end());
+        const bool coarse = round % 2 == 0;
+        const auto got = coarse ? warm.estimate_many_coarse(from, batch) : warm.estimate_many(from, batch);
+        const auto again = coarse ? warm.estimate_many(from, batch) : warm.estimate_many_coarse(from, batch);
+        const Planner fresh(w, test_config());
+        const auto want = coarse ? fresh.estimate_many_coarse(from, batch) : fresh.estimate_many(from, batch);
+        const Planner fresh_other(w, test_config());
+        const auto want_again = coarse ? fresh_other.estimate_many(from, batch)
+                                       : fresh_other.estimate_many_coarse(from, batch);
+        for (std::size_t i = 0; i < batch.size(); ++i) {
+            EXPECT_EQ(bits(got[i]), bits(want[i])) << "round " << round << " target " << i;
+            EXPECT_EQ(bits(again[i]), bits(want_again[i])) << "round " << round << " target " << i;
+        }
+    }
+}
+
 TEST(Planner, LBuildingLoadsAndPlans) {
     const auto w = load(kData + "/l_building/building.yaml");
     const Planner p(w, test_config());
