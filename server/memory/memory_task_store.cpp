@@ -210,16 +210,20 @@ domain::AllocationSnapshot MemoryTaskStore::load_snapshot() {
     std::lock_guard lock(mu_);
     domain::AllocationSnapshot s;
     std::set<domain::TaskId> named;
+    // Sorted by reference and copied once (ids are unique, so the order is the same as sorting
+    // the copies): a what-if backlog of a thousand tasks is a thousand copies per request.
+    std::vector<const Task*> pending;
     for (const auto& [id, row] : live_) {
         const auto& t = row->task;
         if (t.type != TaskType::kExecute || t.status != TaskStatus::kPending) continue;
-        s.pending_execute.push_back(t);
+        pending.push_back(&t);
         if (t.dependency) named.insert(*t.dependency);
     }
-    std::stable_sort(
-        s.pending_execute.begin(), s.pending_execute.end(), [](const Task& a, const Task& b) {
-            return a.created_at != b.created_at ? a.created_at < b.created_at : a.id < b.id;
-        });
+    std::sort(pending.begin(), pending.end(), [](const Task* a, const Task* b) {
+        return a->created_at != b->created_at ? a->created_at < b->created_at : a->id < b->id;
+    });
+    s.pending_execute.reserve(pending.size());
+    for (const Task* t : pending) s.pending_execute.push_back(*t);
     for (auto id : named) {
         const auto it = rows_.find(id);
         if (it != rows_.end() && it->second.task.status != TaskStatus::kRanToCompletion) {
