@@ -319,6 +319,7 @@ void Planner::Impl::build_roadmap(const world::World& world) {
     }
     for (const auto& s : world.building.stations) add_static_vertex(s.position);
     stats_.static_targets = static_vertex_.size();
+    roadmap_.pack();
 }
 
 int Planner::Impl::add_static_vertex(Point2 p) {

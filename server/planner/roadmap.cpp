@@ -6,6 +6,7 @@
 namespace roomwise::planner {
 
 int Roadmap::add_vertex(domain::Point2 p) {
+    first_.clear();
     points_.push_back(p);
     adj_.emplace_back();
     uf_parent_.push_back(static_cast<int>(points_.size() - 1));
@@ -25,6 +26,7 @@ bool Roadmap::has_edge(int a, int b) const {
 
 void Roadmap::add_edge(int a, int b) {
     if (a == b || has_edge(a, b)) return;
+    first_.clear();
     const double len = domain::distance_m(point(a), point(b));
     adj_[static_cast<std::size_t>(a)].push_back({b, len});
     adj_[static_cast<std::size_t>(b)].push_back({a, len});
@@ -34,6 +36,19 @@ void Roadmap::add_edge(int a, int b) {
     if (uf_size_[static_cast<std::size_t>(ra)] < uf_size_[static_cast<std::size_t>(rb)]) std::swap(ra, rb);
     uf_parent_[static_cast<std::size_t>(rb)] = ra;
     uf_size_[static_cast<std::size_t>(ra)] += uf_size_[static_cast<std::size_t>(rb)];
+}
+
+void Roadmap::pack() {
+    first_.assign(1, 0);
+    to_.clear();
+    length_.clear();
+    for (const auto& edges : adj_) {
+        for (const auto& e : edges) {
+            to_.push_back(e.to);
+            length_.push_back(e.length_m);
+        }
+        first_.push_back(to_.size());
+    }
 }
 
 std::vector<int> Roadmap::nearest(domain::Point2 p, std::size_t k) const {
@@ -136,6 +151,7 @@ Roadmap::Tree Roadmap::shortest_paths(std::span<const Source> sources) const {
     t.parent.assign(points_.size(), -1);
     t.settled.reserve(points_.size());
     OpenSet open(t.dist_m, points_.size());
+    const bool packed = first_.size() == points_.size() + 1;
     for (const auto& s : sources) {
         if (s.cost_m < t.dist_m[static_cast<std::size_t>(s.vertex)]) {
             t.dist_m[static_cast<std::size_t>(s.vertex)] = s.cost_m;
@@ -146,13 +162,19 @@ Roadmap::Tree Roadmap::shortest_paths(std::span<const Source> sources) const {
         const int v = open.pop();
         const double d = t.dist_m[static_cast<std::size_t>(v)];
         t.settled.push_back(v);
-        for (const auto& e : adj_[static_cast<std::size_t>(v)]) {
-            const double nd = d + e.length_m;
-            if (nd < t.dist_m[static_cast<std::size_t>(e.to)]) {
-                t.dist_m[static_cast<std::size_t>(e.to)] = nd;
-                t.parent[static_cast<std::size_t>(e.to)] = v;
-                open.push_or_lower(e.to);
+        const auto relax = [&](int to, double length_m) {
+            const double nd = d + length_m;
+            if (nd < t.dist_m[static_cast<std::size_t>(to)]) {
+                t.dist_m[static_cast<std::size_t>(to)] = nd;
+                t.parent[static_cast<std::size_t>(to)] = v;
+                open.push_or_lower(to);
             }
+        };
+        if (packed) {
+            const auto vi = static_cast<std::size_t>(v);
+            for (std::size_t k = first_[vi]; k < first_[vi + 1]; ++k) relax(to_[k], length_[k]);
+        } else {
+            for (const auto& e : adj_[static_cast<std::size_t>(v)]) relax(e.to, e.length_m);
         }
     }
     return t;

@@ -48,6 +48,11 @@ public:
     /// Multi-source Dijkstra over the whole graph (one search answers every target).
     [[nodiscard]] Tree shortest_paths(std::span<const Source> sources) const;
 
+    /// Packs the edges into flat arrays (the same edges in the same order) for faster
+    /// searches; call after the last add_edge. A later add_vertex or add_edge unpacks them,
+    /// and searches read the lists again: the trees are the same either way.
+    void pack();
+
     /// Vertices from a source to `v` along `tree` (source first).
     [[nodiscard]] std::vector<int> path_to(const Tree& tree, int v) const;
 
@@ -55,6 +60,10 @@ private:
     std::vector<domain::Point2> points_;
     std::vector<std::vector<Edge>> adj_;
     std::size_t edge_count_ = 0;
+    // pack(): the edges of vertex v are to_[first_[v] .. first_[v + 1]), with their lengths.
+    std::vector<std::size_t> first_;
+    std::vector<int> to_;
+    std::vector<double> length_;
     std::vector<int> uf_parent_;  ///< union-find over the vertices (union by size)
     std::vector<int> uf_size_;
 };

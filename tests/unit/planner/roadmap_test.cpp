@@ -91,13 +91,21 @@ TEST(Roadmap, DijkstraSettlesInTheOrderOfTheBinaryHeapSearchTiesIncluded) {
                                grid ? static_cast<double>(next(3)) : 0.001 * static_cast<double>(next(1000))});
         }
         const auto want = reference_dijkstra(g, sources);
-        const auto got = g.shortest_paths(sources);
-        ASSERT_EQ(got.settled, want.settled) << "round " << round;
-        ASSERT_EQ(got.parent, want.parent) << "round " << round;
-        for (std::size_t v = 0; v < want.dist_m.size(); ++v) {
-            ASSERT_EQ(std::bit_cast<std::uint64_t>(got.dist_m[v]), std::bit_cast<std::uint64_t>(want.dist_m[v]))
-                << "round " << round << " vertex " << v;
+        for (const bool packed : {false, true}) {  // the edge lists, then the packed arrays
+            if (packed) g.pack();
+            const auto got = g.shortest_paths(sources);
+            ASSERT_EQ(got.settled, want.settled) << "round " << round << " packed " << packed;
+            ASSERT_EQ(got.parent, want.parent) << "round " << round << " packed " << packed;
+            for (std::size_t v = 0; v < want.dist_m.size(); ++v) {
+                ASSERT_EQ(std::bit_cast<std::uint64_t>(got.dist_m[v]),
+                          std::bit_cast<std::uint64_t>(want.dist_m[v]))
+                    << "round " << round << " vertex " << v << " packed " << packed;
+            }
         }
+        // An edge added after pack() is searched too.
+        const int extra = g.add_vertex({-50.0, -50.0});
+        g.add_edge(sources.front().vertex, extra);
+        EXPECT_FALSE(std::isinf(g.shortest_paths(sources).dist_m[static_cast<std::size_t>(extra)]));
         EXPECT_GT(want.settled.size(), 10U);
     }
 }
