@@ -44,7 +44,7 @@ std::vector<DoorObservation> DoorSensing::check_all(common::Point robot, common:
             const double dx = robot.x_m - reading.position.x_m;
             const double dy = robot.y_m - reading.position.y_m;
             if (dx * dx + dy * dy <= near_m * near_m) {
-                near->push_back({id, reading.position, reading.open, &track});
+                near->push_back({id, reading.position, reading.open});
             }
         }
     }
@@ -69,7 +69,10 @@ std::vector<DoorObservation> DoorSensing::observe(common::Point robot, common::T
     const double my = robot.y_m - near_at_.y_m;
     if (near_valid_ && generation == near_generation_ && mx * mx + my * my <= kReach * kReach) {
         std::vector<DoorObservation> out;
-        for (auto& n : near_) check(n.door_id, n.position, n.open, *n.track, robot, now, out);
+        for (const auto& n : near_) {
+            // Every door of the broadcast got a track at the full check.
+            check(n.door_id, n.position, n.open, tracks_[n.door_id], robot, now, out);
+        }
         return out;
     }
     auto out = check_all(robot, now, doors, &near_);

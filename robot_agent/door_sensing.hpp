@@ -61,12 +61,12 @@ private:
         bool last_open = false;
         common::Timestamp last_measured;
     };
-    /// A door within range + slack of the last full check, with its reading then.
+    /// A door within range + slack of the last full check, with its reading then (its track
+    /// is looked up by id, so a copied DoorSensing never points into another's tracks).
     struct Near {
         int door_id = 0;
         common::Point position;
         bool open = false;
-        Track* track = nullptr;
     };
     /// One door's rule (entered, changed while in range, stale): appends its measurement.
     void check(int id, common::Point position, bool open, Track& track, common::Point robot,

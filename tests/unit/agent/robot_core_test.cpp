@@ -256,6 +256,18 @@ TEST(DoorSensing, NumberedBroadcastsObserveExactlyWhatEveryDoorWouldGive) {
     EXPECT_GT(fast_steps, 10000U);
 }
 
+TEST(DoorSensing, ACopyKeepsItsOwnTracks) {
+    // The near list of the numbered overload names doors, not another object's tracks: a copy
+    // measuring a door leaves the original's tracks as they were.
+    DoorSensing original({1.5, Seconds{60}});
+    std::map<int, DoorReading> doors{{1, {1, {2.5, 0}, true, kT0}}, {2, {2, {30, 0}, true, kT0}}};
+    EXPECT_TRUE(original.observe({0, 0}, kT0, doors, 1).empty());  // door 1 near, not in range
+    DoorSensing copy = original;
+    EXPECT_EQ(copy.observe({1.5, 0}, common::add(kT0, Seconds{1}), doors, 1).size(), 1U);
+    EXPECT_EQ(original.observe({1.5, 0}, common::add(kT0, Seconds{1}), doors, 1).size(), 1U)
+        << "the original enters door 1's range itself";
+}
+
 TEST(DoorSensing, NumberedBroadcastSeesADoorThatMovedUnderANewGeneration) {
     // The near list is the broadcast's: a new generation with a door elsewhere is checked anew.
     DoorSensing s({1.5, Seconds{60}});
