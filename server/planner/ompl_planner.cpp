@@ -564,6 +564,16 @@ std::vector<std::optional<TravelCost>> Planner::Impl::estimate_many(
     const auto start = resolve_start(from);
     if (!start.ok()) return out;
     const auto s = search_cached(*start);
+    const std::size_t max_memo = config_.roadmap.max_costs_per_search;
+    if (max_memo == 0) {
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+            if (!grid_.is_free(targets[i])) continue;
+            if (auto pts = route(*s, targets[i], attachment(targets[i], true))) {
+                out[i] = cost_of(taut ? tighten(std::move(*pts)) : *pts);
+            }
+        }
+        return out;
+    }
     auto& memo = taut ? s->costs->taut : s->costs->coarse;
     std::vector<std::size_t> missing;
     {
@@ -584,7 +594,7 @@ std::vector<std::optional<TravelCost>> Planner::Impl::estimate_many(
         }
     }
     std::lock_guard lock(s->costs->mu);
-    if (memo.size() + missing.size() > config_.roadmap.max_costs_per_search) memo.clear();
+    if (memo.size() + missing.size() > max_memo) memo.clear();
     for (const std::size_t i : missing) memo.emplace(key_of(targets[i]), out[i]);
     return out;
 }

@@ -18,8 +18,11 @@ struct RoadmapConfig {
     /// the default samples).
     std::size_t max_cached_searches = 256;
     /// Target costs kept per cached tree (exact and coarse each; cleared when full), so a
-    /// batch asked again from the same start is answered without routing.
-    std::size_t max_costs_per_search = 4096;
+    /// batch asked again from the same start is answered without routing. 0 (the default)
+    /// keeps none: in a server every request comes from a new pose, so the memo would cost a
+    /// hash insert per target and up to ~140 KB per cached tree at 1,000 pending for little
+    /// reuse. The what-if engine, where idle robots ask again from where they stand, sets it.
+    std::size_t max_costs_per_search = 0;
 };
 
 /// Immutable planner configuration, given once to the constructor.

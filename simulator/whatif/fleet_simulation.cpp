@@ -147,6 +147,10 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     pc.turn_rate_radps = config.robot_turn_rate_radps;
     pc.battery = {config.battery_w_position, config.battery_w_angle};
     pc.seed = config.planner_seed;
+    // Idle robots here ask again from where they stand: remembering a search's target costs
+    // answers those batches without routing (the same bits; off in the server, whose requests
+    // come from new poses).
+    pc.roadmap.max_costs_per_search = 4096;
     planner_ = std::make_unique<planner::Planner>(world_, pc);
 
     const bool oracle = is_oracle(options_.strategy);

@@ -297,7 +297,9 @@ TEST(Planner, BatchesAskedAgainFromAStartGiveTheFirstAnswersBitForBit) {
     // start, overlapping and in another order, must give what a planner asked each batch once
     // (fresh, on the same roadmap) gives, and coarse and exact must not be mixed up.
     const auto w = load(kOffice);
-    const Planner warm(w, test_config());
+    auto memo_config = test_config();
+    memo_config.roadmap.max_costs_per_search = 4096;  // off by default (the server's setting)
+    const Planner warm(w, memo_config);
     std::mt19937 rng(11);
     const auto lo = w.grid.origin();
     const auto hi = w.grid.max_corner();
