@@ -337,13 +337,15 @@ def markdown(all_runs, left_out, excluded, max_unsent):
                   "had to pass, and those the active prediction gave less than "
                   f"{', '.join(fmt(f, 2) for f in floors)} at the expected arrival, by what allowed "
                   "them)\n\n| strategy | runs | goals behind a door | below: door seen open within "
-                  "the hold | below: deadline | below: unexplained |\n|---|---|---|---|---|---|\n")
+                  "the hold | below: deadline | below: unexplained | other goals: no door / robot "
+                  "already in the room |\n|---|---|---|---|---|---|---|\n")
         for sr in all_runs:
             def st(key):
                 return stat_of(audit(r, key) for r in sr.runs)
             md.append(f"| {sr.strategy} | {len(sr.runs)} | {fmt(st('goals'), 1)} | "
                       f"{fmt(st('below_seen_open'), 1)} | {fmt(st('below_deadline'), 1)} | "
-                      f"{fmt(st('below_unexplained'), 1)} |\n")
+                      f"{fmt(st('below_unexplained'), 1)} | {fmt(st('goals_no_door'), 1)} / "
+                      f"{fmt(st('goals_inside_room'), 1)} |\n")
     by_name = {sr.strategy: sr for sr in all_runs}
     pairs = [(a, b) for a, b in PAIRS if a in by_name and b in by_name]
     if pairs:

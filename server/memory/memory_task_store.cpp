@@ -481,6 +481,13 @@ bool MemoryTaskStore::update_door_status(domain::DoorId door, bool open,
     return true;
 }
 
+std::optional<domain::DoorState> MemoryTaskStore::door_state(domain::DoorId door) const {
+    std::lock_guard lock(mu_);
+    const auto it = doors_.find(door);
+    if (it == doors_.end()) return std::nullopt;
+    return it->second;
+}
+
 absl::Status MemoryTaskStore::update_station_state(domain::StationId station,
                                                    domain::StationStatus status,
                                                    const std::optional<domain::RobotId>& robot,

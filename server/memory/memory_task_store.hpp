@@ -64,6 +64,8 @@ public:
     /// False for an unknown door. Not a counted change (the database's measurement writes are
     /// not either: the snapshot cache bounds their staleness by age).
     bool update_door_status(domain::DoorId door, bool open, domain::Timestamp measured_at);
+    /// The door as the doors table holds it now; nullopt for an unknown door.
+    [[nodiscard]] std::optional<domain::DoorState> door_state(domain::DoorId door) const;
 
     /// What the station reports (db::EnvironmentRepository::update_station_state, from the
     /// simulator's UpdateChargingStation): status, robot on it, its battery (percent) and the

@@ -204,10 +204,6 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     ropt.admission.horizon = config.measurement_horizon;
     ropt.on_stored = [this](std::span<const domain::Measurement> stored) {
         counters_.measurements += stored.size();
-        for (const auto& m : stored) {
-            auto [it, fresh] = last_seen_.try_emplace(m.door_id, m.open, m.measured_at);
-            if (!fresh && it->second.second <= m.measured_at) it->second = {m.open, m.measured_at};
-        }
         if (predictor_) predictor_->observe(stored);
         if (learned_) {
             for (const auto& m : stored) learned_->record(m.door_id, m.measured_at, m.open);
@@ -305,19 +301,26 @@ void FleetSimulation::audit(const services::Assignment& a, domain::Timestamp now
     const auto hold = std::chrono::duration<double>(config.expected.outlook.observation_hold_s);
     for (std::size_t i = 0; i < a.goals.size() && i < a.goal_doors.size(); ++i) {
         const auto from = i == 0 ? here : a.goals[i - 1].position;
-        if (!a.goal_doors[i]) continue;
+        if (!a.goal_doors[i]) {
+            ++audit_.no_door;
+            continue;
+        }
         const auto door = *a.goal_doors[i];
         // A robot already in the goal's room (the last goal was there) passes no door.
         const auto passed = world_.building.doors_between(from, a.goals[i].position);
-        if (std::find(passed.begin(), passed.end(), door) == passed.end()) continue;
+        if (std::find(passed.begin(), passed.end(), door) == passed.end()) {
+            ++audit_.inside_room;
+            continue;
+        }
         ++audit_.goals;
         const auto arrival = a.goals[i].expected_arrival;
         const double eta_s = std::chrono::duration<double>(arrival - now).count();
         const double p = lookup().possibility_around(
             door, arrival, allocator::arrival_half_width(config, eta_s));
         if (p >= audit_.floor) continue;
-        const auto seen = last_seen_.find(door);
-        if (seen != last_seen_.end() && seen->second.first && now - seen->second.second <= hold) {
+        const auto seen = store_->door_state(door);
+        if (seen && seen->open.value_or(false) && seen->last_update &&
+            now - *seen->last_update <= hold) {
             ++audit_.below_seen_open;
         } else if (i < a.tasks.size() && a.tasks[i].deadline) {
             ++audit_.below_deadline;

@@ -7,8 +7,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <unordered_map>
-#include <utility>
 #include <vector>
 
 #include "allocator/allocator.hpp"
@@ -130,6 +128,8 @@ public:
     struct FloorAudit {
         double floor = 0.0;
         std::uint64_t goals = 0;
+        /// The other goals handed out: a room without a door, or the robot already inside.
+        std::uint64_t no_door = 0, inside_room = 0;
         std::uint64_t below_seen_open = 0, below_deadline = 0, below_unexplained = 0;
     };
     [[nodiscard]] const FloorAudit& floor_audit() const { return audit_; }
@@ -171,8 +171,6 @@ private:
     std::function<void(const AttemptRecord&)> attempt_hook_;
     Counters counters_;
     FloorAudit audit_;
-    /// Each door's latest stored measurement (open, when), for the audit.
-    std::unordered_map<domain::DoorId, std::pair<bool, domain::Timestamp>> last_seen_;
     std::uint64_t next_measurement_id_ = 1;
 };
 

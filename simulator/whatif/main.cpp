@@ -185,6 +185,8 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
     const auto& audit = (*sim)->floor_audit();
     metrics["attempt_floor_audit"] = {{"floor", audit.floor},
                                       {"goals", audit.goals},
+                                      {"goals_no_door", audit.no_door},
+                                      {"goals_inside_room", audit.inside_room},
                                       {"below_seen_open", audit.below_seen_open},
                                       {"below_deadline", audit.below_deadline},
                                       {"below_unexplained", audit.below_unexplained}};

@@ -173,7 +173,7 @@ class Report(unittest.TestCase):
             below = 0 if doc["strategy"] == "aware" else 10 * doc["seed"]
             doc["metrics"]["attempt_floor_audit"] = {
                 "floor": 0.1, "goals": 100, "below_seen_open": 2, "below_deadline": 1,
-                "below_unexplained": below}
+                "below_unexplained": below, "goals_no_door": 7, "goals_inside_room": 3}
         md = self.report_of_modified(add_audit)
         self.assertIn("less than 0.10 at the expected arrival", md)
         rows = {r[0]: r for r in table_rows(md, "| strategy | runs | goals behind a door |")}
@@ -181,6 +181,7 @@ class Report(unittest.TestCase):
         mean, half = scipy_interval([10 * s for s in sorted({d["seed"] for d in runs_of("blind")})])
         self.assertEqual(rows["blind"][5], f"{mean:.1f} ± {half:.1f}")
         self.assertEqual(rows["blind"][3], "2.0 ± 0.0")
+        self.assertEqual(rows["aware"][6], "7.0 ± 0.0 / 3.0 ± 0.0")
 
     def test_unknown_flag_is_an_error(self):
         done = subprocess.run(
