@@ -564,14 +564,15 @@ std::vector<std::optional<TravelCost>> Planner::Impl::estimate_many(
     const auto start = resolve_start(from);
     if (!start.ok()) return out;
     const auto s = search_cached(*start);
+    const auto route_cost = [&](std::size_t i) {
+        if (!grid_.is_free(targets[i])) return;
+        if (auto pts = route(*s, targets[i], attachment(targets[i], true))) {
+            out[i] = cost_of(taut ? tighten(std::move(*pts)) : *pts);
+        }
+    };
     const std::size_t max_memo = config_.roadmap.max_costs_per_search;
     if (max_memo == 0) {
-        for (std::size_t i = 0; i < targets.size(); ++i) {
-            if (!grid_.is_free(targets[i])) continue;
-            if (auto pts = route(*s, targets[i], attachment(targets[i], true))) {
-                out[i] = cost_of(taut ? tighten(std::move(*pts)) : *pts);
-            }
-        }
+        for (std::size_t i = 0; i < targets.size(); ++i) route_cost(i);
         return out;
     }
     auto& memo = taut ? s->costs->taut : s->costs->coarse;
@@ -587,12 +588,7 @@ std::vector<std::optional<TravelCost>> Planner::Impl::estimate_many(
         }
     }
     if (missing.empty()) return out;
-    for (const std::size_t i : missing) {  // outside the lock: the routes are the slow part
-        if (!grid_.is_free(targets[i])) continue;
-        if (auto pts = route(*s, targets[i], attachment(targets[i], true))) {
-            out[i] = cost_of(taut ? tighten(std::move(*pts)) : *pts);
-        }
-    }
+    for (const std::size_t i : missing) route_cost(i);  // outside the lock: the slow part
     std::lock_guard lock(s->costs->mu);
     if (memo.size() + missing.size() > max_memo) memo.clear();
     for (const std::size_t i : missing) memo.emplace(key_of(targets[i]), out[i]);
