@@ -6,7 +6,9 @@ find_package(nlohmann_json REQUIRED)
 add_library(roomwise_whatif_core
   building_view.cpp
   fleet_simulation.cpp
+  scenario.cpp
   strategy.cpp
+  tuner.cpp
 )
 target_include_directories(roomwise_whatif_core PUBLIC ${PROJECT_SOURCE_DIR}/simulator)
 target_link_libraries(roomwise_whatif_core

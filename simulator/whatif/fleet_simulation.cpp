@@ -98,7 +98,7 @@ struct FleetSimulation::Robot {
 
 absl::StatusOr<std::unique_ptr<FleetSimulation>> FleetSimulation::create(
     const world::World& world, const sim::DoorSchedule& schedule, FleetOptions options) {
-    if (auto w = weights_for(options.strategy, domain::CostModel{}); !w.ok()) return w.status();
+    if (auto w = weights_for(options.strategy, options.weights); !w.ok()) return w.status();
     const auto& c = options.server;
     if (c.predictor != "table") {
         if (is_oracle(options.strategy)) {
@@ -138,7 +138,7 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
       options_(std::move(options)),
       building_(building_view(world)),
       clock_(domain::Timestamp{}),
-      model_(*weights_for(options_.strategy, domain::CostModel{})) {
+      model_(*weights_for(options_.strategy, options_.weights)) {
     // The server's wiring (app/server_app.cpp), with the in-memory stores for PostgreSQL.
     const auto& config = options_.server;
     planner::PlannerConfig pc;

@@ -54,6 +54,9 @@ struct FleetOptions {
     /// The server's settings (predictor, slots, prior strength, lease, robot and planner);
     /// defaults as roomwise-server's.
     app::Config server;
+    /// The server's weights (as SetWeights would leave them) before the strategy's changes
+    /// (weights_for); the defaults unless a tuner or a caller sets them.
+    domain::CostModel weights;
 };
 
 /// One decision the engine's Dispatcher made: for the faithfulness test and tracing.

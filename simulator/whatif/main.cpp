@@ -24,6 +24,8 @@
 #include "simulator/door_schedule.hpp"
 #include "spdlog/spdlog.h"
 #include "whatif/fleet_simulation.hpp"
+#include "whatif/scenario.hpp"
+#include "whatif/tuner.hpp"
 #include "world/world.hpp"
 
 namespace {
@@ -57,6 +59,12 @@ struct Flags {
     std::string log_level = "warn";
     bool trace = false;
     int jobs = 1;
+    std::string remove_stations;  // comma-separated station ids ("what happens if")
+    std::string tune;             // name=v1,v2;name=... (whatif/tuner.hpp)
+    int tune_rounds = 3;
+    double tune_failed_trip_min = whatif::TuneObjective{}.failed_trip_min;
+    double tune_max_completed_loss = whatif::TuneObjective{}.max_completed_loss;
+    std::vector<int> stations_removed;  // parsed from remove_stations
 };
 
 std::vector<std::string> split(const std::string& v) {
@@ -191,8 +199,255 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
                                       {"below_deadline", audit.below_deadline},
                                       {"below_unexplained", audit.below_unexplained}};
     r.document = eval::run_document(run, weights_json((*sim)->model()), std::move(metrics));
+    if (!f.stations_removed.empty()) r.document["stations_removed"] = f.stations_removed;
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return r;
+}
+
+
+/// One run of the engine: its options, where its document goes, and what it gave.
+struct Run {
+    whatif::FleetOptions options;
+    std::string name;
+    std::filesystem::path result_path, days_path;
+    std::chrono::steady_clock::time_point started;
+    double wall_s = 0;
+    json document;
+    std::vector<double> wall_per_day;
+};
+
+/// The options of one run from the flags (the server's settings as roomwise-server's flags).
+whatif::FleetOptions run_options(const Flags& f, allocator::DispatchPolicy policy,
+                                 const std::string& strategy, int seed, int robots) {
+    whatif::FleetOptions o;
+    o.robots = robots;
+    o.day_hours = f.day_hours;
+    o.rate_per_hour = f.rate;
+    o.chain_fraction = f.chain_fraction;
+    o.deadline_fraction = f.deadline_fraction;
+    o.deadline_min = f.deadline_min;
+    o.seed = seed;
+    o.strategy = strategy;
+    o.speed = f.speed;
+    o.idle_retry_floor_s = f.idle_retry_sim_s;
+    o.answer_delay_ticks = f.answer_delay_ticks;
+    o.server.predictor = f.predictor;
+    o.server.dispatch_policy = policy;
+    o.server.expected_min_attempt_p = f.min_attempt_p;
+    o.server.expected_observation_hold_s = f.observation_hold_s;
+    return o;
+}
+
+Run make_run(const Flags& f, whatif::FleetOptions options, std::string name) {
+    Run r;
+    r.options = std::move(options);
+    r.name = std::move(name);
+    r.result_path = std::filesystem::path(f.out) / "results" / (r.name + ".json");
+    r.days_path = std::filesystem::path(f.out) / "work" / (r.name + ".days");
+    return r;
+}
+
+/// Runs `runs`, up to --jobs at once, every run in a fresh process, as roomwise-eval runs the
+/// real fleet: the planner's trajectory smoothing draws from OMPL's process-wide random
+/// sequence, so a run in a process that planned before would depend on the runs before it
+/// (docs/planner.md, "Determinism"). Each run is deterministic, so the results do not depend
+/// on how many run side by side (whatif_test checks the documents are identical). Prints a
+/// line per finished run with an estimate of the time left; throws if a run fails.
+void execute(std::vector<Run>& runs, const Flags& f, const world::World& world,
+             const sim::DoorSchedule& schedule, std::chrono::sys_days monday) {
+    const std::size_t total = runs.size();
+    std::size_t done = 0, next = 0;
+    std::map<pid_t, std::size_t> running;  // child -> index into runs
+    const auto all_from = std::chrono::steady_clock::now();
+    const auto start_run = [&](std::size_t i) {
+        Run& r = runs[i];
+        r.started = std::chrono::steady_clock::now();
+        std::cout.flush();  // the child must not inherit (and repeat) our output
+        const pid_t child = fork();
+        if (child < 0) throw std::runtime_error("fork failed");
+        if (child == 0) {
+            int code = 0;
+            try {
+                std::vector<double> walls;
+                const auto res = run_one(
+                    world, schedule, r.options, f, monday, &walls,
+                    f.trace ? std::filesystem::path(f.out) / "attempts" / (r.name + ".csv")
+                            : std::filesystem::path());
+                std::ofstream(r.result_path) << res.document.dump(2) << "\n";
+                std::ofstream days_out(r.days_path);
+                for (double w : walls) days_out << w << "\n";
+            } catch (const std::exception& e) {
+                std::cerr << "roomwise-whatif: " << r.name << ": " << e.what() << "\n";
+                code = 1;
+            }
+            _exit(code);  // no destructors: the parent's streams are not ours
+        }
+        running.emplace(child, i);
+    };
+    while (done < total) {
+        while (running.size() < static_cast<std::size_t>(f.jobs) && next < total) start_run(next++);
+        int status = 0;
+        const pid_t child = waitpid(-1, &status, 0);
+        const auto it = running.find(child);
+        if (it == running.end()) continue;
+        Run& r = runs[it->second];
+        running.erase(it);
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            for (const auto& [pid, idx] : running) kill(pid, SIGTERM);
+            throw std::runtime_error("run " + r.name + " failed");
+        }
+        r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
+        {
+            std::ifstream in(r.result_path);
+            r.document = json::parse(in);
+        }
+        {
+            std::ifstream in(r.days_path);
+            for (double w; in >> w;) r.wall_per_day.push_back(w);
+        }
+        const auto& mx = r.document["metrics"];
+        ++done;
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - all_from).count();
+        std::cout << absl::StrFormat(
+            "roomwise-whatif: run %d/%d done (%s seed %d, %d robots): %d of %d execute tasks completed, first attempt %.3f, %.1f s wall; elapsed %.0f s, about %.0f s left\n",
+            done, total, r.options.strategy, r.options.seed, r.options.robots,
+            mx["execute_completed"].get<long>(), mx["execute_submitted"].get<long>(),
+            mx["first_attempt_success"].get<double>(), r.wall_s, elapsed,
+            elapsed / done * (total - done));
+        std::cout.flush();
+    }
+}
+
+/// A metric of a results document as a number (NaN when absent or null).
+double metric(const json& document, const char* key) {
+    const auto& m = document["metrics"];
+    return m.contains(key) && m[key].is_number() ? m[key].get<double>() : std::nan("");
+}
+
+/// --tune: the coordinate search of whatif/tuner.hpp over the given settings, each candidate
+/// run with every seed; prints the ranked table and writes OUT/tune.tsv.
+int tune(const Flags& f, const std::vector<whatif::TuneParameter>& parameters,
+         allocator::DispatchPolicy policy, const std::string& strategy,
+         const std::vector<int>& seeds, int robots, const world::World& world,
+         const sim::DoorSchedule& schedule, std::chrono::sys_days monday) {
+    const whatif::TuneObjective objective{f.tune_failed_trip_min, f.tune_max_completed_loss};
+    const whatif::FleetOptions base = run_options(f, policy, strategy, seeds.front(), robots);
+    whatif::CoordinateSearch::Point start;
+    for (const auto& p : parameters) start.push_back(whatif::tune_value(base, p.name));
+    whatif::CoordinateSearch search(parameters, start, f.tune_rounds);
+    struct Candidate {
+        int index = 0;
+        whatif::CoordinateSearch::Point point;
+        whatif::TuneOutcome mean;
+        double failed_sd = 0, completion_sd = 0;
+        double score = 0;
+    };
+    std::vector<Candidate> candidates;
+    std::optional<whatif::TuneOutcome> baseline;
+    const auto settings_of = [&](const whatif::CoordinateSearch::Point& p) {
+        std::string out;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            absl::StrAppend(&out, out.empty() ? "" : " ", search.parameters()[i].name, "=",
+                            absl::StrFormat("%g", p[i]));
+        }
+        return out;
+    };
+    std::cout << absl::StrFormat(
+        "roomwise-whatif --tune: %s, %d seed(s), %d robots; score = completion mean (min) + %g x failed trips per completed, completed >= %.1f %% of the start point's; at most %d round(s)\n",
+        strategy, seeds.size(), robots, objective.failed_trip_min,
+        100.0 * (1.0 - objective.max_completed_loss), f.tune_rounds);
+    for (auto batch = search.next_batch(); !batch.empty(); batch = search.next_batch()) {
+        std::vector<Run> runs;
+        for (std::size_t b = 0; b < batch.size(); ++b) {
+            const int index = static_cast<int>(candidates.size() + b);
+            for (int seed : seeds) {
+                auto o = run_options(f, policy, strategy, seed, robots);
+                for (std::size_t i = 0; i < parameters.size(); ++i) {
+                    whatif::set_tune_value(o, search.parameters()[i].name, batch[b][i]);
+                }
+                runs.push_back(make_run(f, std::move(o), absl::StrFormat("tune-%d-s%d", index, seed)));
+            }
+        }
+        execute(runs, f, world, schedule, monday);
+        for (std::size_t b = 0; b < batch.size(); ++b) {
+            Candidate c;
+            c.index = static_cast<int>(candidates.size());
+            c.point = batch[b];
+            std::vector<double> failed, completion;
+            const double n = static_cast<double>(seeds.size());
+            for (std::size_t k = 0; k < seeds.size(); ++k) {
+                Run& r = runs[b * seeds.size() + k];
+                // The document names the candidate and its settings (the report reads both).
+                r.document["strategy"] = absl::StrFormat("tune-%d", c.index);
+                for (std::size_t i = 0; i < parameters.size(); ++i) {
+                    r.document["tune_settings"][search.parameters()[i].name] = c.point[i];
+                }
+                std::ofstream(r.result_path) << r.document.dump(2) << "\n";
+                c.mean.completed += metric(r.document, "execute_completed") / n;
+                c.mean.failed_trips_per_completed += metric(r.document, "failed_trips_per_completed") / n;
+                c.mean.completion_mean_min += metric(r.document, "completion_mean_s") / 60.0 / n;
+                c.mean.completion_p95_min += metric(r.document, "completion_p95_s") / 60.0 / n;
+                c.mean.energy_per_completed_pct += metric(r.document, "energy_per_completed_pct") / n;
+                failed.push_back(metric(r.document, "failed_trips_per_completed"));
+                completion.push_back(metric(r.document, "completion_mean_s") / 60.0);
+            }
+            const auto sd = [](const std::vector<double>& v) {
+                if (v.size() < 2) return 0.0;
+                double m = 0, ss = 0;
+                for (double x : v) m += x / static_cast<double>(v.size());
+                for (double x : v) ss += (x - m) * (x - m);
+                return std::sqrt(ss / static_cast<double>(v.size() - 1));
+            };
+            c.failed_sd = sd(failed);
+            c.completion_sd = sd(completion);
+            if (!baseline) baseline = c.mean;
+            c.score = whatif::tune_score(c.mean, *baseline, objective);
+            search.report(c.point, c.score);
+            std::cout << absl::StrFormat(
+                "roomwise-whatif --tune: candidate %d (%s): failed trips per completed %.3f, completion mean %.1f min, completed %.0f, score %.2f%s\n",
+                c.index, settings_of(c.point), c.mean.failed_trips_per_completed,
+                c.mean.completion_mean_min, c.mean.completed,
+                whatif::tune_feasible(c.mean, *baseline, objective) ? c.score : c.score - 1e9,
+                whatif::tune_feasible(c.mean, *baseline, objective) ? "" : " (loses tasks)");
+            candidates.push_back(std::move(c));
+        }
+    }
+    std::vector<const Candidate*> ranked;
+    for (const auto& c : candidates) ranked.push_back(&c);
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const Candidate* a, const Candidate* b) { return a->score < b->score; });
+    std::ofstream tsv(std::filesystem::path(f.out) / "tune.tsv");
+    tsv << "rank\tcandidate";
+    for (const auto& p : search.parameters()) tsv << '\t' << p.name;
+    tsv << "\tcompleted\tfailed_trips_per_completed\tfailed_trips_sd\tcompletion_mean_min\tcompletion_mean_sd\tcompletion_p95_min\tenergy_per_completed_pct\tkeeps_completed\tscore\n";
+    std::cout << absl::StrFormat("\nTuned (%s/tune.tsv; %d candidates, %d round(s); best first; ± is the standard deviation over the seeds, not an interval)\n\n",
+                                 f.out, candidates.size(), search.rounds());
+    std::cout << "| rank | candidate | settings | completed | failed trips per completed | completion mean (min) | completion p95 (min) | energy per completed (%) | score |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t k = 0; k < ranked.size(); ++k) {
+        const Candidate& c = *ranked[k];
+        const bool feasible = whatif::tune_feasible(c.mean, *baseline, objective);
+        const bool is_start = c.index == 0;
+        tsv << k + 1 << '\t' << c.index;
+        for (double v : c.point) tsv << '\t' << v;
+        tsv << absl::StrFormat("\t%.1f\t%.4f\t%.4f\t%.2f\t%.2f\t%.2f\t%.3f\t%d\t%.3f\n", c.mean.completed,
+                               c.mean.failed_trips_per_completed, c.failed_sd,
+                               c.mean.completion_mean_min, c.completion_sd,
+                               c.mean.completion_p95_min, c.mean.energy_per_completed_pct,
+                               feasible ? 1 : 0, feasible ? c.score : c.score - 1e9);
+        // One seed has no spread to show.
+        const bool spread = seeds.size() > 1;
+        std::cout << absl::StrFormat(
+            "| %d | %d%s | %s | %.0f%s | %.3f%s | %.1f%s | %.1f | %.2f | %.2f |\n", k + 1, c.index,
+            is_start ? " (start)" : "", settings_of(c.point), c.mean.completed,
+            feasible ? "" : " (loses tasks)", c.mean.failed_trips_per_completed,
+            spread ? absl::StrFormat(" ± %.3f", c.failed_sd) : "", c.mean.completion_mean_min,
+            spread ? absl::StrFormat(" ± %.1f", c.completion_sd) : "", c.mean.completion_p95_min,
+            c.mean.energy_per_completed_pct, feasible ? c.score : c.score - 1e9);
+    }
+    std::cout << "\nbest: " << settings_of(search.best())
+              << " (as server flags: --expected-min-attempt-p, --expected-observation-hold-s; weights via SetWeights)\n";
+    return 0;
 }
 
 }  // namespace
@@ -228,6 +483,16 @@ int main(int argc, char** argv) {
     parser.add("log-level", &f.log_level, "spdlog level");
     parser.add("jobs", &f.jobs, "runs at once, one process each (e.g. the number of cores)");
     parser.add("trace", &f.trace, "write every attempt to <out>/attempts/<run>.csv (where trips fail)");
+    parser.add("remove-stations", &f.remove_stations,
+               "comma-separated charging station ids to remove from the building (what happens if)");
+    parser.add("tune", &f.tune,
+               "tune settings: 'name=v1,v2;name=...' (min-attempt-p, observation-hold-s, "
+               "charging-battery-pct, reserve-battery-pct, execute.*): a coordinate search, ranked table in <out>/tune.tsv");
+    parser.add("tune-rounds", &f.tune_rounds, "--tune: at most this many passes over the settings");
+    parser.add("tune-failed-trip-min", &f.tune_failed_trip_min,
+               "--tune: minutes of mean completion time one failed trip per completed task is worth");
+    parser.add("tune-max-completed-loss", &f.tune_max_completed_loss,
+               "--tune: the share of the start point's completed tasks a candidate may lose");
     if (auto s = parser.parse(argc, argv); !s.ok()) {
         std::cerr << "roomwise-whatif: " << s.message() << "\n";
         return 2;
@@ -255,6 +520,19 @@ int main(int argc, char** argv) {
     auto world = world::load_world(f.building);
     if (!world.ok()) {
         std::cerr << "roomwise-whatif: " << world.status().message() << "\n";
+        return 2;
+    }
+    for (const auto& id : split(f.remove_stations)) {
+        char* end = nullptr;
+        const long v = std::strtol(id.c_str(), &end, 10);
+        if (end == nullptr || *end != '\0') {
+            std::cerr << "roomwise-whatif: --remove-stations takes station ids, got '" << id << "'\n";
+            return 2;
+        }
+        f.stations_removed.push_back(static_cast<int>(v));
+    }
+    if (auto s = whatif::remove_stations(world->building, f.stations_removed); !s.ok()) {
+        std::cerr << "roomwise-whatif: " << s.message() << "\n";
         return 2;
     }
     const std::string schedule_text = read_file(f.schedule);
@@ -293,9 +571,36 @@ int main(int argc, char** argv) {
         return 2;
     }
     const bool sizing = fleet.size() > 1;
+    std::vector<whatif::TuneParameter> tune_parameters;
+    if (!f.tune.empty()) {
+        auto spec = whatif::parse_tune_spec(f.tune);
+        if (!spec.ok()) {
+            std::cerr << "roomwise-whatif: " << spec.status().message() << "\n";
+            return 2;
+        }
+        if (f.strategies == Flags{}.strategies) strategies = {"aware"};
+        if (strategies.size() != 1 || sizing || f.tune_rounds < 1 ||
+            !(f.tune_failed_trip_min >= 0) ||
+            !(f.tune_max_completed_loss >= 0 && f.tune_max_completed_loss <= 1)) {
+            std::cerr << "roomwise-whatif: --tune takes one strategy, one fleet size, "
+                         "--tune-rounds >= 1, --tune-failed-trip-min >= 0 and "
+                         "--tune-max-completed-loss in 0..1\n";
+            return 2;
+        }
+        tune_parameters = std::move(*spec);
+    }
     std::filesystem::create_directories(std::filesystem::path(f.out) / "results");
     std::filesystem::create_directories(std::filesystem::path(f.out) / "work");
     if (f.trace) std::filesystem::create_directories(std::filesystem::path(f.out) / "attempts");
+    if (!tune_parameters.empty()) {
+        try {
+            return tune(f, tune_parameters, *policy, strategies.front(), seeds, fleet.front(),
+                        *world, *schedule, monday);
+        } catch (const std::exception& e) {
+            std::cerr << "roomwise-whatif: " << e.what() << "\n";
+            return 1;
+        }
+    }
     std::ofstream timings(std::filesystem::path(f.out) / "timings.tsv");
     timings << "seed\tstrategy\tday\twall_s\tsubmissions_not_sent\tmax_submissions_waiting\n";
     std::ofstream sizing_out;
@@ -310,114 +615,18 @@ int main(int argc, char** argv) {
     // The oracle after the others, as roomwise-eval orders them.
     std::stable_partition(strategies.begin(), strategies.end(),
                           [](const std::string& s) { return s != "oracle"; });
-    // Every run in a fresh process, as roomwise-eval runs the real fleet: the planner's
-    // trajectory smoothing draws from OMPL's process-wide random sequence, so a run in a
-    // process that planned before would depend on the runs before it (docs/planner.md,
-    // "Determinism"). Up to --jobs runs at once; each is deterministic, so the results do not
-    // depend on how many run side by side (whatif_test checks the documents are identical).
-    struct Run {
-        whatif::FleetOptions options;
-        std::string name;
-        std::filesystem::path result_path, days_path;
-        std::chrono::steady_clock::time_point started;
-        double wall_s = 0;
-        json document;
-        std::vector<double> wall_per_day;
-    };
     std::vector<Run> runs;
     for (int n : fleet) {
         for (int seed : seeds) {
             for (const auto& strategy : strategies) {
-                Run r;
-                auto& o = r.options;
-                o.robots = n;
-                o.day_hours = f.day_hours;
-                o.rate_per_hour = f.rate;
-                o.chain_fraction = f.chain_fraction;
-                o.deadline_fraction = f.deadline_fraction;
-                o.deadline_min = f.deadline_min;
-                o.seed = seed;
-                o.strategy = strategy;
-                o.speed = f.speed;
-                o.idle_retry_floor_s = f.idle_retry_sim_s;
-                o.answer_delay_ticks = f.answer_delay_ticks;
-                o.server.predictor = f.predictor;
-                o.server.dispatch_policy = *policy;
-                o.server.expected_min_attempt_p = f.min_attempt_p;
-                o.server.expected_observation_hold_s = f.observation_hold_s;
-                r.name = sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
-                                : absl::StrFormat("%s-s%d", strategy, seed);
-                r.result_path = std::filesystem::path(f.out) / "results" / (r.name + ".json");
-                r.days_path = std::filesystem::path(f.out) / "work" / (r.name + ".days");
-                runs.push_back(std::move(r));
+                runs.push_back(make_run(f, run_options(f, *policy, strategy, seed, n),
+                                        sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
+                                               : absl::StrFormat("%s-s%d", strategy, seed)));
             }
         }
     }
-    const std::size_t total = runs.size();
-    std::size_t done = 0, next = 0;
-    std::map<pid_t, std::size_t> running;  // child -> index into runs
-    const auto all_from = std::chrono::steady_clock::now();
-    const auto start_run = [&](std::size_t i) {
-        Run& r = runs[i];
-        r.started = std::chrono::steady_clock::now();
-        std::cout.flush();  // the child must not inherit (and repeat) our output
-        timings.flush();
-        if (sizing) sizing_out.flush();
-        const pid_t child = fork();
-        if (child < 0) throw std::runtime_error("fork failed");
-        if (child == 0) {
-            int code = 0;
-            try {
-                std::vector<double> walls;
-                const auto res = run_one(
-                    *world, *schedule, r.options, f, monday, &walls,
-                    f.trace ? std::filesystem::path(f.out) / "attempts" / (r.name + ".csv")
-                            : std::filesystem::path());
-                std::ofstream(r.result_path) << res.document.dump(2) << "\n";
-                std::ofstream days_out(r.days_path);
-                for (double w : walls) days_out << w << "\n";
-            } catch (const std::exception& e) {
-                std::cerr << "roomwise-whatif: " << r.name << ": " << e.what() << "\n";
-                code = 1;
-            }
-            _exit(code);  // no destructors: the parent's streams are not ours
-        }
-        running.emplace(child, i);
-    };
     try {
-        while (done < total) {
-            while (running.size() < static_cast<std::size_t>(f.jobs) && next < total) start_run(next++);
-            int status = 0;
-            const pid_t child = waitpid(-1, &status, 0);
-            const auto it = running.find(child);
-            if (it == running.end()) continue;
-            Run& r = runs[it->second];
-            running.erase(it);
-            if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-                for (const auto& [pid, idx] : running) kill(pid, SIGTERM);
-                throw std::runtime_error("run " + r.name + " failed");
-            }
-            r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
-            {
-                std::ifstream in(r.result_path);
-                r.document = json::parse(in);
-            }
-            {
-                std::ifstream in(r.days_path);
-                for (double w; in >> w;) r.wall_per_day.push_back(w);
-            }
-            const auto& mx = r.document["metrics"];
-            ++done;
-            const double elapsed =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - all_from).count();
-            std::cout << absl::StrFormat(
-                "roomwise-whatif: run %d/%d done (%s seed %d, %d robots): %d of %d execute tasks completed, first attempt %.3f, %.1f s wall; elapsed %.0f s, about %.0f s left\n",
-                done, total, r.options.strategy, r.options.seed, r.options.robots,
-                mx["execute_completed"].get<long>(), mx["execute_submitted"].get<long>(),
-                mx["first_attempt_success"].get<double>(), r.wall_s, elapsed,
-                elapsed / done * (total - done));
-            std::cout.flush();
-        }
+        execute(runs, f, *world, *schedule, monday);
     } catch (const std::exception& e) {
         std::cerr << "roomwise-whatif: " << e.what() << "\n";
         return 1;

@@ -9,3 +9,7 @@ add_executable(roomwise_eval_results_tests run_results_test.cpp)
 target_link_libraries(roomwise_eval_results_tests PRIVATE roomwise::eval_results roomwise::warnings
   GTest::gtest GTest::gtest_main)
 gtest_discover_tests(roomwise_eval_results_tests PROPERTIES LABELS unit)
+# The fleet-sizing report (tools/roomwise_sizing_report.py): intervals against scipy, the plot.
+add_test(NAME sizing_report
+  COMMAND ${ROOMWISE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sizing_report_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(sizing_report PROPERTIES LABELS unit TIMEOUT 120)

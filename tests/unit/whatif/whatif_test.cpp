@@ -14,6 +14,7 @@
 #include "app/config.hpp"
 #include "planner/planner.hpp"
 #include "whatif/fleet_simulation.hpp"
+#include "whatif/scenario.hpp"
 #include "whatif/strategy.hpp"
 #include "world/world.hpp"
 
@@ -421,6 +422,56 @@ TEST(WhatifEngine, DeadlinesChangeNothingTheThesisPolicyDecidesAndAreCounted) {
         EXPECT_LE(*t.deadline, t.created_at + std::chrono::minutes(15));
     }
     EXPECT_GT(seen, 10);
+}
+
+
+TEST(Scenario, RemovingAStationLeavesTheOthers) {
+    domain::Building b = office().world.building;
+    ASSERT_EQ(b.stations.size(), 3u);
+    ASSERT_TRUE(remove_stations(b, {2}).ok());
+    ASSERT_EQ(b.stations.size(), 2u);
+    EXPECT_EQ(b.stations[0].id, 1);
+    EXPECT_EQ(b.stations[1].id, 3);
+    EXPECT_TRUE(remove_stations(b, {}).ok());
+    EXPECT_EQ(b.stations.size(), 2u);
+}
+
+TEST(Scenario, RefusesUnknownRepeatedOrEveryStation) {
+    for (const std::vector<int>& ids : {std::vector<int>{9}, std::vector<int>{1, 1},
+                                        std::vector<int>{1, 2, 3}}) {
+        domain::Building b = office().world.building;
+        const auto s = remove_stations(b, ids);
+        EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << ids.size();
+        EXPECT_EQ(b.stations.size(), 3u) << "changed the building on an error";
+    }
+}
+
+TEST(Scenario, NoRobotChargesAtARemovedStation) {
+    // Robots that charge after a little driving (threshold 99 %), with and without station 1
+    // (the west one, nearest half of the corridor's start slots): with it some charge there, so
+    // the check below can fail; without it none does, and they still charge elsewhere.
+    const auto charging_targets = [](const world::World& w) {
+        FleetOptions o = small();
+        o.weights.thresholds.charging_battery_pct = 99.0;
+        auto sim = FleetSimulation::create(w, office().schedule, o);
+        EXPECT_TRUE(sim.ok()) << sim.status();
+        std::map<int, int> at;
+        if (!sim.ok()) return at;
+        (*sim)->run_day(1, monday_morning());
+        for (const auto& t : (*sim)->store().all_tasks()) {
+            if (t.type == domain::TaskType::kCharging) ++at[static_cast<int>(t.target_id)];
+        }
+        return at;
+    };
+    const auto with_all = charging_targets(office().world);
+    ASSERT_GT(with_all.count(1), 0u) << "no robot charged at station 1 even with it";
+    world::World without = office().world;
+    ASSERT_TRUE(remove_stations(without.building, {1}).ok());
+    const auto with_two = charging_targets(without);
+    EXPECT_EQ(with_two.count(1), 0u);
+    int elsewhere = 0;
+    for (const auto& [id, n] : with_two) elsewhere += n;
+    EXPECT_GT(elsewhere, 0);
 }
 
 }  // namespace
