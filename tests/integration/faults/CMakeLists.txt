@@ -4,7 +4,7 @@
 add_executable(roomwise_health_probe health_probe.cpp)
 target_link_libraries(roomwise_health_probe PRIVATE gRPC::grpc++ roomwise::warnings)
 
-foreach(scenario server_crash db_outage two_servers lease_expiry)
+foreach(scenario server_crash db_outage two_servers lease_expiry cross_server)
   add_test(NAME faults_${scenario}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(faults_${scenario} PROPERTIES LABELS e2e TIMEOUT 150 RUN_SERIAL TRUE)
