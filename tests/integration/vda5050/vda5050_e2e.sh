@@ -65,7 +65,7 @@ wait_for 60 api /readyz >/dev/null || fail "server not ready"
 PIDS+=($!)
 
 "$BUILD/vda5050_bridge/roomwise-vda5050" --server "$GRPC" --broker-port $MQTT_PORT \
-  --manufacturer roomwise --serial-numbers vda-1,vda-2,vda-3 --release-nodes 4 \
+  --manufacturer roomwise --serial-numbers vda-1,vda-2,vda-3,vda-4 --release-nodes 4 \
   --metrics-listen "$METRICS" --door-sensor-map "$WORK/door_sensors.yaml" > "$WORK/bridge.log" 2>&1 &
 PIDS+=($!)
 wait_for 20 curl -sf "http://$METRICS/metrics" -o /dev/null || fail "bridge /metrics not up"
@@ -112,10 +112,10 @@ PIDS+=($!)
 sleep 0.5
 
 declare -A VEHICLE_PID
-vehicle() {
+vehicle() {  # vehicle SERIAL X [BATTERY %]
   "$BUILD/vda5050_bridge/roomwise-vda5050-vehicle" --broker-port $MQTT_PORT --sim "$SIM" \
     --manufacturer roomwise --serial-number "$1" --start-x "$2" --start-y 10 --drive-speed-mps 1.5 \
-    --broker-keep-alive-s 2 >> "$WORK/$1.log" 2>&1 &
+    --battery "${3:-100}" --broker-keep-alive-s 2 >> "$WORK/$1.log" 2>&1 &
   PIDS+=($!)
   VEHICLE_PID[$1]=$!
 }
@@ -179,11 +179,40 @@ canceled() { grep -q "$holder: task \[$cancel_me\] canceled by the server" "$WOR
 wait_for 20 canceled || fail "no cancelOrder for task $cancel_me on $holder"
 echo "task $cancel_me canceled on $holder: $(task_field "$cancel_me" status)"
 
+# A chain over VDA 5050: three points in three offices as one assignment, so one order whose
+# goal nodes are the three tasks, run in order by one vehicle.
+chain=$(curl -sf -XPOST -H Content-Type:application/json "http://$HTTP/v1/tasks:chain" \
+  -d '{"points":[{"x":3.2,"y":4.0},{"x":9.4,"y":4.0},{"x":21.9,"y":4.0}],"priority":4}' \
+  | grep -o '"id":"[0-9]*"' | grep -o '[0-9]*' | tr '\n' ' ')
+[[ $(echo $chain | wc -w) -eq 3 ]] || fail "chain submission: '$chain'"
+chain_done() {
+  local id
+  for id in $chain; do task_field "$id" status | grep -q RAN_TO_COMPLETION || return 1; done
+}
+wait_for 120 chain_done || fail "chain $chain not completed: $(for id in $chain; do api /v1/tasks/$id; echo; done)"
+chain_robots=$(for id in $chain; do task_field "$id" robotId; done | sort -u)
+[[ $(echo "$chain_robots" | wc -l) -eq 1 ]] || fail "the chain's tasks ran on several vehicles: $chain_robots"
+read -r c1 c2 c3 <<< "$chain"
+grep -q "task \[$c1,$c2,$c3\] (execute, token [0-9]*) -> order" "$WORK/bridge.log" \
+  || fail "no single order for the chain's tasks $c1 $c2 $c3: $(grep -- '-> order' "$WORK/bridge.log" | tail -5)"
+echo "chain $chain completed by $chain_robots in one order"
+
+# Charging over VDA 5050: a fourth vehicle joins with 8 % battery (below the charging
+# threshold), gets a charging task at a station, charges (startCharging) to the target and the
+# bridge ends it with stopCharging; the task completes.
+vehicle vda-4 45 8
+charging_task() { api "/v1/tasks?robotId=vda-4&type=TASK_TYPE_CHARGING" | grep -o '"id":"[0-9]*"' | head -1 | grep -o '[0-9]*'; }
+charged() { local id; id=$(charging_task); [[ -n $id ]] && task_field "$id" status | grep -q RAN_TO_COMPLETION; }
+wait_for 150 charged || fail "vda-4 did not complete a charging task: $(api '/v1/tasks?robotId=vda-4'); $(tail -5 "$WORK/vda-4.log")"
+grep -q "instant action stopCharging" "$WORK/vda-4.log" \
+  || fail "no stopCharging after the charge: $(tail -5 "$WORK/vda-4.log")"
+echo "vda-4 charged: task $(charging_task) $(task_field "$(charging_task)" status), battery $(api /v1/robots | sed 's/},{"id"/}\n{"id"/g' | grep '"id":"vda-4"' | grep -o '"battery":[0-9.]*')"
+
 # The retained store: connection and factsheet of every vehicle, nothing else.
 timeout 5 mosquitto_sub -h 127.0.0.1 -p $MQTT_PORT -q 1 -t 'uagv/#' --retained-only -W 2 \
   -F '%t %q %r %p' > "$WORK/retained.txt" 2>/dev/null
-retained_ok=$(grep -c -E '^uagv/v2/roomwise/vda-[123]/(connection|factsheet) [01] 1 ' "$WORK/retained.txt")
-[[ $retained_ok -eq 6 && $(wc -l < "$WORK/retained.txt") -eq 6 ]] \
+retained_ok=$(grep -c -E '^uagv/v2/roomwise/vda-[1234]/(connection|factsheet) [01] 1 ' "$WORK/retained.txt")
+[[ $retained_ok -eq 8 && $(wc -l < "$WORK/retained.txt") -eq 8 ]] \
   || fail "retained messages: $(cut -c1-120 "$WORK/retained.txt")"
 grep -q "uagv/v2/roomwise/$victim/connection 1 1 .*CONNECTIONBROKEN" "$WORK/retained.txt" \
   || fail "the last will of $victim is not retained: $(grep connection "$WORK/retained.txt")"
