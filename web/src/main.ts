@@ -4,30 +4,16 @@
 // Wire types follow the proto3 JSON mapping of proto/roomwise/v1 (lowerCamelCase, int64 as
 // strings, enums by name); see docs/dashboard.md.
 
-interface Point { x: number; y: number }
-interface Room { id: number; name: string; kind: string; xMin: number; xMax: number; yMin: number; yMax: number }
-interface Door { id: number; name: string; position: Point; roomId: number; open?: boolean; lastUpdate?: string; isUsed: boolean }
-interface Station { id: number; name: string; position: Point; status: string; robotId: string; batteryLevel: number; remainingSeconds: number }
-interface Robot { id: string; battery: number; pose?: { x: number; y: number; yaw: number }; connected: boolean; lastSeen?: string; currentTaskId: string }
-interface Task {
-  id: string; type: string; status: string; priority: number; targetId: string; target?: Point; roomId: number;
-  robotId: string; dependency: string; description: string; attempts: number; lastError: string; createdAt?: string;
-  deadline?: string; plan?: DispatchPlan;
-}
-/// The dispatcher's latest plan for a pending task (expected policy only; docs/api.md).
-interface DispatchPlan { pSuccess: number; plannedStart?: string; eta?: string; deferred: boolean; plannedAt?: string }
-interface Building {
-  name: string; originX: number; originY: number; resolution: number; width: number; height: number;
-  occupancyRle: number[]; rooms: Room[]; doors: Door[]; stations: Station[];
-}
-interface Snapshot {
-  clock: string; speed: number; robots: Robot[]; doors: Door[]; stations: Station[];
-  taskCounts: Record<string, number>; recentTasks: { tasks: Task[] }; runningTasks: { tasks: Task[] }; streams: number;
-}
-/// ListDoorPredictions (docs/api.md, "Door predictions"): the active model's prediction.
-interface HourPrediction { startTime: string; predictedAt: string; weekday: number; hour: number; pOpen?: number; uncertainty?: number }
-interface DoorPrediction { doorId: number; hours?: HourPrediction[]; nextLikelyOpen?: string; description?: string }
-interface DoorPredictions { model: string; now: string; threshold: number; horizonHours: number; doors?: DoorPrediction[] }
+// The wire types and their decoders are generated from proto/roomwise/v1 at build time (ts-proto,
+// web/build.mjs): every response goes through its message's fromJSON, which fills the defaults
+// proto3 JSON leaves out, and tsc checks this file against them.
+import type { Point } from '@api/common';
+import { Building, ListDoorPredictionsResponse as DoorPredictions } from '@api/environment';
+import type { Door, DoorPrediction } from '@api/environment';
+import { DashboardSnapshot as Snapshot } from '@api/dashboard';
+import { SubmitChainResponse, Task } from '@api/tasks';
+
+/// /truth.json (the simulator's ground truth, served beside the API; not a proto message).
 interface TruthRow { doorId: number; roomId: number; roomKind: string; weekday: number; hour: number; openProbability: number }
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -46,7 +32,8 @@ const token: string = (() => {
   return fromUrl ?? localStorage.getItem('roomwise-token') ?? '';
 })();
 
-async function api<T>(path: string, init?: RequestInit): Promise<T> {
+/// `decode` turns the JSON body into its message (a generated fromJSON).
+async function api<T>(path: string, decode: (json: unknown) => T, init?: RequestInit): Promise<T> {
   const headers = new Headers(init?.headers);
   if (token) headers.set('Authorization', `Bearer ${token}`);
   const res = await fetch(path, { ...init, headers });
@@ -57,7 +44,7 @@ async function api<T>(path: string, init?: RequestInit): Promise<T> {
     const e = body?.error;
     throw new ApiError(e ? `${e.status ?? res.status}: ${e.message}` : `HTTP ${res.status} for ${path}`);
   }
-  return body as T;
+  return decode(body);
 }
 
 // ---- state -------------------------------------------------------------------------------
@@ -113,7 +100,7 @@ function decodeOccupancy(b: Building): HTMLCanvasElement {
 }
 
 // ---- drawing -----------------------------------------------------------------------------
-function simNow(): Date | null { return snapshot ? new Date(snapshot.clock) : null; }
+function simNow(): Date | null { return snapshot?.clock ? new Date(snapshot.clock) : null; }
 function isoWeekday(d: Date): number { return ((d.getUTCDay() + 6) % 7) + 1; }
 
 function draw() {
@@ -138,6 +125,7 @@ function draw() {
 
   const doors = snapshot?.doors ?? b.doors;
   for (const d of doors) {
+    if (!d.position) continue;
     const [x, y] = toCanvas(d.position);
     const pred = currentByDoor.get(d.id);
     const p = pred?.hours?.[0]?.pOpen ?? (pred?.hours?.length ? 0 : undefined);
@@ -161,6 +149,7 @@ function draw() {
 
   const stations = snapshot?.stations ?? b.stations;
   for (const st of stations) {
+    if (!st.position) continue;
     const [x, y] = toCanvas(st.position);
     ctx.fillStyle = st.status === 'STATION_STATUS_FREE' ? '#f59e0b' :
                     st.status === 'STATION_STATUS_RESERVED' ? '#fde68a' : '#ea580c';
@@ -171,7 +160,7 @@ function draw() {
   }
 
   // Robots, with a dashed line to the target of the task each one runs.
-  const running = new Map((snapshot?.runningTasks.tasks ?? []).map(t => [t.id, t]));
+  const running = new Map((snapshot?.runningTasks?.tasks ?? []).map(t => [t.id, t]));
   let drawnRobots = 0;
   for (const r of snapshot?.robots ?? []) {
     if (!r.pose) continue;
@@ -266,7 +255,7 @@ function renderTables() {
   const tasks = $<HTMLTableElement>('tasks');
   const body = tasks.tBodies[0];
   body.replaceChildren();
-  const shown = snapshot.recentTasks.tasks.filter(t => !filter || t.status === filter);
+  const shown = (snapshot.recentTasks?.tasks ?? []).filter(t => !filter || t.status === filter);
   for (const t of shown) {
     const tr = body.insertRow();
     tr.dataset.taskId = t.id;
@@ -289,7 +278,7 @@ function renderTables() {
 /// A door's next likely open time as the dashboard shows it: "now", "HH:MM" (today, simulated
 /// UTC), "Tue HH:MM" (another day), or "" when none within the horizon (or not known yet).
 function nextOpenLabel(pred: DoorPrediction | undefined): string {
-  if (!pred?.nextLikelyOpen || !current) return '';
+  if (!pred?.nextLikelyOpen || !current?.now) return '';
   const next = new Date(pred.nextLikelyOpen), now = new Date(current.now);
   if (next.getTime() <= now.getTime()) return 'now';
   const hhmm = next.toISOString().slice(11, 16);
@@ -367,7 +356,7 @@ function drawHeatmap(c: HTMLCanvasElement, value: (door: number, hour: number) =
 
 /// The active model's prediction, `query` as GET /v1/door-predictions takes it.
 async function loadPredictions(query: string): Promise<DoorPredictions> {
-  return api<DoorPredictions>(`/v1/door-predictions?${query}`);
+  return api(`/v1/door-predictions?${query}`, DoorPredictions.fromJSON);
 }
 
 async function refreshHeatmaps() {
@@ -434,7 +423,7 @@ function connect() {
   es.onerror = () => { live.textContent = 'reconnecting'; live.className = 'live off'; document.body.dataset.live = 'off'; };
   es.onmessage = (ev) => {
     const first = snapshot === null;
-    snapshot = JSON.parse(ev.data) as Snapshot;
+    snapshot = Snapshot.fromJSON(JSON.parse(ev.data));
     if (first) {
       $<HTMLSelectElement>('weekday').value = String(isoWeekday(simNow()!));
       void refreshCurrent();
@@ -475,11 +464,11 @@ $<HTMLFormElement>('task-form').addEventListener('submit', async (ev) => {
   try {
     let ids: string[];
     if (clicked.length === 1) {
-      const t = await api<Task>('/v1/tasks', { method: 'POST', headers,
+      const t = await api('/v1/tasks', Task.fromJSON, { method: 'POST', headers,
         body: JSON.stringify({ target: clicked[0], priority, description }) });
       ids = [t.id];
     } else {
-      const r = await api<{ tasks: Task[] }>('/v1/tasks:chain', { method: 'POST', headers,
+      const r = await api('/v1/tasks:chain', SubmitChainResponse.fromJSON, { method: 'POST', headers,
         body: JSON.stringify({ points: clicked, priority, description }) });
       ids = r.tasks.map(t => t.id);
     }
@@ -506,7 +495,7 @@ $('weekday').addEventListener('change', () => void refreshHeatmaps());
 
 // ---- start -------------------------------------------------------------------------------
 async function start() {
-  building = await api<Building>('/v1/building');
+  building = await api('/v1/building', Building.fromJSON);
   $('building-name').textContent = building.name;
   // Fit the canvas to the building's aspect ratio.
   const aspect = building.height / building.width;
@@ -514,7 +503,7 @@ async function start() {
   occupancy = decodeOccupancy(building);
   draw();
   try {
-    const t = await api<{ rows: TruthRow[] }>('/truth.json');
+    const t = await api('/truth.json', (json) => json as { rows: TruthRow[] });
     truth = t.rows;
     $('truth-figure').hidden = false;
   } catch { truth = null; /* no ground truth on this server */ }
