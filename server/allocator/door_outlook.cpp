@@ -53,7 +53,10 @@ const std::vector<double>& DoorOutlook::samples(domain::DoorId door) const {
     if (inserted) {
         it->second.reserve(sample_count_);
         for (std::size_t k = 0; k < sample_count_; ++k) {
-            const auto t = sample_time(k);
+            // Sample k holds for [t_k, t_k + step); the first one starts before now, so it is
+            // taken at now: a measurement made since t_0 counts (for a predictor that keeps
+            // fresh observations, such as persistence), what was before now does not matter.
+            const auto t = std::max(sample_time(k), now_);
             it->second.push_back(informed_ ? faded(door, t, lookup_.possibility(door, t)) : 0.5);
         }
     }

@@ -396,5 +396,30 @@ TEST(DoorOutlookTest, WindowsAndNextGoodAreSlotAligned) {
     EXPECT_EQ(w[0].end, ten + 30min);
 }
 
+
+TEST(DoorOutlookTest, TheFirstSampleIsTakenNowNotAtTheStartOfItsStep) {
+    // A predictor that keeps fresh observations (persistence): the door was seen closed at
+    // 10:03, so from then on it predicts 0.02, before it 0.9. A decision at 10:04 falls in the
+    // step sampled from 10:00; the sample must be the prediction at 10:04, not at 10:00, or a
+    // robot is sent to the door just seen closed (the fast engine with --predictor persistence
+    // and no observation hold: 2.28 failed trips per completed task before, 0.37 after).
+    const Timestamp ten = monday_10am();
+    FakeLookup lookup;
+    lookup.fn = [ten](domain::DoorId, Timestamp at) { return at >= ten + 3min ? 0.02 : 0.9; };
+    OutlookConfig c;
+    c.horizon_s = 3600.0;
+    c.observation_hold_s = 0.0;  // only the predictor knows what was seen
+    const DoorOutlook o(ten + 4min, lookup, {}, c, true);
+    EXPECT_FALSE(o.next_at_least(1, ten + 4min, 0.1));
+    EXPECT_LT(o.max_p(1), 0.1);
+    EXPECT_TRUE(o.windows(1).empty());
+    // Later samples stay on their step starts (slot-aligned): decided at 09:58, the 10:00
+    // sample (0.9) stands for 10:00-10:05, the 10:05 one (0.02) from then on.
+    const DoorOutlook earlier(ten - 2min, lookup, {}, c, true);
+    EXPECT_EQ(earlier.next_at_least(1, ten - 2min, 0.5), ten - 2min);
+    EXPECT_EQ(earlier.next_at_least(1, ten + 1min, 0.5), ten + 1min);
+    EXPECT_FALSE(earlier.next_at_least(1, ten + 6min, 0.5));
+}
+
 }  // namespace
 }  // namespace roomwise::allocator
