@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_format.h"
 #include "domain/open_possibility_learning.hpp"
+#include "domain/week_slot.hpp"
 
 namespace roomwise::allocator {
 namespace {
@@ -42,9 +43,7 @@ std::size_t OpenPossibilityTable::cell_index(int iso_weekday, int slot) const {
 }
 
 int OpenPossibilityTable::slot_of(domain::Timestamp at) const {
-    const auto wt = domain::week_time_of(at);
-    const auto slot_s = std::chrono::duration_cast<std::chrono::seconds>(config_.slot_length);
-    return static_cast<int>(wt.time_of_day / slot_s);
+    return domain::week_slot_of(at, config_.slot_length).slot;
 }
 
 void OpenPossibilityTable::set_prior(domain::DoorId door, double init) {

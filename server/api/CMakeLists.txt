@@ -12,6 +12,7 @@ add_library(roomwise_api
 )
 target_include_directories(roomwise_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_api
-  PUBLIC roomwise::proto roomwise::security roomwise::services roomwise::db roomwise::world roomwise::domain
+  PUBLIC roomwise::proto roomwise::security roomwise::services roomwise::service_ports
+         roomwise::world roomwise::domain
   PRIVATE spdlog::spdlog absl::strings OpenSSL::Crypto roomwise::warnings)
 add_library(roomwise::api ALIAS roomwise_api)

@@ -81,8 +81,8 @@ void forecast_to_proto(const services::DoorForecast& f, v1::DoorPrediction* out)
 
 }  // namespace
 
-EnvironmentServiceImpl::EnvironmentServiceImpl(db::EnvironmentRepository& env,
-                                               db::MeasurementRepository& measurements,
+EnvironmentServiceImpl::EnvironmentServiceImpl(services::EnvironmentStore& env,
+                                               services::MeasurementStore& measurements,
                                                services::FleetEvents& events,
                                                const world::World& world,
                                                const domain::Clock& clock,
@@ -145,7 +145,7 @@ grpc::Status EnvironmentServiceImpl::ListOpenPossibilities(
     v1::ListOpenPossibilitiesResponse* out) {
     return guarded("ListOpenPossibilities", [&] {
         if (auto st = validate(*req); !st.ok()) return to_grpc(st);
-        db::OpenPossibilityFilter f;
+        services::OpenPossibilityFilter f;
         if (req->door_id() != 0) f.door_id = req->door_id();
         if (req->weekday() != 0) f.iso_weekday = req->weekday();
         for (const auto& p : env_.list_open_possibilities(f)) to_proto(p, out->add_possibilities());
@@ -196,7 +196,7 @@ grpc::Status EnvironmentServiceImpl::ListMeasurements(grpc::ServerContext*,
                                                       v1::ListMeasurementsResponse* out) {
     return guarded("ListMeasurements", [&] {
         if (auto st = validate(*req); !st.ok()) return to_grpc(st);
-        db::MeasurementFilter f;
+        services::MeasurementFilter f;
         if (req->door_id() != 0) f.door_id = req->door_id();
         if (!req->robot_id().empty()) f.robot_id = req->robot_id();
         auto page = measurements_.list_measurements(f, req->page_size(), req->page_token());
@@ -267,7 +267,7 @@ grpc::Status EnvironmentServiceImpl::UpdateChargingStation(
     });
 }
 
-void to_proto(const db::RobotRecord& r, v1::Robot* o) {
+void to_proto(const services::RobotRecord& r, v1::Robot* o) {
     o->set_id(r.id);
     o->set_battery(r.battery_pct.value_or(0));
     if (r.pose) {

@@ -2,26 +2,27 @@
 
 #include <functional>
 
-#include "db/environment_repository.hpp"
-#include "db/measurement_repository.hpp"
 #include "domain/clock.hpp"
+#include "roomwise/v1/environment.grpc.pb.h"
 #include "services/door_prediction_source.hpp"
 #include "services/fleet_events.hpp"
-#include "roomwise/v1/environment.grpc.pb.h"
+#include "services/ports/environment_store.hpp"
+#include "services/ports/measurement_store.hpp"
 #include "world/world.hpp"
 
 namespace roomwise::api {
 
 /// A robot as ListRobots (and the dashboard snapshot) shows it; battery 0 when never reported.
-void to_proto(const db::RobotRecord& r, v1::Robot* out);
+void to_proto(const services::RobotRecord& r, v1::Robot* out);
 
 /// roomwise.v1.EnvironmentService: queries of the world model and of what has been learned,
 /// and the charging-station nodes' state updates.
 class EnvironmentServiceImpl final : public v1::EnvironmentService::Service {
 public:
-    EnvironmentServiceImpl(db::EnvironmentRepository& env, db::MeasurementRepository& measurements,
-                           services::FleetEvents& events, const world::World& world,
-                           const domain::Clock& clock, std::function<v1::ClockInfo()> clock_info,
+    EnvironmentServiceImpl(services::EnvironmentStore& env,
+                           services::MeasurementStore& measurements, services::FleetEvents& events,
+                           const world::World& world, const domain::Clock& clock,
+                           std::function<v1::ClockInfo()> clock_info,
                            const services::DoorPredictionSource& predictions,
                            double observation_hold_s);
 
@@ -50,8 +51,8 @@ public:
                              v1::Building*) override;
 
 private:
-    db::EnvironmentRepository& env_;
-    db::MeasurementRepository& measurements_;
+    services::EnvironmentStore& env_;
+    services::MeasurementStore& measurements_;
     services::FleetEvents& events_;
     const world::World& world_;
     const domain::Clock& clock_;

@@ -240,12 +240,12 @@ absl::Status validate(const v1::ReportDoorStatesRequest& r) {
     return validate_readings(r.readings(), kMaxSensorReadings);
 }
 
-absl::StatusOr<db::TaskFilter> task_filter_from_proto(const v1::ListTasksRequest& r) {
+absl::StatusOr<services::TaskFilter> task_filter_from_proto(const v1::ListTasksRequest& r) {
     if (r.page_size() < 0) {
         return invalid("page_size", absl::StrCat("must not be negative, got ", r.page_size()));
     }
     if (auto st = validate_page_token(r.page_token()); !st.ok()) return st;
-    db::TaskFilter f;
+    services::TaskFilter f;
     if (r.status() != v1::TASK_STATUS_UNSPECIFIED) {
         f.status = from_proto(r.status());
         if (!f.status) return invalid("status", absl::StrCat("is unknown: ", r.status()));

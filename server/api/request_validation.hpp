@@ -6,10 +6,10 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "db/task_repository.hpp"
 #include "google/protobuf/timestamp.pb.h"
 #include "roomwise/v1/environment.pb.h"
 #include "roomwise/v1/tasks.pb.h"
+#include "services/ports/task_store.hpp"
 
 /// Checks on the user API's request messages before anything is read or stored: one function
 /// per message, each error INVALID_ARGUMENT naming the field and the value (shortened when long).
@@ -33,7 +33,8 @@ inline constexpr std::size_t kMaxReasonBytes = 1024;
                                               std::string_view field);
 /// A robot id: 1..128 bytes without control characters (NUL cannot be stored at all).
 [[nodiscard]] absl::Status validate_robot_id(std::string_view id, std::string_view field);
-/// Text without NUL bytes (PostgreSQL text cannot hold them; libpq would cut the string there)
+/// Text without NUL bytes (PostgreSQL text cannot hold them; the client library would cut the
+/// string there)
 /// and at most `max_bytes` long.
 [[nodiscard]] absl::Status validate_text(std::string_view text, std::string_view field,
                                          std::size_t max_bytes);
@@ -64,8 +65,8 @@ inline constexpr std::size_t kMaxSensorReadings = 1000;
 /// readings, each with an id of 1..128 bytes. Doors and times are decided per reading.
 [[nodiscard]] absl::Status validate(const v1::ReportDoorStatesRequest& r);
 
-/// A ListTasks request checked and turned into the repository's filter (AIP-158 fields:
+/// A ListTasks request checked and turned into the task store's filter (AIP-158 fields:
 /// page_size >= 0, known status/type enum values, a robot id, valid creation bounds).
-[[nodiscard]] absl::StatusOr<db::TaskFilter> task_filter_from_proto(const v1::ListTasksRequest& r);
+[[nodiscard]] absl::StatusOr<services::TaskFilter> task_filter_from_proto(const v1::ListTasksRequest& r);
 
 }  // namespace roomwise::api

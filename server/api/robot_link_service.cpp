@@ -9,7 +9,7 @@
 #include "api/convert.hpp"
 #include "api/robot_message_validation.hpp"
 #include "api/request_validation.hpp"
-#include "db/errors.hpp"
+#include "services/ports/store_errors.hpp"
 
 namespace roomwise::api {
 
@@ -194,7 +194,7 @@ grpc::Status RobotLinkService::Connect(
         try {
             handle(*session, msg);
         } catch (...) {
-            const auto st = db::status_from_current_exception();
+            const auto st = services::status_from_current_exception();
             spdlog::warn("robot {}: {}", session->state.robot_id, std::string(st.message()));
             v1::ServerMessage m;
             m.mutable_ack()->set_seq(msg.seq());
@@ -308,7 +308,7 @@ void RobotLinkService::on_task_request(Session& s, std::uint64_t seq, const v1::
     try {
         answer = sessions_.request_task(s.state, req.battery(), from_proto_pose(req.pose()));
     } catch (...) {
-        answer = db::status_from_current_exception();
+        answer = services::status_from_current_exception();
     }
     const bool failed = !answer.ok();
     if (failed) {

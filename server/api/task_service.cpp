@@ -5,7 +5,7 @@
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
 #include "api/request_validation.hpp"
-#include "db/errors.hpp"
+#include "services/ports/store_errors.hpp"
 
 namespace roomwise::api {
 
@@ -13,7 +13,7 @@ grpc::Status guarded(const char* method, const std::function<grpc::Status()>& bo
     try {
         return body();
     } catch (...) {
-        const auto st = db::status_from_current_exception();
+        const auto st = services::status_from_current_exception();
         if (absl::IsUnavailable(st)) {
             spdlog::warn("{}: {}", method, std::string(st.message()));
         } else {
@@ -23,7 +23,7 @@ grpc::Status guarded(const char* method, const std::function<grpc::Status()>& bo
     }
 }
 
-TaskServiceImpl::TaskServiceImpl(services::TaskSubmission& submission, db::TaskRepository& tasks,
+TaskServiceImpl::TaskServiceImpl(services::TaskSubmission& submission, services::TaskStore& tasks,
                                  const domain::Clock& clock, CancelNotifier notify,
                                  std::function<void(std::size_t)> on_new_work,
                                  const services::PlanBoard* plans)

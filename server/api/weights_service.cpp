@@ -40,7 +40,7 @@ absl::Status validate(const domain::CostModel& m) {
     return absl::OkStatus();
 }
 
-WeightsServiceImpl::WeightsServiceImpl(db::WeightsRepository& weights, const domain::Clock& clock,
+WeightsServiceImpl::WeightsServiceImpl(services::WeightsStore& weights, const domain::Clock& clock,
                                        std::function<void(const domain::CostModel&)> on_change)
     : weights_(weights), clock_(clock), on_change_(std::move(on_change)) {}
 

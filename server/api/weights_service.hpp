@@ -2,17 +2,17 @@
 
 #include <functional>
 
-#include "db/weights_repository.hpp"
 #include "domain/clock.hpp"
 #include "roomwise/v1/weights.grpc.pb.h"
+#include "services/ports/weights_store.hpp"
 
 namespace roomwise::api {
 
-/// roomwise.v1.WeightsService over the weight tables. `on_change` lets the server refresh its
+/// roomwise.v1.WeightsService over the weights store. `on_change` lets the server refresh its
 /// cached cost model at once.
 class WeightsServiceImpl final : public v1::WeightsService::Service {
 public:
-    WeightsServiceImpl(db::WeightsRepository& weights, const domain::Clock& clock,
+    WeightsServiceImpl(services::WeightsStore& weights, const domain::Clock& clock,
                        std::function<void(const domain::CostModel&)> on_change);
 
     grpc::Status GetWeights(grpc::ServerContext*, const v1::GetWeightsRequest*, v1::Weights*) override;
@@ -20,7 +20,7 @@ public:
                                v1::Weights*) override;
 
 private:
-    db::WeightsRepository& weights_;
+    services::WeightsStore& weights_;
     const domain::Clock& clock_;
     std::function<void(const domain::CostModel&)> on_change_;
 };

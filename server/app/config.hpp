@@ -7,6 +7,7 @@
 #include "absl/status/statusor.h"
 #include "allocator/allocator.hpp"
 #include "allocator/expected_cost.hpp"
+#include "domain/open_possibility_learning.hpp"
 #include "domain/time.hpp"
 
 namespace roomwise::app {
@@ -103,6 +104,13 @@ struct Config {
     out.expected.min_attempt_p = config.expected_min_attempt_p;
     out.expected.outlook.observation_hold_s = config.expected_observation_hold_s;
     return out;
+}
+
+/// How the open possibilities are learned (slot-minutes, prior-strength): the one value the
+/// measurement store, the allocator's table and roomwise-whatif's stores are all given.
+/// (Inline for roomwise-whatif, as allocator_config.)
+[[nodiscard]] inline domain::PossibilityLearning possibility_learning(const Config& config) {
+    return {std::chrono::minutes(config.slot_minutes), config.prior_strength};
 }
 
 /// Parses argv, then the environment (ROOMWISE_<NAME>), then the YAML file given by --config or

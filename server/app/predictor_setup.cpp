@@ -11,8 +11,9 @@ namespace roomwise::app {
 
 prediction::PredictorConfig predictor_config_for(const Config& config,
                                                  const domain::Building& building) {
-    return prediction::building_predictor_config(
-        building, std::chrono::minutes(config.slot_minutes), config.prior_strength);
+    const auto learning = possibility_learning(config);
+    return prediction::building_predictor_config(building, learning.slot_length,
+                                                 learning.pseudo_count);
 }
 
 std::optional<domain::Timestamp> predictor_history_start(const Config& config,

@@ -284,9 +284,8 @@ absl::Status start_database(Parts* p, const Config& config) {
         [tasks = p->tasks.get()] { tasks->note_external_change(); });
     db::ConnectionPool& ingest_pool = p->ingest_pool ? *p->ingest_pool : *p->pool;
     p->env = std::make_unique<db::EnvironmentRepository>(ingest_pool);
-    db::MeasurementRepositoryConfig mconfig;
-    mconfig.prior_pseudo_count = config.prior_strength;
-    p->measurements = std::make_unique<db::MeasurementRepository>(ingest_pool, mconfig);
+    p->measurements =
+        std::make_unique<db::MeasurementRepository>(ingest_pool, possibility_learning(config));
     p->weights = std::make_unique<db::WeightsRepository>(*p->pool);
     return absl::OkStatus();
 }
@@ -368,11 +367,13 @@ absl::Status load_world(Parts* p, const Config& config) {
 /// allocator reading one of them.
 absl::Status start_learning(Parts* p, const Config& config) {
     allocator::OpenPossibilityTableConfig tc;
-    tc.slot_length = std::chrono::minutes(config.slot_minutes);
-    tc.pseudo_count = config.prior_strength;
+    const auto learning = possibility_learning(config);
+    tc.slot_length = learning.slot_length;
+    tc.pseudo_count = learning.pseudo_count;
     if (config.oracle) {
         // The truth as a prior that no number of measurements moves: the allocator sees the
-        // ground truth, while the database goes on learning as usual.
+        // ground truth, while the database goes on learning as usual (with `learning`: what
+        // users query is the same table as without the oracle).
         if (config.truth_file.empty()) {
             return absl::InvalidArgumentError("setting 'oracle' needs 'truth-file'");
         }

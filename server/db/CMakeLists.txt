@@ -8,7 +8,6 @@ add_library(roomwise_db
   embedded_postgres.cpp
   migrator.cpp
   building_repository.cpp
-  page_token.cpp
   task_repository.cpp
   change_listener.cpp
   measurement_repository.cpp

@@ -15,19 +15,8 @@
 
 namespace roomwise::db {
 
-/// A robot as the robots table holds it (last request or heartbeat).
-struct RobotRecord {
-    domain::RobotId id;
-    std::optional<double> battery_pct;  ///< 0..100; nullopt: never reported
-    std::optional<domain::Pose2> pose;
-    bool connected = false;
-    std::optional<domain::Timestamp> last_seen;
-};
-
-struct OpenPossibilityFilter {
-    std::optional<domain::DoorId> door_id;
-    std::optional<int> iso_weekday;  ///< 1..7
-};
+using services::OpenPossibilityFilter;
+using services::RobotRecord;
 
 /// Read access to the environment (rooms, doors, stations, robots, open possibilities) and the
 /// writes that follow robots and stations.
@@ -35,20 +24,20 @@ class EnvironmentRepository final : public services::EnvironmentStore {
 public:
     explicit EnvironmentRepository(ConnectionPool& pool) : pool_(pool) {}
 
-    std::vector<domain::Room> list_rooms();
-    std::vector<domain::DoorState> list_doors();
-    std::vector<domain::StationState> list_stations();
-    std::vector<RobotRecord> list_robots();
+    std::vector<domain::Room> list_rooms() override;
+    std::vector<domain::DoorState> list_doors() override;
+    std::vector<domain::StationState> list_stations() override;
+    std::vector<RobotRecord> list_robots() override;
     /// Ordered by door, weekday, slot start.
     std::vector<domain::OpenPossibility> list_open_possibilities(
-        const OpenPossibilityFilter& filter = {});
+        const OpenPossibilityFilter& filter = {}) override;
 
     /// Sets a station's state as its node reports it. NOT_FOUND for an unknown station,
     /// INVALID_ARGUMENT when the state breaks a constraint (e.g. Free with a robot).
     absl::Status update_station_state(domain::StationId id, domain::StationStatus status,
                                       const std::optional<domain::RobotId>& robot,
                                       double battery_level_pct, domain::Seconds remaining,
-                                      domain::Timestamp now);
+                                      domain::Timestamp now) override;
 
     /// Inserts or updates a robot's last known battery (percent) and pose.
     absl::Status upsert_robot(const domain::RobotId& id, double battery_pct,

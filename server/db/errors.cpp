@@ -1,44 +1,32 @@
 #include "db/errors.hpp"
 
-#include <atomic>
-#include <exception>
-
 namespace roomwise::db {
 namespace {
-std::atomic<std::uint64_t> g_infrastructure_errors{0};
+
+bool is_data_error_state(const std::string& s) {
+    return s.starts_with("23") || s.starts_with("22");
+}
+bool is_retryable_state(const std::string& s) { return s == "40001" || s == "40P01"; }
+
+absl::Status status_of(const std::string& s, const std::string& message) {
+    if (s == "23505") return absl::AlreadyExistsError(message);
+    if (s == "23503") return absl::FailedPreconditionError(message);
+    if (is_data_error_state(s)) return absl::InvalidArgumentError(message);
+    if (is_retryable_state(s)) return absl::AbortedError(message);
+    return absl::InternalError(message);
+}
+
 }  // namespace
 
-std::uint64_t infrastructure_errors_total() { return g_infrastructure_errors.load(); }
+// A data error was the caller's input; every other rejection counts as infrastructure.
+DatabaseError::DatabaseError(std::string sqlstate, const std::string& message)
+    : services::StoreFailure(status_of(sqlstate, message), !is_data_error_state(sqlstate)),
+      sqlstate_(std::move(sqlstate)) {}
 
-bool DatabaseError::is_data_error() const {
-    return sqlstate_.starts_with("23") || sqlstate_.starts_with("22");
-}
+bool DatabaseError::is_data_error() const { return is_data_error_state(sqlstate_); }
 
-bool DatabaseError::is_retryable() const { return sqlstate_ == "40001" || sqlstate_ == "40P01"; }
+bool DatabaseError::is_retryable() const { return is_retryable_state(sqlstate_); }
 
-absl::Status status_from(const DatabaseError& e) {
-    const std::string& s = e.sqlstate();
-    if (s == "23505") return absl::AlreadyExistsError(e.what());
-    if (s == "23503") return absl::FailedPreconditionError(e.what());
-    if (e.is_data_error()) return absl::InvalidArgumentError(e.what());
-    if (e.is_retryable()) return absl::AbortedError(e.what());
-    return absl::InternalError(e.what());
-}
-
-absl::Status status_from_current_exception() {
-    try {
-        throw;
-    } catch (const DatabaseUnavailable& e) {
-        g_infrastructure_errors.fetch_add(1);
-        return absl::UnavailableError(e.what());
-    } catch (const DatabaseError& e) {
-        if (!e.is_data_error()) g_infrastructure_errors.fetch_add(1);
-        return status_from(e);
-    } catch (const std::exception& e) {
-        return absl::InternalError(e.what());
-    } catch (...) {
-        return absl::InternalError("unknown exception");
-    }
-}
+absl::Status status_from(const DatabaseError& e) { return e.status(); }
 
 }  // namespace roomwise::db

@@ -8,40 +8,32 @@
 #include "absl/status/statusor.h"
 #include "db/connection_pool.hpp"
 #include "domain/measurement.hpp"
+#include "domain/open_possibility_learning.hpp"
 #include "services/ports/measurement_store.hpp"
 
 namespace roomwise::db {
 
-/// Settings of the open-possibility learning.
-struct MeasurementRepositoryConfig {
-    /// Pseudo-count k of the Beta prior: possibility = (k * init + opened) / (k + total)
-    /// (domain::learned_possibility). > 0.
-    double prior_pseudo_count = 4.0;
-};
-
 using services::IngestReport;
 
-struct MeasurementFilter {
-    std::optional<domain::DoorId> door_id;
-    std::optional<domain::RobotId> robot_id;  ///< the robot that relayed it
-    std::optional<domain::Timestamp> measured_since;  ///< measured_at >= this
-};
-
 using services::ImportedMeasurement;
+using services::MeasurementFilter;
+using services::MeasurementPage;
 
-struct MeasurementPage {
-    std::vector<domain::Measurement> measurements;
-    std::string next_page_token;  ///< empty on the last page
-};
-
-/// Measurement results and the open-possibility statistics they feed.
+/// Measurement results and the open-possibility statistics they feed. The table stores each
+/// slot's counts; which slot a measurement counts in (domain::week_slot_of) and the possibility
+/// of its counts (domain::learned_possibility) are computed here, in C++, not in SQL.
 class MeasurementRepository final : public services::MeasurementStore {
 public:
-    explicit MeasurementRepository(ConnectionPool& pool, MeasurementRepositoryConfig config = {});
+    /// `learning`: the slots the open_possibilities table was built with
+    /// (BuildingRepository::load_building's slot_minutes) and the prior's pseudo-count.
+    /// Throws std::invalid_argument for a slot length that does not divide a day or k < 0.
+    explicit MeasurementRepository(ConnectionPool& pool, domain::PossibilityLearning learning = {});
 
-    /// Stores a batch in one transaction (one multi-row insert from arrays), then updates the
-    /// open_possibilities slot (door, ISO weekday, UTC time of day) of each measurement and each
-    /// door's status/last_update to its newest measurement. Unknown doors are counted, not stored.
+    /// Stores a batch in one transaction (one multi-row insert from arrays), adds each stored
+    /// measurement to its slot's counts (door, ISO weekday, UTC time of day), writes each touched
+    /// slot's possibility, and moves each door's status/last_update to its newest measurement.
+    /// Unknown doors are counted, not stored. FAILED_PRECONDITION, storing nothing, when the
+    /// table lacks a slot the measurements belong to (it was built with other slot lengths).
     absl::StatusOr<IngestReport> ingest(std::span<const domain::Measurement> batch,
                                         domain::Timestamp received_at) override;
     /// The slow path, one row and one commit (benchmark baseline); same effect as ingest.
@@ -56,11 +48,12 @@ public:
 
     /// Measurements by id (arrival order), keyset-paginated like TaskRepository::list.
     absl::StatusOr<MeasurementPage> list_measurements(const MeasurementFilter& filter,
-                                                      int page_size, const std::string& page_token);
+                                                      int page_size,
+                                                      const std::string& page_token) override;
 
 private:
     ConnectionPool& pool_;
-    MeasurementRepositoryConfig config_;
+    domain::PossibilityLearning learning_;
 };
 
 }  // namespace roomwise::db

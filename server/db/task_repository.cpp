@@ -7,7 +7,7 @@
 #include <set>
 
 #include "absl/strings/escaping.h"
-#include "db/page_token.hpp"
+#include "services/ports/page_token.hpp"
 #include "db/row_mapping.hpp"
 #include "db/run_transaction.hpp"
 
@@ -276,15 +276,13 @@ absl::StatusOr<Task> TaskRepository::get(domain::TaskId id) {
 
 absl::StatusOr<TaskPage> TaskRepository::list(const TaskFilter& filter, int page_size,
                                               const std::string& page_token) {
-    if (page_size < 0) {
-        return absl::InvalidArgumentError("page_size must be >= 0, got " +
-                                          std::to_string(page_size));
-    }
-    const int size = page_size == 0 ? kDefaultPageSize : std::min(page_size, kMaxPageSize);
+    const auto page_rows = services::page_size_of(page_size, kDefaultPageSize, kMaxPageSize);
+    if (!page_rows.ok()) return page_rows.status();
+    const int size = *page_rows;
     std::optional<Timestamp> after_time;
     std::optional<std::int64_t> after_id;
     if (!page_token.empty()) {
-        const auto key = decode_task_page_token(page_token);
+        const auto key = services::decode_task_page_token(page_token);
         if (!key) return absl::InvalidArgumentError("invalid page_token '" + page_token + "'");
         after_time = key->created_at;
         after_id = key->id;
@@ -302,7 +300,7 @@ absl::StatusOr<TaskPage> TaskRepository::list(const TaskFilter& filter, int page
     }
     if (r.size() > size) {
         page.next_page_token =
-            encode_task_page_token({page.tasks.back().created_at, page.tasks.back().id});
+            services::encode_task_page_token({page.tasks.back().created_at, page.tasks.back().id});
     }
     return page;
 }

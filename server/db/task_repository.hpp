@@ -18,23 +18,9 @@ namespace roomwise::db {
 
 using services::CancelResult;
 using services::NewExecuteTask;
+using services::TaskFilter;
 using services::TaskOutcome;
-
-/// Filter of `list`; unset fields match everything. Time bounds: created_after inclusive,
-/// created_before exclusive.
-struct TaskFilter {
-    std::optional<domain::TaskStatus> status;
-    std::optional<domain::TaskType> type;
-    std::optional<domain::RobotId> robot_id;
-    std::optional<domain::Timestamp> created_after;
-    std::optional<domain::Timestamp> created_before;
-};
-
-/// One page of `list` (AIP-158): `next_page_token` empty on the last page.
-struct TaskPage {
-    std::vector<domain::Task> tasks;
-    std::string next_page_token;
-};
+using services::TaskPage;
 
 /// One group of `count_by_status_and_type`.
 struct TaskCount {
@@ -48,7 +34,7 @@ struct TaskCount {
 /// Expected failures are statuses: NOT_FOUND (no such task/door/station), FAILED_PRECONDITION
 /// (wrong state, stale attempt token), INVALID_ARGUMENT (bad input or a CHECK constraint),
 /// ABORTED (lost race: re-read and decide again; `is_lost_race`). Connection loss throws
-/// DatabaseUnavailable.
+/// DatabaseUnavailable (a services::StoreUnavailable).
 class TaskRepository final : public services::TaskStore {
 public:
     explicit TaskRepository(ConnectionPool& pool) : pool_(pool) {}
@@ -70,7 +56,7 @@ public:
     /// when it started exactly once, whatever is inserted meanwhile. `page_size` 0 means
     /// kDefaultPageSize, larger than kMaxPageSize is capped; the token is opaque.
     absl::StatusOr<TaskPage> list(const TaskFilter& filter, int page_size,
-                                  const std::string& page_token);
+                                  const std::string& page_token) override;
 
     /// How many tasks there are per (status, type); groups without tasks are left out.
     /// Serves /metrics and the dashboard's counters.

@@ -1,9 +1,18 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace roomwise::domain {
+
+/// How the open-possibility table learns: its slots (domain::week_slot_of) and the strength of
+/// its prior. One value, made once from the server's settings (app::possibility_learning), for
+/// every store and table that learns, so they count and weigh alike.
+struct PossibilityLearning {
+    std::chrono::minutes slot_length{60};  ///< divides 24 h
+    double pseudo_count = 4.0;             ///< k of learned_possibility, >= 0
+};
 
 /// The learned open possibility of one door slot: the mean of a Beta prior with pseudo-count `k`
 /// centred on `init` (0..1), updated with `opened` of `total` measurements:

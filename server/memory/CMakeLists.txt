@@ -4,6 +4,7 @@ add_library(roomwise_memory_stores
   memory_environment_store.cpp
   memory_measurement_store.cpp
   memory_task_store.cpp
+  memory_weights_store.cpp
 )
 target_include_directories(roomwise_memory_stores PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_memory_stores

@@ -1,6 +1,45 @@
 #include "memory/memory_environment_store.hpp"
 
+#include <algorithm>
+
 namespace roomwise::memory {
+
+MemoryEnvironmentStore::MemoryEnvironmentStore(const domain::Building& building,
+                                               MemoryTaskStore& tasks,
+                                               const MemoryMeasurementStore& measurements)
+    : rooms_(building.rooms), tasks_(tasks), measurements_(measurements) {
+    std::sort(rooms_.begin(), rooms_.end(),
+              [](const domain::Room& a, const domain::Room& b) { return a.id < b.id; });
+}
+
+std::vector<domain::Room> MemoryEnvironmentStore::list_rooms() { return rooms_; }
+
+std::vector<domain::DoorState> MemoryEnvironmentStore::list_doors() { return tasks_.doors(); }
+
+std::vector<domain::StationState> MemoryEnvironmentStore::list_stations() {
+    return tasks_.stations();
+}
+
+std::vector<services::RobotRecord> MemoryEnvironmentStore::list_robots() {
+    std::lock_guard lock(mu_);
+    std::vector<services::RobotRecord> out;
+    out.reserve(robots_.size());
+    for (const auto& [id, r] : robots_) {
+        out.push_back({id, r.battery_pct, r.pose, r.connected, r.last_seen});
+    }
+    return out;
+}
+
+std::vector<domain::OpenPossibility> MemoryEnvironmentStore::list_open_possibilities(
+    const services::OpenPossibilityFilter& filter) {
+    return measurements_.open_possibilities(filter);
+}
+
+absl::Status MemoryEnvironmentStore::update_station_state(
+    domain::StationId id, domain::StationStatus status, const std::optional<domain::RobotId>& robot,
+    double battery_level_pct, domain::Seconds remaining, domain::Timestamp /*now*/) {
+    return tasks_.update_station_state(id, status, robot, battery_level_pct, remaining);
+}
 
 absl::Status MemoryEnvironmentStore::upsert_robot(const domain::RobotId& id, double battery_pct,
                                                   const domain::Pose2& pose, bool connected,

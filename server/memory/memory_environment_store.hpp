@@ -3,8 +3,12 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <vector>
 
+#include "domain/building.hpp"
 #include "domain/fleet_state.hpp"
+#include "memory/memory_measurement_store.hpp"
+#include "memory/memory_task_store.hpp"
 #include "services/ports/environment_store.hpp"
 
 namespace roomwise::memory {
@@ -13,7 +17,9 @@ namespace roomwise::memory {
 /// db::EnvironmentRepository (tests/contract): upsert_robot inserts or replaces a robot,
 /// update_heartbeats changes only robots already known and counts them,
 /// mark_stale_robots_disconnected disconnects the connected robots last seen before the
-/// given time and counts them. Thread-safe.
+/// given time and counts them. Rooms are the building's; doors and stations are those of
+/// `tasks` (where claims and measurements change them), open possibilities those
+/// `measurements` taught. Thread-safe.
 class MemoryEnvironmentStore final : public services::EnvironmentStore {
 public:
     struct Robot {
@@ -22,6 +28,21 @@ public:
         bool connected = false;
         domain::Timestamp last_seen{};
     };
+
+    /// `tasks` and `measurements` must outlive this store.
+    MemoryEnvironmentStore(const domain::Building& building, MemoryTaskStore& tasks,
+                           const MemoryMeasurementStore& measurements);
+
+    std::vector<domain::Room> list_rooms() override;
+    std::vector<domain::DoorState> list_doors() override;
+    std::vector<domain::StationState> list_stations() override;
+    std::vector<services::RobotRecord> list_robots() override;
+    std::vector<domain::OpenPossibility> list_open_possibilities(
+        const services::OpenPossibilityFilter& filter) override;
+    absl::Status update_station_state(domain::StationId id, domain::StationStatus status,
+                                      const std::optional<domain::RobotId>& robot,
+                                      double battery_level_pct, domain::Seconds remaining,
+                                      domain::Timestamp now) override;
 
     absl::Status upsert_robot(const domain::RobotId& id, double battery_pct,
                               const domain::Pose2& pose, bool connected,
@@ -34,6 +55,9 @@ public:
     [[nodiscard]] std::optional<Robot> robot(const domain::RobotId& id) const;
 
 private:
+    std::vector<domain::Room> rooms_;  ///< by id
+    MemoryTaskStore& tasks_;
+    const MemoryMeasurementStore& measurements_;
     mutable std::mutex mu_;
     std::map<domain::RobotId, Robot> robots_;
 };

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
+
+#include "services/ports/page_token.hpp"
 
 namespace roomwise::memory {
 namespace {
@@ -146,6 +149,52 @@ absl::StatusOr<std::vector<Task>> MemoryTaskStore::running_tasks(const domain::R
         return std::tie(a.created_at, a.id) < std::tie(b.created_at, b.id);
     });
     return out;
+}
+
+absl::StatusOr<services::TaskPage> MemoryTaskStore::list(const services::TaskFilter& filter,
+                                                         int page_size,
+                                                         const std::string& page_token) {
+    const auto page_rows = services::page_size_of(page_size, kDefaultPageSize, kMaxPageSize);
+    if (!page_rows.ok()) return page_rows.status();
+    const auto size = static_cast<std::size_t>(*page_rows);
+    std::optional<services::TaskPageKey> after;
+    if (!page_token.empty()) {
+        after = services::decode_task_page_token(page_token);
+        if (!after) return absl::InvalidArgumentError("invalid page_token '" + page_token + "'");
+    }
+    // Ordered and compared at the token's (and the database's) microsecond resolution, so the
+    // task a token names is never shown again.
+    const auto key = [](const Task& t) {
+        return std::tuple(std::chrono::floor<std::chrono::microseconds>(t.created_at), t.id);
+    };
+    std::vector<Task> matches;
+    {
+        std::lock_guard lock(mu_);
+        for (const auto& [id, row] : rows_) {
+            const Task& t = row.task;
+            if ((filter.status && t.status != *filter.status) ||
+                (filter.type && t.type != *filter.type) ||
+                (filter.robot_id && t.robot_id != filter.robot_id) ||
+                (filter.created_after && t.created_at < *filter.created_after) ||
+                (filter.created_before && t.created_at >= *filter.created_before) ||
+                (after && key(t) <= std::tuple(std::chrono::floor<std::chrono::microseconds>(
+                                                   after->created_at),
+                                               after->id))) {
+                continue;
+            }
+            matches.push_back(t);
+        }
+    }
+    std::sort(matches.begin(), matches.end(),
+              [&](const Task& a, const Task& b) { return key(a) < key(b); });
+    services::TaskPage page;
+    if (matches.size() > size) {
+        matches.resize(size);
+        page.next_page_token =
+            services::encode_task_page_token({matches.back().created_at, matches.back().id});
+    }
+    page.tasks = std::move(matches);
+    return page;
 }
 
 absl::StatusOr<services::CancelResult> MemoryTaskStore::cancel(domain::TaskId id, Timestamp now) {
@@ -488,6 +537,22 @@ std::optional<domain::DoorState> MemoryTaskStore::door_state(domain::DoorId door
     return it->second;
 }
 
+std::vector<domain::DoorState> MemoryTaskStore::doors() const {
+    std::lock_guard lock(mu_);
+    std::vector<domain::DoorState> out;
+    out.reserve(doors_.size());
+    for (const auto& [id, d] : doors_) out.push_back(d);
+    return out;
+}
+
+std::vector<domain::StationState> MemoryTaskStore::stations() const {
+    std::lock_guard lock(mu_);
+    std::vector<domain::StationState> out;
+    out.reserve(stations_.size());
+    for (const auto& [id, s] : stations_) out.push_back(s);
+    return out;
+}
+
 absl::Status MemoryTaskStore::update_station_state(domain::StationId station,
                                                    domain::StationStatus status,
                                                    const std::optional<domain::RobotId>& robot,
@@ -497,6 +562,24 @@ absl::Status MemoryTaskStore::update_station_state(domain::StationId station,
     const auto it = stations_.find(station);
     if (it == stations_.end()) {
         return absl::NotFoundError("charging station " + std::to_string(station) + " not found");
+    }
+    // The charging_stations table's CHECK constraints (23514 -> INVALID_ARGUMENT).
+    if ((status == domain::StationStatus::kFree) != !robot.has_value()) {
+        return absl::InvalidArgumentError(
+            "charging station " + std::to_string(station) + ": status " +
+            std::string(domain::to_string(status)) +
+            (robot ? " with robot '" + *robot + "'" : std::string(" without a robot")) +
+            " (a station has a robot exactly when it is not Free)");
+    }
+    if (!(battery_level_pct >= 0.0 && battery_level_pct <= 100.0)) {
+        return absl::InvalidArgumentError("charging station " + std::to_string(station) +
+                                          ": battery level must be 0..100 percent, got " +
+                                          std::to_string(battery_level_pct));
+    }
+    if (!(remaining.count() >= 0.0)) {
+        return absl::InvalidArgumentError("charging station " + std::to_string(station) +
+                                          ": remaining time must be >= 0 s, got " +
+                                          std::to_string(remaining.count()));
     }
     auto& st = it->second;
     st.status = status;

@@ -34,6 +34,8 @@ public:
         std::span<const services::NewExecuteTask> tasks, domain::Timestamp now) override;
     absl::StatusOr<domain::Task> get(domain::TaskId id) override;
     absl::StatusOr<std::vector<domain::Task>> running_tasks(const domain::RobotId& robot) override;
+    absl::StatusOr<services::TaskPage> list(const services::TaskFilter& filter, int page_size,
+                                            const std::string& page_token) override;
     absl::StatusOr<services::CancelResult> cancel(domain::TaskId id,
                                                   domain::Timestamp now) override;
     domain::AllocationSnapshot load_snapshot() override;
@@ -66,10 +68,16 @@ public:
     bool update_door_status(domain::DoorId door, bool open, domain::Timestamp measured_at);
     /// The door as the doors table holds it now; nullopt for an unknown door.
     [[nodiscard]] std::optional<domain::DoorState> door_state(domain::DoorId door) const;
+    /// Every door as the doors table holds it now, by id.
+    [[nodiscard]] std::vector<domain::DoorState> doors() const;
+    /// Every charging station's state now, by id.
+    [[nodiscard]] std::vector<domain::StationState> stations() const;
 
     /// What the station reports (db::EnvironmentRepository::update_station_state, from the
     /// simulator's UpdateChargingStation): status, robot on it, its battery (percent) and the
-    /// time until the station is free. NOT_FOUND for an unknown station. Not a counted change.
+    /// time until the station is free. NOT_FOUND for an unknown station, INVALID_ARGUMENT for an
+    /// impossible state (as services::EnvironmentStore::update_station_state). Not a counted
+    /// change.
     absl::Status update_station_state(domain::StationId station, domain::StationStatus status,
                                       const std::optional<domain::RobotId>& robot,
                                       double battery_level_pct, domain::Seconds remaining);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "domain/week_slot.hpp"
 #include "prediction/concentration_estimate.hpp"
 #include "prediction/shrinkage.hpp"
 
@@ -33,12 +34,11 @@ void PooledModel::reset() {
 }
 
 PooledModel::Place PooledModel::place_of(domain::Timestamp at) const {
-    const auto wt = domain::week_time_of(at);
-    const auto slot_s = std::chrono::duration_cast<std::chrono::seconds>(config_.slot_length);
+    const auto slot = domain::week_slot_of(at, config_.slot_length);
     Place p;
-    p.weekday_index = wt.iso_weekday - 1;
+    p.weekday_index = slot.iso_weekday - 1;
     p.cls = config_.working_days[static_cast<std::size_t>(p.weekday_index)] ? 0 : 1;
-    p.slot = static_cast<int>(wt.time_of_day / slot_s);
+    p.slot = slot.slot;
     return p;
 }
 

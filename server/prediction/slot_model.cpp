@@ -1,6 +1,7 @@
 #include "prediction/slot_model.hpp"
 
 #include "domain/open_possibility_learning.hpp"
+#include "domain/week_slot.hpp"
 #include "prediction/shrinkage.hpp"
 
 namespace roomwise::prediction {
@@ -11,10 +12,8 @@ SlotModel::SlotModel(const PredictorConfig& config)
       slots_per_day_(static_cast<int>(1440 / config.slot.slot_length.count())) {}
 
 std::size_t SlotModel::cell_of(domain::Timestamp at) const {
-    const auto wt = domain::week_time_of(at);
-    const auto slot_s = std::chrono::duration_cast<std::chrono::seconds>(config_.slot_length);
-    const int slot = static_cast<int>(wt.time_of_day / slot_s);
-    return static_cast<std::size_t>((wt.iso_weekday - 1) * slots_per_day_ + slot);
+    return static_cast<std::size_t>(
+        domain::week_index(domain::week_slot_of(at, config_.slot_length), slots_per_day_));
 }
 
 void SlotModel::observe(domain::DoorId door, domain::Timestamp at, bool open) {

@@ -85,7 +85,7 @@ public:
                Options options, PlanBoard* plans = nullptr);
 
     /// Answers a robot's task request. Store loss surfaces as the store's exception
-    /// (db::DatabaseUnavailable for PostgreSQL).
+    /// (services::StoreUnavailable, services/ports/store_errors.hpp).
     absl::StatusOr<Assignment> request_task(const domain::TaskRequest& request);
 
     [[nodiscard]] const Options& options() const { return options_; }

@@ -61,7 +61,7 @@ absl::StatusOr<IngestOutcome> FleetRecorder::ingest(std::span<const DoorObservat
         leader_ = false;
         group_cv_.notify_all();
     }
-    if (me.error) std::rethrow_exception(me.error);  // e.g. db::DatabaseUnavailable
+    if (me.error) std::rethrow_exception(me.error);  // e.g. services::StoreUnavailable
     if (!me.status.ok()) return me.status;
     outcome.stored = me.fresh.size();
     return outcome;

@@ -75,7 +75,7 @@ inline constexpr double kMinLeaseWallS = 5.0;
 /// The robot-session use cases of RobotLink (thesis 4.3): what the server does when a robot
 /// connects, asks for work, reports progress, a result or its state, and disconnects. The
 /// adapter (api::RobotLinkService) converts messages and calls these; it keeps the streams.
-/// Store loss surfaces as the store's exception (db::DatabaseUnavailable), for the adapter to
+/// Store loss surfaces as the store's exception (services::StoreUnavailable), for the adapter to
 /// map; a session's state stays consistent when one is thrown.
 class RobotSessions {
 public:

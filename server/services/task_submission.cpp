@@ -45,7 +45,7 @@ absl::Status TaskSubmission::validate_common(int priority, const std::string& de
                                                        " bytes; at most ", kMaxDescriptionBytes,
                                                        " are allowed"));
     }
-    // PostgreSQL text cannot hold NUL; libpq would silently store only the part before it.
+    // PostgreSQL text cannot hold NUL; its client library would store only the part before it.
     if (auto nul = description.find('\0'); nul != std::string::npos) {
         return absl::InvalidArgumentError(
             absl::StrCat("description must not contain NUL bytes, found one at offset ", nul));

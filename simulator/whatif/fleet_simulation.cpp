@@ -181,8 +181,9 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
 
     store_ = std::make_unique<memory::MemoryTaskStore>(world_.building);
     measurements_ = std::make_unique<memory::MemoryMeasurementStore>(
-        *store_, std::chrono::minutes(config.slot_minutes));
-    env_ = std::make_unique<memory::MemoryEnvironmentStore>();
+        *store_, app::possibility_learning(config));
+    env_ = std::make_unique<memory::MemoryEnvironmentStore>(world_.building, *store_,
+                                                            *measurements_);
 
     services::Dispatcher::Options dopt;
     // The server's lease at this speed: at least 5 s of wall time (app/server_app.cpp).

@@ -551,6 +551,64 @@ TYPED_TEST_P(TaskStoreContract, RunningTasksAreTheRobotsRunningOnesInCreationOrd
     (void)pending;
 }
 
+TYPED_TEST_P(TaskStoreContract, ListWalksEveryTaskOnceInCreationOrderAndFilters) {
+    auto& s = this->store();
+    // Created out of id order: b is older than a.
+    const auto a = this->create(3, std::nullopt, 10);
+    const auto b = this->create(3, std::nullopt, 5);
+    const auto c = this->create(3, std::nullopt, 20);
+    const auto d = this->create(3, std::nullopt, 20);  // same time as c: id decides
+    this->claim("r1", {c.id}, 30);
+    auto g = s.create_and_claim_gather("r2", 1, at(40), 60s);
+    ASSERT_TRUE(g.ok()) << g.status();
+    // A walk two at a time sees every task once, by (created_at, id), though a task is created
+    // (later than all of them) in the middle of it.
+    std::vector<domain::TaskId> seen;
+    std::string token;
+    bool created_meanwhile = false;
+    for (int pages = 0; pages < 10; ++pages) {
+        auto page = s.list({}, 2, token);
+        ASSERT_TRUE(page.ok()) << page.status();
+        EXPECT_LE(page->tasks.size(), 2U);
+        for (const auto& t : page->tasks) seen.push_back(t.id);
+        if (!created_meanwhile) {
+            this->create(3, std::nullopt, 50);
+            created_meanwhile = true;
+        }
+        token = page->next_page_token;
+        if (token.empty()) break;
+    }
+    ASSERT_GE(seen.size(), 5U);
+    EXPECT_EQ(std::vector<domain::TaskId>(seen.begin(), seen.begin() + 5),
+              (std::vector<domain::TaskId>{b.id, a.id, c.id, d.id, g->id}));
+    EXPECT_EQ(std::set<domain::TaskId>(seen.begin(), seen.end()).size(), seen.size());
+    const auto ids = [&](const services::TaskFilter& f) {
+        std::vector<domain::TaskId> out;
+        auto page = s.list(f, 0, "");
+        EXPECT_TRUE(page.ok()) << page.status();
+        if (page.ok()) {
+            EXPECT_TRUE(page->next_page_token.empty());
+            for (const auto& t : page->tasks) out.push_back(t.id);
+        }
+        return out;
+    };
+    services::TaskFilter running;
+    running.status = TaskStatus::kRunning;
+    EXPECT_EQ(ids(running), (std::vector<domain::TaskId>{c.id, g->id}));
+    services::TaskFilter gathers;
+    gathers.type = TaskType::kGatherEnvironmentInfo;
+    EXPECT_EQ(ids(gathers), (std::vector<domain::TaskId>{g->id}));
+    services::TaskFilter r1;
+    r1.robot_id = "r1";
+    EXPECT_EQ(ids(r1), (std::vector<domain::TaskId>{c.id}));
+    services::TaskFilter window;  // [10 s, 40 s)
+    window.created_after = at(10);
+    window.created_before = at(40);
+    EXPECT_EQ(ids(window), (std::vector<domain::TaskId>{a.id, c.id, d.id}));
+    EXPECT_TRUE(absl::IsInvalidArgument(s.list({}, -1, "").status()));
+    EXPECT_TRUE(absl::IsInvalidArgument(s.list({}, 2, "not a token").status()));
+}
+
 TYPED_TEST_P(TaskStoreContract, ADeadlineIsStoredReturnedAndReachesTheSnapshot) {
     auto& s = this->store();
     services::NewExecuteTask n{{1.0, 2.0}, 1, 3, {}, {}, "by noon"};
@@ -594,8 +652,8 @@ REGISTER_TYPED_TEST_SUITE_P(
     StaleAndDuplicateResultsAreFailedPrecondition, AFailedExecuteTaskIsRequeuedWithBackOff,
     ExpiredLeasesAreRequeuedOrEnded, CancelPendingRunningAndFinished,
     CancelingAPrerequisiteCancelsTheRestOfItsChain, OdometryIsSummedAndAStaleResultAddsNothing,
-    EveryWriteThatCanChangeTheSnapshotIsCounted,
-    RunningTasksAreTheRobotsRunningOnesInCreationOrder,
-    ADeadlineIsStoredReturnedAndReachesTheSnapshot);
+    EveryWriteThatCanChangeTheSnapshotIsCounted, RunningTasksAreTheRobotsRunningOnesInCreationOrder,
+    ADeadlineIsStoredReturnedAndReachesTheSnapshot,
+    ListWalksEveryTaskOnceInCreationOrderAndFilters);
 
 }  // namespace roomwise::contract

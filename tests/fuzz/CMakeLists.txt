@@ -48,7 +48,6 @@ endif()
 find_package(gRPC CONFIG REQUIRED)
 find_package(absl CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(PostgreSQL REQUIRED)  # headers only: db/task_repository.hpp's TaskFilter
 find_package(nlohmann_json REQUIRED)
 
 # The product's own components, from their own CMakeLists.
@@ -70,12 +69,12 @@ target_link_libraries(fuzz_gateway PUBLIC roomwise::proto PRIVATE nlohmann_json:
 add_library(fuzz_request_checks
   ${ROOMWISE_ROOT}/server/api/request_validation.cpp
   ${ROOMWISE_ROOT}/server/api/convert.cpp
-  ${ROOMWISE_ROOT}/server/db/page_token.cpp
+  ${ROOMWISE_ROOT}/server/services/ports/page_token.cpp
   ${ROOMWISE_ROOT}/server/services/plan_board.cpp
 )
 target_include_directories(fuzz_request_checks PUBLIC ${ROOMWISE_ROOT}/server)
 target_link_libraries(fuzz_request_checks
-  PUBLIC roomwise::proto roomwise::domain PostgreSQL::PostgreSQL absl::status absl::statusor
+  PUBLIC roomwise::proto roomwise::domain absl::status absl::statusor
   PRIVATE absl::strings)
 
 function(roomwise_fuzzer name)

@@ -8,10 +8,10 @@
 
 #include "absl/strings/escaping.h"
 #include "api/request_validation.hpp"
-#include "db/page_token.hpp"
 #include "fuzz_http.hpp"
 #include "roomwise/v1/environment.pb.h"
 #include "roomwise/v1/tasks.pb.h"
+#include "services/ports/page_token.hpp"
 
 namespace {
 
@@ -20,13 +20,14 @@ void check(bool ok) {
 }
 
 void token_round_trip(std::string_view token) {
-    namespace db = roomwise::db;
-    if (auto key = db::decode_task_page_token(token)) {
-        auto again = db::decode_task_page_token(db::encode_task_page_token(*key));
+    namespace services = roomwise::services;
+    if (auto key = services::decode_task_page_token(token)) {
+        auto again = services::decode_task_page_token(services::encode_task_page_token(*key));
         check(again && again->created_at == key->created_at && again->id == key->id);
     }
-    if (auto id = db::decode_measurement_page_token(token)) {
-        auto again = db::decode_measurement_page_token(db::encode_measurement_page_token(*id));
+    if (auto id = services::decode_measurement_page_token(token)) {
+        auto again =
+            services::decode_measurement_page_token(services::encode_measurement_page_token(*id));
         check(again && *again == *id);
     }
 }

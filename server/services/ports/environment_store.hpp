@@ -1,11 +1,15 @@
 #pragma once
 
+#include <optional>
 #include <span>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "domain/building.hpp"
 #include "domain/fleet_state.hpp"
 #include "domain/geometry.hpp"
+#include "domain/open_possibility.hpp"
 #include "domain/time.hpp"
 
 namespace roomwise::services {
@@ -17,10 +21,47 @@ struct RobotHeartbeat {
     domain::Pose2 pose;
 };
 
-/// The robot writes the services make (db::EnvironmentRepository implements it).
+/// A robot as the store holds it (last request or heartbeat).
+struct RobotRecord {
+    domain::RobotId id;
+    std::optional<double> battery_pct;  ///< 0..100; nullopt: never reported
+    std::optional<domain::Pose2> pose;
+    bool connected = false;
+    std::optional<domain::Timestamp> last_seen;
+};
+
+/// Filter of EnvironmentStore::list_open_possibilities; unset fields match everything.
+struct OpenPossibilityFilter {
+    std::optional<domain::DoorId> door_id;
+    std::optional<int> iso_weekday;  ///< 1..7
+};
+
+/// The environment as the API shows it (rooms, doors, stations, robots, learned open
+/// possibilities) and the writes that follow robots and stations (db::EnvironmentRepository and
+/// memory::MemoryEnvironmentStore implement it; tests/contract checks both). Lists are ordered
+/// by id. Broken infrastructure throws (services/ports/store_errors.hpp).
 class EnvironmentStore {
 public:
     virtual ~EnvironmentStore() = default;
+
+    virtual std::vector<domain::Room> list_rooms() = 0;
+    /// Each door with its status and last update (its newest measurement) and whether a gather
+    /// task uses it.
+    virtual std::vector<domain::DoorState> list_doors() = 0;
+    virtual std::vector<domain::StationState> list_stations() = 0;
+    virtual std::vector<RobotRecord> list_robots() = 0;
+    /// Every slot of the open-possibility table (thesis table 3.4), ordered by door, weekday,
+    /// slot start: its prior, its counts and its learned possibility.
+    virtual std::vector<domain::OpenPossibility> list_open_possibilities(
+        const OpenPossibilityFilter& filter) = 0;
+
+    /// Sets a station's state as its node reports it. NOT_FOUND for an unknown station,
+    /// INVALID_ARGUMENT when the state is impossible (Free with a robot, busy without one,
+    /// battery outside 0..100 percent, negative remaining time).
+    virtual absl::Status update_station_state(domain::StationId id, domain::StationStatus status,
+                                              const std::optional<domain::RobotId>& robot,
+                                              double battery_level_pct, domain::Seconds remaining,
+                                              domain::Timestamp now) = 0;
 
     /// Inserts or updates a robot's last known battery (percent) and pose.
     virtual absl::Status upsert_robot(const domain::RobotId& id, double battery_pct,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -26,7 +27,22 @@ struct ImportedMeasurement {
     bool open = false;
 };
 
-/// Where door measurements go (db::MeasurementRepository implements it).
+/// Filter of MeasurementStore::list_measurements; unset fields match everything.
+struct MeasurementFilter {
+    std::optional<domain::DoorId> door_id;
+    std::optional<domain::RobotId> robot_id;          ///< the robot that relayed it
+    std::optional<domain::Timestamp> measured_since;  ///< measured_at >= this
+};
+
+/// One page of MeasurementStore::list_measurements (AIP-158).
+struct MeasurementPage {
+    std::vector<domain::Measurement> measurements;
+    std::string next_page_token;  ///< empty on the last page
+};
+
+/// Where door measurements go (db::MeasurementRepository and memory::MemoryMeasurementStore
+/// implement it; tests/contract/measurement_store_contract.hpp checks both). Broken
+/// infrastructure throws (services/ports/store_errors.hpp).
 class MeasurementStore {
 public:
     virtual ~MeasurementStore() = default;
@@ -44,6 +60,18 @@ public:
     virtual absl::StatusOr<std::vector<ImportedMeasurement>> import_history(
         const std::string& source, std::span<const ImportedMeasurement> batch,
         domain::Timestamp received_at) = 0;
+
+    /// Page sizes of list_measurements: 0 asks for the default, larger is capped.
+    static constexpr int kDefaultPageSize = 100;
+    static constexpr int kMaxPageSize = 5000;
+
+    /// Stored measurements by id (arrival order), keyset-paginated: a walk sees every
+    /// measurement stored when it started exactly once. `page_size` as TaskStore::list
+    /// (negative INVALID_ARGUMENT), the token opaque (services/ports/page_token.hpp), one the
+    /// store did not make INVALID_ARGUMENT.
+    virtual absl::StatusOr<MeasurementPage> list_measurements(const MeasurementFilter& filter,
+                                                              int page_size,
+                                                              const std::string& page_token) = 0;
 };
 
 }  // namespace roomwise::services

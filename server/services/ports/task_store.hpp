@@ -37,6 +37,22 @@ struct CancelResult {
     std::vector<domain::Task> dependents;
 };
 
+/// Filter of TaskStore::list; unset fields match everything. Time bounds: created_after
+/// inclusive, created_before exclusive.
+struct TaskFilter {
+    std::optional<domain::TaskStatus> status;
+    std::optional<domain::TaskType> type;
+    std::optional<domain::RobotId> robot_id;
+    std::optional<domain::Timestamp> created_after;
+    std::optional<domain::Timestamp> created_before;
+};
+
+/// One page of TaskStore::list (AIP-158): `next_page_token` empty on the last page.
+struct TaskPage {
+    std::vector<domain::Task> tasks;
+    std::string next_page_token;
+};
+
 /// How a robot reports a task ended (thesis table 4.5).
 enum class TaskOutcome { kSucceeded, kFailed, kCanceled };
 
@@ -58,7 +74,8 @@ enum class TaskOutcome { kSucceeded, kFailed, kCanceled };
 /// MemoryTaskStore implement; tests/contract checks both against one suite).
 /// Expected failures are statuses: NOT_FOUND (no such task/door/station), FAILED_PRECONDITION
 /// (wrong state, stale attempt token), INVALID_ARGUMENT (bad input), ABORTED (lost race: re-read
-/// and decide again; `is_lost_race`). Broken infrastructure throws (e.g. db::DatabaseUnavailable).
+/// and decide again; `is_lost_race`). Broken infrastructure throws StoreUnavailable or
+/// StoreFailure (services/ports/store_errors.hpp).
 /// All members are safe to call concurrently.
 class TaskStore {
 public:
@@ -82,6 +99,14 @@ public:
     /// it still holds, or loses.
     virtual absl::StatusOr<std::vector<domain::Task>> running_tasks(
         const domain::RobotId& robot) = 0;
+
+    /// Tasks ordered by (created_at, id), keyset-paginated: a walk sees every task that existed
+    /// when it started exactly once, whatever is inserted meanwhile. `page_size` 0 means
+    /// kDefaultPageSize, larger than kMaxPageSize is capped, negative is INVALID_ARGUMENT; the
+    /// token is opaque (services/ports/page_token.hpp), one the store did not make is
+    /// INVALID_ARGUMENT.
+    virtual absl::StatusOr<TaskPage> list(const TaskFilter& filter, int page_size,
+                                          const std::string& page_token) = 0;
 
     /// Pending -> Canceled. Running -> Canceled with `notify_robot` set and a new attempt token
     /// (its result will be stale); a gather/charging task frees its door/station.

@@ -13,6 +13,7 @@ add_executable(roomwise_db_tests
   measurement_store_contract_test.cpp
   measurement_repository_test.cpp
   environment_repository_test.cpp
+  weights_store_contract_test.cpp
 )
 target_link_libraries(roomwise_db_tests PRIVATE roomwise::db roomwise::services roomwise::warnings GTest::gtest
   Threads::Threads)

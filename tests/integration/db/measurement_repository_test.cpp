@@ -1,5 +1,9 @@
 #include "db/measurement_repository.hpp"
 
+#include <chrono>
+#include <map>
+#include <tuple>
+
 #include "db/building_repository.hpp"
 #include "db/environment_repository.hpp"
 #include "domain/open_possibility_learning.hpp"
@@ -40,7 +44,7 @@ TEST_F(MeasurementRepositoryTest, IngestUpdatesPossibilitiesPerFormula) {
     EXPECT_DOUBLE_EQ(slots[8].possibility, 0.8);
 
     // A second batch accumulates; a custom k is honoured.
-    MeasurementRepository k2(pool(), {2.0});
+    MeasurementRepository k2(pool(), {std::chrono::minutes(60), 2.0});
     ASSERT_TRUE(k2.ingest_one(m(1, 50, false), at(101)).ok());
     slots = env.list_open_possibilities({1, 1});
     EXPECT_EQ(slots[9].total, 5);
@@ -52,6 +56,70 @@ TEST_F(MeasurementRepositoryTest, IngestUpdatesPossibilitiesPerFormula) {
     EXPECT_EQ(doors[0].last_update, at(3600));
     EXPECT_FALSE(doors[1].open);
     EXPECT_FALSE(doors[1].last_update);
+}
+
+// Issue 15 item 5: the table keeps the counts; which slot a measurement counts in
+// (domain::week_slot_of) and the possibility of the counts (domain::learned_possibility) are
+// computed once, in C++. Every slot a batch touches must hold the formula of its counts, at the
+// UTC midnight and weekday boundaries too and for a measurement arriving weeks late.
+TEST_F(MeasurementRepositoryTest, EveryTouchedSlotHoldsTheFormulaOfItsCounts) {
+    using namespace std::chrono;
+    constexpr double kK = 3.0;
+    MeasurementRepository repo(pool(), {minutes(60), kK});
+    const auto monday_midnight = at(-9 * 3600);  // at(0) is Monday 09:00 UTC
+    const auto mt = [](domain::DoorId door, domain::Timestamp t, bool open) {
+        return domain::Measurement{0, door, "r1", t, open, std::nullopt};
+    };
+    const std::vector<domain::Measurement> batch = {
+        mt(1, monday_midnight - microseconds(1), true),  // Sunday 23:59:59.999999
+        mt(1, monday_midnight, false),                   // Monday 00:00:00
+        mt(1, monday_midnight + milliseconds(500), true),
+        mt(1, monday_midnight + hours(24) - seconds(1), false),  // Monday 23:59:59
+        mt(1, monday_midnight + hours(24), true),                // Tuesday 00:00:00
+        mt(2, monday_midnight - minutes(30), true)};             // Sunday 23:30
+    auto r = repo.ingest(batch, at(0));
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_EQ(r->slots_updated, 5);
+    // An old measurement arriving late: the same Sunday slot four weeks earlier.
+    auto late = repo.ingest(std::vector{mt(1, monday_midnight - days(28) - milliseconds(1), false)},
+                            at(10));
+    ASSERT_TRUE(late.ok()) << late.status();
+    EXPECT_EQ(late->slots_updated, 1);
+
+    const std::map<std::tuple<int, int, long>, std::pair<long, long>> expected = {
+        // (door, weekday, slot start h) -> (opened, total)
+        {{1, 7, 23}, {1, 2}},
+        {{1, 1, 0}, {1, 2}},
+        {{1, 1, 23}, {0, 1}},
+        {{1, 2, 0}, {1, 1}},
+        {{2, 7, 23}, {1, 1}}};
+    int touched = 0;
+    for (const auto& row : EnvironmentRepository(pool()).list_open_possibilities({})) {
+        const auto key =
+            std::tuple(row.door_id, row.iso_weekday, static_cast<long>(row.slot_start / hours(1)));
+        const auto it = expected.find(key);
+        if (it == expected.end()) {
+            EXPECT_EQ(row.total, 0) << row.door_id << " " << row.iso_weekday;
+            EXPECT_DOUBLE_EQ(row.possibility, row.init_possibility);
+            continue;
+        }
+        ++touched;
+        EXPECT_EQ(row.opened, it->second.first) << row.door_id << " " << row.iso_weekday;
+        EXPECT_EQ(row.total, it->second.second) << row.door_id << " " << row.iso_weekday;
+        EXPECT_DOUBLE_EQ(row.possibility, domain::learned_possibility(row.init_possibility,
+                                                                      row.opened, row.total, kK));
+    }
+    EXPECT_EQ(touched, 5);
+}
+
+// Slots are computed by the repository, so a repository with other slot lengths than the
+// table's is refused (nothing stored) rather than learning nothing unnoticed.
+TEST_F(MeasurementRepositoryTest, SlotsOfAnotherLengthAreRefusedAndNothingIsStored) {
+    MeasurementRepository half_hours(pool(), {std::chrono::minutes(30), 4.0});
+    auto r = half_hours.ingest(std::vector{m(1, 1800, true)}, at(1900));  // 09:30: no such row
+    EXPECT_TRUE(absl::IsFailedPrecondition(r.status())) << r.status();
+    EXPECT_TRUE(MeasurementRepository(pool()).list_measurements({}, 10, "")->measurements.empty());
+    EXPECT_FALSE(EnvironmentRepository(pool()).list_doors()[0].open.has_value());
 }
 
 TEST_F(MeasurementRepositoryTest, ListIsPaged) {

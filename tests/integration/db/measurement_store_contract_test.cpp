@@ -28,6 +28,7 @@ struct PgBackend {
         }
         return std::nullopt;
     }
+    static double prior_pseudo_count() { return domain::PossibilityLearning{}.pseudo_count; }
     static constexpr db::Statement kTruncate{
         "measurement_contract_truncate",
         "TRUNCATE rooms, doors, positions, custom_points, robots, charging_stations, tasks,"

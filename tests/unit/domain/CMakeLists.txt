@@ -1,6 +1,6 @@
 include(GoogleTest)
 # The domain model's own rules (domain/).
-add_executable(roomwise_domain_tests missed_deadline_test.cpp)
+add_executable(roomwise_domain_tests missed_deadline_test.cpp week_slot_test.cpp)
 target_link_libraries(roomwise_domain_tests PRIVATE roomwise::domain roomwise::warnings
   GTest::gtest GTest::gtest_main)
 gtest_discover_tests(roomwise_domain_tests PROPERTIES LABELS unit)

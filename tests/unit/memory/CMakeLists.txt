@@ -1,8 +1,9 @@
 include(GoogleTest)
-# The TaskStore and MeasurementStore contract suites (tests/contract) on the in-memory stores.
+# The TaskStore, MeasurementStore (with EnvironmentStore) and WeightsStore contract suites (tests/contract) on the in-memory stores.
 add_executable(roomwise_memory_store_tests
   memory_measurement_store_test.cpp
   memory_task_store_test.cpp
+  memory_weights_store_test.cpp
 )
 target_include_directories(roomwise_memory_store_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
 target_link_libraries(roomwise_memory_store_tests PRIVATE roomwise::memory_stores roomwise::warnings

@@ -8,8 +8,9 @@ namespace {
 struct MemoryBackend {
     void make(const domain::Building& building) {
         tasks = std::make_unique<memory::MemoryTaskStore>(building);
-        store = std::make_unique<memory::MemoryMeasurementStore>(*tasks, std::chrono::minutes(60));
-        env = std::make_unique<memory::MemoryEnvironmentStore>();
+        store = std::make_unique<memory::MemoryMeasurementStore>(
+            *tasks, domain::PossibilityLearning{std::chrono::minutes(60), 4.0});
+        env = std::make_unique<memory::MemoryEnvironmentStore>(building, *tasks, *store);
     }
     services::MeasurementStore& measurements() { return *store; }
     services::EnvironmentStore& environment() { return *env; }
@@ -19,6 +20,7 @@ struct MemoryBackend {
         if (!r) return std::nullopt;
         return std::pair(r->battery_pct, r->connected);
     }
+    static double prior_pseudo_count() { return 4.0; }
     std::unique_ptr<memory::MemoryTaskStore> tasks;
     std::unique_ptr<memory::MemoryMeasurementStore> store;
     std::unique_ptr<memory::MemoryEnvironmentStore> env;
@@ -29,7 +31,7 @@ INSTANTIATE_TYPED_TEST_SUITE_P(Memory, MeasurementStoreContract, ::testing::Type
 // Beyond the contract: the stored rows keep their order and get ids from 1.
 TEST(MemoryMeasurementStore, KeepsStoredRowsInOrder) {
     memory::MemoryTaskStore tasks(contract_building());
-    memory::MemoryMeasurementStore store(tasks, std::chrono::minutes(60));
+    memory::MemoryMeasurementStore store(tasks, {std::chrono::minutes(60), 4.0});
     domain::Measurement a;
     a.door_id = 2;
     a.measured_at = at(5);

@@ -55,6 +55,10 @@ public:
         domain::Timestamp) override {
         return std::vector<ImportedMeasurement>(batch.begin(), batch.end());
     }
+    absl::StatusOr<MeasurementPage> list_measurements(const MeasurementFilter&, int,
+                                                      const std::string&) override {
+        return absl::UnimplementedError("listing (fake)");
+    }
 };
 
 TEST(FleetRecorderMemory, StaysFlatOnceEveryRobotWasHeardFrom) {

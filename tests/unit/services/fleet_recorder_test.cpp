@@ -54,6 +54,10 @@ public:
         }
         return out;
     }
+    absl::StatusOr<MeasurementPage> list_measurements(const MeasurementFilter&, int,
+                                                      const std::string&) override {
+        return absl::UnimplementedError("listing (fake)");
+    }
     void release() {
         std::lock_guard lock(mu);
         hold_first = false;

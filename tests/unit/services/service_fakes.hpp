@@ -90,6 +90,11 @@ public:
         check_reachable();
         return inner.running_tasks(robot);
     }
+    absl::StatusOr<TaskPage> list(const TaskFilter& filter, int page_size,
+                                  const std::string& page_token) override {
+        check_reachable();
+        return inner.list(filter, page_size, page_token);
+    }
     absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now) override {
         return inner.cancel(id, now);
     }
@@ -136,8 +141,23 @@ private:
     }
 };
 
+/// Records the robot writes the services make; the api's listings are not the services'
+/// business (empty, and station updates UNIMPLEMENTED).
 class FakeEnvironmentStore final : public EnvironmentStore {
 public:
+    std::vector<domain::Room> list_rooms() override { return {}; }
+    std::vector<domain::DoorState> list_doors() override { return {}; }
+    std::vector<domain::StationState> list_stations() override { return {}; }
+    std::vector<RobotRecord> list_robots() override { return {}; }
+    std::vector<domain::OpenPossibility> list_open_possibilities(
+        const OpenPossibilityFilter&) override {
+        return {};
+    }
+    absl::Status update_station_state(domain::StationId, domain::StationStatus,
+                                      const std::optional<domain::RobotId>&, double,
+                                      domain::Seconds, domain::Timestamp) override {
+        return absl::UnimplementedError("station updates (fake)");
+    }
     absl::Status upsert_robot(const domain::RobotId& id, double battery_pct, const domain::Pose2&,
                               bool connected, domain::Timestamp) override {
         upserts.push_back({id, battery_pct, connected});

@@ -1,11 +1,13 @@
-#include "db/page_token.hpp"
+#include "services/ports/page_token.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <string>
 
 #include "absl/strings/escaping.h"
 
-namespace roomwise::db {
+namespace roomwise::services {
 namespace {
 
 constexpr std::string_view kTaskPrefix = "t1:";
@@ -33,6 +35,14 @@ std::optional<std::string> payload(std::string_view token, std::string_view pref
 }
 
 }  // namespace
+
+absl::StatusOr<int> page_size_of(int page_size, int default_size, int max_size) {
+    if (page_size < 0) {
+        return absl::InvalidArgumentError("page_size must be >= 0, got " +
+                                          std::to_string(page_size));
+    }
+    return page_size == 0 ? default_size : std::min(page_size, max_size);
+}
 
 std::string encode_task_page_token(const TaskPageKey& last) {
     const auto us =
@@ -71,4 +81,4 @@ std::optional<std::int64_t> decode_measurement_page_token(std::string_view token
     return parse_int64(*rest);
 }
 
-}  // namespace roomwise::db
+}  // namespace roomwise::services
