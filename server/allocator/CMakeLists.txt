@@ -7,6 +7,8 @@ add_library(roomwise_allocator
   door_outlook.cpp
   execute_kind.cpp
   expected_cost.cpp
+  fleet_assignment.cpp
+  min_cost_assignment.cpp
   gather_kind.cpp
   open_possibility_table.cpp
   allocator.hpp
@@ -18,6 +20,8 @@ add_library(roomwise_allocator
   door_outlook.hpp
   execute_kind.hpp
   expected_cost.hpp
+  fleet_assignment.hpp
+  min_cost_assignment.hpp
   gather_kind.hpp
   ranking.hpp
   task_kind.hpp

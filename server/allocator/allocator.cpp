@@ -98,6 +98,12 @@ absl::Status validate(const AllocatorConfig& c) {
             e.outlook.observation_hold_s, e.delay_value, e.priority_factor, e.aging_s,
             e.pass_over_s, e.deadline_slack_s, e.deadline_miss_s));
     }
+    if (e.fleet.max_chains < 1 || bad(e.fleet.horizon_s, 0.0) || bad(e.fleet.min_gain_s, 0.0)) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator expected.fleet out of range: max_chains %d (>= 1), horizon_s %g (>= 0), "
+            "min_gain_s %g (>= 0)",
+            e.fleet.max_chains, e.fleet.horizon_s, e.fleet.min_gain_s));
+    }
     if (c.idle_retry_after.count() <= 0) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator idle_retry_after must be positive, got %d s", c.idle_retry_after.count()));

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstddef>
 #include <unordered_set>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "allocator/decision.hpp"
@@ -10,6 +11,7 @@
 #include "domain/building.hpp"
 #include "domain/fleet_state.hpp"
 #include "domain/open_possibility.hpp"
+#include "domain/robot_availability.hpp"
 #include "domain/time.hpp"
 #include "domain/travel_cost_estimator.hpp"
 #include "domain/weights.hpp"
@@ -63,6 +65,10 @@ struct AllocateOptions {
     std::unordered_set<domain::DoorId> excluded_doors;
     std::unordered_set<domain::StationId> excluded_stations;
     std::size_t max_alternatives = 3;
+    /// The other robots of the fleet and when and where each will next be free, for the
+    /// expected policy's fleet assignment (ExpectedCostConfig::fleet; ignored otherwise). The
+    /// requester itself, if listed, is left out.
+    std::vector<domain::RobotAvailability> other_robots;
 };
 
 /// The task allocation of thesis 3.3 / 4.3.1 (Figure 4.3) as a pure function of its inputs:

@@ -87,6 +87,8 @@ struct DecisionStats {
     std::size_t reserve_rejected = 0;        ///< candidates that would break the battery reserve
     std::size_t excluded = 0;                ///< candidates removed by AllocateOptions
     std::size_t deferred = 0;                ///< expected policy: chains planned for later
+    std::size_t fleet_robots = 0;            ///< fleet assignment: other robots it planned with
+    std::size_t fleet_yielded = 0;           ///< 1 when the requester gave up its own best chain
     std::size_t estimator_batch_calls = 0;   ///< estimate_many calls
     std::size_t estimator_single_calls = 0;  ///< estimate calls (chain-internal legs)
 };

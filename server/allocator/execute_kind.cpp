@@ -127,23 +127,7 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
     const auto chain = chains_.chain(c);
     const double travel_s = sc.inputs.travel_s;
     const double v = delay_value_of(sc.inputs.priority, sc.inputs.waiting_s, e);
-    std::optional<domain::Timestamp> deadline;
-    for (const std::size_t i : chain) {
-        const auto& dl = tasks[i].deadline;
-        if (dl && (!deadline || *dl < *deadline)) deadline = dl;
-    }
-    // Latest departure (seconds from now) that still finishes before the deadline's slack.
-    // (+infinity without a deadline.)
-    double latest_start_s =
-        deadline ? domain::Seconds(*deadline - ctx.now).count() - e.deadline_slack_s - travel_s
-                 : std::numeric_limits<double>::infinity();
-    // A deadline that cannot be met any more (even leaving now arrives after it) is lost: the
-    // chain is then treated as one without a deadline. Otherwise it would stay "at risk" for
-    // ever, skip the attempt floor and the deferral, and be sent into closed doors again and
-    // again.
-    if (latest_start_s + e.deadline_slack_s < 0.0) {
-        latest_start_s = std::numeric_limits<double>::infinity();
-    }
+    const double latest_s = latest_start_s(ctx, c, travel_s);
 
     const double p0 = sc.inputs.possibility;
     const auto [d0, windows_ahead] = retry_wait(ctx, passes, 0.0);
@@ -159,7 +143,7 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
             delay_s = std::max(delay_s, domain::Seconds(*good - arrival).count() + margin_s);
         }
     }
-    const bool may_defer = delay_s > 0.0 && windows_ahead && delay_s <= latest_start_s;
+    const bool may_defer = delay_s > 0.0 && windows_ahead && delay_s <= latest_s;
     auto plan = [&](double start_s, double p, bool deferred) {
         std::vector<TaskPlan> out;
         out.reserve(chain.size());
@@ -181,7 +165,7 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
     // outlook's samples (cached per door and decision: cheap for 1,000 chains), so a chain
     // deferred to a start is not deferred again when that start comes.
     const double floor =
-        latest_start_s < e.pass_over_s ? e.deadline_min_attempt_p : e.min_attempt_p;
+        latest_s < e.pass_over_s ? e.deadline_min_attempt_p : e.min_attempt_p;
     double start_s = 0.0;
     bool found = true;
     if (outlook_->informed()) {
@@ -223,13 +207,36 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
     // less the deadline's price when passing it over would miss the deadline.
     sc.terms = now_terms;
     sc.terms.waiting -= v * e.pass_over_s;
-    if (latest_start_s < e.pass_over_s) sc.terms.priority = -e.deadline_miss_s;
+    if (latest_s < e.pass_over_s) sc.terms.priority = -e.deadline_miss_s;
     sc.cost = sc.terms.sum();
     return sc;
 }
 
-std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t c,
-                                         const TravelCost& first, DecisionStats& stats) const {
+double ExecuteKind::latest_start_s(const DecisionContext& ctx, std::size_t c,
+                                   double travel_s) const {
+    const auto& e = ctx.config.expected;
+    const auto& tasks = ctx.snapshot.pending_execute;
+    std::optional<domain::Timestamp> deadline;
+    for (const std::size_t i : chains_.chain(c)) {
+        const auto& dl = tasks[i].deadline;
+        if (dl && (!deadline || *dl < *deadline)) deadline = dl;
+    }
+    if (!deadline) return std::numeric_limits<double>::infinity();
+    // Latest departure (seconds from now) that still finishes before the deadline's slack.
+    const double latest =
+        domain::Seconds(*deadline - ctx.now).count() - e.deadline_slack_s - travel_s;
+    // A deadline that cannot be met any more (even leaving now arrives after it) is lost: the
+    // chain is then treated as one without a deadline. Otherwise it would stay "at risk" for
+    // ever, skip the attempt floor and the deferral, and be sent into closed doors again and
+    // again.
+    if (latest + e.deadline_slack_s < 0.0) return std::numeric_limits<double>::infinity();
+    return latest;
+}
+
+std::optional<CostInputs> ExecuteKind::chain_inputs(const DecisionContext& ctx, std::size_t c,
+                                                    Point2 from, double depart_s,
+                                                    const TravelCost& first, DecisionStats& stats,
+                                                    std::vector<DoorPass>* passes) const {
     const auto& tasks = ctx.snapshot.pending_execute;
     const auto chain = chains_.chain(c);
     const domain::Task& head = tasks[chain.front()];
@@ -237,9 +244,7 @@ std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t
     in.goals = static_cast<int>(chain.size());
     in.battery_pct = first.battery_pct;
     in.travel_s = first.duration_s;
-    std::vector<DoorPass> passes;
-    auto* collect = expected() ? &passes : nullptr;
-    in.possibility = leg_possibility(ctx, ctx.here, head.target, 0.0, first.duration_s, collect);
+    in.possibility = leg_possibility(ctx, from, head.target, depart_s, first.duration_s, passes);
     in.priority = head.priority;
     for (std::size_t k = 1; k < chain.size(); ++k) {
         const domain::Task& prev = tasks[chain[k - 1]];
@@ -247,8 +252,8 @@ std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t
         ++stats.estimator_single_calls;
         const auto leg = ctx.estimator.estimate(prev.target, cur.target);
         if (!leg) return std::nullopt;
-        in.possibility *=
-            leg_possibility(ctx, prev.target, cur.target, in.travel_s, leg->duration_s, collect);
+        in.possibility *= leg_possibility(ctx, prev.target, cur.target, depart_s + in.travel_s,
+                                          leg->duration_s, passes);
         in.battery_pct += leg->battery_pct;
         in.travel_s += leg->duration_s;
         in.priority = std::max(in.priority, cur.priority);
@@ -256,11 +261,123 @@ std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t
     domain::Timestamp since = head.created_at;
     if (head.earliest_start && *head.earliest_start > since) since = *head.earliest_start;
     in.waiting_s = std::max(0.0, std::chrono::duration<double>(ctx.now - since).count());
-    Scored sc{c, 0.0, head.id, execute_cost(in, ctx.model.execute, ctx.config.waiting_horizon_s),
-              in};
+    return in;
+}
+
+std::optional<Scored> ExecuteKind::score(const DecisionContext& ctx, std::size_t c,
+                                         const TravelCost& first, DecisionStats& stats) const {
+    std::vector<DoorPass> passes;
+    const auto in =
+        chain_inputs(ctx, c, ctx.here, 0.0, first, stats, expected() ? &passes : nullptr);
+    if (!in) return std::nullopt;
+    const domain::Task& head = ctx.snapshot.pending_execute[chains_.chain(c).front()];
+    Scored sc{c, 0.0, head.id, execute_cost(*in, ctx.model.execute, ctx.config.waiting_horizon_s),
+              *in};
     sc.cost = sc.terms.sum();
     if (expected()) return score_expected(ctx, c, sc, passes);
     return sc;
+}
+
+std::optional<double> ExecuteKind::rank_for(const DecisionContext& ctx, std::size_t c,
+                                            const domain::RobotAvailability& robot,
+                                            const TravelCost& first, DecisionStats& stats) const {
+    const auto& e = ctx.config.expected;
+    const double delay_s = std::max(0.0, domain::Seconds(robot.free_at - ctx.now).count());
+    std::vector<DoorPass> passes;
+    const auto in = chain_inputs(ctx, c, robot.position, delay_s, first, stats, &passes);
+    if (!in) return std::nullopt;
+    const double latest = latest_start_s(ctx, c, in->travel_s);
+    const bool meets_deadline_only_now = latest < e.pass_over_s && delay_s <= latest;
+    // The same attempt floor as the requester's own chains, at this robot's arrivals: a robot
+    // that would find a door (likely) closed does not take the chain; it waits for its door.
+    if (outlook_->informed()) {
+        const double floor = meets_deadline_only_now ? e.deadline_min_attempt_p : e.min_attempt_p;
+        for (const auto& p : passes) {
+            const auto arrival = after(ctx.now, p.eta_s);
+            const auto ok = outlook_->next_at_least(p.door, arrival, floor);
+            if (!ok || *ok > arrival) return std::nullopt;
+        }
+    }
+    const double v = delay_value_of(in->priority, in->waiting_s, e);
+    const double retry_s = retry_wait(ctx, passes, 0.0).first;  // passes count from now
+    const CostTerms terms =
+        expected_execute_cost({in->travel_s, in->possibility, retry_s, delay_s, v});
+    double rank = terms.sum() - v * e.pass_over_s;
+    if (meets_deadline_only_now) rank -= e.deadline_miss_s;
+    return rank;
+}
+
+bool ExecuteKind::fleet_active(const DecisionContext& ctx) const {
+    return expected() && ctx.config.expected.fleet.enabled && !ctx.options.other_robots.empty();
+}
+
+void ExecuteKind::assign_over_fleet(const DecisionContext& ctx, std::vector<Feasible>& feasible,
+                                    Decision& d, std::string& note) const {
+    const auto& fc = ctx.config.expected.fleet;
+    // The other robots free within the horizon, the soonest first (ties by id: deterministic).
+    std::vector<const domain::RobotAvailability*> robots;
+    for (const auto& r : ctx.options.other_robots) {
+        if (r.robot_id == ctx.request.robot_id) continue;
+        if (domain::Seconds(r.free_at - ctx.now).count() > fc.horizon_s) continue;
+        robots.push_back(&r);
+    }
+    std::sort(robots.begin(), robots.end(), [](const auto* a, const auto* b) {
+        if (a->free_at != b->free_at) return a->free_at < b->free_at;
+        return a->robot_id < b->robot_id;
+    });
+    if (robots.size() > fc.max_robots) robots.resize(fc.max_robots);
+    d.stats.fleet_robots = robots.size();
+    const std::size_t k_chains = std::min(feasible.size(), fc.max_chains);
+    if (robots.empty() || k_chains < 2) return;  // nothing to trade
+    const auto& tasks = ctx.snapshot.pending_execute;
+    std::vector<double> mine;
+    std::vector<Point2> heads;
+    for (std::size_t k = 0; k < k_chains; ++k) {
+        mine.push_back(feasible[k].scored->cost);
+        heads.push_back(tasks[chains_.chain(feasible[k].scored->index).front()].target);
+    }
+    // The others' first legs: one coarse batch each (coarse costs are never below exact ones,
+    // so the requester, costed exactly, keeps a chain on a near-tie).
+    std::vector<std::vector<std::optional<double>>> theirs;
+    theirs.reserve(robots.size());
+    for (const auto* r : robots) {
+        ++d.stats.estimator_batch_calls;
+        const auto legs = ctx.estimator.estimate_many_coarse(r->position, heads);
+        auto& row = theirs.emplace_back(k_chains);
+        for (std::size_t k = 0; k < k_chains; ++k) {
+            if (legs[k]) row[k] = rank_for(ctx, feasible[k].scored->index, *r, *legs[k], d.stats);
+        }
+    }
+    const auto choice = choose_for_requester(mine, theirs, fc.min_gain_s);
+    if (choice.chain == 0) return;
+    d.stats.fleet_yielded = 1;
+    std::vector<bool> to_other(feasible.size(), false);
+    std::string given;
+    for (std::size_t r = 0; r < choice.others.size(); ++r) {
+        if (!choice.others[r]) continue;
+        to_other[*choice.others[r]] = true;
+        if (*choice.others[r] == 0) {
+            given = absl::StrFormat(" to robot %s (free in %.0f s)", robots[r]->robot_id,
+                                    std::max(0.0, domain::Seconds(robots[r]->free_at - ctx.now).count()));
+        }
+    }
+    note = absl::StrFormat(
+        "fleet assignment over %d other robot(s): chain at task %d left%s, chain at task %d "
+        "taken instead (saves %.0f robot s)",
+        robots.size(), feasible.front().scored->tie, given, feasible[choice.chain].scored->tie,
+        choice.gain_s);
+    // The requester's chain first, then its other chains in rank order, those the assignment
+    // gives other robots last (runner-ups for a lost claim race).
+    std::vector<Feasible> order;
+    order.reserve(feasible.size());
+    order.push_back(feasible[choice.chain]);
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t k = 0; k < feasible.size(); ++k) {
+            if (k == choice.chain || to_other[k] != (pass == 1)) continue;
+            order.push_back(feasible[k]);
+        }
+    }
+    feasible = std::move(order);
 }
 
 bool ExecuteKind::offer(const DecisionContext& ctx,
@@ -315,15 +432,28 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
         ++d.stats.above_threshold;
         return true;
     });
-    // Check the reserve lazily, best first, until the winner and the alternatives are found.
+    // Check the reserve lazily, best first, until the winner and the alternatives are found
+    // (with the fleet assignment, until its chains are).
+    const bool fleet = fleet_active(ctx);
+    const std::size_t want =
+        fleet ? std::max(ctx.wanted, ctx.config.expected.fleet.max_chains) : ctx.wanted;
+    std::vector<Feasible> feasible;
     for (const auto& sc : scored) {
-        if (offer_count(d) >= ctx.wanted) break;
+        if (feasible.size() >= want) break;
         const auto chain = chains_.chain(sc.index);
         const auto left = ctx.reserve_after(tasks[chain.back()].target, sc.inputs.battery_pct, d.stats);
         if (!left || *left < th.reserve_battery_pct) {
             ++d.stats.reserve_rejected;
             continue;
         }
+        feasible.push_back(Feasible{&sc, *left});
+    }
+    std::string fleet_note;
+    if (fleet) assign_over_fleet(ctx, feasible, d, fleet_note);
+    for (const auto& f : feasible) {
+        if (offer_count(d) >= ctx.wanted) break;
+        const Scored& sc = *f.scored;
+        const auto chain = chains_.chain(sc.index);
         Offer o;
         o.type = domain::TaskType::kExecute;
         o.task_ids.reserve(chain.size());
@@ -348,7 +478,7 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
         o.cost = sc.cost;
         o.terms = sc.terms;
         o.inputs = sc.inputs;
-        o.inputs.reserve_after_pct = *left;
+        o.inputs.reserve_after_pct = f.reserve_after_pct;
         add_offer(d, std::move(o));
     }
     for (auto& [c, plans] : plans_) d.plans.insert(d.plans.end(), plans.begin(), plans.end());
@@ -362,6 +492,7 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
             d.offer->task_ids.front(), d.offer->cost, ctx.model.execute.threshold,
             d.offer->terms.battery, d.offer->terms.waiting, d.offer->terms.possibility,
             d.offer->terms.priority, chains_.size());
+        if (!fleet_note.empty()) d.reason += "; " + fleet_note;
         return true;
     }
     why_not = absl::StrFormat(

@@ -2,12 +2,16 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
+#include <vector>
 #include <unordered_map>
 
 #include "allocator/chains.hpp"
 #include "allocator/door_outlook.hpp"
+#include "allocator/fleet_assignment.hpp"
 #include "allocator/ranking.hpp"
 #include "allocator/task_kind.hpp"
+#include "domain/robot_availability.hpp"
 
 namespace roomwise::allocator {
 
@@ -60,6 +64,40 @@ private:
     [[nodiscard]] std::optional<Scored> score(const DecisionContext& ctx, std::size_t c,
                                               const domain::TravelCost& first,
                                               DecisionStats& stats) const;
+    /// Chain `c`'s unweighted inputs for a robot leaving `from` `depart_s` seconds from now with
+    /// first leg `first` (travel_s excludes the wait; each door is looked up at its arrival);
+    /// `passes`, if given, collects the doors with their arrivals counted from now. nullopt
+    /// when a later leg is unreachable.
+    [[nodiscard]] std::optional<CostInputs> chain_inputs(const DecisionContext& ctx, std::size_t c,
+                                                         domain::Point2 from, double depart_s,
+                                                         const domain::TravelCost& first,
+                                                         DecisionStats& stats,
+                                                         std::vector<DoorPass>* passes) const;
+    /// Expected policy: the latest departure (seconds from now) at which chain `c`, of travel
+    /// `travel_s`, still meets its earliest deadline less deadline_slack_s; +infinity without
+    /// a deadline, or when the deadline cannot be met any more (it is then ignored).
+    [[nodiscard]] double latest_start_s(const DecisionContext& ctx, std::size_t c,
+                                        double travel_s) const;
+    /// Fleet assignment: another robot's rank of chain `c` in the requester's units (as
+    /// score_expected ranks a chain offered now, with the robot's wait until it is free as
+    /// delay), its first leg `first`; nullopt when it cannot take it (a leg unreachable, or a
+    /// door below the attempt floor at its arrival).
+    [[nodiscard]] std::optional<double> rank_for(const DecisionContext& ctx, std::size_t c,
+                                                 const domain::RobotAvailability& robot,
+                                                 const domain::TravelCost& first,
+                                                 DecisionStats& stats) const;
+    /// A chain that passed every check, and the battery it leaves at the nearest station.
+    struct Feasible {
+        const Scored* scored = nullptr;
+        double reserve_after_pct = 0.0;
+    };
+    /// Fleet assignment: the requester's first `max_chains` feasible chains are assigned among
+    /// it and the other robots soon free (FleetAssignmentConfig); when the requester gets
+    /// another chain than its best, that chain moves to the front and the chains assigned to
+    /// other robots to the back. Explains itself in `note`.
+    void assign_over_fleet(const DecisionContext& ctx, std::vector<Feasible>& feasible,
+                           Decision& d, std::string& note) const;
+    [[nodiscard]] bool fleet_active(const DecisionContext& ctx) const;
 
     ChainSet chains_;
     std::optional<DoorOutlook> outlook_;  ///< set for DispatchPolicy::kExpected

@@ -4,6 +4,7 @@
 
 #include "allocator/decision.hpp"
 #include "allocator/door_outlook.hpp"
+#include "allocator/fleet_assignment.hpp"
 
 namespace roomwise::allocator {
 
@@ -51,6 +52,9 @@ struct ExpectedCostConfig {
     /// so that it is tried at a small chance, but above 0, so that it is not sent into a door
     /// just seen closed (p = 0 for the observation hold).
     double deadline_min_attempt_p = 0.02;
+    /// Fleet-level assignment of the requester's best chains among it and the other robots
+    /// soon free (AllocateOptions::other_robots); off by default.
+    FleetAssignmentConfig fleet;
 };
 
 /// The inputs of one chain's expected cost for one start.

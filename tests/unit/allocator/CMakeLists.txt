@@ -4,6 +4,7 @@ add_executable(roomwise_allocator_tests
   chains_test.cpp
   cost_functions_test.cpp
   expected_policy_test.cpp
+  fleet_assignment_test.cpp
   open_possibility_table_test.cpp
   weights_direction_test.cpp
 )
