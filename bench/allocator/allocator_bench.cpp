@@ -232,28 +232,47 @@ int main(int argc, char** argv) {
         }
     }
 
-    {  // The same 1000 pending with the expected-cost policy (docs/cost-model.md).
+    // The same 1000 pending with the expected-cost policy (docs/cost-model.md), and with its
+    // fleet assignment over 7 other robots free within 0..6 minutes at other requests' poses
+    // (fresh poses: each of their coarse batches is a search of its own, the worst case).
+    const auto expected_row = [&](const char* label, bool fleet) {
         allocator::AllocatorConfig econfig;
         econfig.policy = allocator::DispatchPolicy::kExpected;
+        econfig.expected.fleet.enabled = fleet;
         const allocator::Allocator expected(world->building, planner, table, econfig);
         std::vector<double> ms;
         int execute = 0;
+        int yielded = 0;
         std::size_t deferred = 0;
         for (int r = 0; r < kRequests; ++r) {
+            allocator::AllocateOptions options;
+            if (fleet) {
+                for (int k = 1; k <= 7; ++k) {
+                    const auto& other = requests[static_cast<std::size_t>((r + k) % kRequests)];
+                    options.other_robots.push_back(
+                        {"other-" + std::to_string(k), other.pose.position(),
+                         now + std::chrono::seconds(60 * (k - 1))});
+                }
+            }
             const auto t0 = Steady::now();
-            const auto d = expected.decide(now, requests[static_cast<std::size_t>(r)], snap_1000, model);
+            const auto d = expected.decide(now, requests[static_cast<std::size_t>(r)], snap_1000,
+                                           model, options);
             const double dt = ms_since(t0);
             if (r > 0) ms.push_back(dt);
             execute += d.kind == allocator::DecisionKind::kExecute ? 1 : 0;
+            yielded += static_cast<int>(d.stats.fleet_yielded);
             deferred = d.stats.deferred;
         }
         char kind[32];
         std::snprintf(kind, sizeof kind, "%d/%d ex", execute, kRequests);
         const double p99 = percentile(ms, 0.99);
-        std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s  (%zu deferred)\n",
-                    "decide, 1000 pending, --dispatch-policy expected", chains_1000,
+        std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s  (%zu deferred", label, chains_1000,
                     percentile(ms, 0.5), p99, "<= 5", kind, verdict(p99, kDecideTargetMs), deferred);
-    }
+        if (fleet) std::printf(", %d of %d gave their best chain to another robot", yielded, kRequests);
+        std::printf(")\n");
+    };
+    expected_row("decide, 1000 pending, --dispatch-policy expected", false);
+    expected_row("  ... with --fleet-assignment (7 other robots)", true);
 
     // Where decide's time goes at 1000: the one estimate_many from the pose over every chain
     // head, door and station, alone (same requests, targets already attached).

@@ -183,6 +183,11 @@ std::vector<Setting> settings() {
                  "seconds (0 ignores fresh measurements; default 600)",
                  double_setter("expected-observation-hold-s", &Config::expected_observation_hold_s,
                                0.0, 86400.0)});
+    s.push_back({"fleet-assignment",
+                 "expected policy: assign the requesting robot's best chains among it and the "
+                 "robots soon free, so that it leaves a task another would reach while its door "
+                 "is open (true or false, default false); docs/cost-model.md",
+                 bool_setter("fleet-assignment", &Config::fleet_assignment)});
     s.push_back({"measurement-max-future-s",
                  "refuse measurements dated more than this many seconds after the server's clock",
                  int_setter("measurement-max-future-s", &Config::measurement_max_future_s, 0,

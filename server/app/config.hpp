@@ -57,6 +57,9 @@ struct Config {
     /// min_attempt_p and OutlookConfig::observation_hold_s; docs/cost-model.md).
     double expected_min_attempt_p = allocator::ExpectedCostConfig{}.min_attempt_p;
     double expected_observation_hold_s = allocator::OutlookConfig{}.observation_hold_s;
+    /// The expected policy's fleet-level assignment (allocator::FleetAssignmentConfig, off by
+    /// default: docs/evaluation.md, "Fleet-level assignment").
+    bool fleet_assignment = allocator::FleetAssignmentConfig{}.enabled;
     /// Clock sanity of measurements (services::MeasurementClockPolicy): refused when dated
     /// more than this after the server's clock, or before `measurement_horizon`.
     int measurement_max_future_s = 300;
@@ -102,6 +105,7 @@ struct Config {
     out.policy = config.dispatch_policy;
     out.expected.min_attempt_p = config.expected_min_attempt_p;
     out.expected.outlook.observation_hold_s = config.expected_observation_hold_s;
+    out.expected.fleet.enabled = config.fleet_assignment;
     return out;
 }
 

@@ -2,6 +2,7 @@ add_library(roomwise_services
   chain_result.cpp
   claim_reservations.cpp
   dispatcher.cpp
+  fleet_board.cpp
   offer_claim.cpp
   plan_board.cpp
   snapshot_cache.cpp

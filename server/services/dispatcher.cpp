@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "services/offer_claim.hpp"
@@ -28,9 +30,36 @@ std::string explain(const allocator::Offer& o) {
         o.inputs.travel_s);
 }
 
+bool Dispatcher::fleet_assignment() const {
+    const auto& c = allocator_.config();
+    return c.policy == allocator::DispatchPolicy::kExpected && c.expected.fleet.enabled;
+}
+
+void Dispatcher::note_answer(const domain::TaskRequest& request, const Assignment& answer,
+                             domain::Timestamp now) {
+    if (!fleet_assignment()) return;
+    if (answer.kind == allocator::DecisionKind::kIdle) {
+        // It asks again after retry_after, from where it stands.
+        fleet_.free_at(request.robot_id, request.pose.position(),
+                       now + std::max(answer.retry_after, options_.idle_retry_floor));
+    } else if (answer.kind == allocator::DecisionKind::kCharging || answer.goals.empty()) {
+        fleet_.away(request.robot_id);
+    } else {
+        const auto& last = answer.goals.back();
+        fleet_.free_at(request.robot_id, last.position, std::max(now, last.expected_arrival));
+    }
+}
+
 absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& request) {
+    auto answer = decide_and_claim(request);
+    if (answer.ok()) note_answer(request, *answer, clock_.now());
+    return answer;
+}
+
+absl::StatusOr<Assignment> Dispatcher::decide_and_claim(const domain::TaskRequest& request) {
     const auto model = model_();
     allocator::AllocateOptions excluded;
+    if (fleet_assignment()) excluded.other_robots = fleet_.others(request.robot_id, clock_.now());
     std::optional<ReservationTime> lost_at;  // a claim race was lost then: see its winner
     for (int round = 0; round < options_.max_decisions; ++round) {
         const auto now = clock_.now();

@@ -15,6 +15,7 @@
 #include "domain/clock.hpp"
 #include "domain/fleet_state.hpp"
 #include "services/claim_reservations.hpp"
+#include "services/fleet_board.hpp"
 #include "services/latency_histogram.hpp"
 #include "services/plan_board.hpp"
 #include "services/ports/path_planner.hpp"
@@ -76,6 +77,9 @@ public:
         /// as a change: learned door possibilities, station states, other servers' writes
         /// (SnapshotCache). 0 loads one per request.
         std::chrono::milliseconds snapshot_max_age{100};
+        /// An idle robot asks again no sooner than this (simulated; the server's idle retry
+        /// floor, RobotSessions): when the fleet board expects it free again.
+        std::chrono::seconds idle_retry_floor{0};
     };
 
     /// `plans`, when given, receives every decision's task plans (PlanBoard) and loses the
@@ -91,6 +95,9 @@ public:
     [[nodiscard]] const Options& options() const { return options_; }
     [[nodiscard]] const DispatchStages& stages() const { return stages_; }
     [[nodiscard]] const SnapshotCache& snapshots() const { return snapshots_; }
+    /// When and where the robots this dispatcher answered will be free (fed only while the
+    /// allocator's fleet assignment is on).
+    [[nodiscard]] const FleetBoard& fleet() const { return fleet_; }
 
 private:
     using ReservationTime = ClaimReservations::Time;
@@ -102,6 +109,9 @@ private:
         allocator::Decision decision;
         bool saw_reservations = false;  ///< other requests' reservations were left out
     };
+
+    /// request_task without the fleet board's bookkeeping.
+    absl::StatusOr<Assignment> decide_and_claim(const domain::TaskRequest& request);
 
     /// Decides without holding the lock, then keeps the offers no concurrent decision reserved
     /// meanwhile, in rank order, and reserves the first. nullopt when every attempt's offers
@@ -117,6 +127,12 @@ private:
                                                         const domain::CostModel& model,
                                                         domain::Timestamp now);
 
+    /// Whether the allocator plans with the other robots (ExpectedCostConfig::fleet).
+    [[nodiscard]] bool fleet_assignment() const;
+    /// Records in fleet_ when and where `answer`'s robot will be free.
+    void note_answer(const domain::TaskRequest& request, const Assignment& answer,
+                     domain::Timestamp now);
+
     TaskStore& tasks_;
     const allocator::Allocator& allocator_;
     const PathPlanner& planner_;
@@ -129,6 +145,7 @@ private:
     ClaimReservations reservations_;
     SnapshotCache snapshots_;
     DispatchStages stages_;
+    FleetBoard fleet_;
 };
 
 /// One line explaining an offer's cost terms, e.g. for logs and the dashboard.

@@ -194,6 +194,8 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     // measurement stored before it (the server shares loads among concurrent requests for up
     // to 100 ms of wall time, which here would be an arbitrary stretch of simulated time).
     dopt.snapshot_max_age = std::chrono::milliseconds(0);
+    dopt.idle_retry_floor =
+        std::chrono::seconds(static_cast<long>(std::ceil(options_.idle_retry_floor_s)));
     dispatcher_ = std::make_unique<services::Dispatcher>(
         *store_, *allocator_, *planner_, world_.building, clock_,
         [this] { return model_; }, dopt);

@@ -52,6 +52,7 @@ struct Flags {
     std::string dispatch_policy = "expected";
     double min_attempt_p = app::Config{}.expected_min_attempt_p;
     double observation_hold_s = app::Config{}.expected_observation_hold_s;
+    bool fleet_assignment = app::Config{}.fleet_assignment;
     std::string first_monday = "2027-01-04";
     std::string out = "var/whatif";
     std::string log_level = "warn";
@@ -162,7 +163,8 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
     run.dispatch_policy = std::string(allocator::to_string(options.server.dispatch_policy));
     if (options.server.dispatch_policy == allocator::DispatchPolicy::kExpected) {
         run.policy_settings = {{"min_attempt_p", options.server.expected_min_attempt_p},
-                               {"observation_hold_s", options.server.expected_observation_hold_s}};
+                               {"observation_hold_s", options.server.expected_observation_hold_s},
+                               {"fleet_assignment", options.server.fleet_assignment ? 1.0 : 0.0}};
     }
     run.robots = options.robots;
     run.hours = f.days * f.day_hours;
@@ -223,6 +225,8 @@ int main(int argc, char** argv) {
                "the server's --expected-min-attempt-p (the expected policy's attempt floor)");
     parser.add("expected-observation-hold-s", &f.observation_hold_s,
                "the server's --expected-observation-hold-s (how long a door's last measurement stands)");
+    parser.add("fleet-assignment", &f.fleet_assignment,
+               "the server's --fleet-assignment (the expected policy plans with the robots soon free)");
     parser.add("first-monday", &f.first_monday, "the first Monday of the run, YYYY-MM-DD");
     parser.add("out", &f.out, "output folder (results/, timings.tsv, sizing.tsv)");
     parser.add("log-level", &f.log_level, "spdlog level");
@@ -345,6 +349,7 @@ int main(int argc, char** argv) {
                 o.server.dispatch_policy = *policy;
                 o.server.expected_min_attempt_p = f.min_attempt_p;
                 o.server.expected_observation_hold_s = f.observation_hold_s;
+                o.server.fleet_assignment = f.fleet_assignment;
                 r.name = sizing ? absl::StrFormat("%s-s%d-r%d", strategy, seed, n)
                                 : absl::StrFormat("%s-s%d", strategy, seed);
                 r.result_path = std::filesystem::path(f.out) / "results" / (r.name + ".json");

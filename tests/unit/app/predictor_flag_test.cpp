@@ -58,6 +58,19 @@ TEST(ConfigDispatchPolicy, ThesisByDefaultExpectedOnRequest) {
     EXPECT_NE(bad.status().message().find("'greedy'"), std::string::npos) << bad.status();
 }
 
+TEST(ConfigFleetAssignment, OffByDefaultOnRequest) {
+    auto c = parse({});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_FALSE(allocator_config(*c).expected.fleet.enabled);
+    c = parse({"--fleet-assignment", "true"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_TRUE(allocator_config(*c).expected.fleet.enabled);
+    EXPECT_TRUE(allocator::validate(allocator_config(*c)).ok());
+    auto bad = parse({"--fleet-assignment", "yes"});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.status().message().find("'yes'"), std::string::npos) << bad.status();
+}
+
 TEST(ConfigPredictor, ExpectedPolicySettingsReachTheAllocator) {
     auto c = parse({});
     ASSERT_TRUE(c.ok()) << c.status();

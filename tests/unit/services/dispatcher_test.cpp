@@ -190,5 +190,61 @@ TEST_F(DispatcherTest, TheExpectedPolicysPlansArePostedAndAClaimedTaskLosesItsPl
     EXPECT_EQ(thesis_board.size(), 0u);
 }
 
+TEST_F(DispatcherTest, WithTheFleetAssignmentOnTheBoardKnowsWhenEachRobotIsFree) {
+    allocator::AllocatorConfig config;
+    config.policy = allocator::DispatchPolicy::kExpected;
+    config.expected.fleet.enabled = true;
+    allocator::Allocator fleet_allocator{building, estimator, lookup, config};
+    Dispatcher::Options options;
+    options.snapshot_max_age = 0ms;
+    Dispatcher fleet(store, fleet_allocator, planner, building, clock,
+                     [] { return domain::CostModel{}; }, options);
+    add_task({3.0, 0.0});
+    auto a = fleet.request_task(request("r1", {1.0, 0.0}));
+    ASSERT_TRUE(a.ok()) << a.status();
+    ASSERT_EQ(a->kind, DecisionKind::kExecute) << a->explanation;
+    // r1 is free at its goal when it gets there (2 m at 1 m/s).
+    auto others = fleet.fleet().others("r2", clock.now());
+    ASSERT_EQ(others.size(), 1u);
+    EXPECT_EQ(others[0].robot_id, "r1");
+    EXPECT_EQ(others[0].position, (Point2{3.0, 0.0}));
+    EXPECT_EQ(others[0].free_at, a->goals.back().expected_arrival);
+    EXPECT_GT(others[0].free_at, clock.now());
+    // r2 finds nothing to do: it is free where it stands when it asks again.
+    auto idle = fleet.request_task(request("r2", {7.0, 0.0}));
+    ASSERT_TRUE(idle.ok()) << idle.status();
+    ASSERT_EQ(idle->kind, DecisionKind::kIdle) << idle->explanation;
+    others = fleet.fleet().others("r1", clock.now());
+    ASSERT_EQ(others.size(), 1u);
+    EXPECT_EQ(others[0].robot_id, "r2");
+    EXPECT_EQ(others[0].position, (Point2{7.0, 0.0}));
+    EXPECT_EQ(others[0].free_at, clock.now() + idle->retry_after);
+    // A robot sent to charge is away.
+    auto low = request("r2", {7.0, 0.0});
+    low.battery_pct = 5.0;
+    auto charging = fleet.request_task(low);
+    ASSERT_TRUE(charging.ok()) << charging.status();
+    ASSERT_EQ(charging->kind, DecisionKind::kCharging) << charging->explanation;
+    EXPECT_TRUE(fleet.fleet().others("r1", clock.now()).empty());
+    // The default dispatcher (switch off) keeps no board.
+    add_task({5.0, 0.0});
+    ASSERT_TRUE(dispatcher->request_task(request("r3")).ok());
+    EXPECT_EQ(dispatcher->fleet().size(), 0u);
+}
+
+TEST(FleetBoardTest, DropsRobotsLongPastTheirFreeTime) {
+    const auto t0 = monday_10am();
+    FleetBoard board(120s);
+    board.free_at("r1", {1.0, 2.0}, t0);
+    board.free_at("r2", {3.0, 4.0}, t0 + 10min);
+    EXPECT_EQ(board.others("r3", t0 + 2min).size(), 2u);
+    const auto later = board.others("r3", t0 + 2min + 1s);
+    ASSERT_EQ(later.size(), 1u);
+    EXPECT_EQ(later[0].robot_id, "r2");
+    EXPECT_EQ(board.others("r2", t0).size(), 1u);  // never the requester itself
+    board.away("r2");
+    EXPECT_TRUE(board.others("r3", t0).size() == 1u && board.others("r3", t0)[0].robot_id == "r1");
+}
+
 }  // namespace
 }  // namespace roomwise::services

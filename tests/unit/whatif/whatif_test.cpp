@@ -380,6 +380,22 @@ TEST(WhatifEngine, RefusesWhatTheServerRefuses) {
     EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
 }
 
+TEST(WhatifEngine, TheFleetAssignmentReachesTheDispatcherAndTheThesisPolicyIgnoresIt) {
+    // The server's --fleet-assignment changes the expected policy's decisions in the engine
+    // (its dispatcher keeps the fleet board), and none of the thesis policy's.
+    auto off = small();
+    auto on = off;
+    on.server.fleet_assignment = true;
+    const auto a = run_in_child(off);
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_NE(a, run_in_child(on));
+    auto thesis_off = small();
+    thesis_off.server.dispatch_policy = allocator::DispatchPolicy::kThesis;
+    auto thesis_on = thesis_off;
+    thesis_on.server.fleet_assignment = true;
+    EXPECT_EQ(run_in_child(thesis_off), run_in_child(thesis_on));
+}
+
 TEST(WhatifEngine, DeadlinesChangeNothingTheThesisPolicyDecidesAndAreCounted) {
     // The thesis policy ignores deadlines: the same tasks, decisions and outcomes with and
     // without them (the default, 0, gives none); the results document counts them.
