@@ -233,32 +233,50 @@ int main(int argc, char** argv) {
     }
 
     // The same 1000 pending with the expected-cost policy (docs/cost-model.md), and with its
-    // fleet assignment over 7 other robots free within 0..6 minutes at other requests' poses
-    // (fresh poses: each of their coarse batches is a search of its own, the worst case).
-    const auto expected_row = [&](const char* label, bool fleet) {
+    // fleet assignment over 7 other robots free within 0..6 minutes. Worst case: the others at
+    // other requests' poses, new at every decision (each of their coarse batches is a search of
+    // its own). Steady state: a robot's free position (the last goal of its work) changes only
+    // when it asks, so between two decisions one of the 7 moves (one new search, the others'
+    // trees reused, as the server's planner keeps them).
+    enum class Fleet { kOff, kFreshPoses, kOneMovesPerRequest };
+    const auto expected_row = [&](const char* label, Fleet mode) {
+        const bool fleet = mode != Fleet::kOff;
+        std::vector<Point2> others(7);
+        for (std::size_t k = 0; k < others.size(); ++k) {
+            others[k] = requests[(k + 101) % static_cast<std::size_t>(kRequests)].pose.position();
+        }
         allocator::AllocatorConfig econfig;
         econfig.policy = allocator::DispatchPolicy::kExpected;
         econfig.expected.fleet.enabled = fleet;
         const allocator::Allocator expected(world->building, planner, table, econfig);
         std::vector<double> ms;
+        std::vector<double> cpu;
         int execute = 0;
         int yielded = 0;
         std::size_t deferred = 0;
         for (int r = 0; r < kRequests; ++r) {
             allocator::AllocateOptions options;
-            if (fleet) {
-                for (int k = 1; k <= 7; ++k) {
-                    const auto& other = requests[static_cast<std::size_t>((r + k) % kRequests)];
-                    options.other_robots.push_back(
-                        {"other-" + std::to_string(k), other.pose.position(),
-                         now + std::chrono::seconds(60 * (k - 1))});
-                }
+            if (mode == Fleet::kOneMovesPerRequest) {
+                others[static_cast<std::size_t>(r) % others.size()] =
+                    requests[static_cast<std::size_t>((r + 50) % kRequests)].pose.position();
             }
+            for (std::size_t k = 0; fleet && k < others.size(); ++k) {
+                const Point2 at =
+                    mode == Fleet::kFreshPoses
+                        ? requests[(static_cast<std::size_t>(r) + k + 1) % static_cast<std::size_t>(kRequests)].pose.position()
+                        : others[k];
+                options.other_robots.push_back({"other-" + std::to_string(k), at,
+                                                now + std::chrono::seconds(60 * k)});
+            }
+            const double c0 = thread_cpu_ms();
             const auto t0 = Steady::now();
             const auto d = expected.decide(now, requests[static_cast<std::size_t>(r)], snap_1000,
                                            model, options);
             const double dt = ms_since(t0);
-            if (r > 0) ms.push_back(dt);
+            if (r > 0) {
+                ms.push_back(dt);
+                cpu.push_back(thread_cpu_ms() - c0);
+            }
             execute += d.kind == allocator::DecisionKind::kExecute ? 1 : 0;
             yielded += static_cast<int>(d.stats.fleet_yielded);
             deferred = d.stats.deferred;
@@ -266,13 +284,16 @@ int main(int argc, char** argv) {
         char kind[32];
         std::snprintf(kind, sizeof kind, "%d/%d ex", execute, kRequests);
         const double p99 = percentile(ms, 0.99);
-        std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s  (%zu deferred", label, chains_1000,
-                    percentile(ms, 0.5), p99, "<= 5", kind, verdict(p99, kDecideTargetMs), deferred);
+        std::printf("%-46s %8zu %10.3f %10.3f %10s %8s %6s %10.3f %10.3f  (%zu deferred", label,
+                    chains_1000, percentile(ms, 0.5), p99, "<= 5", kind,
+                    verdict(p99, kDecideTargetMs), percentile(cpu, 0.5), percentile(cpu, 0.99),
+                    deferred);
         if (fleet) std::printf(", %d of %d gave their best chain to another robot", yielded, kRequests);
         std::printf(")\n");
     };
-    expected_row("decide, 1000 pending, --dispatch-policy expected", false);
-    expected_row("  ... with --fleet-assignment (7 other robots)", true);
+    expected_row("decide, 1000 pending, --dispatch-policy expected", Fleet::kOff);
+    expected_row("  ... --fleet-assignment, 7 others, steady", Fleet::kOneMovesPerRequest);
+    expected_row("  ... --fleet-assignment, 7 others, all new", Fleet::kFreshPoses);
 
     // Where decide's time goes at 1000: the one estimate_many from the pose over every chain
     // head, door and station, alone (same requests, targets already attached).

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -389,6 +390,20 @@ TEST(WhatifEngine, TheFleetAssignmentReachesTheDispatcherAndTheThesisPolicyIgnor
     const auto a = run_in_child(off);
     EXPECT_GT(a.size(), 1000u);
     EXPECT_NE(a, run_in_child(on));
+    // Some requests gave their own best chain to a robot soon free (the reason says so).
+    auto sim = make(on);
+    ASSERT_TRUE(sim);
+    long decisions = 0;
+    long yielded = 0;
+    sim->on_decision([&](const DecisionRecord& r) {
+        ++decisions;
+        if (r.assignment.explanation.find("fleet assignment") != std::string::npos) ++yielded;
+    });
+    sim->run_day(1, monday_morning());
+    EXPECT_GT(yielded, 0) << "of " << decisions << " decisions";
+    EXPECT_LT(yielded, decisions);
+    std::cout << "fleet assignment: " << yielded << " of " << decisions
+              << " decisions gave the requester's best chain to another robot\n";
     auto thesis_off = small();
     thesis_off.server.dispatch_policy = allocator::DispatchPolicy::kThesis;
     auto thesis_on = thesis_off;
