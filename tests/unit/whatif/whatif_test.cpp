@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -379,6 +380,36 @@ TEST(WhatifEngine, RefusesWhatTheServerRefuses) {
     o = small();
     o.deadline_min = 0;
     EXPECT_FALSE(FleetSimulation::create(office().world, office().schedule, o).ok());
+}
+
+TEST(WhatifEngine, TheFleetAssignmentReachesTheDispatcherAndTheThesisPolicyIgnoresIt) {
+    // The server's --fleet-assignment changes the expected policy's decisions in the engine
+    // (its dispatcher keeps the fleet board), and none of the thesis policy's.
+    auto off = small();
+    auto on = off;
+    on.server.fleet_assignment = true;
+    const auto a = run_in_child(off);
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_NE(a, run_in_child(on));
+    // Some requests gave their own best chain to a robot soon free (the reason says so).
+    auto sim = make(on);
+    ASSERT_TRUE(sim);
+    long decisions = 0;
+    long yielded = 0;
+    sim->on_decision([&](const DecisionRecord& r) {
+        ++decisions;
+        if (r.assignment.explanation.find("fleet assignment") != std::string::npos) ++yielded;
+    });
+    sim->run_day(1, monday_morning());
+    EXPECT_GT(yielded, 0) << "of " << decisions << " decisions";
+    EXPECT_LT(yielded, decisions);
+    std::cout << "fleet assignment: " << yielded << " of " << decisions
+              << " decisions gave the requester's best chain to another robot\n";
+    auto thesis_off = small();
+    thesis_off.server.dispatch_policy = allocator::DispatchPolicy::kThesis;
+    auto thesis_on = thesis_off;
+    thesis_on.server.fleet_assignment = true;
+    EXPECT_EQ(run_in_child(thesis_off), run_in_child(thesis_on));
 }
 
 TEST(WhatifEngine, DeadlinesChangeNothingTheThesisPolicyDecidesAndAreCounted) {
