@@ -8,10 +8,11 @@ add_library(roomwise_agent_core
   odometry.cpp
   robot_core.cpp
   task_proto.cpp
+  task_retry.cpp
 )
 target_include_directories(roomwise_agent_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(roomwise_agent_core
-  PUBLIC roomwise::sim_common absl::status absl::str_format
+  PUBLIC roomwise::sim_common roomwise::domain absl::status absl::str_format
   PRIVATE roomwise::warnings)
 add_library(roomwise::agent_core ALIAS roomwise_agent_core)
 

@@ -11,9 +11,10 @@
 #include <thread>
 
 #include "common/backoff.hpp"
-#include "common/clock.hpp"
+#include "domain/clock.hpp"
 #include "common/proto_convert.hpp"
 #include "robot_agent/task_proto.hpp"
+#include "robot_agent/task_retry.hpp"
 #include "common/shutdown.hpp"
 #include "roomwise/v1/robot_link.grpc.pb.h"
 #include "roomwise/v1/simulation.grpc.pb.h"
@@ -71,7 +72,6 @@ public:
         : session_(session),
           robot_id_(robot.robot_id),
           core_(std::move(robot), start, battery_pct, first_measurement_id()),
-          clock_(common::wall_now(), common::wall_now(), 1.0),
           link_stub_(v1::RobotLink::NewStub(server)),
           doors_stub_(v1::DoorSensors::NewStub(sim)),
           charge_stub_(v1::ChargingStations::NewStub(sim)),
@@ -81,12 +81,12 @@ public:
     void run() {
         std::thread doors([this] { door_loop(); });
         last_sim_now_ = clock_.now();
-        auto next_tick = common::steady_now();
+        auto next_tick = domain::steady_now();
         while (!common::Shutdown::requested()) {
-            if (!stream_ && common::steady_now() >= next_connect_) connect();
+            if (!stream_ && domain::steady_now() >= next_connect_) connect();
             tick();
             next_tick += session_.tick;
-            const auto now = common::steady_now();
+            const auto now = domain::steady_now();
             if (next_tick < now) next_tick = now;
             common::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - now));
         }
@@ -101,7 +101,7 @@ private:
     static uint64_t first_measurement_id() {
         // Microseconds of wall time: ids stay unique per robot across agent restarts.
         return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                         common::wall_now().time_since_epoch())
+                                         domain::wall_now().time_since_epoch())
                                          .count());
     }
 
@@ -112,7 +112,7 @@ private:
         stream_ = link_stub_->Connect(ctx_.get());
         seq_ = 0;
         welcomed_ = false;
-        connect_started_ = common::steady_now();
+        connect_started_ = domain::steady_now();
         reader_done_ = false;
         v1::RobotMessage hello_msg;
         auto* hello = hello_msg.mutable_hello();
@@ -159,7 +159,7 @@ private:
         }
         std::lock_guard lock(core_mu_);
         core_.outbox().mark_all_unsent();
-        next_connect_ = common::steady_now() + backoff_.next();
+        next_connect_ = domain::steady_now() + backoff_.next();
     }
 
     bool send(v1::RobotMessage msg) {
@@ -193,7 +193,7 @@ private:
             if (stream_ && reader_done_) {
                 disconnect("stream ended");
             } else if (stream_ && !welcomed_ &&
-                       common::steady_now() - connect_started_ > session_.welcome_timeout) {
+                       domain::steady_now() - connect_started_ > session_.welcome_timeout) {
                 disconnect("no Welcome");
             }
         }
@@ -215,14 +215,14 @@ private:
 
         if (!stream_ || !welcomed_) return;
         send_feedback();
-        if (pending_result_ && !result_sent_ && common::steady_now() >= result_resend_at_) {
+        if (pending_result_ && !result_sent_ && domain::steady_now() >= result_resend_at_) {
             v1::RobotMessage m;
             *m.mutable_result() = *pending_result_;
             if (!send(std::move(m))) return;
             result_sent_ = true;
             pending_result_seq_ = seq_;
         }
-        const auto steady = common::steady_now();
+        const auto steady = domain::steady_now();
         if (steady - last_state_ >= session_.state_every) {
             last_state_ = steady;
             v1::RobotMessage m;
@@ -247,11 +247,10 @@ private:
                 // A nudge (reply_to_seq 0) while a request is out: the answer is on its way.
                 if (m.no_task().reply_to_seq() == 0 && awaiting_answer_) break;
                 awaiting_answer_ = false;
-                const double wall_s = m.no_task().retry_after_seconds() / std::max(1e-9, clock_.speed());
-                next_request_ = common::steady_now() +
-                                std::max(std::chrono::milliseconds(200),
-                                         std::chrono::milliseconds(static_cast<int64_t>(wall_s * 1000)));
-                spdlog::debug("{}: no task ({}), retry in {:.1f} s", robot_id_, m.no_task().reason(), wall_s);
+                // Kept in simulated time: the clock, not this file, knows the speed.
+                next_request_ = task_retry_at(clock_, m.no_task().retry_after_seconds());
+                spdlog::debug("{}: no task ({}), retry in {:.1f} simulated s", robot_id_,
+                              m.no_task().reason(), m.no_task().retry_after_seconds());
                 break;
             }
             case v1::ServerMessage::kAck: {
@@ -294,7 +293,7 @@ private:
             result_refusals_ = 0;
             return;
         }
-        result_resend_at_ = common::steady_now() + kResultResendDelay;
+        result_resend_at_ = domain::steady_now() + kResultResendDelay;
         spdlog::info("{}: result for task {} not stored by the server, resending in {} ms", robot_id_,
                      ids_text(std::vector<int64_t>(pending_result_->task_ids().begin(),
                                                    pending_result_->task_ids().end())),
@@ -307,6 +306,7 @@ private:
         if (w.has_clock()) {
             common::apply_clock_info(w.clock(), clock_);
             last_sim_now_ = clock_.now();  // the clock may jump: no motion for the jump
+            next_request_ = {};            // a retry time on the old time line means nothing
         }
         const std::vector<int64_t> listed(w.held_task_ids().begin(), w.held_task_ids().end());
         auto is_listed = [&](const std::vector<int64_t>& ids) {
@@ -392,7 +392,7 @@ private:
         auto* f = m.mutable_feedback();
         {
             std::lock_guard lock(core_mu_);
-            due = core_.outbox().take_due(common::steady_now());
+            due = core_.outbox().take_due(domain::steady_now());
             if (due.empty()) return;
             f->set_task_id(core_.current_task_id());
             if (const auto& t = core_.task()) f->set_attempt_token(t->attempt_token);
@@ -428,7 +428,7 @@ private:
             *r->mutable_pose() = common::to_proto(core_.pose());
             r->set_robot_id(robot_id_);
         }
-        if (busy || (pending_result_ && !result_sent_) || steady < next_request_) return;
+        if (busy || (pending_result_ && !result_sent_) || clock_.now() < next_request_) return;
         if (awaiting_answer_ && steady - request_sent_ < session_.request_timeout) return;
         if (send(std::move(m))) {
             awaiting_answer_ = true;
@@ -520,7 +520,7 @@ private:
     std::string robot_id_;
     std::mutex core_mu_;
     RobotCore core_;
-    common::ScaledClock clock_;
+    domain::ScaledClock clock_;
     common::Timestamp last_sim_now_;
 
     std::unique_ptr<v1::RobotLink::Stub> link_stub_;
@@ -539,7 +539,7 @@ private:
     bool welcomed_ = false;
     Steady::time_point connect_started_;
     Steady::time_point next_connect_;
-    Steady::time_point next_request_;
+    domain::Timestamp next_request_{};  ///< simulated time of the next task request after a NoTask
     Steady::time_point request_sent_;
     Steady::time_point last_state_;
     bool awaiting_answer_ = false;

@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
         spdlog::error("the server's building is unusable: {}", std::string(building.status().message()));
         return 1;
     }
-    common::ScaledClock clock(common::wall_now(), common::wall_now(), 1.0);
+    domain::ScaledClock clock;  // real time until the server's ClockInfo arrives
     auto fetch_clock = [&] {
         grpc::ClientContext ctx;
         ctx.set_deadline(deadline(5));
@@ -271,12 +271,12 @@ int main(int argc, char** argv) {
 
     sim::SubmissionQueue submissions([&](const sim::Submission& s) { submit(*tasks, s); });
     std::size_t max_backlog = 0;  // submissions waiting for the server: is it keeping up?
-    auto next_broadcast = common::steady_now();
-    auto next_clock = common::steady_now() + std::chrono::seconds(5);
+    auto next_broadcast = domain::steady_now();
+    auto next_clock = domain::steady_now() + std::chrono::seconds(5);
     while (!common::Shutdown::requested()) {
         const auto now = clock.now();
         door_sim.advance(now);
-        const auto steady = common::steady_now();
+        const auto steady = domain::steady_now();
         if (steady >= next_broadcast) {
             next_broadcast = steady + std::chrono::milliseconds(f.broadcast_ms);
             v1::DoorBroadcast b;

@@ -59,7 +59,7 @@ grpc::Status DoorSensorsService::Subscribe(grpc::ServerContext* ctx, const v1::S
 }
 
 ChargingStationsService::ChargingStationsService(std::map<int, ChargingStation> stations,
-                                                 const common::Clock& clock, StationReporter reporter,
+                                                 const domain::Clock& clock, StationReporter reporter,
                                                  std::chrono::milliseconds tick,
                                                  std::chrono::milliseconds report_every)
     : stations_(std::move(stations)),
@@ -105,7 +105,7 @@ grpc::Status ChargingStationsService::Charge(grpc::ServerContext* ctx, const v1:
     };
     bool client_gone = !writer->Write(progress_of(snap));
     auto last_sim = clock_.now();
-    auto last_report = common::steady_now();
+    auto last_report = domain::steady_now();
     while (!client_gone && snap.state == StationState::kCharging && !ctx->IsCancelled() &&
            !common::Shutdown::requested()) {
         std::this_thread::sleep_for(tick_);
@@ -119,8 +119,8 @@ grpc::Status ChargingStationsService::Charge(grpc::ServerContext* ctx, const v1:
         }
         last_sim = now;
         client_gone = !writer->Write(progress_of(snap));
-        if (finished || common::steady_now() - last_report >= report_every_) {
-            last_report = common::steady_now();
+        if (finished || domain::steady_now() - last_report >= report_every_) {
+            last_report = domain::steady_now();
             reporter_(snap);
         }
     }

@@ -6,7 +6,7 @@
 #include <memory>
 #include <mutex>
 
-#include "common/clock.hpp"
+#include "domain/clock.hpp"
 #include "roomwise/v1/simulation.grpc.pb.h"
 #include "simulator/charging_station.hpp"
 
@@ -45,7 +45,7 @@ using StationReporter = std::function<void(const StationSnapshot&)>;
 /// ChargingStations.Charge: runs the station node's state machine for one robot visit.
 class ChargingStationsService final : public roomwise::v1::ChargingStations::Service {
 public:
-    ChargingStationsService(std::map<int, ChargingStation> stations, const common::Clock& clock,
+    ChargingStationsService(std::map<int, ChargingStation> stations, const domain::Clock& clock,
                             StationReporter reporter, std::chrono::milliseconds tick,
                             std::chrono::milliseconds report_every);
     grpc::Status Charge(grpc::ServerContext* ctx, const roomwise::v1::ChargeRequest* req,
@@ -56,7 +56,7 @@ public:
 private:
     std::mutex mu_;
     std::map<int, ChargingStation> stations_;
-    const common::Clock& clock_;
+    const domain::Clock& clock_;
     StationReporter reporter_;
     std::chrono::milliseconds tick_;
     std::chrono::milliseconds report_every_;

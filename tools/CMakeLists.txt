@@ -9,8 +9,8 @@ add_library(roomwise::eval_results ALIAS roomwise_eval_results)
 
 add_executable(roomwise_status roomwise_status.cpp)
 set_target_properties(roomwise_status PROPERTIES OUTPUT_NAME roomwise-status)
-target_link_libraries(roomwise_status PRIVATE roomwise::proto roomwise::flags roomwise::eval_results
-  roomwise::warnings)
+target_link_libraries(roomwise_status PRIVATE roomwise::proto roomwise::flags roomwise::sim_common
+  roomwise::domain roomwise::eval_results roomwise::warnings)
 
 add_executable(roomwise_eval_metrics roomwise_eval_metrics.cpp)
 set_target_properties(roomwise_eval_metrics PROPERTIES OUTPUT_NAME roomwise-eval-metrics)

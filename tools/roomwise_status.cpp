@@ -14,6 +14,8 @@
 #include <string>
 
 #include "common/flags.hpp"
+#include "common/proto_convert.hpp"
+#include "domain/clock.hpp"
 #include "eval_results/run_results.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "roomwise/v1/tasks.grpc.pb.h"
@@ -47,12 +49,9 @@ int main(int argc, char** argv) {
         std::cout << "status: server not reachable at " << server << "\n";
         return 1;
     }
-    const double wall = std::chrono::duration<double>(
-                            std::chrono::system_clock::now().time_since_epoch()).count();
-    const double anchor = clock.wall_anchor().seconds() + clock.wall_anchor().nanos() * 1e-9;
-    const double epoch = clock.epoch().seconds() + clock.epoch().nanos() * 1e-9;
-    const double sim = clock.speed() == 1.0 && epoch == 0 ? wall : epoch + clock.speed() * (wall - anchor);
-    std::time_t st = static_cast<std::time_t>(sim);
+    roomwise::domain::ScaledClock server_clock;
+    roomwise::common::apply_clock_info(clock, server_clock);
+    std::time_t st = std::chrono::system_clock::to_time_t(server_clock.now());
     char when[64];
     std::strftime(when, sizeof when, "%a %Y-%m-%d %H:%M", std::gmtime(&st));
 

@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
     }
     mqtt.on_message([&](const std::string& topic, const std::string& payload) {
         if (sensors) {
-            auto reading = sensors->on_message(topic, payload, common::wall_now());
+            auto reading = sensors->on_message(topic, payload, domain::wall_now());
             if (auto* rej = std::get_if<Rejection>(&reading)) {
                 counter.sensor_rejected(rej->reason);
                 spdlog::warn("rejected a door sensor message: {}", rej->message);

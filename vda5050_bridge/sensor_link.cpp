@@ -8,12 +8,11 @@
 #include <optional>
 
 #include "common/backoff.hpp"
-#include "common/clock.hpp"
+#include "domain/clock.hpp"
 #include "common/proto_convert.hpp"
 #include "common/shutdown.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "spdlog/spdlog.h"
-#include "vda5050_bridge/server_time.hpp"
 
 namespace roomwise::vda5050 {
 namespace {
@@ -46,9 +45,9 @@ public:
 
     void run() {
         while (!common::Shutdown::requested()) {
-            if (common::steady_now() >= next_try_) {
-                if (!server_time_) fetch_clock();
-                if (server_time_) send_due();
+            if (domain::steady_now() >= next_try_) {
+                if (!have_server_clock_) fetch_clock();
+                if (have_server_clock_) send_due();
             }
             common::Shutdown::wait_for(kTick);
         }
@@ -69,11 +68,10 @@ private:
             failed("GetClock", st);
             return;
         }
-        server_time_ = ServerTime{common::from_proto(clock.epoch()),
-                                  common::from_proto(clock.wall_anchor()),
-                                  clock.speed() > 0 ? clock.speed() : 1.0};
+        common::apply_clock_info(clock, server_clock_);
+        have_server_clock_ = true;
         spdlog::info("{}: door sensors report to the server (clock speed {})", sensor_,
-                     server_time_->speed);
+                     server_clock_.speed());
     }
 
     /// Moves new readings into the queue (in server time, with their ids) and sends the
@@ -82,7 +80,7 @@ private:
         {
             std::lock_guard lock(in_mu_);
             for (auto o : incoming_) {
-                o.measured_at = server_time_->at(o.measured_at);
+                o.measured_at = server_clock_.at(o.measured_at);  // wall -> server time
                 queue_.push_back(o);
             }
             incoming_.clear();
@@ -113,7 +111,7 @@ private:
             const auto st = stub_->ReportDoorStates(&ctx, req, &resp);
             if (!st.ok() && retryable(st.error_code())) {
                 failed("ReportDoorStates", st);
-                server_time_.reset();  // the server may come back with another clock
+                have_server_clock_ = false;  // the server may come back with another clock
                 return;
             }
             if (!st.ok()) {
@@ -131,13 +129,15 @@ private:
 
     void failed(const char* call, const grpc::Status& st) {
         spdlog::warn("{}: {} failed ({}); retrying", sensor_, call, st.error_message());
-        next_try_ = common::steady_now() + backoff_.next();
+        next_try_ = domain::steady_now() + backoff_.next();
     }
 
     std::string sensor_;
     std::unique_ptr<v1::EnvironmentService::Stub> stub_;
     common::Backoff backoff_;
-    std::optional<ServerTime> server_time_;
+    /// The server's clock (ClockInfo), valid while have_server_clock_.
+    domain::ScaledClock server_clock_;
+    bool have_server_clock_ = false;
     std::mutex in_mu_;
     std::deque<agent::DoorObservation> incoming_;
     std::deque<agent::DoorObservation> queue_;  ///< in server time, oldest first

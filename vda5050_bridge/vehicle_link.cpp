@@ -13,9 +13,10 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/backoff.hpp"
-#include "common/clock.hpp"
+#include "domain/clock.hpp"
 #include "common/proto_convert.hpp"
 #include "robot_agent/task_proto.hpp"
+#include "robot_agent/task_retry.hpp"
 #include "common/shutdown.hpp"
 #include "robot_agent/measurement_outbox.hpp"
 #include "roomwise/v1/robot_link.grpc.pb.h"
@@ -23,7 +24,6 @@
 #include "vda5050_bridge/door_actions.hpp"
 #include "vda5050_bridge/messages.hpp"
 #include "vda5050_bridge/order_tracker.hpp"
-#include "vda5050_bridge/server_time.hpp"
 #include "vda5050_bridge/version.hpp"
 
 namespace roomwise::vda5050 {
@@ -58,10 +58,7 @@ public:
           stub_(v1::RobotLink::NewStub(server)),
           outbox_(first_measurement_id(), std::chrono::milliseconds(3000)),
           backoff_(std::chrono::milliseconds(200), std::chrono::milliseconds(5000),
-                   static_cast<unsigned>(std::hash<std::string>{}(config_.robot_id))) {
-        const auto now = common::wall_now();
-        server_time_ = ServerTime{now, now, 1.0};
-    }
+                   static_cast<unsigned>(std::hash<std::string>{}(config_.robot_id))) {}
 
     void deliver(Topic topic, nlohmann::json message) {
         std::lock_guard lock(mqtt_mu_);
@@ -69,11 +66,11 @@ public:
     }
 
     void run() {
-        auto next_tick = common::steady_now();
+        auto next_tick = domain::steady_now();
         while (!common::Shutdown::requested()) {
             tick();
             next_tick += config_.tick;
-            const auto now = common::steady_now();
+            const auto now = domain::steady_now();
             if (next_tick < now) next_tick = now;
             common::Shutdown::wait_for(
                 std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - now));
@@ -84,7 +81,7 @@ public:
 private:
     static uint64_t first_measurement_id() {
         return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                         common::wall_now().time_since_epoch())
+                                         domain::wall_now().time_since_epoch())
                                          .count());
     }
 
@@ -93,7 +90,7 @@ private:
     // ---- VDA 5050 side ----
 
     Header header(Topic t) {
-        return Header{publisher_.next_header_id(config_.vehicle, t), common::wall_now(),
+        return Header{publisher_.next_header_id(config_.vehicle, t), domain::wall_now(),
                       config_.vehicle};
     }
 
@@ -182,7 +179,7 @@ private:
                              tracker_->plan().last_released_sequence_id());
                 publish_order(*update);
                 last_order_ = *update;
-                last_order_published_ = common::steady_now();
+                last_order_published_ = domain::steady_now();
             }
         }
         if (step.cancel_vehicle_order)
@@ -198,7 +195,7 @@ private:
     }
 
     void add_measurement(agent::DoorObservation o) {
-        o.measured_at = server_time_.at(o.measured_at);
+        o.measured_at = server_clock_.at(o.measured_at);  // the vehicle's wall UTC -> server time
         outbox_.add(o);
     }
 
@@ -218,7 +215,7 @@ private:
         seq_ = 0;
         welcomed_ = false;
         reader_done_ = false;
-        connect_started_ = common::steady_now();
+        connect_started_ = domain::steady_now();
         v1::RobotMessage m;
         auto* hello = m.mutable_hello();
         hello->set_robot_id(id());
@@ -273,7 +270,7 @@ private:
             server_inbox_.clear();
         }
         outbox_.mark_all_unsent();
-        next_connect_ = common::steady_now() + backoff_.next();
+        next_connect_ = domain::steady_now() + backoff_.next();
     }
 
     bool send(v1::RobotMessage msg) {
@@ -295,7 +292,7 @@ private:
         for (const auto& [topic, j] : vehicle_messages) on_vehicle_message(topic, j);
 
         // The stream is open while the vehicle is online and has told us where it is.
-        if (!stream_ && vehicle_online_ && last_state_ && common::steady_now() >= next_connect_)
+        if (!stream_ && vehicle_online_ && last_state_ && domain::steady_now() >= next_connect_)
             connect();
         if (stream_) {
             std::deque<v1::ServerMessage> messages;
@@ -310,7 +307,7 @@ private:
             if (stream_ && reader_done_) {
                 disconnect("stream ended");
             } else if (stream_ && !welcomed_ &&
-                       common::steady_now() - connect_started_ > config_.welcome_timeout) {
+                       domain::steady_now() - connect_started_ > config_.welcome_timeout) {
                 disconnect("no Welcome");
             }
         }
@@ -324,7 +321,7 @@ private:
             result_sent_ = true;
             pending_result_seq_ = seq_;
         }
-        const auto steady = common::steady_now();
+        const auto steady = domain::steady_now();
         if (steady - last_robot_state_ >= config_.state_every) {
             last_robot_state_ = steady;
             v1::RobotMessage m;
@@ -339,7 +336,7 @@ private:
 
     void check_timeouts() {
         if (!tracker_) return;
-        const auto now = common::steady_now();
+        const auto now = domain::steady_now();
         // order is QoS 0: an order (update) the vehicle does not show after kResendAfter is
         // sent again (a vehicle discards a repeat of an update it has, VDA 5050 6.6.1).
         const bool missing_order = !tracker_->accepted();
@@ -376,12 +373,8 @@ private:
             case v1::ServerMessage::kNoTask: {
                 if (m.no_task().reply_to_seq() == 0 && awaiting_answer_) break;
                 awaiting_answer_ = false;
-                const double wall_s =
-                    m.no_task().retry_after_seconds() / std::max(1e-9, server_time_.speed);
-                next_request_ =
-                    common::steady_now() + std::max(std::chrono::milliseconds(200),
-                                                    std::chrono::milliseconds(static_cast<int64_t>(
-                                                        std::min(wall_s, 3600.0) * 1000)));
+                // Kept in server time: the clock, not this file, knows the speed.
+                next_request_ = agent::task_retry_at(server_clock_, m.no_task().retry_after_seconds());
                 break;
             }
             case v1::ServerMessage::kAck: {
@@ -405,7 +398,7 @@ private:
                                  ids_text(ids), m.cancel().reason());
                     publish_instant("cancelOrder", action_id);
                     tracker_->cancel(action_id);
-                    cancel_sent_ = common::steady_now();
+                    cancel_sent_ = domain::steady_now();
                 }
                 break;
             }
@@ -418,9 +411,8 @@ private:
         welcomed_ = true;
         backoff_.reset();
         if (w.has_clock()) {
-            server_time_ = ServerTime{common::from_proto(w.clock().epoch()),
-                                      common::from_proto(w.clock().wall_anchor()),
-                                      w.clock().speed() > 0 ? w.clock().speed() : 1.0};
+            common::apply_clock_info(w.clock(), server_clock_);
+            next_request_ = {};  // a retry time on the old time line means nothing
         }
         const std::vector<int64_t> listed(w.held_task_ids().begin(), w.held_task_ids().end());
         if (tracker_ && !overlaps(tracker_->plan().task.task_ids, listed)) {
@@ -437,7 +429,7 @@ private:
         }
         spdlog::info("{}: connected to the server for vehicle {}/{} (speed {:.1f}x, {} held)", id(),
                      config_.vehicle.manufacturer, config_.vehicle.serial_number,
-                     server_time_.speed, listed.size());
+                     server_clock_.speed(), listed.size());
     }
 
     void on_goal(const v1::TaskGoal& g) {
@@ -461,7 +453,7 @@ private:
                      ids_text(task.task_ids), agent::to_string(task.kind), task.attempt_token,
                      order.order_id, order.nodes.size(), plan.released);
         tracker_.emplace(std::move(plan));
-        order_sent_ = common::steady_now();
+        order_sent_ = domain::steady_now();
         cancel_sent_.reset();
         publish_order(order);
         last_order_ = order;
@@ -483,11 +475,11 @@ private:
         pending_result_ = r;
         result_sent_ = false;
         cancel_sent_.reset();
-        last_cleanup_ = common::steady_now();  // a cancelOrder may be on its way already
+        last_cleanup_ = domain::steady_now();  // a cancelOrder may be on its way already
     }
 
     void send_feedback() {
-        const auto due = outbox_.take_due(common::steady_now());
+        const auto due = outbox_.take_due(domain::steady_now());
         if (due.empty()) return;
         v1::RobotMessage m;
         auto* f = m.mutable_feedback();
@@ -513,7 +505,7 @@ private:
     }
 
     void maybe_request_task(Steady::time_point steady) {
-        if (tracker_ || pending_result_ || steady < next_request_ || !last_state_) return;
+        if (tracker_ || pending_result_ || server_clock_.now() < next_request_ || !last_state_) return;
         // VDA 5050: a new order only once the vehicle finished (or dropped) the last one. A
         // vehicle still holding nodes of an order we are done with (a lost cancelOrder at QoS 0,
         // or an order from before a bridge restart) is told again every few seconds.
@@ -544,7 +536,7 @@ private:
     std::unique_ptr<v1::RobotLink::Stub> stub_;
     agent::MeasurementOutbox outbox_;
     common::Backoff backoff_;
-    ServerTime server_time_;
+    domain::ScaledClock server_clock_;  ///< the server's (ClockInfo); real time until Welcome
 
     std::mutex mqtt_mu_;
     std::deque<std::pair<Topic, nlohmann::json>> mqtt_inbox_;
@@ -569,7 +561,7 @@ private:
     bool welcomed_ = false;
     Steady::time_point connect_started_;
     Steady::time_point next_connect_;
-    Steady::time_point next_request_;
+    domain::Timestamp next_request_{};  ///< server time of the next task request after a NoTask
     Steady::time_point request_sent_;
     Steady::time_point last_robot_state_;
     bool awaiting_answer_ = false;

@@ -157,7 +157,7 @@ grpc::Status RobotLinkService::Connect(
     v1::RobotMessage msg;
     grpc::Status result = grpc::Status::OK;
     while (!ctx->IsCancelled() && stream->Read(&msg)) {
-        session->last_heard_ns = domain::steady_now().time_since_epoch().count();
+        session->last_heard_ns = options_.steady().time_since_epoch().count();
         if (session->fenced) {
             result = {grpc::StatusCode::ABORTED,
                       "a newer stream of robot '" + session->state.robot_id + "' took over this one"};
@@ -249,7 +249,7 @@ grpc::Status RobotLinkService::claim_identity(Session& s, const domain::RobotId&
         std::lock_guard lock(mu_);
         auto& slot = streams_by_robot_[robot_id];
         if (slot && slot.get() != &s) {
-            const auto quiet = domain::steady_now().time_since_epoch() -
+            const auto quiet = options_.steady().time_since_epoch() -
                                std::chrono::steady_clock::duration(slot->last_heard_ns.load());
             if (quiet < options_.takeover_after_quiet) {
                 return {grpc::StatusCode::ALREADY_EXISTS,
@@ -303,7 +303,7 @@ void RobotLinkService::on_task_request(Session& s, std::uint64_t seq, const v1::
         return;
     }
     s.idle = false;
-    const auto started = domain::steady_now();
+    const auto started = options_.steady();
     absl::StatusOr<services::TaskAnswer> answer;
     try {
         answer = sessions_.request_task(s.state, req.battery(), from_proto_pose(req.pose()));
@@ -328,7 +328,7 @@ void RobotLinkService::on_task_request(Session& s, std::uint64_t seq, const v1::
         n->set_reply_to_seq(seq);
         s.idle = !failed;  // idle, not failed: nudge_idle may tell it to ask again sooner
     }
-    latency_.record(domain::steady_now() - started);
+    latency_.record(options_.steady() - started);
     s.write(m);
 }
 std::size_t RobotLinkService::nudge_idle(std::size_t n) {

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <vector>
 
+#include "domain/clock.hpp"
 #include "roomwise/v1/robot_link.grpc.pb.h"
 #include "services/fleet_events.hpp"
 #include "services/latency_histogram.hpp"
@@ -32,6 +33,8 @@ public:
         /// first is fenced: cancelled, and its tasks are the new stream's to keep or release.
         /// Robots send a state message every second.
         std::chrono::milliseconds takeover_after_quiet{10000};
+        /// The steady (wall) clock of stream quietness and request latency.
+        domain::SteadyClock steady = domain::steady_now;
     };
 
     /// What robots ask is answered by `sessions` (leases, results, releases) and `events`

@@ -2,14 +2,12 @@
 
 namespace roomwise::app {
 
-BackgroundLoop::BackgroundLoop(std::chrono::milliseconds period, std::function<void()> round) {
-    thread_ = std::thread([this, period, round = std::move(round)] {
-        std::unique_lock lock(mu_);
-        while (!stopping_) {
-            lock.unlock();
+BackgroundLoop::BackgroundLoop(const domain::Clock& clock, domain::Duration period,
+                               std::function<void()> round) {
+    thread_ = std::jthread([&clock, period, round = std::move(round)](std::stop_token stop) {
+        while (!stop.stop_requested()) {
             round();
-            lock.lock();
-            cv_.wait_for(lock, period, [this] { return stopping_; });
+            if (!clock.sleep_for(period, stop)) break;
         }
     });
 }
@@ -17,11 +15,7 @@ BackgroundLoop::BackgroundLoop(std::chrono::milliseconds period, std::function<v
 BackgroundLoop::~BackgroundLoop() { stop(); }
 
 void BackgroundLoop::stop() {
-    {
-        std::lock_guard lock(mu_);
-        stopping_ = true;
-    }
-    cv_.notify_all();
+    thread_.request_stop();
     if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
 }
 

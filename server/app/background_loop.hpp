@@ -1,18 +1,19 @@
 #pragma once
 
-#include <chrono>
-#include <condition_variable>
 #include <functional>
-#include <mutex>
 #include <thread>
+
+#include "domain/clock.hpp"
 
 namespace roomwise::app {
 
-/// Runs `round` on its own thread at once and then every `period` of wall time until stopped
-/// (the server's housekeeping). stop() wakes the wait and joins; the destructor stops.
+/// Runs `round` on its own thread at once and then `period` of `clock`'s time after each round
+/// ends, until stopped (the server's housekeeping). It waits on the clock (Clock::sleep_until),
+/// so a ManualClock drives it in tests; the server gives it the wall clock. stop() interrupts
+/// the wait and joins; the destructor stops. `clock` must outlive the loop.
 class BackgroundLoop {
 public:
-    BackgroundLoop(std::chrono::milliseconds period, std::function<void()> round);
+    BackgroundLoop(const domain::Clock& clock, domain::Duration period, std::function<void()> round);
     ~BackgroundLoop();
     BackgroundLoop(const BackgroundLoop&) = delete;
     BackgroundLoop& operator=(const BackgroundLoop&) = delete;
@@ -21,10 +22,7 @@ public:
     void stop();
 
 private:
-    std::mutex mu_;
-    std::condition_variable cv_;
-    bool stopping_ = false;
-    std::thread thread_;
+    std::jthread thread_;
 };
 
 }  // namespace roomwise::app

@@ -122,6 +122,7 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> grpc_credentials(const 
 struct ServerApp::Parts {
     Config config;
     std::unique_ptr<domain::Clock> clock;
+    domain::SystemClock wall_clock;  ///< paces the housekeeping loop (wall seconds at any speed)
     v1::ClockInfo clock_info;
 
     std::unique_ptr<db::EmbeddedPostgres> embedded;
@@ -414,11 +415,10 @@ absl::Status start_learning(Parts* p, const Config& config) {
 void start_services(Parts* p, const Config& config) {
     auto* parts = p;
     services::Dispatcher::Options dopt;
-    const double speed = p->clock->speed();
-    const double lease_s = services::effective_lease_seconds(config.lease_seconds, speed);
+    const double lease_s = services::effective_lease_seconds(config.lease_seconds, *p->clock);
     if (lease_s > config.lease_seconds) {
         spdlog::info("lease {:.0f} simulated s ({:.0f} s wall at {}x)", lease_s,
-                     services::kMinLeaseWallS, speed);
+                     services::kMinLeaseWallS, p->clock->speed());
     }
     dopt.lease = std::chrono::seconds(static_cast<long>(lease_s));
     dopt.snapshot_max_age = std::chrono::milliseconds(config.snapshot_max_age_ms);
@@ -557,7 +557,7 @@ void log_access(const Parts* p, const Config& config) {
 /// snapshot while someone watches: once a second.
 void start_housekeeping(Parts* p) {
     auto* health = p->grpc_server->GetHealthCheckService();
-    p->housekeeping_loop = std::make_unique<BackgroundLoop>(std::chrono::seconds(1), [p, health] {
+    p->housekeeping_loop = std::make_unique<BackgroundLoop>(p->wall_clock, std::chrono::seconds(1), [p, health] {
         const bool ok = p->housekeeping->run_once();
         if (health != nullptr) health->SetServingStatus(ok);
         if (p->http && p->http->open_streams() > 0) p->dashboard->refresh();

@@ -16,7 +16,7 @@ Dispatcher::Dispatcher(TaskStore& tasks, const allocator::Allocator& allocator,
       model_(std::move(model)), options_(options), plans_(plans),
       reservations_(options.reservation_hold),
       snapshots_({[this] { return tasks_.load_snapshot(); }, [this] { return tasks_.changes(); },
-                  [] { return domain::steady_now(); }},
+                  [this] { return options_.steady(); }},
                  options.snapshot_max_age) {}
 
 std::string explain(const allocator::Offer& o) {
@@ -34,14 +34,14 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
     std::optional<ReservationTime> lost_at;  // a claim race was lost then: see its winner
     for (int round = 0; round < options_.max_decisions; ++round) {
         const auto now = clock_.now();
-        const auto asked = domain::steady_now();
+        const auto asked = options_.steady();
         const auto loaded = snapshots_.get(lost_at);
         const auto& snapshot = *loaded.snapshot;
         const auto snapshot_loaded = loaded.started;
-        const auto decide_from = domain::steady_now();
+        const auto decide_from = options_.steady();
         stages_.snapshot.record(decide_from - asked);
         auto decided = decide_and_reserve(now, request, snapshot, model, excluded, snapshot_loaded);
-        stages_.decide.record(domain::steady_now() - decide_from);
+        stages_.decide.record(options_.steady() - decide_from);
         if (!decided) continue;  // every offer was taken by concurrent decisions: reload
         auto& decision = decided->decision;
         if (plans_) plans_->post(now, decision.plans, snapshot.pending_execute);
@@ -65,7 +65,7 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
                 // A runner-up is reserved only when its turn comes, so that it is not kept from
                 // other requests while this one is still claiming its first choice.
                 std::lock_guard lock(reservations_mu_);
-                const auto at = domain::steady_now();
+                const auto at = options_.steady();
                 if (reservations_.conflicts(*offer, snapshot_loaded, at)) continue;
                 reservations_.reserve(*offer, at);
             }
@@ -78,14 +78,14 @@ absl::StatusOr<Assignment> Dispatcher::request_task(const domain::TaskRequest& r
             {
                 // A claimed or lost offer stays reserved until the hold ends.
                 std::lock_guard lock(reservations_mu_);
-                reservations_.settle(*offer, domain::steady_now());
+                reservations_.settle(*offer, options_.steady());
             }
             if (*claimed) {
                 (*claimed)->explanation = absl::StrCat(decision.reason, "; ", explain(*offer));
                 return std::move(**claimed);
             }
             // Lost the race for this offer: leave it out of the next decision too.
-            lost_at = domain::steady_now();
+            lost_at = options_.steady();
             offer_claim(offer->type).exclude(*offer, excluded);
         }
     }
@@ -103,7 +103,7 @@ std::optional<Dispatcher::Decided> Dispatcher::decide_and_reserve(
         allocator::AllocateOptions options = excluded;
         {
             std::lock_guard lock(reservations_mu_);
-            reservations_.exclude_reserved(options, snapshot_loaded, domain::steady_now());
+            reservations_.exclude_reserved(options, snapshot_loaded, options_.steady());
         }
         const bool saw_reservations =
             options.excluded_tasks.size() + options.excluded_doors.size() +
@@ -117,7 +117,7 @@ std::optional<Dispatcher::Decided> Dispatcher::decide_and_reserve(
         std::lock_guard lock(reservations_mu_);
         // Offers another decision reserved meanwhile are dropped, in rank order; the first one
         // left is reserved now, the runner-ups when their turn comes (request_task).
-        const auto at = domain::steady_now();
+        const auto at = options_.steady();
         std::vector<allocator::Offer> kept;
         if (!reservations_.conflicts(*decision.offer, snapshot_loaded, at)) {
             kept.push_back(std::move(*decision.offer));
@@ -143,7 +143,7 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
     a.goals = offer.goals;
     a.cost = offer.cost;
     const auto lease = options_.lease;
-    const auto claim_from = domain::steady_now();
+    const auto claim_from = options_.steady();
     auto claimed = offer_claim(offer.type).claim(tasks_, request.robot_id, offer, now, lease);
     if (offer.type == domain::TaskType::kGatherEnvironmentInfo) {
         a.door = static_cast<domain::DoorId>(offer.goals.front().target_id);
@@ -151,7 +151,7 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
         a.station = static_cast<domain::StationId>(offer.goals.front().target_id);
         a.charge_to_pct = model.thresholds.charge_target_pct;
     }
-    stages_.claim.record(domain::steady_now() - claim_from);
+    stages_.claim.record(options_.steady() - claim_from);
     if (!claimed.ok()) {
         if (is_lost_race(claimed.status())) return std::optional<Assignment>{};
         return claimed.status();
@@ -177,9 +177,9 @@ absl::StatusOr<std::optional<Assignment>> Dispatcher::try_claim(
     // Only now, for what was actually handed out, plan the full OMPL trajectory.
     std::vector<domain::Point2> points;
     for (const auto& g : a.goals) points.push_back(g.position);
-    const auto plan_from = domain::steady_now();
+    const auto plan_from = options_.steady();
     auto legs = planner_.plan_chain(request.pose, points);
-    stages_.plan.record(domain::steady_now() - plan_from);
+    stages_.plan.record(options_.steady() - plan_from);
     if (legs.ok()) {
         for (const auto& leg : *legs) {
             const bool skip_first = !a.path.empty() && !leg.empty();

@@ -76,6 +76,9 @@ public:
         /// as a change: learned door possibilities, station states, other servers' writes
         /// (SnapshotCache). 0 loads one per request.
         std::chrono::milliseconds snapshot_max_age{100};
+        /// The steady (wall) clock of the reservation hold, the snapshot age and the stage
+        /// latencies; tests inject a manual one.
+        domain::SteadyClock steady = domain::steady_now;
     };
 
     /// `plans`, when given, receives every decision's task plans (PlanBoard) and loses the

@@ -10,8 +10,8 @@ Housekeeping::Housekeeping(TaskStore& tasks, FleetEvents& events, EnvironmentSto
 
 domain::Timestamp Housekeeping::stale_before(domain::Timestamp now) const {
     // Wall seconds of silence are this many simulated seconds at the clock's speed.
-    return now - std::chrono::duration_cast<domain::Duration>(std::chrono::duration<double>(
-                     options_.stale_after_wall_s * clock_.speed()));
+    return now - std::chrono::duration_cast<domain::Duration>(
+                     clock_.simulated_of_wall(domain::Seconds(options_.stale_after_wall_s)));
 }
 
 bool Housekeeping::run_once() {

@@ -38,8 +38,9 @@ TaskAnswer no_task_after(const absl::Status& error) {
     return {std::nullopt, std::string(error.message()), absl::IsUnavailable(error) ? 2.0 : 5.0};
 }
 
-double effective_lease_seconds(double configured_s, double speed) {
-    return speed > 1.0 ? std::max(configured_s, kMinLeaseWallS * speed) : configured_s;
+double effective_lease_seconds(double configured_s, const domain::Clock& clock) {
+    const double shortest_s = clock.simulated_of_wall(domain::Seconds(kMinLeaseWallS)).count();
+    return clock.speed() > 1.0 ? std::max(configured_s, shortest_s) : configured_s;
 }
 
 RobotSessions::RobotSessions(Dispatcher& dispatcher, TaskStore& tasks, FleetEvents& events,
@@ -83,8 +84,9 @@ absl::StatusOr<TaskAnswer> RobotSessions::request_task(RobotSession& s, double b
     TaskAnswer answer;
     if (a->kind == allocator::DecisionKind::kIdle) {
         answer.reason = a->explanation;
-        answer.retry_after_s = std::max(static_cast<double>(a->retry_after.count()),
-                                        options_.idle_retry_floor_wall_s * clock_.speed());
+        const auto floor =
+            clock_.simulated_of_wall(domain::Seconds(options_.idle_retry_floor_wall_s));
+        answer.retry_after_s = std::max(static_cast<double>(a->retry_after.count()), floor.count());
         return answer;
     }
     s.current_task = a->tasks.empty() ? std::nullopt : std::optional(a->tasks.front().id);

@@ -70,7 +70,7 @@ struct TaskAnswer {
 /// least kMinLeaseWallS of wall time, since robots renew it on the wall clock (RobotState about
 /// once a second) and would otherwise lose tasks between two renewals.
 inline constexpr double kMinLeaseWallS = 5.0;
-[[nodiscard]] double effective_lease_seconds(double configured_s, double speed);
+[[nodiscard]] double effective_lease_seconds(double configured_s, const domain::Clock& clock);
 
 /// The robot-session use cases of RobotLink (thesis 4.3): what the server does when a robot
 /// connects, asks for work, reports progress, a result or its state, and disconnects. The

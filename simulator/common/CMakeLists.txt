@@ -1,6 +1,6 @@
-# Helpers shared by the robot agent and the simulator (never by the server): clock from
-# ClockInfo, building and occupancy grid, proto conversion, backoff, flags, shutdown, and the
-# connection to the server (TLS, bearer token).
+# Helpers shared by the robot agent and the simulator (never by the server): ClockInfo applied
+# to the core's domain::ScaledClock, building and occupancy grid, proto conversion, backoff,
+# flags, shutdown, and the connection to the server (TLS, bearer token).
 # Command-line flags (CLI11) with the ROOMWISE_* environment fallback: every binary but the
 # server (app/config.cpp, which adds its YAML file) parses its flags with it.
 add_library(roomwise_flags flags.cpp)
@@ -11,7 +11,6 @@ add_library(roomwise::flags ALIAS roomwise_flags)
 
 add_library(roomwise_sim_common
   building.cpp
-  clock.cpp
   fetch_building.cpp
   occupancy_grid.cpp
   proto_convert.cpp
@@ -20,6 +19,6 @@ add_library(roomwise_sim_common
 )
 target_include_directories(roomwise_sim_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roomwise_sim_common
-  PUBLIC roomwise::proto roomwise::flags absl::status absl::statusor absl::strings
+  PUBLIC roomwise::domain roomwise::proto roomwise::flags absl::status absl::statusor absl::strings
   PRIVATE roomwise::warnings Threads::Threads spdlog::spdlog)
 add_library(roomwise::sim_common ALIAS roomwise_sim_common)

@@ -59,11 +59,11 @@ absl::StatusOr<Building> from_proto(const roomwise::v1::Building& b) {
     return out;
 }
 
-void apply_clock_info(const roomwise::v1::ClockInfo& info, ScaledClock& clock) {
+void apply_clock_info(const roomwise::v1::ClockInfo& info, domain::ScaledClock& clock) {
     const double speed = info.speed() > 0.0 ? info.speed() : 1.0;
-    const Timestamp epoch = info.has_epoch() ? from_proto(info.epoch()) : wall_now();
+    const Timestamp epoch = info.has_epoch() ? from_proto(info.epoch()) : domain::wall_now();
     const Timestamp anchor = info.has_wall_anchor() ? from_proto(info.wall_anchor()) : epoch;
-    clock.reset(epoch, anchor, speed);
+    clock.reset(epoch, speed, anchor);
 }
 
 std::vector<uint64_t> settled_measurement_ids(const roomwise::v1::Ack& ack) {

@@ -7,7 +7,8 @@
 
 #include "absl/status/statusor.h"
 #include "common/building.hpp"
-#include "common/clock.hpp"
+#include "common/time.hpp"
+#include "domain/clock.hpp"
 #include "google/protobuf/timestamp.pb.h"
 #include "roomwise/v1/common.pb.h"
 #include "roomwise/v1/environment.pb.h"
@@ -29,7 +30,8 @@ namespace roomwise::common {
 /// ones refused for good (`rejected_measurements`: resending them changes nothing).
 [[nodiscard]] std::vector<uint64_t> settled_measurement_ids(const roomwise::v1::Ack& ack);
 
-/// Apply ClockInfo to `clock`; a zero or negative speed is taken as 1.
-void apply_clock_info(const roomwise::v1::ClockInfo& info, ScaledClock& clock);
+/// Apply ClockInfo to `clock` (re-anchors it, waking its sleepers); a zero or negative speed is
+/// taken as 1, a missing epoch as now.
+void apply_clock_info(const roomwise::v1::ClockInfo& info, domain::ScaledClock& clock);
 
 }  // namespace roomwise::common

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "common/backoff.hpp"
-#include "common/clock.hpp"
+#include "domain/clock.hpp"
 #include "common/flags.hpp"
 #include "common/proto_convert.hpp"
 #include "common/shutdown.hpp"
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
     // The last will needs a client; the publisher needs the client: build the will first with a
     // validator-only check, then the client.
     nlohmann::json will_json =
-        to_json(Connection{Header{0, common::wall_now(), id}, ConnectionState::kConnectionBroken});
+        to_json(Connection{Header{0, domain::wall_now(), id}, ConnectionState::kConnectionBroken});
     if (auto st = (*validator)->validate(Topic::kConnection, will_json); !st.ok()) {
         spdlog::error("{}", std::string(st.message()));
         return 1;
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
                                             rules.qos, rules.retained});
     MessagePublisher publisher(mqtt, *validator, counter);
     auto header = [&](Topic t) {
-        return Header{publisher.next_header_id(id, t), common::wall_now(), id};
+        return Header{publisher.next_header_id(id, t), domain::wall_now(), id};
     };
 
     mqtt.on_message([&](const std::string& topic, const std::string& payload) {
@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
         }
         const auto& doc = std::get<nlohmann::json>(result);
         counter.accepted(parsed->topic);
-        const auto now = common::wall_now();
+        const auto now = domain::wall_now();
         std::lock_guard lock(mu);
         if (parsed->topic == Topic::kOrder) {
             if (auto o = parse_order(doc); o.ok()) {
@@ -228,11 +228,11 @@ int main(int argc, char** argv) {
                  kProtocolVersion, f.start_x, f.start_y, broker.host, broker.port);
     const auto tick = std::chrono::milliseconds(f.tick);
     const auto state_every = std::chrono::milliseconds(f.state_every_ms);
-    auto last_wall = common::wall_now();
-    auto last_state = common::steady_now() - state_every;
-    auto next_tick = common::steady_now();
+    auto last_wall = domain::wall_now();
+    auto last_state = domain::steady_now() - state_every;
+    auto next_tick = domain::steady_now();
     while (!common::Shutdown::requested()) {
-        const auto now = common::wall_now();
+        const auto now = domain::wall_now();
         std::optional<State> state;
         std::optional<nlohmann::json> visualization;
         std::optional<nlohmann::json> factsheet;
@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
             vehicle.step(common::Seconds(now - last_wall), now);
             last_wall = now;
             const bool event = vehicle.take_event();
-            const auto steady = common::steady_now();
+            const auto steady = domain::steady_now();
             if (event || steady - last_state >= state_every) {
                 state = vehicle.state(header(Topic::kState));
                 if (steady - last_state >= state_every) {
@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
         if (visualization) (void)publisher.publish(id, Topic::kVisualization, *visualization);
         if (factsheet) (void)publisher.publish(id, Topic::kFactsheet, *factsheet);
         next_tick += tick;
-        const auto steady = common::steady_now();
+        const auto steady = domain::steady_now();
         if (next_tick < steady) next_tick = steady;
         common::Shutdown::wait_for(
             std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - steady));

@@ -3,6 +3,7 @@ add_executable(roomwise_agent_tests
   robot_core_test.cpp
   measurement_outbox_test.cpp
   odometry_test.cpp
+  task_retry_test.cpp
 )
 target_link_libraries(roomwise_agent_tests PRIVATE roomwise::agent_core GTest::gtest_main roomwise::warnings)
 include(GoogleTest)

@@ -6,16 +6,41 @@
 #include <chrono>
 #include <thread>
 
+#include "domain/clock.hpp"
+
 namespace roomwise::app {
 namespace {
 
 using namespace std::chrono_literals;
 
-TEST(BackgroundLoop, RunsAtOnceThenEveryPeriodAndStopsWithoutWaitingOutThePeriod) {
+domain::Timestamp t0() { return domain::Timestamp{} + std::chrono::hours(24 * 20000); }
+
+template <class Pred>
+void await(Pred pred) {
+    while (!pred()) std::this_thread::sleep_for(1ms);
+}
+
+TEST(BackgroundLoop, RunsAtOnceThenAPeriodOfItsClockLater) {
+    domain::ManualClock clock(t0());
+    std::atomic<int> rounds{0};
+    BackgroundLoop loop(clock, 1s, [&] { ++rounds; });
+    await([&] { return rounds.load() == 1 && clock.sleepers() == 1; });
+    clock.advance(999ms);
+    std::this_thread::sleep_for(50ms);  // time enough for a round, had it been woken
+    EXPECT_EQ(rounds.load(), 1);
+    clock.advance(1ms);
+    await([&] { return rounds.load() == 2 && clock.sleepers() == 1; });
+    clock.advance(5s);  // one wait, one round: the loop does not catch up missed periods
+    await([&] { return rounds.load() == 3 && clock.sleepers() == 1; });
+    EXPECT_EQ(rounds.load(), 3);
+}
+
+TEST(BackgroundLoop, StopsWithoutWaitingOutThePeriod) {
     std::atomic<int> rounds{0};
     {
-        BackgroundLoop loop(1h, [&] { ++rounds; });
-        while (rounds.load() == 0) std::this_thread::sleep_for(1ms);
+        domain::SystemClock wall;
+        BackgroundLoop loop(wall, 1h, [&] { ++rounds; });
+        await([&] { return rounds.load() > 0; });
         const auto before = std::chrono::steady_clock::now();
         loop.stop();
         EXPECT_LT(std::chrono::steady_clock::now() - before, 30s);  // not the hour
@@ -25,12 +50,11 @@ TEST(BackgroundLoop, RunsAtOnceThenEveryPeriodAndStopsWithoutWaitingOutThePeriod
 
     std::atomic<int> fast{0};
     {
-        BackgroundLoop loop(1ms, [&] { ++fast; });
-        while (fast.load() < 3) std::this_thread::sleep_for(1ms);
-    }  // the destructor stops it
-    const int stopped_at = fast.load();
-    std::this_thread::sleep_for(20ms);
-    EXPECT_EQ(fast.load(), stopped_at);
+        domain::ManualClock clock(t0());
+        BackgroundLoop loop(clock, 1s, [&] { ++fast; });
+        await([&] { return clock.sleepers() == 1; });
+    }  // the destructor stops it, although the manual clock never moves
+    EXPECT_EQ(fast.load(), 1);
 }
 
 }  // namespace

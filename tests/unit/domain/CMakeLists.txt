@@ -1,6 +1,6 @@
 include(GoogleTest)
-# The domain model's own rules (domain/).
-add_executable(roomwise_domain_tests missed_deadline_test.cpp)
+# The domain model's own rules (domain/): deadlines and the clocks.
+add_executable(roomwise_domain_tests missed_deadline_test.cpp clock_test.cpp)
 target_link_libraries(roomwise_domain_tests PRIVATE roomwise::domain roomwise::warnings
-  GTest::gtest GTest::gtest_main)
+  GTest::gtest GTest::gtest_main Threads::Threads)
 gtest_discover_tests(roomwise_domain_tests PROPERTIES LABELS unit)

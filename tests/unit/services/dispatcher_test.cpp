@@ -190,5 +190,29 @@ TEST_F(DispatcherTest, TheExpectedPolicysPlansArePostedAndAClaimedTaskLosesItsPl
     EXPECT_EQ(thesis_board.size(), 0u);
 }
 
+TEST_F(DispatcherTest, SnapshotAgeAndStageLatenciesFollowTheInjectedSteadyClock) {
+    // A steady clock that moves only when the test moves it.
+    domain::SteadyTime steady{};
+    Dispatcher::Options options;
+    options.snapshot_max_age = 100ms;
+    options.steady = [&] { return steady; };
+    Dispatcher timed(store, allocator_, planner, building, clock, [] { return domain::CostModel{}; },
+                     options);
+    // Nothing to do: an idle answer changes nothing in the store, so only age forces a load.
+    ASSERT_TRUE(timed.request_task(request("r1")).ok());
+    ASSERT_TRUE(timed.request_task(request("r2")).ok());
+    EXPECT_EQ(store.snapshot_loads, 1);  // the second request reused the first's snapshot
+    steady += 99ms;
+    ASSERT_TRUE(timed.request_task(request("r3")).ok());
+    EXPECT_EQ(store.snapshot_loads, 1);
+    steady += 2ms;  // 101 ms after the load started: too old
+    ASSERT_TRUE(timed.request_task(request("r4")).ok());
+    EXPECT_EQ(store.snapshot_loads, 2);
+    // The stages are timed on the same clock, which did not move during a request.
+    EXPECT_EQ(timed.stages().decide.count(), 4U);
+    EXPECT_DOUBLE_EQ(timed.stages().decide.sum_seconds(), 0.0);
+    EXPECT_DOUBLE_EQ(timed.stages().snapshot.sum_seconds(), 0.0);
+}
+
 }  // namespace
 }  // namespace roomwise::services

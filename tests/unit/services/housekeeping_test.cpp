@@ -18,17 +18,6 @@ using testing::FakeEnvironmentStore;
 using testing::FakeFleetEvents;
 using testing::RacingTaskStore;
 
-/// A manual clock of a simulation running `speed` times faster than the wall.
-class FastClock final : public domain::Clock {
-public:
-    explicit FastClock(double speed) : speed_(speed) {}
-    [[nodiscard]] domain::Timestamp now() const override { return monday_10am(); }
-    [[nodiscard]] double speed() const override { return speed_; }
-
-private:
-    double speed_;
-};
-
 domain::Building one_door() {
     domain::Building b;
     b.name = "one door";
@@ -71,7 +60,7 @@ TEST_F(HousekeepingTest, ARoundReleasesExpiredLeasesFlushesHeartbeatsAndMarksSil
 }
 
 TEST_F(HousekeepingTest, SilenceIsMeasuredInWallTimeAtAnySpeed) {
-    FastClock fast(10.0);
+    domain::ManualClock fast(monday_10am(), 10.0);  // a simulation at 10x
     Housekeeping h{store, events, robots, fast, Housekeeping::Options{}};
     EXPECT_EQ(h.stale_before(fast.now()), fast.now() - 300s);  // 30 wall s at 10x
     ASSERT_TRUE(h.run_once());

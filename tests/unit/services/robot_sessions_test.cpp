@@ -127,10 +127,11 @@ TEST(TaskEnding, AChainFailingAtAGoalSucceedsTheReachedFailsItAndHandsBackTheRes
 }
 
 TEST(EffectiveLease, ASpedUpSimulationLeasesAtLeastFiveWallSeconds) {
-    EXPECT_DOUBLE_EQ(effective_lease_seconds(120.0, 1.0), 120.0);
-    EXPECT_DOUBLE_EQ(effective_lease_seconds(120.0, 10.0), 120.0);  // 12 s wall: enough
-    EXPECT_DOUBLE_EQ(effective_lease_seconds(120.0, 100.0), 500.0);  // 5 s wall
-    EXPECT_DOUBLE_EQ(effective_lease_seconds(60.0, 0.5), 60.0);
+    auto at = [](double speed) { return domain::ManualClock(monday_10am(), speed); };
+    EXPECT_DOUBLE_EQ(effective_lease_seconds(120.0, at(1.0)), 120.0);
+    EXPECT_DOUBLE_EQ(effective_lease_seconds(120.0, at(10.0)), 120.0);  // 12 s wall: enough
+    EXPECT_DOUBLE_EQ(effective_lease_seconds(120.0, at(100.0)), 500.0);  // 5 s wall
+    EXPECT_DOUBLE_EQ(effective_lease_seconds(60.0, at(0.5)), 60.0);
 }
 
 TEST(NoTaskAfter, AStoreAwayIsRetriedSoonerThanOtherErrors) {

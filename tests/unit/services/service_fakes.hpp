@@ -69,6 +69,7 @@ public:
         };
     }
     int claims_tried = 0;
+    int snapshot_loads = 0;  ///< load_snapshot calls (the SnapshotCache reuses one)
     /// While set, reads of tasks, results, renewals and requeues throw, as a store whose database is away.
     bool away = false;
     /// Every renew_lease call: (robot, until).
@@ -93,7 +94,10 @@ public:
     absl::StatusOr<CancelResult> cancel(domain::TaskId id, domain::Timestamp now) override {
         return inner.cancel(id, now);
     }
-    domain::AllocationSnapshot load_snapshot() override { return inner.load_snapshot(); }
+    domain::AllocationSnapshot load_snapshot() override {
+        ++snapshot_loads;
+        return inner.load_snapshot();
+    }
     absl::StatusOr<std::vector<domain::Task>> claim_execute(const domain::RobotId& robot,
                                                             std::span<const domain::TaskId> chain,
                                                             domain::Timestamp now,

@@ -1,6 +1,7 @@
 add_executable(roomwise_simulator_tests
   charging_station_test.cpp
   door_schedule_test.cpp
+  proto_convert_test.cpp
   workload_test.cpp
 )
 target_link_libraries(roomwise_simulator_tests PRIVATE roomwise::sim_core GTest::gtest_main roomwise::warnings)
