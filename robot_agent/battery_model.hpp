@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "common/geometry.hpp"
+#include "domain/geometry.hpp"
 
 namespace roomwise::agent {
 
@@ -20,7 +20,7 @@ struct BatteryModel {
     /// Eq. 3.1 over a trajectory: per consecutive pair, W_position x |p_i - p_{i-1}| +
     /// W_angle x 2 arccos(w) of the relative rotation, which for a planar rotation is |yaw_i -
     /// yaw_{i-1}| wrapped to [0, pi].
-    [[nodiscard]] double trajectory_drain_pct(const std::vector<common::Pose>& waypoints) const;
+    [[nodiscard]] double trajectory_drain_pct(const std::vector<domain::Pose2>& waypoints) const;
 };
 
 }  // namespace roomwise::agent

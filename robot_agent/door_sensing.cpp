@@ -2,8 +2,8 @@
 
 namespace roomwise::agent {
 
-void DoorSensing::check(int id, common::Point position, bool open, Track& track,
-                        common::Point robot, common::Timestamp now,
+void DoorSensing::check(int id, domain::Point2 position, bool open, Track& track,
+                        domain::Point2 robot, domain::Timestamp now,
                         std::vector<DoorObservation>& out) const {
     const double range2 = config_.range_m * config_.range_m;
     const double dx = robot.x_m - position.x_m;
@@ -15,7 +15,7 @@ void DoorSensing::check(int id, common::Point position, bool open, Track& track,
     }
     const bool entered = !track.in_range;
     const bool changed = !entered && open != track.last_open;
-    const bool stale = !entered && common::Seconds(now - track.last_measured) >= config_.remeasure_after;
+    const bool stale = !entered && domain::Seconds(now - track.last_measured) >= config_.remeasure_after;
     track.in_range = true;
     if (entered || changed || stale) {
         track.last_open = open;
@@ -24,7 +24,7 @@ void DoorSensing::check(int id, common::Point position, bool open, Track& track,
     }
 }
 
-std::vector<DoorObservation> DoorSensing::check_all(common::Point robot, common::Timestamp now,
+std::vector<DoorObservation> DoorSensing::check_all(domain::Point2 robot, domain::Timestamp now,
                                                     const std::map<int, DoorReading>& doors,
                                                     std::vector<Near>* near) {
     // Called every control step of every robot (500 in one agent process: issue 19), where a
@@ -51,13 +51,13 @@ std::vector<DoorObservation> DoorSensing::check_all(common::Point robot, common:
     return out;
 }
 
-std::vector<DoorObservation> DoorSensing::observe(common::Point robot, common::Timestamp now,
+std::vector<DoorObservation> DoorSensing::observe(domain::Point2 robot, domain::Timestamp now,
                                                   const std::map<int, DoorReading>& doors) {
     near_valid_ = false;  // the doors may be another broadcast's than the numbered ones
     return check_all(robot, now, doors, nullptr);
 }
 
-std::vector<DoorObservation> DoorSensing::observe(common::Point robot, common::Timestamp now,
+std::vector<DoorObservation> DoorSensing::observe(domain::Point2 robot, domain::Timestamp now,
                                                   const std::map<int, DoorReading>& doors,
                                                   std::uint64_t generation) {
     // Within slack - margin of the last full check, every door not near then is farther than

@@ -4,30 +4,30 @@
 #include <map>
 #include <vector>
 
-#include "common/geometry.hpp"
-#include "common/time.hpp"
+#include "domain/geometry.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::agent {
 
 /// One door of the simulator's broadcast (thesis table 4.1).
 struct DoorReading {
     int door_id = 0;
-    common::Point position;
+    domain::Point2 position;
     bool open = false;
-    common::Timestamp timestamp;
+    domain::Timestamp timestamp;
 };
 
 /// A measurement to forward (thesis table 4.4), before it gets an id.
 struct DoorObservation {
     int door_id = 0;
-    common::Timestamp measured_at;
+    domain::Timestamp measured_at;
     bool open = false;
 };
 
 struct DoorSensingConfig {
     double range_m = 1.5;
     /// While the robot stays in range: measure again after this long (simulated).
-    common::Seconds remeasure_after{60.0};
+    domain::Seconds remeasure_after{60.0};
 };
 
 /// Turns the door broadcast into measurements the way a robot's sensor would see them: a door
@@ -38,7 +38,7 @@ public:
     explicit DoorSensing(DoorSensingConfig config) : config_(config) {}
 
     /// Observe at `robot` and `now` with the latest broadcast `doors` (by door id).
-    [[nodiscard]] std::vector<DoorObservation> observe(common::Point robot, common::Timestamp now,
+    [[nodiscard]] std::vector<DoorObservation> observe(domain::Point2 robot, domain::Timestamp now,
                                                        const std::map<int, DoorReading>& doors);
 
     /// The same observations, for a caller that numbers its broadcasts: `generation` changes
@@ -46,7 +46,7 @@ public:
     /// kNearSlackM of where all doors were last checked, only the doors that were near then
     /// are checked (a door farther than range + slack cannot have come into range, and its
     /// track already says out of range), so a robot's sensing costs a few doors per step.
-    [[nodiscard]] std::vector<DoorObservation> observe(common::Point robot, common::Timestamp now,
+    [[nodiscard]] std::vector<DoorObservation> observe(domain::Point2 robot, domain::Timestamp now,
                                                        const std::map<int, DoorReading>& doors,
                                                        std::uint64_t generation);
 
@@ -59,20 +59,20 @@ private:
     struct Track {
         bool in_range = false;
         bool last_open = false;
-        common::Timestamp last_measured;
+        domain::Timestamp last_measured;
     };
     /// A door within range + slack of the last full check, with its reading then (its track
     /// is looked up by id, so a copied DoorSensing never points into another's tracks).
     struct Near {
         int door_id = 0;
-        common::Point position;
+        domain::Point2 position;
         bool open = false;
     };
     /// One door's rule (entered, changed while in range, stale): appends its measurement.
-    void check(int id, common::Point position, bool open, Track& track, common::Point robot,
-               common::Timestamp now, std::vector<DoorObservation>& out) const;
+    void check(int id, domain::Point2 position, bool open, Track& track, domain::Point2 robot,
+               domain::Timestamp now, std::vector<DoorObservation>& out) const;
     /// Every door, as observe(); when `near` is given, fills it with the doors near `robot`.
-    std::vector<DoorObservation> check_all(common::Point robot, common::Timestamp now,
+    std::vector<DoorObservation> check_all(domain::Point2 robot, domain::Timestamp now,
                                            const std::map<int, DoorReading>& doors,
                                            std::vector<Near>* near);
 
@@ -81,7 +81,7 @@ private:
     // observe(..., generation)'s memory of its last full check.
     bool near_valid_ = false;
     std::uint64_t near_generation_ = 0;
-    common::Point near_at_;
+    domain::Point2 near_at_;
     std::vector<Near> near_;
 };
 

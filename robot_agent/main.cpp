@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
         rc.battery = {f.w_position, f.w_angle};
         rc.sensing.range_m = f.sensor_range;
         for (const auto& d : building->doors) rc.door_points[d.id] = d.position;
-        common::Pose start{f.start_x, f.start_y, f.start_yaw};
+        domain::Pose2 start{f.start_x, f.start_y, f.start_yaw};
         if (start_given) {
             // Several robots from one given point: a row 1 m apart along x.
             start.x_m += static_cast<double>(ids.size() > 1 ? i : 0);

@@ -1,4 +1,5 @@
 #include "robot_agent/motion.hpp"
+#include "domain/angle.hpp"
 
 #include <cmath>
 
@@ -10,7 +11,7 @@ constexpr double kAlignedRad = 1e-9;
 
 }  // namespace
 
-void TrajectoryFollower::set_route(std::vector<common::Point> waypoints) {
+void TrajectoryFollower::set_route(std::vector<domain::Point2> waypoints) {
     route_ = std::move(waypoints);
     next_ = 0;
 }
@@ -20,12 +21,12 @@ void TrajectoryFollower::stop() {
     next_ = 0;
 }
 
-MotionStep TrajectoryFollower::step(common::Seconds dt) {
+MotionStep TrajectoryFollower::step(domain::Seconds dt) {
     MotionStep moved;
     double budget_s = dt.count();
     while (budget_s > 0.0 && next_ < route_.size()) {
         const auto target = route_[next_];
-        const double dist = common::distance_m(pose_.position(), target);
+        const double dist = domain::distance_m(pose_.position(), target);
         if (dist <= kArrivedM) {
             pose_.x_m = target.x_m;
             pose_.y_m = target.y_m;
@@ -34,7 +35,7 @@ MotionStep TrajectoryFollower::step(common::Seconds dt) {
             break;
         }
         const double heading = std::atan2(target.y_m - pose_.y_m, target.x_m - pose_.x_m);
-        const double turn = common::normalize_angle_rad(heading - pose_.yaw_rad);
+        const double turn = domain::normalize_angle_rad(heading - pose_.yaw_rad);
         if (std::fabs(turn) > kAlignedRad) {
             const double can_turn = limits_.turn_rate_radps * budget_s;
             if (can_turn >= std::fabs(turn)) {
@@ -42,7 +43,7 @@ MotionStep TrajectoryFollower::step(common::Seconds dt) {
                 budget_s -= std::fabs(turn) / limits_.turn_rate_radps;
                 moved.rotation_rad += std::fabs(turn);
             } else {
-                pose_.yaw_rad = common::normalize_angle_rad(pose_.yaw_rad + std::copysign(can_turn, turn));
+                pose_.yaw_rad = domain::normalize_angle_rad(pose_.yaw_rad + std::copysign(can_turn, turn));
                 moved.rotation_rad += can_turn;
                 budget_s = 0.0;
             }
@@ -64,25 +65,25 @@ MotionStep TrajectoryFollower::step(common::Seconds dt) {
             budget_s = 0.0;
         }
     }
-    moved.used = dt - common::Seconds{budget_s};
+    moved.used = dt - domain::Seconds{budget_s};
     return moved;
 }
 
-common::Seconds TrajectoryFollower::duration_of(MotionLimits limits, common::Pose start,
-                                                const std::vector<common::Point>& waypoints,
+domain::Seconds TrajectoryFollower::duration_of(MotionLimits limits, domain::Pose2 start,
+                                                const std::vector<domain::Point2>& waypoints,
                                                 MotionStep* totals) {
     MotionStep sum;
-    common::Pose p = start;
+    domain::Pose2 p = start;
     for (const auto& w : waypoints) {
-        const double dist = common::distance_m(p.position(), w);
+        const double dist = domain::distance_m(p.position(), w);
         if (dist <= kArrivedM) continue;
         const double heading = std::atan2(w.y_m - p.y_m, w.x_m - p.x_m);
-        sum.rotation_rad += std::fabs(common::normalize_angle_rad(heading - p.yaw_rad));
+        sum.rotation_rad += std::fabs(domain::normalize_angle_rad(heading - p.yaw_rad));
         sum.distance_m += dist;
         p = {w.x_m, w.y_m, heading};
     }
     if (totals != nullptr) *totals = sum;
-    return common::Seconds{sum.distance_m / limits.speed_mps +
+    return domain::Seconds{sum.distance_m / limits.speed_mps +
                            sum.rotation_rad / limits.turn_rate_radps};
 }
 

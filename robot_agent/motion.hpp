@@ -3,8 +3,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "common/geometry.hpp"
-#include "common/time.hpp"
+#include "domain/geometry.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::agent {
 
@@ -18,7 +18,7 @@ struct MotionLimits {
 struct MotionStep {
     double distance_m = 0.0;
     double rotation_rad = 0.0;  ///< absolute
-    common::Seconds used{0.0};  ///< of the step's duration
+    domain::Seconds used{0.0};  ///< of the step's duration
     bool reached_waypoint = false;
 };
 
@@ -27,32 +27,32 @@ struct MotionStep {
 /// acceleration limits). Advanced only by step().
 class TrajectoryFollower {
 public:
-    TrajectoryFollower(MotionLimits limits, common::Pose start) : limits_(limits), pose_(start) {}
+    TrajectoryFollower(MotionLimits limits, domain::Pose2 start) : limits_(limits), pose_(start) {}
 
     /// Replace the waypoints to visit, in order, starting from the current pose.
-    void set_route(std::vector<common::Point> waypoints);
+    void set_route(std::vector<domain::Point2> waypoints);
     /// Drop the route; the robot stands still.
     void stop();
     /// Advance by up to `dt` of simulated time. The step ends early when it reaches a waypoint
     /// (reached_waypoint, next_index() moved on) so the caller can act there, or when the route
     /// is finished.
-    MotionStep step(common::Seconds dt);
+    MotionStep step(domain::Seconds dt);
 
     [[nodiscard]] bool done() const { return next_ >= route_.size(); }
     /// Index of the waypoint being approached (== route size when done).
     [[nodiscard]] std::size_t next_index() const { return next_; }
-    [[nodiscard]] const common::Pose& pose() const { return pose_; }
+    [[nodiscard]] const domain::Pose2& pose() const { return pose_; }
     [[nodiscard]] const MotionLimits& limits() const { return limits_; }
 
     /// Time to follow `waypoints` from `start` at `limits`, and the distance and rotation.
-    [[nodiscard]] static common::Seconds duration_of(MotionLimits limits, common::Pose start,
-                                                     const std::vector<common::Point>& waypoints,
+    [[nodiscard]] static domain::Seconds duration_of(MotionLimits limits, domain::Pose2 start,
+                                                     const std::vector<domain::Point2>& waypoints,
                                                      MotionStep* totals = nullptr);
 
 private:
     MotionLimits limits_;
-    common::Pose pose_;
-    std::vector<common::Point> route_;
+    domain::Pose2 pose_;
+    std::vector<domain::Point2> route_;
     std::size_t next_ = 0;
 };
 

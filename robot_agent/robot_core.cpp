@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "domain/time_arithmetic.hpp"
 
 namespace roomwise::agent {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 constexpr double kGoalSnapM = 0.25;
 
 // The point of segment a-b closest to p.
-common::Point project(common::Point p, common::Point a, common::Point b) {
+domain::Point2 project(domain::Point2 p, domain::Point2 a, domain::Point2 b) {
     const double dx = b.x_m - a.x_m;
     const double dy = b.y_m - a.y_m;
     const double len2 = dx * dx + dy * dy;
@@ -23,15 +24,15 @@ common::Point project(common::Point p, common::Point a, common::Point b) {
 
 // Insert a door check into `leg` (the points driven after `from`) where it passes `door`.
 // Returns false when the leg never comes within `radius_m`.
-bool insert_door_check(std::vector<RoutePoint>& leg, common::Point from, common::Point door,
+bool insert_door_check(std::vector<RoutePoint>& leg, domain::Point2 from, domain::Point2 door,
                        int door_id, double radius_m) {
     double best = radius_m;
     std::size_t best_index = leg.size();
-    common::Point best_point;
-    common::Point prev = from;
+    domain::Point2 best_point;
+    domain::Point2 prev = from;
     for (std::size_t i = 0; i < leg.size(); ++i) {
         const auto q = project(door, prev, leg[i].point);
-        const double d = common::distance_m(q, door);
+        const double d = domain::distance_m(q, door);
         if (d <= best) {
             best = d;
             best_index = i;
@@ -40,7 +41,7 @@ bool insert_door_check(std::vector<RoutePoint>& leg, common::Point from, common:
         prev = leg[i].point;
     }
     if (best_index == leg.size()) return false;
-    if (common::distance_m(best_point, leg[best_index].point) < 1e-6 && leg[best_index].goal_index < 0) {
+    if (domain::distance_m(best_point, leg[best_index].point) < 1e-6 && leg[best_index].goal_index < 0) {
         leg[best_index].door_check = door_id;
     } else {
         leg.insert(leg.begin() + static_cast<std::ptrdiff_t>(best_index), RoutePoint{best_point, -1, door_id});
@@ -50,13 +51,13 @@ bool insert_door_check(std::vector<RoutePoint>& leg, common::Point from, common:
 
 }  // namespace
 
-std::vector<RoutePoint> build_route(const TaskAssignment& task, common::Pose start,
-                                    const std::map<int, common::Point>& door_points,
+std::vector<RoutePoint> build_route(const TaskAssignment& task, domain::Pose2 start,
+                                    const std::map<int, domain::Point2>& door_points,
                                     double door_pass_radius_m) {
     std::vector<RoutePoint> route;
     const bool check_doors = task.kind != TaskKind::kGather;
     std::size_t cursor = 0;
-    common::Point from = start.position();
+    domain::Point2 from = start.position();
     int previous_door = 0;
     for (std::size_t g = 0; g < task.goals.size(); ++g) {
         const auto& goal = task.goals[g];
@@ -66,12 +67,12 @@ std::vector<RoutePoint> build_route(const TaskAssignment& task, common::Pose sta
             std::size_t cut = task.path.size();
             std::size_t closest = cursor;
             for (std::size_t j = cursor; j < task.path.size(); ++j) {
-                const double d = common::distance_m(task.path[j], goal.point);
+                const double d = domain::distance_m(task.path[j], goal.point);
                 if (d <= kGoalSnapM) {
                     cut = j;
                     break;
                 }
-                if (d < common::distance_m(task.path[closest], goal.point)) closest = j;
+                if (d < domain::distance_m(task.path[closest], goal.point)) closest = j;
             }
             const bool snapped = cut < task.path.size();
             if (!snapped) cut = closest;
@@ -97,7 +98,7 @@ std::vector<RoutePoint> build_route(const TaskAssignment& task, common::Pose sta
     return route;
 }
 
-RobotCore::RobotCore(RobotConfig config, common::Pose start, double battery_pct,
+RobotCore::RobotCore(RobotConfig config, domain::Pose2 start, double battery_pct,
                      uint64_t first_measurement_id)
     : config_(std::move(config)),
       follower_(config_.motion, start),
@@ -116,7 +117,7 @@ void RobotCore::clear_doors() {
     ++doors_generation_;
 }
 
-absl::Status RobotCore::assign(TaskAssignment task, common::Timestamp now) {
+absl::Status RobotCore::assign(TaskAssignment task, domain::Timestamp now) {
     if (task_) {
         return absl::FailedPreconditionError(
             absl::StrCat("robot ", config_.robot_id, " is already running task ", current_task_id()));
@@ -126,16 +127,16 @@ absl::Status RobotCore::assign(TaskAssignment task, common::Timestamp now) {
                                                        task.task_ids.empty() ? 0 : task.task_ids[0],
                                                        "...] has no goals"));
     }
-    std::map<int, common::Point> door_points = config_.door_points;
+    std::map<int, domain::Point2> door_points = config_.door_points;
     for (const auto& [id, d] : doors_) door_points[id] = d.position;
     route_ = build_route(task, follower_.pose(), door_points, config_.door_pass_radius_m);
-    std::vector<common::Point> points;
+    std::vector<domain::Point2> points;
     points.reserve(route_.size());
     for (const auto& r : route_) points.push_back(r.point);
     const auto own_estimate = TrajectoryFollower::duration_of(config_.motion, follower_.pose(), points);
-    common::Seconds expected = own_estimate;
+    domain::Seconds expected = own_estimate;
     if (const auto& last = task.goals.back().expected_arrival; last && *last > now) {
-        expected = std::max(expected, common::Seconds(*last - now));
+        expected = std::max(expected, domain::Seconds(*last - now));
     }
     follower_.set_route(std::move(points));
     timer_.emplace(config_.timer, now, expected);
@@ -181,30 +182,30 @@ void RobotCore::charging_finished(bool ok, const std::string& error) {
     }
 }
 
-void RobotCore::step(common::Seconds dt, common::Timestamp now) {
+void RobotCore::step(domain::Seconds dt, domain::Timestamp now) {
     if (dt.count() <= 0.0) {
         sense(now);
         return;
     }
     // Sub-steps so that at a high clock speed the robot still senses each door it passes and
     // stops exactly at a closed door.
-    common::Seconds left = dt;
+    domain::Seconds left = dt;
     while (left.count() > 1e-12) {
-        const common::Seconds sub = std::min(left, config_.max_substep);
+        const domain::Seconds sub = std::min(left, config_.max_substep);
         left -= sub;
-        substep(sub, common::add(now, -left));
+        substep(sub, domain::add(now, -left));
     }
 }
 
-void RobotCore::substep(common::Seconds dt, common::Timestamp now) {
-    common::Seconds left = dt;
+void RobotCore::substep(domain::Seconds dt, domain::Timestamp now) {
+    domain::Seconds left = dt;
     while (phase_ == Phase::kMoving && !blocked_ && battery_pct_ > 0.0 && left.count() > 1e-12) {
         const auto before = follower_.next_index();
         // Never drive further than the battery lasts: the robot stops where it runs empty.
         const double worst_pct_per_s = std::max(config_.battery.w_position_pct_per_m * config_.motion.speed_mps,
                                                 config_.battery.w_angle_pct_per_rad * config_.motion.turn_rate_radps);
-        const common::Seconds affordable =
-            worst_pct_per_s > 0.0 ? common::Seconds{battery_pct_ / worst_pct_per_s} : left;
+        const domain::Seconds affordable =
+            worst_pct_per_s > 0.0 ? domain::Seconds{battery_pct_ / worst_pct_per_s} : left;
         const auto moved = follower_.step(std::min(left, affordable));
         left -= moved.used;
         const double drain = config_.battery.drain_pct(moved.distance_m, moved.rotation_rad);
@@ -225,7 +226,7 @@ void RobotCore::substep(common::Seconds dt, common::Timestamp now) {
     }
 }
 
-void RobotCore::on_waypoint_reached(std::size_t index, common::Timestamp now) {
+void RobotCore::on_waypoint_reached(std::size_t index, domain::Timestamp now) {
     if (index >= route_.size()) return;
     route_done_ = index + 1;
     const auto& point = route_[index];
@@ -269,7 +270,7 @@ void RobotCore::add_odometry(const MotionStep& moved, double drain_pct) {
     trip_ += Odometry{moved.distance_m, moved.rotation_rad, drain_pct, moved.used.count()};
 }
 
-void RobotCore::sense(common::Timestamp now) {
+void RobotCore::sense(domain::Timestamp now) {
     for (const auto& obs : sensing_.observe(follower_.pose().position(), now, doors_, doors_generation_)) {
         outbox_.add(obs);
     }

@@ -26,10 +26,10 @@ struct RobotConfig {
     /// A door counts as passed when the route comes this close to its sensing point.
     double door_pass_radius_m = 0.75;
     /// Longest simulated sub-step, so sensing and door checks do not skip at high clock speed.
-    common::Seconds max_substep{0.1};
+    domain::Seconds max_substep{0.1};
     std::chrono::milliseconds measurement_resend_after{3000};
     /// Door sensing points known from the building, for the door rule before any broadcast.
-    std::map<int, common::Point> door_points;
+    std::map<int, domain::Point2> door_points;
 };
 
 /// A charging task has reached its station: the adapter calls ChargingStations.Charge.
@@ -41,7 +41,7 @@ struct ChargeCall {
 
 /// One waypoint of the route the robot drives, with what happens on reaching it.
 struct RoutePoint {
-    common::Point point;
+    domain::Point2 point;
     int goal_index = -1;   ///< reaching it completes this goal
     int door_check = 0;    ///< reaching it means entering this door's room: door must be open
 };
@@ -50,8 +50,8 @@ struct RoutePoint {
 /// appended where the path does not reach it), and a door check where the route passes the door
 /// of a goal's room (or, without a path, a detour via that door's point). Gather tasks never
 /// check doors: the robot measures them from outside.
-[[nodiscard]] std::vector<RoutePoint> build_route(const TaskAssignment& task, common::Pose start,
-                                                  const std::map<int, common::Point>& door_points,
+[[nodiscard]] std::vector<RoutePoint> build_route(const TaskAssignment& task, domain::Pose2 start,
+                                                  const std::map<int, domain::Point2>& door_points,
                                                   double door_pass_radius_m);
 
 /// The pure robot (thesis 4.3.2): motion, battery (eq. 3.1), door sensing with an outbox, and
@@ -59,7 +59,7 @@ struct RoutePoint {
 /// adapter feeds in messages and time through step().
 class RobotCore {
 public:
-    RobotCore(RobotConfig config, common::Pose start, double battery_pct, uint64_t first_measurement_id);
+    RobotCore(RobotConfig config, domain::Pose2 start, double battery_pct, uint64_t first_measurement_id);
 
     // --- inputs ---
     /// The latest door broadcast (replaces the previous one).
@@ -67,7 +67,7 @@ public:
     /// The broadcast is gone (simulator unreachable): no door states known.
     void clear_doors();
     /// Start executing `task` at `now`. Fails if a task is already running or it has no goal.
-    absl::Status assign(TaskAssignment task, common::Timestamp now);
+    absl::Status assign(TaskAssignment task, domain::Timestamp now);
     /// Stop the current task if it is one of `task_ids`; it fails with "canceled".
     bool cancel(const std::vector<int64_t>& task_ids, const std::string& reason);
     /// Forget the current task without a result (the server no longer lists it).
@@ -79,7 +79,7 @@ public:
     /// Block motion (an obstacle), for tests of the stuck detection.
     void set_blocked(bool blocked) { blocked_ = blocked; }
     /// Advance simulated time by `dt`, ending at `now`.
-    void step(common::Seconds dt, common::Timestamp now);
+    void step(domain::Seconds dt, domain::Timestamp now);
 
     // --- outputs ---
     /// The finished task's result, once.
@@ -88,7 +88,7 @@ public:
     [[nodiscard]] std::optional<ChargeCall> take_charge_call();
     MeasurementOutbox& outbox() { return outbox_; }
 
-    [[nodiscard]] const common::Pose& pose() const { return follower_.pose(); }
+    [[nodiscard]] const domain::Pose2& pose() const { return follower_.pose(); }
     [[nodiscard]] double battery_pct() const { return battery_pct_; }
     [[nodiscard]] bool busy() const { return task_.has_value(); }
     [[nodiscard]] bool charging() const { return phase_ == Phase::kCharging; }
@@ -100,10 +100,10 @@ public:
 private:
     enum class Phase { kIdle, kMoving, kCharging };
 
-    void substep(common::Seconds dt, common::Timestamp now);
-    void on_waypoint_reached(std::size_t index, common::Timestamp now);
+    void substep(domain::Seconds dt, domain::Timestamp now);
+    void on_waypoint_reached(std::size_t index, domain::Timestamp now);
     void finish(bool succeeded, std::string description);
-    void sense(common::Timestamp now);
+    void sense(domain::Timestamp now);
     void add_odometry(const MotionStep& moved, double drain_pct);
 
     RobotConfig config_;

@@ -67,7 +67,7 @@ absl::StatusOr<std::shared_ptr<grpc::Channel>> make_robot_channel(
 
 class RobotSession::Impl {
 public:
-    Impl(SessionConfig session, RobotConfig robot, common::Pose start, double battery_pct,
+    Impl(SessionConfig session, RobotConfig robot, domain::Pose2 start, double battery_pct,
          std::shared_ptr<grpc::Channel> server, std::shared_ptr<grpc::Channel> sim)
         : session_(session),
           robot_id_(robot.robot_id),
@@ -177,7 +177,7 @@ private:
 
     void tick() {
         const auto sim_now = clock_.now();
-        const common::Seconds dt = sim_now - last_sim_now_;
+        const domain::Seconds dt = sim_now - last_sim_now_;
         last_sim_now_ = sim_now;
 
         if (stream_) {
@@ -239,7 +239,7 @@ private:
         maybe_request_task(steady);
     }
 
-    void handle(const v1::ServerMessage& m, common::Timestamp sim_now) {
+    void handle(const v1::ServerMessage& m, domain::Timestamp sim_now) {
         switch (m.body_case()) {
             case v1::ServerMessage::kWelcome: on_welcome(m.welcome()); break;
             case v1::ServerMessage::kGoal: on_goal(m.goal(), sim_now); break;
@@ -334,7 +334,7 @@ private:
                      w.lease_seconds(), listed.size());
     }
 
-    void on_goal(const v1::TaskGoal& g, common::Timestamp sim_now) {
+    void on_goal(const v1::TaskGoal& g, domain::Timestamp sim_now) {
         awaiting_answer_ = false;
         auto task = from_proto(g);
         absl::Status status;
@@ -521,7 +521,7 @@ private:
     std::mutex core_mu_;
     RobotCore core_;
     domain::ScaledClock clock_;
-    common::Timestamp last_sim_now_;
+    domain::Timestamp last_sim_now_;
 
     std::unique_ptr<v1::RobotLink::Stub> link_stub_;
     std::unique_ptr<v1::DoorSensors::Stub> doors_stub_;
@@ -556,7 +556,7 @@ private:
     std::atomic<bool> charge_active_{false};
 };
 
-RobotSession::RobotSession(SessionConfig session, RobotConfig robot, common::Pose start,
+RobotSession::RobotSession(SessionConfig session, RobotConfig robot, domain::Pose2 start,
                            double battery_pct, std::shared_ptr<grpc::Channel> server,
                            std::shared_ptr<grpc::Channel> sim)
     : impl_(std::make_unique<Impl>(session, std::move(robot), start, battery_pct, std::move(server),

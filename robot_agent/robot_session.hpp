@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "common/geometry.hpp"
+#include "domain/geometry.hpp"
 #include "common/server_connection.hpp"
 #include "robot_agent/robot_core.hpp"
 
@@ -30,7 +30,7 @@ struct SessionConfig {
 /// until common::Shutdown is requested.
 class RobotSession {
 public:
-    RobotSession(SessionConfig session, RobotConfig robot, common::Pose start, double battery_pct,
+    RobotSession(SessionConfig session, RobotConfig robot, domain::Pose2 start, double battery_pct,
                  std::shared_ptr<grpc::Channel> server, std::shared_ptr<grpc::Channel> sim);
     ~RobotSession();
     RobotSession(const RobotSession&) = delete;

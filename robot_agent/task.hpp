@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "common/geometry.hpp"
-#include "common/time.hpp"
+#include "domain/geometry.hpp"
+#include "domain/time.hpp"
 #include "robot_agent/odometry.hpp"
 
 namespace roomwise::agent {
@@ -17,8 +17,8 @@ enum class TaskKind { kGather, kExecute, kCharging };
 /// One goal of a task (thesis table 4.3).
 struct TaskGoalPoint {
     int64_t task_id = 0;
-    common::Point point;
-    std::optional<common::Timestamp> expected_arrival;
+    domain::Point2 point;
+    std::optional<domain::Timestamp> expected_arrival;
     /// The door of the room the goal lies in; 0 for the corridor.
     int door_id = 0;
 };
@@ -29,7 +29,7 @@ struct TaskAssignment {
     std::vector<int64_t> task_ids;
     TaskKind kind = TaskKind::kExecute;
     std::vector<TaskGoalPoint> goals;
-    std::vector<common::Point> path;  ///< may be empty: then straight lines (via doors)
+    std::vector<domain::Point2> path;  ///< may be empty: then straight lines (via doors)
     int64_t attempt_token = 0;
     int station_id = 0;        ///< charging tasks
     int door_id = 0;           ///< gather tasks

@@ -39,7 +39,7 @@ absl::Status ChargingStation::start(const std::string& robot_id, double battery_
     return absl::OkStatus();
 }
 
-bool ChargingStation::step(common::Seconds dt) {
+bool ChargingStation::step(domain::Seconds dt) {
     if (snapshot_.state != StationState::kCharging || dt.count() <= 0.0) return false;
     snapshot_.battery_pct = std::min(charge_to_pct_, snapshot_.battery_pct + config_.rate_pct_per_s * dt.count());
     snapshot_.remaining_s = (charge_to_pct_ - snapshot_.battery_pct) / config_.rate_pct_per_s;

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "absl/status/status.h"
-#include "common/time.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::sim {
 
@@ -36,7 +36,7 @@ public:
     [[nodiscard]] absl::Status start(const std::string& robot_id, double battery_pct, double charge_to_pct);
     /// The charging event over `dt` simulated seconds. Returns true when this step finished the
     /// charge (Charging -> ChargingFinished).
-    bool step(common::Seconds dt);
+    bool step(domain::Seconds dt);
     /// The robot leaves: Charging or ChargingFinished -> Free. Fails for another robot.
     [[nodiscard]] absl::Status leave(const std::string& robot_id);
 

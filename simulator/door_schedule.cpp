@@ -86,8 +86,8 @@ absl::StatusOr<DoorSchedule> DoorSchedule::parse(std::string_view yaml_text) {
                 return absl::InvalidArgumentError(
                     absl::StrCat("door schedule: dwell_minutes [", lo, ", ", hi, "] needs 0 < min <= max"));
             }
-            out.dwell_min_ = common::Seconds{lo * 60.0};
-            out.dwell_max_ = common::Seconds{hi * 60.0};
+            out.dwell_min_ = domain::Seconds{lo * 60.0};
+            out.dwell_max_ = domain::Seconds{hi * 60.0};
         }
         if (const auto profiles = root["profiles"]) {
             for (const auto& kv : profiles) {

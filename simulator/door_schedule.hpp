@@ -6,14 +6,15 @@
 #include <string_view>
 
 #include "absl/status/statusor.h"
-#include "common/time.hpp"
+#include "domain/time.hpp"
+#include "domain/week_hour.hpp"
 
 namespace roomwise::sim {
 
 /// Open probability per ISO weekday (index 0 = Monday) and UTC hour.
 struct OpenProfile {
     std::array<std::array<double, 24>, 7> p{};
-    [[nodiscard]] double at(common::WeekHour t) const {
+    [[nodiscard]] double at(domain::WeekHour t) const {
         return p[static_cast<std::size_t>(t.iso_weekday - 1)][static_cast<std::size_t>(t.hour)];
     }
 };
@@ -30,19 +31,19 @@ public:
     /// kind's profile, else the default profile.
     [[nodiscard]] const OpenProfile& profile_for(int door_id, const std::string& room_kind) const;
     [[nodiscard]] double open_probability(int door_id, const std::string& room_kind,
-                                          common::Timestamp at) const {
-        return profile_for(door_id, room_kind).at(common::week_hour_of(at));
+                                          domain::Timestamp at) const {
+        return profile_for(door_id, room_kind).at(domain::week_hour_of(at));
     }
     /// A sampled door state holds for a uniform duration in [min, max] (simulated).
-    [[nodiscard]] common::Seconds dwell_min() const { return dwell_min_; }
-    [[nodiscard]] common::Seconds dwell_max() const { return dwell_max_; }
+    [[nodiscard]] domain::Seconds dwell_min() const { return dwell_min_; }
+    [[nodiscard]] domain::Seconds dwell_max() const { return dwell_max_; }
 
 private:
     std::map<std::string, OpenProfile> profiles_;
     std::map<int, OpenProfile> doors_;
     OpenProfile default_;
-    common::Seconds dwell_min_{120.0};
-    common::Seconds dwell_max_{600.0};
+    domain::Seconds dwell_min_{120.0};
+    domain::Seconds dwell_max_{600.0};
 };
 
 }  // namespace roomwise::sim

@@ -1,4 +1,5 @@
 #include "simulator/door_simulator.hpp"
+#include "domain/time_arithmetic.hpp"
 
 namespace roomwise::sim {
 
@@ -10,16 +11,16 @@ DoorSimulator::DoorSimulator(const DoorSchedule& schedule, std::vector<SimDoor> 
     }
 }
 
-void DoorSimulator::resample(Track& t, common::Timestamp at) {
+void DoorSimulator::resample(Track& t, domain::Timestamp at) {
     const double p = schedule_.open_probability(t.door.id, t.door.room_kind, at);
     std::bernoulli_distribution open(p);
     std::uniform_real_distribution<double> dwell(schedule_.dwell_min().count(), schedule_.dwell_max().count());
     t.open = open(t.rng);
     t.since = at;
-    t.next_change = common::add(at, common::Seconds{dwell(t.rng)});
+    t.next_change = domain::add(at, domain::Seconds{dwell(t.rng)});
 }
 
-void DoorSimulator::advance(common::Timestamp now) {
+void DoorSimulator::advance(domain::Timestamp now) {
     for (auto& t : tracks_) {
         if (!t.started) {
             t.started = true;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "common/geometry.hpp"
-#include "common/time.hpp"
+#include "domain/geometry.hpp"
+#include "domain/time.hpp"
 #include "simulator/door_schedule.hpp"
 
 namespace roomwise::sim {
@@ -14,7 +14,7 @@ namespace roomwise::sim {
 /// A door as the simulator knows it.
 struct SimDoor {
     int id = 0;
-    common::Point position;
+    domain::Point2 position;
     int room_id = 0;
     std::string room_kind;
 };
@@ -22,9 +22,9 @@ struct SimDoor {
 /// One door's simulated state (thesis table 4.1).
 struct DoorStateValue {
     int door_id = 0;
-    common::Point position;
+    domain::Point2 position;
     bool open = false;
-    common::Timestamp since;
+    domain::Timestamp since;
 };
 
 /// Samples door states from the schedule: each door holds a state for a random dwell time,
@@ -35,7 +35,7 @@ public:
     DoorSimulator(const DoorSchedule& schedule, std::vector<SimDoor> doors, uint64_t seed);
 
     /// Bring every door up to `now` (simulated).
-    void advance(common::Timestamp now);
+    void advance(domain::Timestamp now);
     [[nodiscard]] std::vector<DoorStateValue> states() const;
 
 private:
@@ -44,10 +44,10 @@ private:
         std::mt19937_64 rng;
         bool started = false;
         bool open = false;
-        common::Timestamp since;
-        common::Timestamp next_change;
+        domain::Timestamp since;
+        domain::Timestamp next_change;
     };
-    void resample(Track& t, common::Timestamp at);
+    void resample(Track& t, domain::Timestamp at);
 
     const DoorSchedule& schedule_;
     std::vector<Track> tracks_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include "domain/time_arithmetic.hpp"
 
 namespace roomwise::sim {
 
@@ -91,12 +92,12 @@ std::size_t FreePointSampler::room_cell_count() const {
     return n;
 }
 
-common::Point FreePointSampler::jitter(common::Cell c, std::mt19937_64& /*rng*/) const {
+domain::Point2 FreePointSampler::jitter(common::Cell c, std::mt19937_64& /*rng*/) const {
     // The cell centre: its clearance was measured there.
     return building_.grid.centre_of(c);
 }
 
-std::optional<common::Point> FreePointSampler::sample(std::mt19937_64& rng, double room_fraction) const {
+std::optional<domain::Point2> FreePointSampler::sample(std::mt19937_64& rng, double room_fraction) const {
     const bool want_room = std::bernoulli_distribution(room_fraction)(rng);
     const bool use_room = want_room ? !rooms_.empty() : corridor_.empty();
     if (use_room && !rooms_.empty()) {
@@ -113,11 +114,11 @@ WorkloadGenerator::WorkloadGenerator(WorkloadConfig config, const common::Buildi
     : config_(config), sampler_(building, config.clearance_m), rng_(config.seed),
       deadline_rng_(config.seed ^ 0x9e3779b97f4a7c15ULL) {}
 
-Submission WorkloadGenerator::make(common::Timestamp arrival) {
+Submission WorkloadGenerator::make(domain::Timestamp arrival) {
     Submission s;
     if (config_.deadline_fraction > 0.0 &&
         std::bernoulli_distribution(std::min(1.0, config_.deadline_fraction))(deadline_rng_)) {
-        s.deadline = common::add(arrival, common::Seconds{config_.deadline_min * 60.0});
+        s.deadline = domain::add(arrival, domain::Seconds{config_.deadline_min * 60.0});
     }
     s.priority = std::uniform_int_distribution<int>(2, 4)(rng_);
     int n = 1;
@@ -130,12 +131,12 @@ Submission WorkloadGenerator::make(common::Timestamp arrival) {
     return s;
 }
 
-std::vector<Submission> WorkloadGenerator::due(common::Timestamp now) {
+std::vector<Submission> WorkloadGenerator::due(domain::Timestamp now) {
     std::vector<Submission> out;
     if (config_.tasks_per_hour <= 0.0) return out;
     std::exponential_distribution<double> gap(config_.tasks_per_hour / 3600.0);
     if (!next_) {
-        next_ = common::add(config_.start.value_or(now), common::Seconds{gap(rng_)});
+        next_ = domain::add(config_.start.value_or(now), domain::Seconds{gap(rng_)});
         if (!config_.start) return out;
     }
     // Bounded per call so a clock jump does not flood the server. Counted from a fixed start
@@ -143,9 +144,9 @@ std::vector<Submission> WorkloadGenerator::due(common::Timestamp now) {
     // otherwise the process restarts from `now`.
     while (*next_ <= now && out.size() < kMaxPerCall) {
         out.push_back(make(*next_));
-        next_ = common::add(*next_, common::Seconds{gap(rng_)});
+        next_ = domain::add(*next_, domain::Seconds{gap(rng_)});
     }
-    if (*next_ <= now && !config_.start) next_ = common::add(now, common::Seconds{gap(rng_)});
+    if (*next_ <= now && !config_.start) next_ = domain::add(now, domain::Seconds{gap(rng_)});
     std::erase_if(out, [](const Submission& s) { return s.points.empty(); });
     return out;
 }

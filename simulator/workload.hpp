@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/building.hpp"
-#include "common/time.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::sim {
 
@@ -25,12 +25,12 @@ public:
 
     /// A point in a room with probability `room_fraction`, else in the corridor (falls back to
     /// the other when one has no free cell). nullopt when the building has no free cell at all.
-    [[nodiscard]] std::optional<common::Point> sample(std::mt19937_64& rng, double room_fraction) const;
+    [[nodiscard]] std::optional<domain::Point2> sample(std::mt19937_64& rng, double room_fraction) const;
     [[nodiscard]] std::size_t room_cell_count() const;
     [[nodiscard]] std::size_t corridor_cell_count() const { return corridor_.size(); }
 
 private:
-    [[nodiscard]] common::Point jitter(common::Cell c, std::mt19937_64& rng) const;
+    [[nodiscard]] domain::Point2 jitter(common::Cell c, std::mt19937_64& rng) const;
     const common::Building& building_;
     double clearance_m_;
     std::vector<std::vector<common::Cell>> rooms_;  // non-empty rooms only
@@ -49,7 +49,7 @@ struct WorkloadConfig {
     /// ones already due are submitted at once (kMaxPerCall per call, the rest on the next ones,
     /// never dropped): runs with the same seed then submit the same tasks whatever their
     /// start-up delay or a slow server (the evaluation).
-    std::optional<common::Timestamp> start;
+    std::optional<domain::Timestamp> start;
     /// Share of submissions (0..1) given a deadline `deadline_min` minutes after their arrival.
     /// Drawn from a stream of its own, so the tasks themselves (points, priorities, arrival
     /// times) are the same whatever the share; 0 (the default) draws nothing.
@@ -59,9 +59,9 @@ struct WorkloadConfig {
 
 /// One submission: SubmitTask (one point) or SubmitChain (several), priority 2..4.
 struct Submission {
-    std::vector<common::Point> points;
+    std::vector<domain::Point2> points;
     int priority = 2;
-    std::optional<common::Timestamp> deadline;  ///< SubmitTask/SubmitChain deadline; none: unset
+    std::optional<domain::Timestamp> deadline;  ///< SubmitTask/SubmitChain deadline; none: unset
 };
 
 /// Poisson arrivals of execute tasks in simulated time.
@@ -72,15 +72,15 @@ public:
 
     WorkloadGenerator(WorkloadConfig config, const common::Building& building);
     /// The submissions that arrived up to `now`; the first call only starts the process.
-    [[nodiscard]] std::vector<Submission> due(common::Timestamp now);
+    [[nodiscard]] std::vector<Submission> due(domain::Timestamp now);
 
 private:
-    [[nodiscard]] Submission make(common::Timestamp arrival);
+    [[nodiscard]] Submission make(domain::Timestamp arrival);
     WorkloadConfig config_;
     FreePointSampler sampler_;
     std::mt19937_64 rng_;
     std::mt19937_64 deadline_rng_;  ///< only for deadlines: the tasks stay the same
-    std::optional<common::Timestamp> next_;
+    std::optional<domain::Timestamp> next_;
 };
 
 }  // namespace roomwise::sim

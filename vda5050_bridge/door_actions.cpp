@@ -47,7 +47,7 @@ std::vector<agent::DoorObservation> door_observations(const State& state) {
         if (info.info_type != kDoorStateInfo) continue;
         std::optional<int> door;
         std::optional<bool> open;
-        std::optional<common::Timestamp> at;
+        std::optional<domain::Timestamp> at;
         for (const auto& r : info.references) {
             int id = 0;
             if (r.key == "doorId" && absl::SimpleAtoi(r.value, &id) && id > 0) door = id;

@@ -95,7 +95,7 @@ std::vector<std::string> DoorSensorReader::topics() const {
 }
 
 std::variant<std::optional<agent::DoorObservation>, Rejection> DoorSensorReader::on_message(
-    const std::string& topic, std::string_view payload, common::Timestamp now) {
+    const std::string& topic, std::string_view payload, domain::Timestamp now) {
     auto it = by_topic_.find(topic);
     if (it == by_topic_.end()) return std::optional<agent::DoorObservation>{};
     const auto& m = it->second;
@@ -133,7 +133,7 @@ std::variant<std::optional<agent::DoorObservation>, Rejection> DoorSensorReader:
     }
     const bool open = same_value(value, m.open_when);
     auto& last = last_[topic];
-    const bool first = last.at == common::Timestamp{};
+    const bool first = last.at == domain::Timestamp{};
     if (!first && last.open == open && now - last.at < remeasure_after_)
         return std::optional<agent::DoorObservation>{};
     last = Last{open, now};

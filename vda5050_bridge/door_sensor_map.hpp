@@ -45,13 +45,13 @@ public:
     /// sensor), or a Rejection (not JSON, too deep or large, no such field, a value that is
     /// neither the open value nor of its type).
     [[nodiscard]] std::variant<std::optional<agent::DoorObservation>, Rejection> on_message(
-        const std::string& topic, std::string_view payload, common::Timestamp now);
+        const std::string& topic, std::string_view payload, domain::Timestamp now);
     [[nodiscard]] std::vector<std::string> topics() const;
 
 private:
     struct Last {
         bool open = false;
-        common::Timestamp at;
+        domain::Timestamp at;
     };
     std::map<std::string, DoorSensorMapping> by_topic_;
     std::chrono::seconds remeasure_after_;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/time.hpp"
+#include "domain/time.hpp"
 #include "nlohmann/json.hpp"
 #include "vda5050_bridge/vehicle_id.hpp"
 
@@ -20,7 +20,7 @@ namespace roomwise::vda5050 {
 /// The header every message starts with (section 6.5.1). headerId counts per topic and sender.
 struct Header {
     uint32_t header_id = 0;
-    common::Timestamp timestamp;
+    domain::Timestamp timestamp;
     VehicleId vehicle;  ///< manufacturer and serialNumber; interfaceName is not in the message
 };
 

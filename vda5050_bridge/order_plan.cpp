@@ -10,7 +10,7 @@
 namespace roomwise::vda5050 {
 namespace {
 
-Node make_node(std::string id, uint32_t seq, common::Point p, const std::string& map_id) {
+Node make_node(std::string id, uint32_t seq, domain::Point2 p, const std::string& map_id) {
     Node n;
     n.node_id = std::move(id);
     n.sequence_id = seq;
@@ -75,7 +75,7 @@ uint32_t OrderPlan::last_released_sequence_id() const {
     return nodes[std::min(released, nodes.size()) - 1].node.sequence_id;
 }
 
-OrderPlan plan_order(const agent::TaskAssignment& task, common::Pose start,
+OrderPlan plan_order(const agent::TaskAssignment& task, domain::Pose2 start,
                      const OrderOptions& options) {
     OrderPlan plan;
     plan.task = task;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "common/geometry.hpp"
+#include "domain/geometry.hpp"
 #include "robot_agent/task.hpp"
 #include "vda5050_bridge/messages.hpp"
 
@@ -17,7 +17,7 @@ namespace roomwise::vda5050 {
 struct OrderOptions {
     std::string map_id = "roomwise";
     /// Door sensing points of the building (door id -> point), from the server's building.
-    std::map<int, common::Point> door_points;
+    std::map<int, domain::Point2> door_points;
     double door_pass_radius_m = 0.75;
     /// Nodes released per order (update); 0 releases the whole route at once. With N > 0 the
     /// rest is sent as horizon and released by order updates as the vehicle advances.
@@ -57,7 +57,7 @@ struct OrderPlan {
 /// at each goal, a door node where the route enters a goal's room (with a senseDoor action),
 /// a charging task's last node with startCharging, a gather task's with a non-failing senseDoor.
 /// The order id is "roomwise-<attempt token>".
-[[nodiscard]] OrderPlan plan_order(const agent::TaskAssignment& task, common::Pose start,
+[[nodiscard]] OrderPlan plan_order(const agent::TaskAssignment& task, domain::Pose2 start,
                                    const OrderOptions& options);
 
 /// The first order message of `plan` (orderUpdateId 0): all nodes, the first `released` as base.

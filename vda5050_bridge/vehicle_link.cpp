@@ -249,7 +249,7 @@ private:
         if (!last_state_) return;
         set_battery(std::clamp(last_state_->battery_charge_pct, 0.0, 100.0));
         if (last_state_->position) {
-            *pose = common::to_proto(common::Pose{last_state_->position->x_m,
+            *pose = common::to_proto(domain::Pose2{last_state_->position->x_m,
                                                   last_state_->position->y_m,
                                                   last_state_->position->theta_rad});
         }
@@ -447,7 +447,7 @@ private:
             return;
         }
         const auto& p = *last_state_->position;
-        auto plan = plan_order(task, common::Pose{p.x_m, p.y_m, p.theta_rad}, config_.orders);
+        auto plan = plan_order(task, domain::Pose2{p.x_m, p.y_m, p.theta_rad}, config_.orders);
         const auto order = first_order(plan, config_.orders, header(Topic::kOrder));
         spdlog::info("{}: task {} ({}, token {}) -> order {} with {} nodes ({} released)", id(),
                      ids_text(task.task_ids), agent::to_string(task.kind), task.attempt_token,
@@ -543,7 +543,7 @@ private:
     bool vehicle_online_ = false;
     std::optional<State> last_state_;
     std::string factsheet_;
-    std::set<std::pair<int, common::Timestamp>> seen_observations_;
+    std::set<std::pair<int, domain::Timestamp>> seen_observations_;
     std::map<int, agent::DoorObservation> last_seen_;  ///< latest doorState information per door
     std::optional<OrderTracker> tracker_;
     Steady::time_point order_sent_;

@@ -4,11 +4,11 @@
 
 namespace roomwise::vda5050 {
 
-std::string format_wire_time(common::Timestamp t) {
+std::string format_wire_time(domain::Timestamp t) {
     return absl::FormatTime("%Y-%m-%dT%H:%M:%E3SZ", absl::FromChrono(t), absl::UTCTimeZone());
 }
 
-std::optional<common::Timestamp> parse_wire_time(std::string_view text) {
+std::optional<domain::Timestamp> parse_wire_time(std::string_view text) {
     absl::Time t;
     std::string err;
     if (!absl::ParseTime(absl::RFC3339_full, std::string(text), &t, &err)) return std::nullopt;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "common/geometry.hpp"
+#include "domain/geometry.hpp"
 #include "common/occupancy_grid.hpp"
 
 namespace roomwise::common {
@@ -15,7 +15,7 @@ struct Room {
     std::string name;
     std::string kind;
     double x_min_m = 0, x_max_m = 0, y_min_m = 0, y_max_m = 0;
-    [[nodiscard]] bool contains(Point p) const {
+    [[nodiscard]] bool contains(domain::Point2 p) const {
         return p.x_m >= x_min_m && p.x_m <= x_max_m && p.y_m >= y_min_m && p.y_m <= y_max_m;
     }
 };
@@ -24,14 +24,14 @@ struct Room {
 struct Door {
     int id = 0;
     std::string name;
-    Point position;
+    domain::Point2 position;
     int room_id = 0;
 };
 
 struct Station {
     int id = 0;
     std::string name;
-    Point position;
+    domain::Point2 position;
 };
 
 /// What agent and simulator know of the building (EnvironmentService.GetBuilding).
@@ -43,7 +43,7 @@ struct Building {
     std::vector<Station> stations;
 
     /// The room containing `p`, or nullptr for the corridor.
-    [[nodiscard]] const Room* room_at(Point p) const {
+    [[nodiscard]] const Room* room_at(domain::Point2 p) const {
         for (const auto& r : rooms) {
             if (r.contains(p)) return &r;
         }
@@ -60,7 +60,7 @@ struct Building {
 /// Up to `count` corridor points (free, outside every room, `clearance_m` from walls and
 /// `spacing_m` apart, away from stations), ordered along the corridor; used as default robot
 /// start poses. Deterministic.
-[[nodiscard]] std::vector<Point> corridor_points(const Building& b, std::size_t count,
+[[nodiscard]] std::vector<domain::Point2> corridor_points(const Building& b, std::size_t count,
                                                  double clearance_m, double spacing_m);
 
 }  // namespace roomwise::common

@@ -50,7 +50,7 @@ absl::StatusOr<OccupancyGrid> OccupancyGrid::from_rle(double origin_x_m, double 
     return OccupancyGrid(origin_x_m, origin_y_m, resolution_m, width, height, std::move(values));
 }
 
-std::optional<Cell> OccupancyGrid::cell_of(Point p) const {
+std::optional<Cell> OccupancyGrid::cell_of(domain::Point2 p) const {
     const double fx = (p.x_m - origin_x_m_) / resolution_m_;
     const double fy = (p.y_m - origin_y_m_) / resolution_m_;
     if (!(fx >= 0.0) || !(fy >= 0.0) || fx >= width_ || fy >= height_) return std::nullopt;
@@ -59,12 +59,12 @@ std::optional<Cell> OccupancyGrid::cell_of(Point p) const {
     return Cell{col, row};
 }
 
-Point OccupancyGrid::centre_of(Cell c) const {
+domain::Point2 OccupancyGrid::centre_of(Cell c) const {
     return {origin_x_m_ + (c.col + 0.5) * resolution_m_,
             origin_y_m_ + (height_ - 1 - c.row + 0.5) * resolution_m_};
 }
 
-bool OccupancyGrid::is_free(Point p, double clearance_m) const {
+bool OccupancyGrid::is_free(domain::Point2 p, double clearance_m) const {
     const auto c = cell_of(p);
     return c && values_[index(*c)] == 0 && clearance_m_[index(*c)] + 1e-6 >= clearance_m;
 }

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/geometry.hpp"
+#include "domain/geometry.hpp"
 
 namespace roomwise::common {
 
@@ -34,14 +34,14 @@ public:
     [[nodiscard]] double resolution_m() const { return resolution_m_; }
 
     /// The cell containing `p`, or nullopt outside the map.
-    [[nodiscard]] std::optional<Cell> cell_of(Point p) const;
+    [[nodiscard]] std::optional<Cell> cell_of(domain::Point2 p) const;
     /// Centre of `c`.
-    [[nodiscard]] Point centre_of(Cell c) const;
+    [[nodiscard]] domain::Point2 centre_of(Cell c) const;
     /// The raw value of `c` (precondition: inside the map).
     [[nodiscard]] int8_t value(Cell c) const { return values_[index(c)]; }
     /// True if `p` is in a free cell whose distance to any occupied or unknown cell (or the map
     /// border) is at least `clearance_m`.
-    [[nodiscard]] bool is_free(Point p, double clearance_m) const;
+    [[nodiscard]] bool is_free(domain::Point2 p, double clearance_m) const;
     /// Distance from the centre of `c` to the nearest non-free cell, metres (chamfer estimate).
     [[nodiscard]] double clearance_m(Cell c) const { return clearance_m_[index(c)]; }
 

@@ -2,12 +2,12 @@
 
 namespace roomwise::common {
 
-Timestamp from_proto(const google::protobuf::Timestamp& t) {
-    return Timestamp{std::chrono::duration_cast<Timestamp::duration>(
+domain::Timestamp from_proto(const google::protobuf::Timestamp& t) {
+    return domain::Timestamp{std::chrono::duration_cast<domain::Timestamp::duration>(
         std::chrono::seconds{t.seconds()} + std::chrono::nanoseconds{t.nanos()})};
 }
 
-google::protobuf::Timestamp to_proto(Timestamp t) {
+google::protobuf::Timestamp to_proto(domain::Timestamp t) {
     using namespace std::chrono;
     const auto ns = duration_cast<nanoseconds>(t.time_since_epoch()).count();
     google::protobuf::Timestamp out;
@@ -22,9 +22,9 @@ google::protobuf::Timestamp to_proto(Timestamp t) {
     return out;
 }
 
-Pose from_proto(const roomwise::v1::Pose& p) { return {p.x(), p.y(), p.yaw()}; }
+domain::Pose2 from_proto(const roomwise::v1::Pose& p) { return {p.x(), p.y(), p.yaw()}; }
 
-roomwise::v1::Pose to_proto(const Pose& p) {
+roomwise::v1::Pose to_proto(const domain::Pose2& p) {
     roomwise::v1::Pose out;
     out.set_x(p.x_m);
     out.set_y(p.y_m);
@@ -32,9 +32,9 @@ roomwise::v1::Pose to_proto(const Pose& p) {
     return out;
 }
 
-Point from_proto(const roomwise::v1::Point& p) { return {p.x(), p.y()}; }
+domain::Point2 from_proto(const roomwise::v1::Point& p) { return {p.x(), p.y()}; }
 
-roomwise::v1::Point to_proto(Point p) {
+roomwise::v1::Point to_proto(domain::Point2 p) {
     roomwise::v1::Point out;
     out.set_x(p.x_m);
     out.set_y(p.y_m);
@@ -61,8 +61,8 @@ absl::StatusOr<Building> from_proto(const roomwise::v1::Building& b) {
 
 void apply_clock_info(const roomwise::v1::ClockInfo& info, domain::ScaledClock& clock) {
     const double speed = info.speed() > 0.0 ? info.speed() : 1.0;
-    const Timestamp epoch = info.has_epoch() ? from_proto(info.epoch()) : domain::wall_now();
-    const Timestamp anchor = info.has_wall_anchor() ? from_proto(info.wall_anchor()) : epoch;
+    const domain::Timestamp epoch = info.has_epoch() ? from_proto(info.epoch()) : domain::wall_now();
+    const domain::Timestamp anchor = info.has_wall_anchor() ? from_proto(info.wall_anchor()) : epoch;
     clock.reset(epoch, speed, anchor);
 }
 

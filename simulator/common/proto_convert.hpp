@@ -7,7 +7,7 @@
 
 #include "absl/status/statusor.h"
 #include "common/building.hpp"
-#include "common/time.hpp"
+#include "domain/time.hpp"
 #include "domain/clock.hpp"
 #include "google/protobuf/timestamp.pb.h"
 #include "roomwise/v1/common.pb.h"
@@ -16,12 +16,12 @@
 
 namespace roomwise::common {
 
-[[nodiscard]] Timestamp from_proto(const google::protobuf::Timestamp& t);
-[[nodiscard]] google::protobuf::Timestamp to_proto(Timestamp t);
-[[nodiscard]] Pose from_proto(const roomwise::v1::Pose& p);
-[[nodiscard]] roomwise::v1::Pose to_proto(const Pose& p);
-[[nodiscard]] Point from_proto(const roomwise::v1::Point& p);
-[[nodiscard]] roomwise::v1::Point to_proto(Point p);
+[[nodiscard]] domain::Timestamp from_proto(const google::protobuf::Timestamp& t);
+[[nodiscard]] google::protobuf::Timestamp to_proto(domain::Timestamp t);
+[[nodiscard]] domain::Pose2 from_proto(const roomwise::v1::Pose& p);
+[[nodiscard]] roomwise::v1::Pose to_proto(const domain::Pose2& p);
+[[nodiscard]] domain::Point2 from_proto(const roomwise::v1::Point& p);
+[[nodiscard]] roomwise::v1::Point to_proto(domain::Point2 p);
 
 /// The building of GetBuilding; fails on an undecodable occupancy grid.
 [[nodiscard]] absl::StatusOr<Building> from_proto(const roomwise::v1::Building& b);

@@ -24,8 +24,6 @@ domain::Timestamp after(domain::Timestamp t, Seconds d) {
     return t + std::chrono::duration_cast<domain::Duration>(d);
 }
 
-common::Point to_common(domain::Point2 p) { return {p.x_m, p.y_m}; }
-
 domain::StationStatus to_domain(sim::StationState s) {
     switch (s) {
         case sim::StationState::kFree: return domain::StationStatus::kFree;
@@ -54,12 +52,12 @@ agent::TaskAssignment assignment_for_robot(const services::Assignment& a) {
         const auto& g = a.goals[i];
         agent::TaskGoalPoint p;
         p.task_id = g.task_id.value_or(0);
-        p.point = to_common(g.position);
+        p.point = g.position;
         p.expected_arrival = g.expected_arrival;
         p.door_id = i < a.goal_doors.size() && a.goal_doors[i] ? *a.goal_doors[i] : 0;
         t.goals.push_back(p);
     }
-    for (const auto& w : a.path) t.path.push_back(to_common(w.position));
+    for (const auto& w : a.path) t.path.push_back(w.position);
     t.attempt_token = a.attempt_token;
     t.station_id = a.station.value_or(0);
     t.door_id = a.door.value_or(0);
@@ -218,7 +216,7 @@ const domain::OpenPossibilityLookup& FleetSimulation::lookup() const {
     return *table_;
 }
 
-void FleetSimulation::submit(const std::vector<common::Point>& points, int priority,
+void FleetSimulation::submit(const std::vector<domain::Point2>& points, int priority,
                              std::optional<domain::Timestamp> deadline) {
     ++counters_.submissions;
     std::size_t created = 0;
@@ -426,11 +424,11 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
         rc.motion = {options_.server.robot_speed_mps, options_.server.robot_turn_rate_radps};
         rc.battery = {options_.server.battery_w_position, options_.server.battery_w_angle};
         for (const auto& d : building_.doors) rc.door_points[d.id] = d.position;
-        const auto p = slots.empty() ? common::Point{building_.stations.front().position}
+        const auto p = slots.empty() ? domain::Point2{building_.stations.front().position}
                                      : slots[static_cast<std::size_t>(i) % slots.size()];
         auto r = std::make_unique<Robot>();
         r->id = rc.robot_id;
-        r->core = std::make_unique<agent::RobotCore>(rc, common::Pose{p.x_m, p.y_m, 0.0}, 100.0,
+        r->core = std::make_unique<agent::RobotCore>(rc, domain::Pose2{p.x_m, p.y_m, 0.0}, 100.0,
                                                      next_measurement_id_);
         next_measurement_id_ += 1000000000ULL;
         r->next_request = start;

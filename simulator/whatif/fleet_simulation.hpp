@@ -144,7 +144,7 @@ private:
     void record_outcome(Robot& r, const agent::TaskOutcome& o, domain::Timestamp now);
     void audit(const services::Assignment& a, domain::Timestamp now, domain::Point2 here);
     void flush_measurements(Robot& r, domain::Timestamp now);
-    void submit(const std::vector<common::Point>& points, int priority,
+    void submit(const std::vector<domain::Point2>& points, int priority,
                 std::optional<domain::Timestamp> deadline);
 
     const world::World& world_;

@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
     config.motion = {f.speed, f.turn_rate};
     config.sensing.range_m = f.sensor_range;
     std::mutex mu;  // guards vehicle
-    SimulatedVehicle vehicle(config, common::Pose{f.start_x, f.start_y, f.start_yaw}, f.battery);
+    SimulatedVehicle vehicle(config, domain::Pose2{f.start_x, f.start_y, f.start_yaw}, f.battery);
 
     MessageCounter counter;
     MessageDecoder decoder(*validator);
@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
         std::optional<nlohmann::json> factsheet;
         {
             std::lock_guard lock(mu);
-            vehicle.step(common::Seconds(now - last_wall), now);
+            vehicle.step(domain::Seconds(now - last_wall), now);
             last_wall = now;
             const bool event = vehicle.take_event();
             const auto steady = domain::steady_now();

@@ -6,10 +6,11 @@
 #include "vda5050_bridge/door_actions.hpp"
 #include "vda5050_bridge/version.hpp"
 #include "vda5050_bridge/wire_time.hpp"
+#include "domain/time_arithmetic.hpp"
 
 namespace roomwise::vda5050 {
 
-SimulatedVehicle::SimulatedVehicle(SimulatedVehicleConfig config, common::Pose start,
+SimulatedVehicle::SimulatedVehicle(SimulatedVehicleConfig config, domain::Pose2 start,
                                    double battery_pct)
     : config_(std::move(config)),
       follower_(config_.motion, start),
@@ -54,18 +55,18 @@ void SimulatedVehicle::set_action(const std::string& action_id, const std::strin
 }
 
 void SimulatedVehicle::replan_route() {
-    std::vector<common::Point> points;
+    std::vector<domain::Point2> points;
     const auto end = released_end();
     for (std::size_t i = next_node_; i < end; ++i) {
         const auto& n = nodes_[i];
-        points.push_back(n.x_m && n.y_m ? common::Point{*n.x_m, *n.y_m}
+        points.push_back(n.x_m && n.y_m ? domain::Point2{*n.x_m, *n.y_m}
                                         : follower_.pose().position());
     }
     route_base_ = next_node_;
     follower_.set_route(std::move(points));
 }
 
-void SimulatedVehicle::on_order(const Order& order, common::Timestamp now) {
+void SimulatedVehicle::on_order(const Order& order, domain::Timestamp now) {
     if (order.order_id == order_id_ && !order_id_.empty()) {
         if (order.order_update_id <= order_update_id_) {
             if (order.order_update_id < order_update_id_) {
@@ -105,7 +106,7 @@ void SimulatedVehicle::on_order(const Order& order, common::Timestamp now) {
     }
     const auto& first = order.nodes.front();
     if (first.x_m && first.y_m &&
-        common::distance_m({*first.x_m, *first.y_m}, follower_.pose().position()) >
+        domain::distance_m({*first.x_m, *first.y_m}, follower_.pose().position()) >
             config_.accept_distance_m) {
         reject("noRouteError",
                absl::StrCat("the first node ", first.node_id, " is more than ",
@@ -131,7 +132,7 @@ void SimulatedVehicle::on_order(const Order& order, common::Timestamp now) {
 }
 
 void SimulatedVehicle::on_instant_actions(const InstantActions& actions,
-                                          common::Timestamp /*now*/) {
+                                          domain::Timestamp /*now*/) {
     for (const auto& a : actions.actions) {
         if (a.action_type == "cancelOrder") {
             follower_.stop();
@@ -161,7 +162,7 @@ void SimulatedVehicle::on_instant_actions(const InstantActions& actions,
     }
 }
 
-void SimulatedVehicle::traverse(std::size_t index, common::Timestamp now) {
+void SimulatedVehicle::traverse(std::size_t index, domain::Timestamp now) {
     if (index >= nodes_.size()) return;
     const Node node = nodes_[index];
     last_node_id_ = node.node_id;
@@ -177,7 +178,7 @@ void SimulatedVehicle::traverse(std::size_t index, common::Timestamp now) {
     }
 }
 
-void SimulatedVehicle::run_action(const Action& action, const Node& node, common::Timestamp now) {
+void SimulatedVehicle::run_action(const Action& action, const Node& node, domain::Timestamp now) {
     if (const auto door = sensed_door(action)) {
         sense(now);
         auto it = doors_.find(*door);
@@ -207,22 +208,22 @@ void SimulatedVehicle::run_action(const Action& action, const Node& node, common
     set_action(action.action_id, action.action_type, ActionStatus::kFinished);
 }
 
-void SimulatedVehicle::sense(common::Timestamp now) {
+void SimulatedVehicle::sense(domain::Timestamp now) {
     for (const auto& o : sensing_.observe(follower_.pose().position(), now, doors_)) {
-        seen_.push_back({o, common::add(now, config_.info_keep)});
+        seen_.push_back({o, domain::add(now, config_.info_keep)});
         event_ = true;
     }
 }
 
-void SimulatedVehicle::step(common::Seconds dt, common::Timestamp now) {
-    common::Seconds left = dt;
+void SimulatedVehicle::step(domain::Seconds dt, domain::Timestamp now) {
+    domain::Seconds left = dt;
     while (left.count() > 1e-12) {
-        const common::Seconds sub = std::min(left, config_.max_substep);
+        const domain::Seconds sub = std::min(left, config_.max_substep);
         left -= sub;
-        const auto at = common::add(now, -left);
+        const auto at = domain::add(now, -left);
         if (charging_)
             battery_pct_ = std::min(100.0, battery_pct_ + config_.charge_pct_per_s * sub.count());
-        common::Seconds move_left = sub;
+        domain::Seconds move_left = sub;
         while (driving() && battery_pct_ > 0.0 && move_left.count() > 1e-12) {
             const auto before = follower_.next_index();
             const auto moved = follower_.step(move_left);

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "common/geometry.hpp"
-#include "common/time.hpp"
+#include "domain/geometry.hpp"
+#include "domain/time.hpp"
 #include "nlohmann/json.hpp"
 #include "robot_agent/battery_model.hpp"
 #include "robot_agent/door_sensing.hpp"
@@ -27,8 +27,8 @@ struct SimulatedVehicleConfig {
     double accept_distance_m = 2.0;
     double charge_pct_per_s = 2.0;
     /// How long a door seen while driving stays in state.information.
-    common::Seconds info_keep{10.0};
-    common::Seconds max_substep{0.1};
+    domain::Seconds info_keep{10.0};
+    domain::Seconds max_substep{0.1};
 };
 
 /// A VDA 5050 vehicle in simulation (pure: no broker, no clock): it takes orders and order
@@ -38,14 +38,14 @@ struct SimulatedVehicleConfig {
 /// sensing are the agent's (robot_agent/: TrajectoryFollower, BatteryModel, DoorSensing).
 class SimulatedVehicle {
 public:
-    SimulatedVehicle(SimulatedVehicleConfig config, common::Pose start, double battery_pct);
+    SimulatedVehicle(SimulatedVehicleConfig config, domain::Pose2 start, double battery_pct);
 
-    void on_order(const Order& order, common::Timestamp now);
-    void on_instant_actions(const InstantActions& actions, common::Timestamp now);
+    void on_order(const Order& order, domain::Timestamp now);
+    void on_instant_actions(const InstantActions& actions, domain::Timestamp now);
     /// The simulator's latest door broadcast (door id -> reading).
     void set_doors(std::vector<agent::DoorReading> doors);
     void clear_doors() { doors_.clear(); }
-    void step(common::Seconds dt, common::Timestamp now);
+    void step(domain::Seconds dt, domain::Timestamp now);
 
     /// The state message now (header filled by the caller).
     [[nodiscard]] State state(Header header) const;
@@ -56,19 +56,19 @@ public:
     [[nodiscard]] bool take_event();
     [[nodiscard]] bool take_factsheet_request();
 
-    [[nodiscard]] const common::Pose& pose() const { return follower_.pose(); }
+    [[nodiscard]] const domain::Pose2& pose() const { return follower_.pose(); }
     [[nodiscard]] double battery_pct() const { return battery_pct_; }
     [[nodiscard]] bool driving() const;
     [[nodiscard]] const std::string& order_id() const { return order_id_; }
 
 private:
     void reject(const std::string& error_type, const std::string& description, const Order& order);
-    void traverse(std::size_t index, common::Timestamp now);
-    void run_action(const Action& action, const Node& node, common::Timestamp now);
+    void traverse(std::size_t index, domain::Timestamp now);
+    void run_action(const Action& action, const Node& node, domain::Timestamp now);
     void set_action(const std::string& action_id, const std::string& type, ActionStatus status,
                     const std::string& result = "");
     void replan_route();
-    void sense(common::Timestamp now);
+    void sense(domain::Timestamp now);
     [[nodiscard]] std::size_t released_end() const;
 
     SimulatedVehicleConfig config_;
@@ -92,7 +92,7 @@ private:
     std::vector<VehicleError> errors_;
     struct Seen {
         agent::DoorObservation observation;
-        common::Timestamp until;
+        domain::Timestamp until;
     };
     std::vector<Seen> seen_;
     bool event_ = true;

@@ -101,7 +101,7 @@ TEST(AgentSession, ResendsARefusedResultUntilAcknowledged) {
     ASSERT_TRUE(channel.ok()) << channel.status();
     auto no_sim = make_robot_channel("127.0.0.1:1", true);  // nothing listens: doors retry
     ASSERT_TRUE(no_sim.ok());
-    RobotSession session(sc, rc, common::Pose{1.0, 1.0, 0.0}, 90.0, *channel, *no_sim);
+    RobotSession session(sc, rc, domain::Pose2{1.0, 1.0, 0.0}, 90.0, *channel, *no_sim);
     std::thread runner([&] { session.run(); });
 
     const auto got = link.wait_for_results(3, std::chrono::seconds(20));

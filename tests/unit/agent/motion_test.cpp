@@ -8,7 +8,7 @@
 namespace roomwise::agent {
 namespace {
 
-using common::Seconds;
+using domain::Seconds;
 constexpr double kPi = std::numbers::pi;
 
 TEST(TrajectoryFollower, DrivesThenTurnsAtItsSpeedAndTurnRate) {
@@ -47,7 +47,7 @@ TEST(TrajectoryFollower, DrivesThenTurnsAtItsSpeedAndTurnRate) {
 }
 
 TEST(TrajectoryFollower, DurationOfMatchesHandComputation) {
-    common::Pose start{0, 0, kPi};  // facing west: a half turn first
+    domain::Pose2 start{0, 0, kPi};  // facing west: a half turn first
     MotionStep totals;
     const auto d = TrajectoryFollower::duration_of({0.5, 1.0}, start, {{3, 0}, {3, 4}}, &totals);
     EXPECT_NEAR(totals.distance_m, 7.0, 1e-9);

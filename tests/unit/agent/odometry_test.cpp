@@ -10,8 +10,8 @@
 namespace roomwise::agent {
 namespace {
 
-using common::Seconds;
-using common::Timestamp;
+using domain::Seconds;
+using domain::Timestamp;
 constexpr double kPi = std::numbers::pi;
 using testing::config;
 using testing::execute;

@@ -6,11 +6,12 @@
 #include <vector>
 
 #include "robot_agent/robot_core.hpp"
+#include "domain/time_arithmetic.hpp"
 
 namespace roomwise::agent::testing {
 
 // 2020-06-01 09:00:00 UTC, a Monday, as in the thesis's tables.
-inline const common::Timestamp kT0 =
+inline const domain::Timestamp kT0 =
     std::chrono::sys_days{std::chrono::year{2020} / 6 / 1} + std::chrono::hours{9};
 
 inline RobotConfig config() {
@@ -21,7 +22,7 @@ inline RobotConfig config() {
 }
 
 inline TaskAssignment execute(std::vector<TaskGoalPoint> goals,
-                              std::vector<common::Point> path = {}) {
+                              std::vector<domain::Point2> path = {}) {
     TaskAssignment t;
     t.kind = TaskKind::kExecute;
     for (const auto& g : goals) t.task_ids.push_back(g.task_id);
@@ -32,10 +33,10 @@ inline TaskAssignment execute(std::vector<TaskGoalPoint> goals,
 }
 
 // Run the core in 50 ms steps for up to `seconds`, stopping at an outcome.
-inline std::optional<TaskOutcome> run(RobotCore& core, common::Timestamp& now, double seconds) {
+inline std::optional<TaskOutcome> run(RobotCore& core, domain::Timestamp& now, double seconds) {
     for (int i = 0; i < static_cast<int>(seconds * 20); ++i) {
-        now = common::add(now, common::Seconds{0.05});
-        core.step(common::Seconds{0.05}, now);
+        now = domain::add(now, domain::Seconds{0.05});
+        core.step(domain::Seconds{0.05}, now);
         if (auto o = core.take_outcome()) return o;
     }
     return std::nullopt;

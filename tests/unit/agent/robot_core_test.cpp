@@ -7,12 +7,13 @@
 
 #include "robot_agent/robot_core.hpp"
 #include "robot_core_fixtures.hpp"
+#include "domain/time_arithmetic.hpp"
 
 namespace roomwise::agent {
 namespace {
 
-using common::Seconds;
-using common::Timestamp;
+using domain::Seconds;
+using domain::Timestamp;
 constexpr double kPi = std::numbers::pi;
 
 using testing::config;
@@ -87,17 +88,17 @@ TEST(NavigationTimer, TimesOutAfterThreeTimesTheExpectedDuration) {
     double progress = 0;
     for (int s = 1; s <= 60; ++s) {
         progress += 0.5;  // moving, never stuck
-        EXPECT_FALSE(timer.check(common::add(kT0, Seconds{s}), progress, 50.0).has_value()) << s;
+        EXPECT_FALSE(timer.check(domain::add(kT0, Seconds{s}), progress, 50.0).has_value()) << s;
     }
-    auto f = timer.check(common::add(kT0, Seconds{61}), progress + 0.5, 50.0);
+    auto f = timer.check(domain::add(kT0, Seconds{61}), progress + 0.5, 50.0);
     ASSERT_TRUE(f.has_value());
     EXPECT_EQ(f->rfind("timed out", 0), 0U) << *f;
 }
 
 TEST(NavigationTimer, ChecksOnlyOncePerPeriod) {
     NavigationTimer timer({}, kT0, Seconds{5});
-    EXPECT_FALSE(timer.check(common::add(kT0, Seconds{0.5}), 0, 0.0).has_value()) << "before the first check";
-    EXPECT_EQ(timer.check(common::add(kT0, Seconds{1.0}), 0, 0.0).value_or(""), "battery empty");
+    EXPECT_FALSE(timer.check(domain::add(kT0, Seconds{0.5}), 0, 0.0).has_value()) << "before the first check";
+    EXPECT_EQ(timer.check(domain::add(kT0, Seconds{1.0}), 0, 0.0).value_or(""), "battery empty");
 }
 
 // A room below y = 0 behind door 5, whose sensing point is at (5, 1) in the corridor.
@@ -197,13 +198,13 @@ TEST(DoorSensing, RemeasuresWhileStayingAndOnChange) {
     DoorSensing s({1.5, Seconds{60}});
     std::map<int, DoorReading> doors{{1, {1, {0, 0}, true, kT0}}};
     EXPECT_EQ(s.observe({1, 0}, kT0, doors).size(), 1U);
-    EXPECT_TRUE(s.observe({1, 0}, common::add(kT0, Seconds{30}), doors).empty());
-    EXPECT_EQ(s.observe({1, 0}, common::add(kT0, Seconds{60}), doors).size(), 1U);
+    EXPECT_TRUE(s.observe({1, 0}, domain::add(kT0, Seconds{30}), doors).empty());
+    EXPECT_EQ(s.observe({1, 0}, domain::add(kT0, Seconds{60}), doors).size(), 1U);
     doors[1].open = false;
-    const auto changed = s.observe({1, 0}, common::add(kT0, Seconds{61}), doors);
+    const auto changed = s.observe({1, 0}, domain::add(kT0, Seconds{61}), doors);
     ASSERT_EQ(changed.size(), 1U);
     EXPECT_FALSE(changed[0].open);
-    EXPECT_TRUE(s.observe({5, 0}, common::add(kT0, Seconds{62}), doors).empty()) << "out of range";
+    EXPECT_TRUE(s.observe({5, 0}, domain::add(kT0, Seconds{62}), doors).empty()) << "out of range";
 }
 
 TEST(DoorSensing, NumberedBroadcastsObserveExactlyWhatEveryDoorWouldGive) {
@@ -225,7 +226,7 @@ TEST(DoorSensing, NumberedBroadcastsObserveExactlyWhatEveryDoorWouldGive) {
         lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
         return static_cast<double>(lcg >> 11) / static_cast<double>(1ULL << 53);
     };
-    common::Point p{0.0, 0.0};
+    domain::Point2 p{0.0, 0.0};
     Timestamp now = kT0;
     std::size_t measured = 0;
     std::size_t fast_steps = 0;
@@ -234,7 +235,7 @@ TEST(DoorSensing, NumberedBroadcastsObserveExactlyWhatEveryDoorWouldGive) {
         const double dir = 2.0 * kPi * next();
         p = {std::clamp(p.x_m + len * std::cos(dir), -2.0, 17.0),
              std::clamp(p.y_m + len * std::sin(dir), -2.0, 10.0)};
-        if (step % 7 == 0) now = common::add(now, Seconds{5.0 * next()});
+        if (step % 7 == 0) now = domain::add(now, Seconds{5.0 * next()});
         if (step % 150 == 0) {  // a new broadcast
             for (auto& [id, d] : doors) {
                 if (next() < 0.3) d.open = !d.open;
@@ -263,8 +264,8 @@ TEST(DoorSensing, ACopyKeepsItsOwnTracks) {
     std::map<int, DoorReading> doors{{1, {1, {2.5, 0}, true, kT0}}, {2, {2, {30, 0}, true, kT0}}};
     EXPECT_TRUE(original.observe({0, 0}, kT0, doors, 1).empty());  // door 1 near, not in range
     DoorSensing copy = original;
-    EXPECT_EQ(copy.observe({1.5, 0}, common::add(kT0, Seconds{1}), doors, 1).size(), 1U);
-    EXPECT_EQ(original.observe({1.5, 0}, common::add(kT0, Seconds{1}), doors, 1).size(), 1U)
+    EXPECT_EQ(copy.observe({1.5, 0}, domain::add(kT0, Seconds{1}), doors, 1).size(), 1U);
+    EXPECT_EQ(original.observe({1.5, 0}, domain::add(kT0, Seconds{1}), doors, 1).size(), 1U)
         << "the original enters door 1's range itself";
 }
 
@@ -274,9 +275,9 @@ TEST(DoorSensing, NumberedBroadcastSeesADoorThatMovedUnderANewGeneration) {
     std::map<int, DoorReading> doors{{1, {1, {10, 0}, true, kT0}}};
     EXPECT_TRUE(s.observe({0, 0}, kT0, doors, 1).empty());
     doors[1].position = {0.5, 0};
-    EXPECT_TRUE(s.observe({0, 0}, common::add(kT0, Seconds{1}), doors, 1).empty())
+    EXPECT_TRUE(s.observe({0, 0}, domain::add(kT0, Seconds{1}), doors, 1).empty())
         << "same generation: the caller promised the doors did not change";
-    EXPECT_EQ(s.observe({0, 0}, common::add(kT0, Seconds{2}), doors, 2).size(), 1U);
+    EXPECT_EQ(s.observe({0, 0}, domain::add(kT0, Seconds{2}), doors, 2).size(), 1U);
 }
 
 TEST(RobotCore, ChargingTaskTakesTheStationsBattery) {

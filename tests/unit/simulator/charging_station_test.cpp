@@ -5,7 +5,7 @@
 namespace roomwise::sim {
 namespace {
 
-using common::Seconds;
+using domain::Seconds;
 
 TEST(ChargingStation, FreeChargingFinishedFree) {
     ChargingStation st(3, {1.0});  // 1 % per second

@@ -5,12 +5,13 @@
 
 #include "simulator/door_schedule.hpp"
 #include "simulator/door_simulator.hpp"
+#include "domain/time_arithmetic.hpp"
 
 namespace roomwise::sim {
 namespace {
 
-using common::Seconds;
-using common::Timestamp;
+using domain::Seconds;
+using domain::Timestamp;
 
 // Monday 2020-06-01 00:00 UTC.
 const Timestamp kMonday = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
@@ -91,7 +92,7 @@ profiles:
         if (i > 0 && st[0].open != last1) ++changes;
         last1 = st[0].open;
         ++samples;
-        t = common::add(t, Seconds{30});
+        t = domain::add(t, Seconds{30});
     }
     EXPECT_NEAR(static_cast<double>(open1) / samples, 0.3, 0.02);
     EXPECT_NEAR(static_cast<double>(open2) / samples, 0.8, 0.02);
@@ -105,7 +106,7 @@ TEST(DoorSimulator, SameSeedSameDoors) {
     DoorSimulator a(*s, {{1, {0, 0}, 1, ""}, {2, {0, 0}, 2, ""}}, 7);
     DoorSimulator b(*s, {{1, {0, 0}, 1, ""}, {2, {0, 0}, 2, ""}}, 7);
     for (int i = 0; i < 500; ++i) {
-        const auto t = common::add(kMonday, Seconds{60.0 * i});
+        const auto t = domain::add(kMonday, Seconds{60.0 * i});
         a.advance(t);
         b.advance(t);
         ASSERT_EQ(a.states()[0].open, b.states()[0].open);

@@ -101,7 +101,7 @@ TEST(WorkloadGenerator, PoissonRateChainsAndPriorities) {
     c.tasks_per_hour = 60;
     c.seed = 5;
     WorkloadGenerator gen(c, b);
-    const common::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
+    const domain::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
     EXPECT_TRUE(gen.due(t0).empty());
     std::size_t n = 0;
     std::size_t chains = 0;
@@ -129,7 +129,7 @@ TEST(WorkloadGenerator, RoomFractionZeroPutsEveryPointInTheCorridor) {
         c.tasks_per_hour = 120;
         c.room_fraction = fraction;
         WorkloadGenerator gen(c, b);
-        const common::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
+        const domain::Timestamp t0 = std::chrono::sys_days{std::chrono::year{2020} / 6 / 1};
         (void)gen.due(t0);
         std::size_t points = 0;
         for (int minute = 1; minute <= 120; ++minute) {
@@ -144,10 +144,10 @@ TEST(WorkloadGenerator, RoomFractionZeroPutsEveryPointInTheCorridor) {
     }
 }
 
-common::Timestamp june_first() { return std::chrono::sys_days{std::chrono::year{2020} / 6 / 1}; }
+domain::Timestamp june_first() { return std::chrono::sys_days{std::chrono::year{2020} / 6 / 1}; }
 
 /// 120 submissions per hour, seed 9, arrivals counted from `t0`.
-WorkloadConfig from_fixed_start(common::Timestamp t0) {
+WorkloadConfig from_fixed_start(domain::Timestamp t0) {
     WorkloadConfig c;
     c.tasks_per_hour = 120;
     c.seed = 9;
@@ -158,7 +158,7 @@ WorkloadConfig from_fixed_start(common::Timestamp t0) {
 TEST(WorkloadGenerator, FromAFixedStartALateOrSlowCallerGetsEveryArrival) {
     // The same seed polled every minute, or once after 10 h and then in bursts: the same tasks.
     const auto b = small_building();
-    const common::Timestamp t0 = june_first();
+    const domain::Timestamp t0 = june_first();
     const WorkloadConfig c = from_fixed_start(t0);
     WorkloadGenerator steady(c, b), late(c, b);
     std::vector<Submission> a, z;
@@ -182,7 +182,7 @@ TEST(WorkloadGenerator, FromAFixedStartALateOrSlowCallerGetsEveryArrival) {
 
 TEST(WorkloadGenerator, AShareOfSubmissionsGetsADeadlineAndTheTasksStayTheSame) {
     const auto b = small_building();
-    const common::Timestamp t0 = june_first();
+    const domain::Timestamp t0 = june_first();
     const WorkloadConfig c = from_fixed_start(t0);
     WorkloadConfig with = c;
     with.deadline_fraction = 0.3;
@@ -226,7 +226,7 @@ TEST(CorridorPoints, DefaultStartPointsAreFreeCorridorPointsApart) {
     for (std::size_t i = 0; i < points.size(); ++i) {
         EXPECT_EQ(b.room_at(points[i]), nullptr);
         EXPECT_TRUE(b.grid.is_free(points[i], 0.5));
-        for (std::size_t j = 0; j < i; ++j) EXPECT_GE(common::distance_m(points[i], points[j]), 1.5);
+        for (std::size_t j = 0; j < i; ++j) EXPECT_GE(domain::distance_m(points[i], points[j]), 1.5);
     }
 }
 

@@ -8,7 +8,7 @@
 
 namespace roomwise::vda5050::testing {
 
-inline common::Timestamp t0() { return common::Timestamp{std::chrono::seconds(1'800'000'000)}; }
+inline domain::Timestamp t0() { return domain::Timestamp{std::chrono::seconds(1'800'000'000)}; }
 
 inline VehicleId vehicle() { return {"uagv", "acme", "sn-1"}; }
 
@@ -31,7 +31,7 @@ inline OrderOptions options() {
     return o;
 }
 
-inline common::Pose start() { return {8.0, 10.0, 0.0}; }
+inline domain::Pose2 start() { return {8.0, 10.0, 0.0}; }
 
 /// A minimal state of the vehicle for `order_id`, with the remaining node states.
 inline State state_of(const std::string& order_id, uint32_t last_seq,

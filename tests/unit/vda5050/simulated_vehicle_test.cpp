@@ -29,7 +29,7 @@ protected:
                                           double s = 120) {
         for (int i = 0; i < static_cast<int>(s * 10); ++i) {
             now_ = now_ + std::chrono::milliseconds(100);
-            vehicle_.step(common::Seconds(0.1), now_);
+            vehicle_.step(domain::Seconds(0.1), now_);
             const auto state = vehicle_.state(Header{0, now_, testing::vehicle()});
             EXPECT_TRUE(validator().validate(Topic::kState, to_json(state)).ok());
             auto step = tracker.on_state(state);
@@ -47,7 +47,7 @@ protected:
         return *v;
     }
     SimulatedVehicle vehicle_;
-    common::Timestamp now_ = t0();
+    domain::Timestamp now_ = t0();
     std::vector<agent::DoorObservation> observations_;
 };
 
@@ -100,7 +100,7 @@ TEST_F(Vehicle, FollowsOrderUpdatesAndWaitsAtTheEndOfTheBase) {
     // Without updates the vehicle stops at the last released node.
     SimulatedVehicle lone(config(), start(), 90.0);
     lone.on_order(order, now_);
-    for (int i = 0; i < 600; ++i) lone.step(common::Seconds(0.1), now_);
+    for (int i = 0; i < 600; ++i) lone.step(domain::Seconds(0.1), now_);
     EXPECT_EQ(lone.state(header()).last_node_sequence_id, last_base);
     EXPECT_FALSE(lone.driving());
     // With the tracker releasing more it arrives.
@@ -114,7 +114,7 @@ TEST_F(Vehicle, FollowsOrderUpdatesAndWaitsAtTheEndOfTheBase) {
 
 TEST_F(Vehicle, RefusesAnOrderFarAwayOrWhileBusy) {
     auto far = execute_into_room(1);
-    auto plan = plan_order(far, common::Pose{40, 10, 0}, options());
+    auto plan = plan_order(far, domain::Pose2{40, 10, 0}, options());
     vehicle_.on_order(first_order(plan, options(), header()), now_);
     auto s = vehicle_.state(header());
     ASSERT_EQ(s.errors.size(), 1u);
