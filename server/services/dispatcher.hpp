@@ -80,6 +80,9 @@ public:
         /// An idle robot asks again no sooner than this (simulated; the server's idle retry
         /// floor, RobotSessions): when the fleet board expects it free again.
         std::chrono::seconds idle_retry_floor{0};
+        /// The steady (wall) clock of the reservation hold, the snapshot age and the stage
+        /// latencies; tests inject a manual one.
+        domain::SteadyClock steady = domain::steady_now;
     };
 
     /// `plans`, when given, receives every decision's task plans (PlanBoard) and loses the

@@ -7,7 +7,8 @@
 
 #include "absl/status/statusor.h"
 #include "common/building.hpp"
-#include "common/clock.hpp"
+#include "domain/time.hpp"
+#include "domain/clock.hpp"
 #include "google/protobuf/timestamp.pb.h"
 #include "roomwise/v1/common.pb.h"
 #include "roomwise/v1/environment.pb.h"
@@ -15,12 +16,12 @@
 
 namespace roomwise::common {
 
-[[nodiscard]] Timestamp from_proto(const google::protobuf::Timestamp& t);
-[[nodiscard]] google::protobuf::Timestamp to_proto(Timestamp t);
-[[nodiscard]] Pose from_proto(const roomwise::v1::Pose& p);
-[[nodiscard]] roomwise::v1::Pose to_proto(const Pose& p);
-[[nodiscard]] Point from_proto(const roomwise::v1::Point& p);
-[[nodiscard]] roomwise::v1::Point to_proto(Point p);
+[[nodiscard]] domain::Timestamp from_proto(const google::protobuf::Timestamp& t);
+[[nodiscard]] google::protobuf::Timestamp to_proto(domain::Timestamp t);
+[[nodiscard]] domain::Pose2 from_proto(const roomwise::v1::Pose& p);
+[[nodiscard]] roomwise::v1::Pose to_proto(const domain::Pose2& p);
+[[nodiscard]] domain::Point2 from_proto(const roomwise::v1::Point& p);
+[[nodiscard]] roomwise::v1::Point to_proto(domain::Point2 p);
 
 /// The building of GetBuilding; fails on an undecodable occupancy grid.
 [[nodiscard]] absl::StatusOr<Building> from_proto(const roomwise::v1::Building& b);
@@ -29,7 +30,8 @@ namespace roomwise::common {
 /// ones refused for good (`rejected_measurements`: resending them changes nothing).
 [[nodiscard]] std::vector<uint64_t> settled_measurement_ids(const roomwise::v1::Ack& ack);
 
-/// Apply ClockInfo to `clock`; a zero or negative speed is taken as 1.
-void apply_clock_info(const roomwise::v1::ClockInfo& info, ScaledClock& clock);
+/// Apply ClockInfo to `clock` (re-anchors it, waking its sleepers); a zero or negative speed is
+/// taken as 1, a missing epoch as now.
+void apply_clock_info(const roomwise::v1::ClockInfo& info, domain::ScaledClock& clock);
 
 }  // namespace roomwise::common
