@@ -424,8 +424,8 @@ void start_services(Parts* p, const Config& config) {
     }
     dopt.lease = std::chrono::seconds(static_cast<long>(lease_s));
     dopt.snapshot_max_age = std::chrono::milliseconds(config.snapshot_max_age_ms);
-    dopt.idle_retry_floor =
-        std::chrono::seconds(static_cast<long>(std::ceil(config.idle_retry_floor_wall_s * speed)));
+    dopt.idle_retry_floor = std::chrono::seconds(static_cast<long>(std::ceil(
+        p->clock->simulated_of_wall(domain::Seconds(config.idle_retry_floor_wall_s)).count())));
     p->dispatcher = std::make_unique<services::Dispatcher>(
         *p->tasks, *p->allocator, *p->planner, p->world.building, *p->clock,
         [parts] {
