@@ -344,7 +344,9 @@ int tune(const Flags& f, const std::vector<whatif::TuneParameter>& parameters,
         whatif::CoordinateSearch::Point point;
         whatif::TuneOutcome mean;
         double failed_sd = 0, completion_sd = 0;
-        double score = 0;
+        double score = 0;    ///< what the search minimises (tune_score)
+        double minutes = 0;  ///< the objective shown (tune_minutes)
+        bool feasible = true;
     };
     std::vector<Candidate> candidates;
     std::optional<whatif::TuneOutcome> baseline;
@@ -406,13 +408,14 @@ int tune(const Flags& f, const std::vector<whatif::TuneParameter>& parameters,
             c.completion_sd = sd(completion);
             if (!baseline) baseline = c.mean;
             c.score = whatif::tune_score(c.mean, *baseline, objective);
+            c.minutes = whatif::tune_minutes(c.mean, objective);
+            c.feasible = whatif::tune_feasible(c.mean, *baseline, objective);
             search.report(c.point, c.score);
             std::cout << absl::StrFormat(
                 "roomwise-whatif --tune: candidate %d (%s): failed trips per completed %.3f, completion mean %.1f min, completed %.0f, score %.2f%s\n",
                 c.index, settings_of(c.point), c.mean.failed_trips_per_completed,
                 c.mean.completion_mean_min, c.mean.completed,
-                whatif::tune_feasible(c.mean, *baseline, objective) ? c.score : c.score - 1e9,
-                whatif::tune_feasible(c.mean, *baseline, objective) ? "" : " (loses tasks)");
+                c.minutes, c.feasible ? "" : " (loses tasks)");
             candidates.push_back(std::move(c));
         }
     }
@@ -429,7 +432,7 @@ int tune(const Flags& f, const std::vector<whatif::TuneParameter>& parameters,
     std::cout << "| rank | candidate | settings | completed | failed trips per completed | completion mean (min) | completion p95 (min) | energy per completed (%) | score |\n|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t k = 0; k < ranked.size(); ++k) {
         const Candidate& c = *ranked[k];
-        const bool feasible = whatif::tune_feasible(c.mean, *baseline, objective);
+        const bool feasible = c.feasible;
         const bool is_start = c.index == 0;
         tsv << k + 1 << '\t' << c.index;
         for (double v : c.point) tsv << '\t' << v;
@@ -437,7 +440,7 @@ int tune(const Flags& f, const std::vector<whatif::TuneParameter>& parameters,
                                c.mean.failed_trips_per_completed, c.failed_sd,
                                c.mean.completion_mean_min, c.completion_sd,
                                c.mean.completion_p95_min, c.mean.energy_per_completed_pct,
-                               feasible ? 1 : 0, feasible ? c.score : c.score - 1e9);
+                               feasible ? 1 : 0, c.minutes);
         // One seed has no spread to show.
         const bool spread = seeds.size() > 1;
         std::cout << absl::StrFormat(
@@ -446,7 +449,7 @@ int tune(const Flags& f, const std::vector<whatif::TuneParameter>& parameters,
             feasible ? "" : " (loses tasks)", c.mean.failed_trips_per_completed,
             spread ? absl::StrFormat(" ± %.3f", c.failed_sd) : "", c.mean.completion_mean_min,
             spread ? absl::StrFormat(" ± %.1f", c.completion_sd) : "", c.mean.completion_p95_min,
-            c.mean.energy_per_completed_pct, feasible ? c.score : c.score - 1e9);
+            c.mean.energy_per_completed_pct, c.minutes);
     }
     std::cout << "\nbest: " << settings_of(search.best())
               << " (as server flags: --expected-min-attempt-p, --expected-observation-hold-s; weights via SetWeights)\n";

@@ -203,11 +203,16 @@ bool tune_feasible(const TuneOutcome& o, const TuneOutcome& baseline,
     return o.completed >= (1.0 - objective.max_completed_loss) * baseline.completed;
 }
 
+double tune_minutes(const TuneOutcome& o, const TuneObjective& objective) {
+    const double s =
+        o.completion_mean_min + objective.failed_trip_min * o.failed_trips_per_completed;
+    return std::isfinite(s) ? s : 1e9;  // nothing completed
+}
+
 double tune_score(const TuneOutcome& o, const TuneOutcome& baseline,
                   const TuneObjective& objective) {
-    double s = o.completion_mean_min + objective.failed_trip_min * o.failed_trips_per_completed;
-    if (!std::isfinite(s)) s = 1e9;  // nothing completed
     // Infeasible candidates rank after every feasible one, among themselves by the same score.
+    const double s = tune_minutes(o, objective);
     return tune_feasible(o, baseline, objective) ? s : 1e9 + s;
 }
 

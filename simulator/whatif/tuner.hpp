@@ -100,7 +100,11 @@ struct TuneObjective {
     double max_completed_loss = 0.01;
 };
 
-/// The score CoordinateSearch minimises for `o` against the start point's `baseline`.
+/// The objective in minutes: completion_mean_min + failed_trip_min x failed trips per
+/// completed task (1e9 when nothing was completed), what the ranked table shows.
+[[nodiscard]] double tune_minutes(const TuneOutcome& o, const TuneObjective& objective);
+/// The score CoordinateSearch minimises for `o` against the start point's `baseline`:
+/// tune_minutes, plus 1e9 when `o` loses more tasks than allowed (so it ranks last).
 [[nodiscard]] double tune_score(const TuneOutcome& o, const TuneOutcome& baseline,
                                 const TuneObjective& objective);
 /// Whether `o` keeps the completed tasks within the objective's allowed loss.

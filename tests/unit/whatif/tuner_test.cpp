@@ -126,6 +126,10 @@ TEST(TuneScore, RanksFewerWastedTripsAndShorterWaitsFirstAndLostTasksLast) {
     EXPECT_LT(tune_score(faster, base, obj), tune_score(fewer_failures, base, obj));
     EXPECT_FALSE(tune_feasible(loses_tasks, base, obj));
     EXPECT_GT(tune_score(loses_tasks, base, obj), tune_score(base, base, obj));
+    // The table shows the objective itself, for feasible and infeasible candidates alike.
+    EXPECT_DOUBLE_EQ(tune_minutes(base, obj), 30 + 5 * 0.30);
+    EXPECT_DOUBLE_EQ(tune_minutes(loses_tasks, obj), 10 + 5 * 0.30);
+    EXPECT_DOUBLE_EQ(tune_score(base, base, obj), tune_minutes(base, obj));
     TuneOutcome nothing = base;
     nothing.completed = 0;
     nothing.failed_trips_per_completed = std::nan("");
