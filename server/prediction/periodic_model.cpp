@@ -30,29 +30,29 @@ void PeriodicModel::reset() {
     score_forgetting_.reset();
 }
 
-void PeriodicModel::predict_all(const DoorState& d, double t_s, std::vector<double>& out) const {
-    out.assign(static_cast<std::size_t>(config_.max_order) + 1, prior_);
+void PeriodicModel::rank(DoorState& d) {
+    d.ranked.clear();
     if (d.n <= 0.0) return;
     const double mu = d.sum / d.n;
-    struct Component {
-        double amplitude;
-        int k;
-        std::complex<double> gamma;
-    };
-    std::vector<Component> comps;
-    comps.reserve(d.rot.size());
+    d.ranked.reserve(d.rot.size());
     for (std::size_t i = 0; i < d.rot.size(); ++i) {
         const auto gamma = (d.s_rot[i] - mu * d.rot[i]) / d.n;
-        comps.push_back({std::abs(gamma), static_cast<int>(i) + 1, gamma});
+        d.ranked.push_back({std::abs(gamma), static_cast<int>(i) + 1, std::arg(gamma)});
     }
     // Strongest first; ties to the longer period so the choice does not depend on rounding.
-    std::stable_sort(comps.begin(), comps.end(),
+    std::stable_sort(d.ranked.begin(), d.ranked.end(),
                      [](const auto& a, const auto& b) { return a.amplitude > b.amplitude; });
-    double v = mu;
+}
+
+void PeriodicModel::predict_up_to(const DoorState& d, double t_s, int top,
+                                  std::vector<double>& out) const {
+    out.assign(static_cast<std::size_t>(top) + 1, prior_);
+    if (d.n <= 0.0) return;
+    double v = d.sum / d.n;
     out[0] = std::clamp(v, 0.0, 1.0);
-    for (int m = 1; m <= config_.max_order && m <= static_cast<int>(comps.size()); ++m) {
-        const auto& c = comps[static_cast<std::size_t>(m - 1)];
-        v += 2.0 * c.amplitude * std::cos(phase(t_s, c.k) + std::arg(c.gamma));
+    for (int m = 1; m <= top && m <= static_cast<int>(d.ranked.size()); ++m) {
+        const auto& c = d.ranked[static_cast<std::size_t>(m - 1)];
+        v += 2.0 * c.amplitude * std::cos(phase(t_s, c.k) + c.arg);
         out[static_cast<std::size_t>(m)] = std::clamp(v, 0.0, 1.0);
     }
 }
@@ -108,14 +108,17 @@ void PeriodicModel::observe(domain::DoorId door, domain::Timestamp at, bool open
         d.rot[i] += r;
         d.s_rot[i] += y * r;
     }
+    rank(d);
 }
 
 double PeriodicModel::p_open(domain::DoorId door, domain::Timestamp at) const {
     const auto it = doors_.find(door);
     if (it == doors_.end()) return prior_;
+    // Only the orders up to the chosen one: the sum is the same, term by term.
+    const int order = best_order(it->second);
     std::vector<double> p;
-    predict_all(it->second, unix_seconds(at), p);
-    return p[static_cast<std::size_t>(best_order(it->second))];
+    predict_up_to(it->second, unix_seconds(at), order, p);
+    return p[static_cast<std::size_t>(order)];
 }
 
 double PeriodicModel::uncertainty(domain::DoorId door, domain::Timestamp at) const {

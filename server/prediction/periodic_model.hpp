@@ -36,6 +36,12 @@ public:
     [[nodiscard]] std::string describe(domain::DoorId door) const override;
 
 private:
+    /// One periodic component of a door, as the prediction uses it.
+    struct Component {
+        double amplitude;  ///< |gamma_k|
+        int k;             ///< the period is 1 week / k
+        double arg;        ///< arg gamma_k
+    };
     struct DoorState {
         double n = 0.0;
         double sum = 0.0;
@@ -44,9 +50,19 @@ private:
         std::vector<double> score;                ///< forgotten Brier sum per order
         double score_weight = 0.0;
         long scored = 0;
+        /// The components strongest first, recomputed after each measurement (so a prediction
+        /// neither sorts nor takes arguments; readers share the model under a lock and must not
+        /// write).
+        std::vector<Component> ranked;
     };
-    /// p(t) for orders 0..max_order of `d`.
-    void predict_all(const DoorState& d, double t_s, std::vector<double>& out) const;
+    /// Recomputes d.ranked from d's sums.
+    static void rank(DoorState& d);
+    /// p(t) for orders 0..max_order of `d` (out[m] for m > top stays the prior).
+    void predict_all(const DoorState& d, double t_s, std::vector<double>& out) const {
+        predict_up_to(d, t_s, config_.max_order, out);
+    }
+    /// p(t) for orders 0..top of `d` into out[0..top].
+    void predict_up_to(const DoorState& d, double t_s, int top, std::vector<double>& out) const;
     [[nodiscard]] int best_order(const DoorState& d) const;
 
     PeriodicModelConfig config_;
