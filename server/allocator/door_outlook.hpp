@@ -25,8 +25,10 @@ struct OutlookConfig {
     /// a door seen closed at t_c is taken as closed (p = 0) until t_c + hold, one seen open as
     /// open (p = 1); after that the prediction applies. Office doors found closed tend to stay
     /// closed for a while (a meeting, an absence); this is what makes a failed attempt's retry
-    /// wait for the door's reopening.
-    double observation_hold_s = 600.0;
+    /// wait for the door's reopening. 300 s with the default predictor (auto), whose own
+    /// persistence keeps a sticky door closed for longer (docs/prediction.md, "The default");
+    /// the table alone does best with 600 s.
+    double observation_hold_s = 300.0;
 };
 
 /// One open window of a door: [begin, end) with p >= good_p at every sample inside.

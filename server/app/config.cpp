@@ -151,7 +151,8 @@ std::vector<Setting> settings() {
                  double_setter("prior-strength", &Config::prior_strength, 0, 1e6)});
     s.push_back({"predictor",
                  "what the allocator reads: table (the thesis's table), or a prediction model: " +
-                     absl::StrJoin(prediction::predictor_names(), ", ") + " (docs/prediction.md)",
+                     absl::StrJoin(prediction::predictor_names(), ", ") + " (default " +
+                     std::string(kDefaultPredictor) + ", table with oracle; docs/prediction.md)",
                  [](Config& c, const std::string& v) {
                      const auto& names = prediction::predictor_names();
                      if (v != "table" && std::find(names.begin(), names.end(), v) == names.end()) {

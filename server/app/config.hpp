@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -43,10 +44,10 @@ struct Config {
 
     int slot_minutes = 60;          ///< open-possibility slot length
     double prior_strength = 4.0;    ///< pseudo-count k of the learning formula
-    /// What the allocator reads: "table" (the thesis's table from the database, as before), or
-    /// a model of server/prediction (docs/prediction.md: auto, slot, pooled, periodic,
-    /// persistence, constant), rebuilt from the stored measurements on start.
-    std::string predictor = "table";
+    /// What the allocator reads: "table" (the thesis's table from the database), or a model of
+    /// server/prediction (docs/prediction.md: auto, slot, pooled, periodic, persistence,
+    /// constant), rebuilt from the stored measurements on start. Unset: effective_predictor.
+    std::optional<std::string> predictor;
     /// A predictor other than the table is rebuilt on start from the measurements of this many
     /// days before the server's clock (0: all of them). 56 days are four of the pooled model's
     /// 14-day half-lives: older measurements weigh less than 1/16 of the latest.
@@ -115,6 +116,17 @@ struct Config {
 /// (Inline for roomwise-whatif, as allocator_config.)
 [[nodiscard]] inline domain::PossibilityLearning possibility_learning(const Config& config) {
     return {std::chrono::minutes(config.slot_minutes), config.prior_strength};
+}
+
+/// The predictor without --predictor (docs/prediction.md, "The default").
+inline constexpr std::string_view kDefaultPredictor = "auto";
+
+/// The predictor the allocator reads: --predictor when given; otherwise kDefaultPredictor, or
+/// "table" when `oracle` (the oracle allocates with the ground truth through the table).
+/// (Inline: the what-if engine uses the server's Config without its parser.)
+[[nodiscard]] inline std::string effective_predictor(const Config& config, bool oracle) {
+    if (config.predictor) return *config.predictor;
+    return oracle ? std::string("table") : std::string(kDefaultPredictor);
 }
 
 /// Parses argv, then the environment (ROOMWISE_<NAME>), then the YAML file given by --config or

@@ -25,15 +25,15 @@ std::optional<domain::Timestamp> predictor_history_start(const Config& config,
 absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predictor(
     const Config& config, const domain::Building& building,
     db::MeasurementRepository& measurements, domain::Timestamp now) {
-    if (config.predictor == "table") return std::unique_ptr<prediction::SharedPredictor>{};
+    const auto name = effective_predictor(config, config.oracle);
+    if (name == "table") return std::unique_ptr<prediction::SharedPredictor>{};
     if (config.oracle) {
         return absl::InvalidArgumentError(absl::StrCat(
             "setting 'oracle' allocates with the ground truth through the table; it needs "
             "predictor table, got '",
-            config.predictor, "'"));
+            name, "'"));
     }
-    auto model =
-        prediction::make_predictor(config.predictor, predictor_config_for(config, building));
+    auto model = prediction::make_predictor(name, predictor_config_for(config, building));
     if (!model.ok()) return model.status();
     // The stored measurements are the source of truth; the model is rebuilt from those of the
     // history window (older ones would weigh little and cost start-up time, about 40 us each).

@@ -22,9 +22,9 @@ namespace roomwise::app {
 [[nodiscard]] std::optional<domain::Timestamp> predictor_history_start(const Config& config,
                                                                        domain::Timestamp now);
 
-/// The model --predictor names, rebuilt from the stored measurements since
+/// The model effective_predictor(config) names, rebuilt from the stored measurements since
 /// predictor_history_start(config, now); nullptr for "table" (the allocator reads the thesis's
-/// table as before). Errors: an unknown name or a bad setting; --oracle with a predictor other
+/// table). Errors: an unknown name or a bad setting; --oracle with a predictor other
 /// than table; the database.
 [[nodiscard]] absl::StatusOr<std::unique_ptr<prediction::SharedPredictor>> make_shared_predictor(
     const Config& config, const domain::Building& building,

@@ -98,13 +98,14 @@ absl::StatusOr<std::unique_ptr<FleetSimulation>> FleetSimulation::create(
     const world::World& world, const sim::DoorSchedule& schedule, FleetOptions options) {
     if (auto w = weights_for(options.strategy, options.weights); !w.ok()) return w.status();
     const auto& c = options.server;
-    if (c.predictor != "table") {
+    if (const auto name = app::effective_predictor(c, is_oracle(options.strategy));
+        name != "table") {
         if (is_oracle(options.strategy)) {
             return absl::InvalidArgumentError(absl::StrCat(
                 "the oracle allocates with the ground truth through the table; it needs "
-                "predictor table, got '", c.predictor, "'"));
+                "predictor table, got '", name, "'"));
         }
-        if (auto m = prediction::make_predictor(c.predictor, predictor_config(c, world.building));
+        if (auto m = prediction::make_predictor(name, predictor_config(c, world.building));
             !m.ok()) {
             return m.status();
         }
@@ -167,8 +168,8 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
         learned_ = std::make_unique<allocator::OpenPossibilityTable>(learning);
         learned_->set_priors(world_.building);
     }
-    if (config.predictor != "table") {
-        auto model = prediction::make_predictor(config.predictor,
+    if (const auto name = app::effective_predictor(config, oracle); name != "table") {
+        auto model = prediction::make_predictor(name,
                                                 predictor_config(config, world_.building));
         predictor_ = std::make_unique<prediction::SharedPredictor>(std::move(*model));
         predictor_->rebuild({});

@@ -25,6 +25,7 @@
 #include "spdlog/spdlog.h"
 #include "whatif/fleet_simulation.hpp"
 #include "whatif/scenario.hpp"
+#include "whatif/strategy.hpp"
 #include "whatif/tuner.hpp"
 #include "world/world.hpp"
 
@@ -50,7 +51,7 @@ struct Flags {
     double speed = 300;
     double idle_retry_sim_s = 60;
     int answer_delay_ticks = 1;
-    std::string predictor = "table";
+    std::string predictor;  ///< empty: the server's default (app::effective_predictor)
     std::string dispatch_policy = "expected";
     double min_attempt_p = app::Config{}.expected_min_attempt_p;
     double observation_hold_s = app::Config{}.expected_observation_hold_s;
@@ -167,7 +168,7 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
     run.seed = options.seed;
     run.building = f.building;
     run.mode = "fast";
-    run.predictor = options.server.predictor;
+    run.predictor = app::effective_predictor(options.server, whatif::is_oracle(options.strategy));
     run.dispatch_policy = std::string(allocator::to_string(options.server.dispatch_policy));
     if (options.server.dispatch_policy == allocator::DispatchPolicy::kExpected) {
         run.policy_settings = {{"min_attempt_p", options.server.expected_min_attempt_p},
@@ -233,7 +234,7 @@ whatif::FleetOptions run_options(const Flags& f, allocator::DispatchPolicy polic
     o.speed = f.speed;
     o.idle_retry_floor_s = f.idle_retry_sim_s;
     o.answer_delay_ticks = f.answer_delay_ticks;
-    o.server.predictor = f.predictor;
+    if (!f.predictor.empty()) o.server.predictor = f.predictor;
     o.server.dispatch_policy = policy;
     o.server.expected_min_attempt_p = f.min_attempt_p;
     o.server.expected_observation_hold_s = f.observation_hold_s;
@@ -477,7 +478,7 @@ int main(int argc, char** argv) {
     parser.add("speed", &f.speed, "the real fleet's clock speed mirrored (ticks, broadcasts, lease)");
     parser.add("idle-retry-sim-s", &f.idle_retry_sim_s, "the server's idle retry floor, simulated s");
     parser.add("answer-delay-ticks", &f.answer_delay_ticks, "ticks from a task request to its answer");
-    parser.add("predictor", &f.predictor, "the server's --predictor (table, auto, slot, ...)");
+    parser.add("predictor", &f.predictor, "the server's --predictor (table, auto, slot, ...; default auto, table for the oracle)");
     parser.add("dispatch-policy", &f.dispatch_policy,
                "the server's --dispatch-policy (thesis or expected, docs/cost-model.md)");
     parser.add("expected-min-attempt-p", &f.min_attempt_p,

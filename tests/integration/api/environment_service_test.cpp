@@ -171,13 +171,13 @@ TEST_F(EnvironmentServiceTest, ListDoorPredictionsNextLikelyOpenWaitsForADoorJus
     ASSERT_EQ(by_door[7].hours_size(), 3);
     EXPECT_EQ(by_door[7].hours(0).start_time().seconds(), pred.now().seconds() / 3600 * 3600);
     // Door 7 (no fresh measurement): likely open now. Door 6 was seen closed 30 s ago: held
-    // closed for --expected-observation-hold-s (600 s), then the first 5-minute step.
+    // closed for --expected-observation-hold-s (300 s by default), then the first 5-minute step.
     ASSERT_TRUE(by_door[7].has_next_likely_open());
     EXPECT_EQ(by_door[7].next_likely_open().seconds(), pred.now().seconds());
     ASSERT_TRUE(by_door[6].has_next_likely_open());
     const auto six = by_door[6].next_likely_open().seconds();
-    EXPECT_GE(six, now_s - 30 + 600);
-    EXPECT_LE(six, now_s - 30 + 600 + 300);
+    EXPECT_GE(six, now_s - 30 + 300);
+    EXPECT_LE(six, now_s - 30 + 300 + 300);
     EXPECT_EQ(six % 300, 0);
 }
 

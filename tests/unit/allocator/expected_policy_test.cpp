@@ -29,6 +29,7 @@ protected:
 
     ExpectedPolicyTest() {
         config.policy = DispatchPolicy::kExpected;
+        config.expected.outlook.observation_hold_s = 600.0;  // the tests' times assume 10 minutes
         model.thresholds.gather_enabled = false;
     }
 

@@ -14,11 +14,22 @@ absl::StatusOr<Config> parse(std::vector<const char*> args) {
     return parse_config(static_cast<int>(args.size()), args.data(), {});
 }
 
-TEST(ConfigPredictor, DefaultsToTheTable) {
+TEST(ConfigPredictor, DefaultsToAutoAndToTheTableForTheOracle) {
     auto c = parse({});
     ASSERT_TRUE(c.ok()) << c.status();
-    EXPECT_EQ(c->predictor, "table");
+    EXPECT_EQ(c->predictor, std::nullopt);
+    EXPECT_EQ(effective_predictor(*c, false), "auto");
+    // The oracle allocates with the truth through the table.
+    EXPECT_EQ(effective_predictor(*c, true), "table");
     EXPECT_EQ(c->measurement_max_future_s, 300);
+    EXPECT_EQ(c->expected_observation_hold_s, 300.0);
+    // Asked for, a predictor is what it says, with the oracle too (which then refuses it).
+    c = parse({"--predictor", "table"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(effective_predictor(*c, false), "table");
+    c = parse({"--predictor", "pooled"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_EQ(effective_predictor(*c, true), "pooled");
 }
 
 TEST(ConfigPredictor, RebuildsFromEightWeeksOfHistoryUnlessAskedForAll) {
@@ -75,7 +86,7 @@ TEST(ConfigPredictor, ExpectedPolicySettingsReachTheAllocator) {
     auto c = parse({});
     ASSERT_TRUE(c.ok()) << c.status();
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.min_attempt_p, 0.1);
-    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.outlook.observation_hold_s, 600.0);
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.outlook.observation_hold_s, 300.0);
     c = parse({"--expected-min-attempt-p", "0", "--expected-observation-hold-s", "120"});
     ASSERT_TRUE(c.ok()) << c.status();
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.min_attempt_p, 0.0);

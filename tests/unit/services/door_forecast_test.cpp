@@ -154,9 +154,14 @@ TEST(ForecastDoors, ADoorJustSeenClosedIsNotLikelyOpenUntilTheHoldEnds) {
     seen.open = false;
     seen.last_update = now - 2min;  // closed at 09:58: taken as closed until 10:08
     const std::vector<domain::DoorState> doors{seen, door(2)};
-    const auto f = forecast_doors(now, source, doors, consecutive_hours(now, 1), NextOpenRule{});
+    NextOpenRule ten_minutes;
+    ten_minutes.observation_hold_s = 600;
+    const auto f = forecast_doors(now, source, doors, consecutive_hours(now, 1), ten_minutes);
     ASSERT_TRUE(f[0].next_likely_open);
     EXPECT_EQ(*f[0].next_likely_open, monday() + 10h + 10min);  // the first 5-minute step after
+    // With the default hold (300 s): closed until 10:03, likely open from the 10:05 step.
+    EXPECT_EQ(*forecast_doors(now, source, doors, {}, NextOpenRule{})[0].next_likely_open,
+              monday() + 10h + 5min);
     EXPECT_EQ(*f[1].next_likely_open, now);
     // The hourly prediction is the model's own: the hold changes only next_likely_open.
     EXPECT_DOUBLE_EQ(f[0].hours[0].p_open, 0.8);
