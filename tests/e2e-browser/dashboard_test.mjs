@@ -73,7 +73,8 @@ try {
                              null, { timeout: 20000 });
   const model = await page.textContent('#model-name');
   console.log(`prediction heatmap: model ${model}`);
-  if (model !== 'table') fail(`the heatmap names the model '${model}', the server runs the table`);
+  // The server runs its default predictor (auto).
+  if (model !== 'auto') fail(`the heatmap names the model '${model}', the server runs auto`);
   // Every door has its prediction now and a next-likely-open cell in the doors table.
   await page.waitForFunction(() => {
     const t = document.getElementById('doors');
@@ -89,7 +90,7 @@ try {
   await page.mouse.move(heat[0] + 70 + 10 * 20 + 5, heat[1] + 16 + 5);
   const readout = await page.textContent('#heat-cell');
   console.log(`heatmap cell: ${readout}`);
-  if (!/prediction \(table\) [0-9.]+ ± [0-9.]+/.test(readout)) fail(`no cell readout: '${readout}'`);
+  if (!/prediction \(auto\) [0-9.]+ ± [0-9.]+/.test(readout)) fail(`no cell readout: '${readout}'`);
   const truthShown = await page.isVisible('#truth-figure');
   if (!truthShown) fail('the ground-truth heatmap is hidden although the server has a truth file');
   await page.waitForFunction(() => Number(document.getElementById('heat-truth').dataset.doors) > 0,

@@ -26,6 +26,10 @@ app::Config ServerEnvironment::config() const {
     c.speed = 1.0;
     c.log_level = "warn";
     c.db_pool_size = 4;
+    // These tests check the table's numbers (ListOpenPossibilities, door predictions, their
+    // uncertainty); the default predictor (auto) runs in every e2e test, and a model here in
+    // door_predictions_test (its hook).
+    c.predictor = "table";
     if (config_hook()) config_hook()(c);
     return c;
 }
