@@ -90,13 +90,14 @@ absl::Status validate(const AllocatorConfig& c) {
     }
     if (bad(e.outlook.observation_hold_s, 0.0) || bad(e.delay_value, 0.0) ||
         bad(e.priority_factor, 1.0) || bad(e.aging_s, 1e-9) || bad(e.pass_over_s, 0.0) ||
-        bad(e.deadline_slack_s, 0.0) || bad(e.deadline_miss_s, 0.0)) {
+        bad(e.deadline_slack_s, 0.0) || bad(e.deadline_miss_s, 0.0) ||
+        bad(e.gather_release_value, 0.0)) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "allocator expected weights out of range: observation_hold_s %g (>= 0), delay_value "
             "%g (>= 0), priority_factor %g (>= 1), aging_s %g (> 0), pass_over_s %g (>= 0), "
-            "deadline_slack_s %g (>= 0), deadline_miss_s %g (>= 0)",
+            "deadline_slack_s %g (>= 0), deadline_miss_s %g (>= 0), gather_release_value %g (>= 0)",
             e.outlook.observation_hold_s, e.delay_value, e.priority_factor, e.aging_s,
-            e.pass_over_s, e.deadline_slack_s, e.deadline_miss_s));
+            e.pass_over_s, e.deadline_slack_s, e.deadline_miss_s, e.gather_release_value));
     }
     if (e.fleet.max_chains < 1 || bad(e.fleet.horizon_s, 0.0) || bad(e.fleet.min_gain_s, 0.0)) {
         return absl::InvalidArgumentError(absl::StrFormat(
@@ -160,7 +161,9 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
     // 2., 3. The work kinds in priority order: execute, then gather. Their candidates' first
     // legs are priced in one coarse batch from the robot (one search for all kinds).
     ExecuteKind execute;
-    GatherKind gather;
+    // Filled between the kinds' offers: execute's deferrals value the gather trips.
+    std::unordered_map<domain::DoorId, int> held_back;
+    GatherKind gather(config_.policy == DispatchPolicy::kExpected ? &held_back : nullptr);
     const std::array<TaskKind*, 2> kinds{&execute, &gather};
     std::vector<Point2> targets;
     std::array<std::size_t, kinds.size() + 1> begin{};
@@ -175,6 +178,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
     for (std::size_t k = 0; k < kinds.size(); ++k) {
         const std::span<const std::optional<TravelCost>> mine(legs.data() + begin[k],
                                                               begin[k + 1] - begin[k]);
+        if (k == 1) held_back = execute.held_back();
         if (kinds[k]->offer(ctx, mine, before, d, why_not)) {
             d.kind = kinds[k]->decision_kind();
             return d;

@@ -84,6 +84,16 @@ void ExecuteKind::count_dropped(std::size_t c, DecisionStats& stats) const {
     }
 }
 
+std::unordered_map<domain::DoorId, int> ExecuteKind::held_back() const {
+    std::unordered_map<domain::DoorId, int> out;
+    for (const auto& [c, doors] : held_by_) {
+        const auto it = deferred_.find(c);
+        if (it == deferred_.end() || !it->second) continue;
+        for (const auto door : doors) out[door] += static_cast<int>(chains_.chain(c).size());
+    }
+    return out;
+}
+
 std::optional<domain::Timestamp> ExecuteKind::next_start() const {
     auto out = chains_.next_earliest_start;
     for (const auto& [c, deferred] : deferred_) {
@@ -168,6 +178,10 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
         latest_s < e.pass_over_s ? e.deadline_min_attempt_p : e.min_attempt_p;
     double start_s = 0.0;
     bool found = true;
+    std::vector<domain::DoorId> below;  // the doors that held the chain back
+    const auto hold = [&below](domain::DoorId door) {
+        if (std::find(below.begin(), below.end(), door) == below.end()) below.push_back(door);
+    };
     if (outlook_->informed()) {
         for (int round = 0; round < 4; ++round) {  // a later door may push an earlier one's arrival
             const double before = start_s;
@@ -175,13 +189,20 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
                 const auto arrival = after(ctx.now, start_s + p.eta_s);
                 const auto ok = outlook_->next_at_least(p.door, arrival, floor);
                 if (!ok) {
+                    hold(p.door);
                     found = false;
                     break;
                 }
+                if (*ok > arrival) hold(p.door);
                 start_s += domain::Seconds(*ok - arrival).count();
             }
             if (!found || start_s == before) break;
         }
+    }
+    if (below.empty()) {
+        held_by_.erase(c);
+    } else {
+        held_by_[c] = below;
     }
     if (!found || start_s > 0.0) {
         const double horizon_s = domain::Seconds(outlook_->horizon_end() - ctx.now).count();

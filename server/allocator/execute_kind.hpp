@@ -30,6 +30,12 @@ public:
                const std::string& why_not_before, Decision& d, std::string& why_not) override;
     [[nodiscard]] std::optional<domain::Timestamp> next_start() const override;
 
+    /// Expected policy, after offer(): per door, how many pending tasks wait behind it in
+    /// chains deferred because that door is below the attempt floor at their arrival; what a
+    /// look at the door may release (GatherKind values gather trips by it). Empty under the
+    /// thesis policy and for the occupancy-blind view.
+    [[nodiscard]] std::unordered_map<domain::DoorId, int> held_back() const;
+
 private:
     /// A door the chain passes and when (seconds after departure) the robot reaches it.
     struct DoorPass {
@@ -104,6 +110,8 @@ private:
     /// Expected policy: each costed chain's plan, by chain index (the latest costing wins).
     mutable std::unordered_map<std::size_t, std::vector<TaskPlan>> plans_;
     mutable std::unordered_map<std::size_t, bool> deferred_;
+    /// Expected policy: the doors below the floor that deferred chain `c` (latest costing wins).
+    mutable std::unordered_map<std::size_t, std::vector<domain::DoorId>> held_by_;
     std::unordered_map<domain::DoorId, domain::Point2> door_at_;
 };
 

@@ -48,6 +48,11 @@ struct ExpectedCostConfig {
     /// chain at risk of missing its deadline has the lower deadline_min_attempt_p instead
     /// (priority alone does not make a trip to a shut door worth it). The occupancy-blind view never defers (p = 0.5).
     double min_attempt_p = 0.1;
+    /// Gather by value: what one pending task held back behind a door is worth in a gather
+    /// trip's eq. 3.3 cost, times the door's open probability at arrival (>= 0; 0, the
+    /// default, turns it off: it measured no effect, docs/cost-model.md). 1000 puts any door
+    /// that may release a task ahead of every eq. 3.3 cost.
+    double gather_release_value = 0.0;
     /// The floor for a chain at risk of missing a deadline that can still be met (0..1): low,
     /// so that it is tried at a small chance, but above 0, so that it is not sent into a door
     /// just seen closed (p = 0 for the observation hold).

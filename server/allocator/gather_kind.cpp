@@ -48,6 +48,14 @@ Scored GatherKind::score(const DecisionContext& ctx, std::size_t j, const Travel
     in.possibility = ctx.arrival_possibility(ds.door.id, leg.duration_s);
     in.is_used = ds.is_used;
     Scored sc{j, 0.0, ds.door.id, door_cost(in, ctx.model.door, cap_s), in};
+    if (held_back_ != nullptr) {
+        // The tasks a look may release: those held back behind the door, each as likely to
+        // be released as the door is to be open on arrival. Ahead of every eq. 3.3 cost.
+        if (const auto it = held_back_->find(ds.door.id); it != held_back_->end()) {
+            sc.terms.waiting = -ctx.config.expected.gather_release_value * it->second *
+                               std::clamp(in.possibility, 0.0, 1.0);
+        }
+    }
     sc.cost = sc.terms.sum();
     return sc;
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <unordered_map>
 #include <vector>
 
 #include "allocator/ranking.hpp"
@@ -10,9 +11,15 @@ namespace roomwise::allocator {
 
 /// Gather environment information (thesis eq. 3.3): a trip to one door, offered when gathering
 /// is enabled, to doors not measured moments ago and (by AllocatorConfig) not used by another
-/// robot.
+/// robot. Under the expected policy a gather is valued first by the tasks it may release
+/// (`held_back`: pending tasks deferred behind the door, weighted by the door's open
+/// probability at arrival; docs/cost-model.md, "Gather by value"), then by eq. 3.3.
 class GatherKind final : public TaskKind {
 public:
+    /// `held_back` (may be null): filled before offer() is called (ExecuteKind::held_back).
+    explicit GatherKind(const std::unordered_map<domain::DoorId, int>* held_back = nullptr)
+        : held_back_(held_back) {}
+
     [[nodiscard]] DecisionKind decision_kind() const override { return DecisionKind::kGather; }
     void collect(const DecisionContext& ctx, Decision& d,
                  std::vector<domain::Point2>& targets) override;
@@ -24,6 +31,7 @@ private:
                                const domain::TravelCost& leg) const;
 
     std::vector<std::size_t> candidates_;  ///< indices into snapshot.doors
+    const std::unordered_map<domain::DoorId, int>* held_back_;
 };
 
 }  // namespace roomwise::allocator

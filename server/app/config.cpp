@@ -181,9 +181,15 @@ std::vector<Setting> settings() {
                  double_setter("expected-min-attempt-p", &Config::expected_min_attempt_p, 0.0, 1.0)});
     s.push_back({"expected-observation-hold-s",
                  "expected policy: a door's last measurement stands for this many simulated "
-                 "seconds (0 ignores fresh measurements; default 600)",
+                 "seconds (0 ignores fresh measurements; default 300)",
                  double_setter("expected-observation-hold-s", &Config::expected_observation_hold_s,
                                0.0, 86400.0)});
+    s.push_back({"expected-gather-release-value",
+                 "expected policy: gather by value, what one task deferred behind a door is worth "
+                 "to a gather trip there, times the door's open probability (0 = off, the "
+                 "default; 1000 ranks such doors first); docs/cost-model.md",
+                 double_setter("expected-gather-release-value",
+                               &Config::expected_gather_release_value, 0.0, 1e9)});
     s.push_back({"fleet-assignment",
                  "expected policy: assign the requesting robot's best chains among it and the "
                  "robots soon free, so that it leaves a task another would reach while its door "

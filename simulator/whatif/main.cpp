@@ -56,6 +56,7 @@ struct Flags {
     double min_attempt_p = app::Config{}.expected_min_attempt_p;
     double observation_hold_s = app::Config{}.expected_observation_hold_s;
     bool fleet_assignment = app::Config{}.fleet_assignment;
+    double gather_release_value = app::Config{}.expected_gather_release_value;
     std::string first_monday = "2027-01-04";
     std::string out = "var/whatif";
     std::string log_level = "warn";
@@ -173,7 +174,8 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
     if (options.server.dispatch_policy == allocator::DispatchPolicy::kExpected) {
         run.policy_settings = {{"min_attempt_p", options.server.expected_min_attempt_p},
                                {"observation_hold_s", options.server.expected_observation_hold_s},
-                               {"fleet_assignment", options.server.fleet_assignment ? 1.0 : 0.0}};
+                               {"fleet_assignment", options.server.fleet_assignment ? 1.0 : 0.0},
+                               {"gather_release_value", options.server.expected_gather_release_value}};
     }
     run.robots = options.robots;
     run.hours = f.days * f.day_hours;
@@ -239,6 +241,7 @@ whatif::FleetOptions run_options(const Flags& f, allocator::DispatchPolicy polic
     o.server.expected_min_attempt_p = f.min_attempt_p;
     o.server.expected_observation_hold_s = f.observation_hold_s;
     o.server.fleet_assignment = f.fleet_assignment;
+    o.server.expected_gather_release_value = f.gather_release_value;
     return o;
 }
 
@@ -485,6 +488,8 @@ int main(int argc, char** argv) {
                "the server's --expected-min-attempt-p (the expected policy's attempt floor)");
     parser.add("expected-observation-hold-s", &f.observation_hold_s,
                "the server's --expected-observation-hold-s (how long a door's last measurement stands)");
+    parser.add("expected-gather-release-value", &f.gather_release_value,
+               "the server's --expected-gather-release-value (gather by value; 0 = off)");
     parser.add("fleet-assignment", &f.fleet_assignment,
                "the server's --fleet-assignment (the expected policy plans with the robots soon free)");
     parser.add("first-monday", &f.first_monday, "the first Monday of the run, YYYY-MM-DD");

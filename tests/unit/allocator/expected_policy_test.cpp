@@ -316,6 +316,42 @@ TEST_F(ExpectedPolicyTest, AShutRoomWaitsUntilItsPredictionRisesAboveTheFloor) {
     EXPECT_EQ(decide(ten, snap, no_floor).kind, DecisionKind::kExecute);
 }
 
+// Gather by value (issue 18 item 7): with a task deferred behind a door the floor keeps shut,
+// an idle robot gathers at that door (a look may release the task), not at the door eq. 3.3
+// prefers. A door the prediction is sure is shut (p = 0) releases nothing, and the thesis
+// policy gathers by eq. 3.3 alone.
+TEST_F(ExpectedPolicyTest, AnIdleRobotLooksAtTheDoorATaskIsDeferredBehind) {
+    const Timestamp ten = monday_10am();
+    double p_behind = 0.05;  // below the floor (0.1) all day: the task is deferred
+    lookup.fn = [&p_behind](domain::DoorId door, Timestamp) {
+        return door == kDoor ? p_behind : 0.5;
+    };
+    model.thresholds.gather_enabled = true;
+    config.expected.gather_release_value = 1000.0;  // off by default
+    auto snap = snapshot(ten, {task_in_room_2(1, ten - 5min)});
+    // Eq. 3.3 prefers the staler door 1 (measured 4 h ago, its time term 0) to door 2 (2 h).
+    snap.doors[0].last_update = ten - 4h;
+    const auto d = decide(ten, snap);
+    ASSERT_EQ(d.kind, DecisionKind::kGather) << d.reason;
+    EXPECT_EQ(d.offer->goals.front().target_id, kDoor) << d.reason;
+    EXPECT_LT(d.offer->terms.waiting, 0.0);
+
+    AllocatorConfig thesis = config;
+    thesis.policy = DispatchPolicy::kThesis;
+    const auto t = decide(ten, snap, thesis);
+    ASSERT_EQ(t.kind, DecisionKind::kGather) << t.reason;
+    EXPECT_EQ(t.offer->goals.front().target_id, 1) << t.reason;
+
+    AllocatorConfig off = config;
+    off.expected.gather_release_value = 0.0;
+    EXPECT_EQ(decide(ten, snap, off).offer->goals.front().target_id, 1);
+
+    p_behind = 0.0;
+    const auto sure = decide(ten, snap);
+    ASSERT_EQ(sure.kind, DecisionKind::kGather) << sure.reason;
+    EXPECT_EQ(sure.offer->goals.front().target_id, 1) << sure.reason;
+}
+
 // A deadline that can still be met lowers the attempt floor (to deadline_min_attempt_p), but a
 // door just seen closed (p = 0 for the hold) stays below it: no deadline is met through it. A
 // deadline already lost is no reason to hurry: the chain is treated as one without a deadline

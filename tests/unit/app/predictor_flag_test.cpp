@@ -87,6 +87,11 @@ TEST(ConfigPredictor, ExpectedPolicySettingsReachTheAllocator) {
     ASSERT_TRUE(c.ok()) << c.status();
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.min_attempt_p, 0.1);
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.outlook.observation_hold_s, 300.0);
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.gather_release_value, 0.0);
+    c = parse({"--expected-gather-release-value", "1000"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.gather_release_value, 1000.0);
+    EXPECT_FALSE(parse({"--expected-gather-release-value", "-1"}).ok());
     c = parse({"--expected-min-attempt-p", "0", "--expected-observation-hold-s", "120"});
     ASSERT_TRUE(c.ok()) << c.status();
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.min_attempt_p, 0.0);
