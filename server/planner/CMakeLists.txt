@@ -2,6 +2,7 @@ add_library(roomwise_planner
   battery_model.cpp
   roadmap.cpp
   ompl_planner.cpp
+  vertex_sight.cpp
 )
 target_include_directories(roomwise_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # OMPL stays PRIVATE: no OMPL header is reachable from the public headers (pimpl).

@@ -28,6 +28,7 @@
 #include "absl/strings/str_format.h"
 #include "planner/planner.hpp"
 #include "planner/roadmap.hpp"
+#include "planner/vertex_sight.hpp"
 
 namespace roomwise::planner {
 namespace {
@@ -229,6 +230,7 @@ private:
     ob::SpaceInformationPtr si_;
     Roadmap roadmap_;
     std::unordered_map<PointKey, int, PointKeyHash> static_vertex_;
+    std::unique_ptr<VertexSight> sight_;  // of roadmap_ on grid_, once the roadmap is built
 
     mutable std::mutex mu_;  // guards the two caches below
     mutable std::unordered_map<PointKey, std::vector<Attachment>, PointKeyHash> attach_cache_;
@@ -265,6 +267,7 @@ Planner::Impl::Impl(const world::World& world, PlannerConfig config)
     si_->setup();
 
     build_roadmap(world);
+    sight_ = std::make_unique<VertexSight>(grid_, roadmap_, config_.roadmap.max_sight_vertices);
     stats_.vertices = roadmap_.vertex_count();
     stats_.edges = roadmap_.edge_count();
     stats_.build_time = std::chrono::steady_clock::now() - t0;
@@ -425,8 +428,10 @@ int Planner::Impl::anchor_of(const Search& s, int v) const {
             a = -1;
         } else {
             const int pa = known(parent);
-            const Point2 ap = pa < 0 ? s.from : roadmap_.point(pa);
-            a = grid_.segment_free(ap, roadmap_.point(u)) ? pa : parent;
+            // Vertex to vertex: the same pairs recur from every start (VertexSight).
+            const bool sees = pa < 0 ? grid_.segment_free(s.from, roadmap_.point(u))
+                                     : sight_->free(pa, u);
+            a = sees ? pa : parent;
         }
         s.anchor[static_cast<std::size_t>(u)].store(a, std::memory_order_relaxed);
     }

@@ -23,6 +23,10 @@ struct RoadmapConfig {
     /// hash insert per target and up to ~140 KB per cached tree at 1,000 pending for little
     /// reuse. The what-if engine, where idle robots ask again from where they stand, sets it.
     std::size_t max_costs_per_search = 0;
+    /// Line of sight between roadmap vertices is remembered per ordered pair (VertexSight, two
+    /// bits each: ~0.4 MB with the default samples, 4 MB at 4,096 vertices) up to this many
+    /// vertices; above it every check walks the grid. The answers are the same either way.
+    std::size_t max_sight_vertices = 4096;
 };
 
 /// Immutable planner configuration, given once to the constructor.

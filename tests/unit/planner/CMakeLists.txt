@@ -2,6 +2,7 @@ add_executable(roomwise_planner_tests
   battery_model_test.cpp
   roadmap_test.cpp
   planner_test.cpp
+  vertex_sight_test.cpp
 )
 target_compile_definitions(roomwise_planner_tests PRIVATE
   ROOMWISE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../data"

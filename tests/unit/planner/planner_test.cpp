@@ -333,6 +333,47 @@ TEST(Planner, BatchesAskedAgainFromAStartGiveTheFirstAnswersBitForBit) {
     }
 }
 
+TEST(Planner, RememberedVertexSightGivesTheSameCostsAndPlansBitForBit) {
+    // The vertex-pair line-of-sight table (on by default) must not change a single bit of any
+    // cost against a planner that walks the grid for every check; asked twice, so the second
+    // round is answered from the filled table. (Trajectories are not compared: plan()'s OMPL
+    // shortcutting draws from a per-instance RNG, so two planners differ anyway.)
+    const auto w = load(kOffice);
+    auto walk_config = test_config();
+    walk_config.roadmap.max_sight_vertices = 0;
+    const Planner table(w, test_config());
+    const Planner walk(w, walk_config);
+    std::mt19937 rng(23);
+    const auto lo = w.grid.origin();
+    const auto hi = w.grid.max_corner();
+    std::uniform_real_distribution<double> ux(lo.x_m, hi.x_m);
+    std::uniform_real_distribution<double> uy(lo.y_m, hi.y_m);
+    std::vector<Point2> points;
+    while (points.size() < 40) {
+        const Point2 p{ux(rng), uy(rng)};
+        if (table.collision_grid().is_free(p)) points.push_back(p);
+    }
+    const auto bits = [](const std::optional<domain::TravelCost>& c) {
+        return c ? std::vector<double>{c->length_m, c->rotation_rad, c->battery_pct, c->duration_s}
+                 : std::vector<double>{};
+    };
+    int routed = 0;
+    for (int round = 0; round < 2; ++round) {
+        for (std::size_t f = 0; f < 8; ++f) {
+            const auto got = table.estimate_many(points[f], points);
+            const auto want = walk.estimate_many(points[f], points);
+            const auto got_coarse = table.estimate_many_coarse(points[f], points);
+            const auto want_coarse = walk.estimate_many_coarse(points[f], points);
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                ASSERT_EQ(bits(got[i]), bits(want[i])) << "from " << f << " to " << i;
+                ASSERT_EQ(bits(got_coarse[i]), bits(want_coarse[i])) << "from " << f << " to " << i;
+                routed += got[i] ? 1 : 0;
+            }
+        }
+    }
+    EXPECT_GT(routed, 500);
+}
+
 TEST(Planner, LBuildingLoadsAndPlans) {
     const auto w = load(kData + "/l_building/building.yaml");
     const Planner p(w, test_config());
