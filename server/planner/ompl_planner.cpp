@@ -236,8 +236,10 @@ private:
     mutable std::unordered_map<PointKey, std::vector<Attachment>, PointKeyHash> attach_cache_;
     mutable std::unordered_map<PairKey, std::optional<TravelCost>, PairKeyHash> pair_cache_;
 
-    mutable std::mutex search_mu_;  // guards recent_searches_
-    mutable std::list<std::pair<PointKey, std::shared_ptr<const Search>>> recent_searches_;  // LRU
+    mutable std::mutex search_mu_;  // guards recent_searches_ and search_index_
+    using RecentSearches = std::list<std::pair<PointKey, std::shared_ptr<const Search>>>;
+    mutable RecentSearches recent_searches_;  // LRU, most recent first
+    mutable std::unordered_map<PointKey, RecentSearches::iterator, PointKeyHash> search_index_;
 };
 
 Planner::Impl::Impl(const world::World& world, PlannerConfig config)
@@ -442,17 +444,22 @@ std::shared_ptr<const Planner::Impl::Search> Planner::Impl::search_cached(Point2
     const PointKey key = key_of(start);
     {
         std::lock_guard lock(search_mu_);
-        for (auto it = recent_searches_.begin(); it != recent_searches_.end(); ++it) {
-            if (it->first == key) {
-                recent_searches_.splice(recent_searches_.begin(), recent_searches_, it);
-                return it->second;
-            }
+        if (const auto hit = search_index_.find(key); hit != search_index_.end()) {
+            recent_searches_.splice(recent_searches_.begin(), recent_searches_, hit->second);
+            return hit->second->second;
         }
     }
     auto search = std::make_shared<const Search>(search_from(start));  // outside the lock
     std::lock_guard lock(search_mu_);
+    if (const auto raced = search_index_.find(key); raced != search_index_.end()) {
+        // Another thread searched from here meanwhile: the same tree; keep the stored one.
+        recent_searches_.splice(recent_searches_.begin(), recent_searches_, raced->second);
+        return raced->second->second;
+    }
     recent_searches_.emplace_front(key, search);
+    search_index_.emplace(key, recent_searches_.begin());
     while (recent_searches_.size() > std::max<std::size_t>(config_.roadmap.max_cached_searches, 1)) {
+        search_index_.erase(recent_searches_.back().first);
         recent_searches_.pop_back();
     }
     return search;

@@ -374,6 +374,51 @@ TEST(Planner, RememberedVertexSightGivesTheSameCostsAndPlansBitForBit) {
     EXPECT_GT(routed, 500);
 }
 
+TEST(Planner, RememberedSearchesHitAndEvictWithoutChangingABit) {
+    // Starts asked in a cycle longer than the search cache, then again in an order that hits
+    // the trees still cached: every answer must be what a planner that keeps a single tree
+    // and no target costs (a fresh search each time) gives. An eviction that left the index
+    // pointing at a freed tree would crash or answer from the wrong start.
+    const auto w = load(kOffice);
+    auto small = test_config();
+    small.roadmap.max_cached_searches = 3;
+    small.roadmap.max_costs_per_search = 4096;
+    auto none = test_config();
+    none.roadmap.max_cached_searches = 1;
+    const Planner cached(w, small);
+    const Planner fresh(w, none);
+    std::mt19937 rng(31);
+    const auto lo = w.grid.origin();
+    const auto hi = w.grid.max_corner();
+    std::uniform_real_distribution<double> ux(lo.x_m, hi.x_m);
+    std::uniform_real_distribution<double> uy(lo.y_m, hi.y_m);
+    std::vector<Point2> points;
+    while (points.size() < 24) {
+        const Point2 p{ux(rng), uy(rng)};
+        if (cached.collision_grid().is_free(p)) points.push_back(p);
+    }
+    const std::vector<Point2> targets(points.begin() + 6, points.end());
+    const auto bits = [](const std::optional<domain::TravelCost>& c) {
+        return c ? std::vector<double>{c->length_m, c->rotation_rad, c->battery_pct, c->duration_s}
+                 : std::vector<double>{};
+    };
+    const int order[] = {0, 1, 2, 3, 4, 5, 5, 4, 3, 0, 3, 4, 1, 1, 2, 0, 5, 2, 2};
+    int found = 0;
+    for (const int f : order) {
+        const Point2 from = points[static_cast<std::size_t>(f)];
+        const auto got = cached.estimate_many_coarse(from, targets);
+        const auto want = fresh.estimate_many_coarse(from, targets);
+        const auto got_exact = cached.estimate_many(from, targets);
+        const auto want_exact = fresh.estimate_many(from, targets);
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+            ASSERT_EQ(bits(got[i]), bits(want[i])) << "start " << f << " target " << i;
+            ASSERT_EQ(bits(got_exact[i]), bits(want_exact[i])) << "start " << f << " target " << i;
+            found += got[i] ? 1 : 0;
+        }
+    }
+    EXPECT_GT(found, 200);
+}
+
 TEST(Planner, LBuildingLoadsAndPlans) {
     const auto w = load(kData + "/l_building/building.yaml");
     const Planner p(w, test_config());
