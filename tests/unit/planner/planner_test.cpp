@@ -333,7 +333,29 @@ TEST(Planner, BatchesAskedAgainFromAStartGiveTheFirstAnswersBitForBit) {
     }
 }
 
-TEST(Planner, RememberedVertexSightGivesTheSameCostsAndPlansBitForBit) {
+/// `count` random points free for the robot in `w`, drawn with `seed`.
+std::vector<Point2> free_points(const world::World& w, const Planner& p, unsigned seed,
+                                std::size_t count) {
+    std::mt19937 rng(seed);
+    const auto lo = w.grid.origin();
+    const auto hi = w.grid.max_corner();
+    std::uniform_real_distribution<double> ux(lo.x_m, hi.x_m);
+    std::uniform_real_distribution<double> uy(lo.y_m, hi.y_m);
+    std::vector<Point2> points;
+    while (points.size() < count) {
+        const Point2 q{ux(rng), uy(rng)};
+        if (p.collision_grid().is_free(q)) points.push_back(q);
+    }
+    return points;
+}
+
+/// Every field of a cost, for bit-for-bit comparisons (empty: no route).
+std::vector<double> cost_bits(const std::optional<domain::TravelCost>& c) {
+    return c ? std::vector<double>{c->length_m, c->rotation_rad, c->battery_pct, c->duration_s}
+             : std::vector<double>{};
+}
+
+TEST(Planner, RememberedVertexSightGivesTheSameCostsBitForBit) {
     // The vertex-pair line-of-sight table (on by default) must not change a single bit of any
     // cost against a planner that walks the grid for every check; asked twice, so the second
     // round is answered from the filled table. (Trajectories are not compared: plan()'s OMPL
@@ -343,20 +365,8 @@ TEST(Planner, RememberedVertexSightGivesTheSameCostsAndPlansBitForBit) {
     walk_config.roadmap.max_sight_vertices = 0;
     const Planner table(w, test_config());
     const Planner walk(w, walk_config);
-    std::mt19937 rng(23);
-    const auto lo = w.grid.origin();
-    const auto hi = w.grid.max_corner();
-    std::uniform_real_distribution<double> ux(lo.x_m, hi.x_m);
-    std::uniform_real_distribution<double> uy(lo.y_m, hi.y_m);
-    std::vector<Point2> points;
-    while (points.size() < 40) {
-        const Point2 p{ux(rng), uy(rng)};
-        if (table.collision_grid().is_free(p)) points.push_back(p);
-    }
-    const auto bits = [](const std::optional<domain::TravelCost>& c) {
-        return c ? std::vector<double>{c->length_m, c->rotation_rad, c->battery_pct, c->duration_s}
-                 : std::vector<double>{};
-    };
+    const auto points = free_points(w, table, 23, 40);
+    const auto bits = cost_bits;
     int routed = 0;
     for (int round = 0; round < 2; ++round) {
         for (std::size_t f = 0; f < 8; ++f) {
@@ -387,21 +397,9 @@ TEST(Planner, RememberedSearchesHitAndEvictWithoutChangingABit) {
     none.roadmap.max_cached_searches = 1;
     const Planner cached(w, small);
     const Planner fresh(w, none);
-    std::mt19937 rng(31);
-    const auto lo = w.grid.origin();
-    const auto hi = w.grid.max_corner();
-    std::uniform_real_distribution<double> ux(lo.x_m, hi.x_m);
-    std::uniform_real_distribution<double> uy(lo.y_m, hi.y_m);
-    std::vector<Point2> points;
-    while (points.size() < 24) {
-        const Point2 p{ux(rng), uy(rng)};
-        if (cached.collision_grid().is_free(p)) points.push_back(p);
-    }
+    const auto points = free_points(w, cached, 31, 24);
     const std::vector<Point2> targets(points.begin() + 6, points.end());
-    const auto bits = [](const std::optional<domain::TravelCost>& c) {
-        return c ? std::vector<double>{c->length_m, c->rotation_rad, c->battery_pct, c->duration_s}
-                 : std::vector<double>{};
-    };
+    const auto bits = cost_bits;
     const int order[] = {0, 1, 2, 3, 4, 5, 5, 4, 3, 0, 3, 4, 1, 1, 2, 0, 5, 2, 2};
     int found = 0;
     for (const int f : order) {
