@@ -28,6 +28,7 @@
 #include "absl/strings/str_format.h"
 #include "planner/planner.hpp"
 #include "planner/roadmap.hpp"
+#include "planner/vertex_sight.hpp"
 
 namespace roomwise::planner {
 namespace {
@@ -229,13 +230,16 @@ private:
     ob::SpaceInformationPtr si_;
     Roadmap roadmap_;
     std::unordered_map<PointKey, int, PointKeyHash> static_vertex_;
+    std::unique_ptr<VertexSight> sight_;  // of roadmap_ on grid_, once the roadmap is built
 
     mutable std::mutex mu_;  // guards the two caches below
     mutable std::unordered_map<PointKey, std::vector<Attachment>, PointKeyHash> attach_cache_;
     mutable std::unordered_map<PairKey, std::optional<TravelCost>, PairKeyHash> pair_cache_;
 
-    mutable std::mutex search_mu_;  // guards recent_searches_
-    mutable std::list<std::pair<PointKey, std::shared_ptr<const Search>>> recent_searches_;  // LRU
+    mutable std::mutex search_mu_;  // guards recent_searches_ and search_index_
+    using RecentSearches = std::list<std::pair<PointKey, std::shared_ptr<const Search>>>;
+    mutable RecentSearches recent_searches_;  // LRU, most recent first
+    mutable std::unordered_map<PointKey, RecentSearches::iterator, PointKeyHash> search_index_;
 };
 
 Planner::Impl::Impl(const world::World& world, PlannerConfig config)
@@ -265,6 +269,7 @@ Planner::Impl::Impl(const world::World& world, PlannerConfig config)
     si_->setup();
 
     build_roadmap(world);
+    sight_ = std::make_unique<VertexSight>(grid_, roadmap_, config_.roadmap.max_sight_vertices);
     stats_.vertices = roadmap_.vertex_count();
     stats_.edges = roadmap_.edge_count();
     stats_.build_time = std::chrono::steady_clock::now() - t0;
@@ -425,8 +430,10 @@ int Planner::Impl::anchor_of(const Search& s, int v) const {
             a = -1;
         } else {
             const int pa = known(parent);
-            const Point2 ap = pa < 0 ? s.from : roadmap_.point(pa);
-            a = grid_.segment_free(ap, roadmap_.point(u)) ? pa : parent;
+            // Vertex to vertex: the same pairs recur from every start (VertexSight).
+            const bool sees = pa < 0 ? grid_.segment_free(s.from, roadmap_.point(u))
+                                     : sight_->free(pa, u);
+            a = sees ? pa : parent;
         }
         s.anchor[static_cast<std::size_t>(u)].store(a, std::memory_order_relaxed);
     }
@@ -437,17 +444,22 @@ std::shared_ptr<const Planner::Impl::Search> Planner::Impl::search_cached(Point2
     const PointKey key = key_of(start);
     {
         std::lock_guard lock(search_mu_);
-        for (auto it = recent_searches_.begin(); it != recent_searches_.end(); ++it) {
-            if (it->first == key) {
-                recent_searches_.splice(recent_searches_.begin(), recent_searches_, it);
-                return it->second;
-            }
+        if (const auto hit = search_index_.find(key); hit != search_index_.end()) {
+            recent_searches_.splice(recent_searches_.begin(), recent_searches_, hit->second);
+            return hit->second->second;
         }
     }
     auto search = std::make_shared<const Search>(search_from(start));  // outside the lock
     std::lock_guard lock(search_mu_);
+    if (const auto raced = search_index_.find(key); raced != search_index_.end()) {
+        // Another thread searched from here meanwhile: the same tree; keep the stored one.
+        recent_searches_.splice(recent_searches_.begin(), recent_searches_, raced->second);
+        return raced->second->second;
+    }
     recent_searches_.emplace_front(key, search);
+    search_index_.emplace(key, recent_searches_.begin());
     while (recent_searches_.size() > std::max<std::size_t>(config_.roadmap.max_cached_searches, 1)) {
+        search_index_.erase(recent_searches_.back().first);
         recent_searches_.pop_back();
     }
     return search;

@@ -150,6 +150,8 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     // answers those batches without routing (the same bits; off in the server, whose requests
     // come from new poses).
     pc.roadmap.max_costs_per_search = 4096;
+    // The server's 256 search trees, not more: 2,048 saved ~11 % of the searches but doubled
+    // malloc's time (a fragmented heap: _int_malloc 8 -> 17 % of the bench), a net loss.
     planner_ = std::make_unique<planner::Planner>(world_, pc);
 
     const bool oracle = is_oracle(options_.strategy);
