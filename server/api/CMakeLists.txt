@@ -7,6 +7,7 @@ add_library(roomwise_api
   robot_link_service.cpp
   request_validation.cpp
   robot_message_validation.cpp
+  robot_factsheet_convert.cpp
   request_guard.cpp
   guarded_services.cpp
 )

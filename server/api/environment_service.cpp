@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "api/convert.hpp"
 #include "api/request_validation.hpp"
+#include "api/robot_factsheet_convert.hpp"
 #include "api/task_service.hpp"
 #include "services/door_forecast.hpp"
 
@@ -277,6 +278,7 @@ void to_proto(const services::RobotRecord& r, v1::Robot* o) {
     }
     o->set_connected(r.connected);
     if (r.last_seen) to_proto(*r.last_seen, o->mutable_last_seen());
+    if (r.factsheet) to_proto(*r.factsheet, o->mutable_factsheet());
 }
 
 grpc::Status EnvironmentServiceImpl::ListRobots(grpc::ServerContext*, const v1::ListRobotsRequest*,

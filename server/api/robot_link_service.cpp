@@ -9,6 +9,7 @@
 #include "api/convert.hpp"
 #include "api/robot_message_validation.hpp"
 #include "api/request_validation.hpp"
+#include "api/robot_factsheet_convert.hpp"
 #include "services/ports/store_errors.hpp"
 
 namespace roomwise::api {
@@ -224,17 +225,20 @@ grpc::Status RobotLinkService::Connect(
 }
 
 void RobotLinkService::handle(Session& s, const v1::RobotMessage& msg) {
+    absl::Status outcome;  // what the Ack says
     switch (msg.body_case()) {
-        case v1::RobotMessage::kHello: on_hello(s, msg.hello()); break;
+        case v1::RobotMessage::kHello: outcome = on_hello(s, msg.hello()); break;
         case v1::RobotMessage::kTaskRequest: on_task_request(s, msg.seq(), msg.task_request()); break;
         case v1::RobotMessage::kFeedback: on_feedback(s, msg.seq(), msg.feedback()); return;
         case v1::RobotMessage::kResult: on_result(s, msg.result()); break;
         case v1::RobotMessage::kState: on_state(s, msg.state()); break;
+        case v1::RobotMessage::kFactsheet: outcome = on_factsheet(s, msg.factsheet()); break;
         default: break;
     }
     v1::ServerMessage ack;
     ack.mutable_ack()->set_seq(msg.seq());
-    ack.mutable_ack()->set_ok(true);
+    ack.mutable_ack()->set_ok(outcome.ok());
+    if (!outcome.ok()) ack.mutable_ack()->set_error(std::string(outcome.message()));
     s.write(ack);
 }
 
@@ -274,7 +278,7 @@ grpc::Status RobotLinkService::claim_identity(Session& s, const domain::RobotId&
     return grpc::Status::OK;
 }
 
-void RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
+absl::Status RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
     services::RobotSessions::observed(s.state, battery_of(hello.battery()),
                                       pose_of(true, hello.pose()));
     const std::set<domain::TaskId> robot_holds(hello.held_task_ids().begin(),
@@ -289,6 +293,18 @@ void RobotLinkService::on_hello(Session& s, const v1::Hello& hello) {
     sessions_.welcomed(s.state);
     spdlog::info("robot {} connected (battery {:.1f}%, holds {} task(s))", s.state.robot_id,
                  s.state.battery_pct, w->held_task_ids_size());
+    // Last: a store that throws here leaves the robot welcomed, and the Ack says so.
+    return hello.has_factsheet() ? on_factsheet(s, hello.factsheet()) : absl::OkStatus();
+}
+
+absl::Status RobotLinkService::on_factsheet(Session& s, const v1::RobotFactsheet& factsheet) {
+    auto st = sessions_.factsheet(s.state, factsheet_from_proto(factsheet));
+    if (!st.ok()) {
+        spdlog::warn("robot {}: factsheet not stored: {}", s.state.robot_id,
+                     std::string(st.message()));
+        return absl::Status(st.code(), absl::StrCat("factsheet not stored: ", st.message()));
+    }
+    return st;
 }
 
 void RobotLinkService::on_task_request(Session& s, std::uint64_t seq, const v1::TaskRequest& req) {

@@ -65,11 +65,14 @@ private:
     void handle(Session& s, const v1::RobotMessage& msg);
     /// Makes `s` the stream of `robot_id` (see Options::takeover_after_quiet).
     grpc::Status claim_identity(Session& s, const domain::RobotId& robot_id);
-    void on_hello(Session& s, const v1::Hello& hello);
+    /// Welcomes the robot; the status is that of storing its factsheet (OK without one), for
+    /// the Hello's Ack.
+    absl::Status on_hello(Session& s, const v1::Hello& hello);
     void on_task_request(Session& s, std::uint64_t seq, const v1::TaskRequest& req);
     void on_feedback(Session& s, std::uint64_t seq, const v1::TaskFeedback& fb);
     void on_result(Session& s, const v1::TaskResult& result);
     void on_state(Session& s, const v1::RobotState& state);
+    absl::Status on_factsheet(Session& s, const v1::RobotFactsheet& factsheet);
 
     services::RobotSessions& sessions_;
     services::FleetEvents& events_;

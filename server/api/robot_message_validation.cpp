@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "api/request_validation.hpp"
+#include "api/robot_factsheet_convert.hpp"
 
 namespace roomwise::api {
 namespace {
@@ -45,7 +46,12 @@ absl::Status check_hello(const v1::Hello& h) {
     if (auto st = validate_robot_id(h.robot_id(), "hello.robot_id"); !st.ok()) return st;
     if (auto st = check_battery(h.battery(), "hello.battery"); !st.ok()) return st;
     if (auto st = check_pose(h.pose(), "hello.pose"); !st.ok()) return st;
-    return check_count(h.held_task_ids_size(), kMaxHeldTasks, "hello.held_task_ids");
+    if (auto st = check_count(h.held_task_ids_size(), kMaxHeldTasks, "hello.held_task_ids");
+        !st.ok()) {
+        return st;
+    }
+    if (h.has_factsheet()) return validate_factsheet(h.factsheet(), "hello.factsheet");
+    return absl::OkStatus();
 }
 
 absl::Status check_feedback(const v1::TaskFeedback& f) {
@@ -100,6 +106,8 @@ absl::Status validate_robot_message(const v1::RobotMessage& m) {
             if (auto st = check_battery(s.battery(), "state.battery"); !st.ok()) return st;
             return check_pose(s.pose(), "state.pose");
         }
+        case v1::RobotMessage::kFactsheet:
+            return validate_factsheet(m.factsheet(), "factsheet");
         case v1::RobotMessage::BODY_NOT_SET:
             return absl::OkStatus();  // acked, nothing to do
     }

@@ -14,9 +14,34 @@ inline constexpr Statement kSelectDoors{
 inline constexpr Statement kSelectStations{"select_station_states",
                                            "SELECT " ROOMWISE_STATION_STATE_COLUMNS
                                            " FROM charging_stations ORDER BY id"};
+// A robot's factsheet, if it sent one, in the same row (columns 7..20; robot_id NULL: none).
 inline constexpr Statement kSelectRobots{
     "select_robots",
-    "SELECT id, last_battery_pct, x_m, y_m, yaw_rad, connected, last_seen FROM robots ORDER BY id"};
+    "SELECT r.id, r.last_battery_pct, r.x_m, r.y_m, r.yaw_rad, r.connected, r.last_seen,"
+    "  f.robot_id, f.protocol, f.protocol_version, f.manufacturer, f.serial_number,"
+    "  f.series_name, f.series_description, f.agv_kinematic, f.agv_class, f.max_speed_mps,"
+    "  f.max_load_kg, f.localization_types, f.navigation_types, f.supported_actions,"
+    "  f.received_at"
+    " FROM robots r LEFT JOIN robot_factsheets f ON f.robot_id = r.id ORDER BY r.id"};
+// Only for a known robot (none inserted otherwise: NOT_FOUND); replaces the whole row.
+inline constexpr Statement kUpsertRobotFactsheet{
+    "upsert_robot_factsheet",
+    "INSERT INTO robot_factsheets (robot_id, protocol, protocol_version, manufacturer,"
+    "  serial_number, series_name, series_description, agv_kinematic, agv_class, max_speed_mps,"
+    "  max_load_kg, localization_types, navigation_types, supported_actions, received_at)"
+    " SELECT $1::text, $2::text, $3::text, $4::text, $5::text, $6::text, $7::text, $8::text,"
+    "  $9::text, $10::float8, $11::float8, $12::text[], $13::text[], $14::text[],"
+    "  $15::timestamptz"
+    " WHERE EXISTS (SELECT 1 FROM robots WHERE id = $1)"
+    " ON CONFLICT (robot_id) DO UPDATE SET protocol = EXCLUDED.protocol,"
+    "  protocol_version = EXCLUDED.protocol_version, manufacturer = EXCLUDED.manufacturer,"
+    "  serial_number = EXCLUDED.serial_number, series_name = EXCLUDED.series_name,"
+    "  series_description = EXCLUDED.series_description,"
+    "  agv_kinematic = EXCLUDED.agv_kinematic, agv_class = EXCLUDED.agv_class,"
+    "  max_speed_mps = EXCLUDED.max_speed_mps, max_load_kg = EXCLUDED.max_load_kg,"
+    "  localization_types = EXCLUDED.localization_types,"
+    "  navigation_types = EXCLUDED.navigation_types,"
+    "  supported_actions = EXCLUDED.supported_actions, received_at = EXCLUDED.received_at"};
 inline constexpr Statement kSelectPossibilities{
     "select_open_possibilities",
     "SELECT door_id, weekday, slot_start, slot_end, init_possibility, possibility, opened, total"
@@ -48,6 +73,27 @@ inline constexpr Statement kMarkStaleRobotsDisconnected{
     "UPDATE robots SET connected = false WHERE connected AND last_seen < $1"};
 inline constexpr Statement kSetRobotConnected{
     "set_robot_connected", "UPDATE robots SET connected = $2, last_seen = $3 WHERE id = $1"};
+
+/// The factsheet columns of kSelectRobots, from `first` on.
+domain::RobotFactsheet factsheet_from_row(const Row& row, int first) {
+    domain::RobotFactsheet f;
+    int c = first;
+    f.protocol = row.get<std::string>(c++);
+    f.protocol_version = row.get<std::string>(c++);
+    f.manufacturer = row.get<std::string>(c++);
+    f.serial_number = row.get<std::string>(c++);
+    f.series_name = row.get<std::string>(c++);
+    f.series_description = row.get<std::string>(c++);
+    f.agv_kinematic = row.get<std::string>(c++);
+    f.agv_class = row.get<std::string>(c++);
+    f.max_speed_mps = row.get<std::optional<double>>(c++);
+    f.max_load_kg = row.get<std::optional<double>>(c++);
+    f.localization_types = row.get<std::vector<std::string>>(c++);
+    f.navigation_types = row.get<std::vector<std::string>>(c++);
+    f.supported_actions = row.get<std::vector<std::string>>(c++);
+    f.received_at = row.get<domain::Timestamp>(c);
+    return f;
+}
 
 }  // namespace
 
@@ -89,6 +135,7 @@ std::vector<RobotRecord> EnvironmentRepository::list_robots() {
         }
         r.connected = row.get<bool>(5);
         r.last_seen = row.get<std::optional<domain::Timestamp>>(6);
+        if (!row.is_null(7)) r.factsheet = factsheet_from_row(row, 8);
         out.push_back(std::move(r));
     }
     return out;
@@ -144,6 +191,20 @@ absl::Status EnvironmentRepository::upsert_robot(const domain::RobotId& id, doub
     return run_transaction(pool_, [&](Transaction& tx) -> absl::Status {
         tx.exec(kAsyncCommit);  // presence is rewritten every few seconds
         tx.exec(kUpsertRobot, id, battery_pct, pose.x_m, pose.y_m, pose.yaw_rad, connected, now);
+        return absl::OkStatus();
+    });
+}
+
+absl::Status EnvironmentRepository::set_robot_factsheet(const domain::RobotId& id,
+                                                        const domain::RobotFactsheet& f) {
+    return run_transaction(pool_, [&](Transaction& tx) -> absl::Status {
+        if (tx.exec(kUpsertRobotFactsheet, id, f.protocol, f.protocol_version, f.manufacturer,
+                    f.serial_number, f.series_name, f.series_description, f.agv_kinematic,
+                    f.agv_class, f.max_speed_mps, f.max_load_kg, f.localization_types,
+                    f.navigation_types, f.supported_actions, f.received_at)
+                .affected() == 0) {
+            return absl::NotFoundError("robot '" + id + "' not found");
+        }
         return absl::OkStatus();
     });
 }

@@ -49,6 +49,10 @@ public:
     /// statement and one asynchronous commit; returns how many rows changed.
     absl::StatusOr<long> update_heartbeats(std::span<const Heartbeat> beats,
                                            domain::Timestamp now) override;
+    /// A known robot's factsheet (one row in robot_factsheets, replaced whole); NOT_FOUND if the
+    /// robot is unknown.
+    absl::Status set_robot_factsheet(const domain::RobotId& id,
+                                     const domain::RobotFactsheet& factsheet) override;
     /// Marks a robot disconnected (stream closed); NOT_FOUND if unknown.
     absl::Status set_robot_connected(const domain::RobotId& id, bool connected,
                                      domain::Timestamp now);

@@ -97,6 +97,33 @@ std::string format_array(std::span<const std::optional<std::string>> elements) {
     return out;
 }
 
+std::optional<std::vector<std::string>> parse_text_array(std::string_view s) {
+    if (s.size() < 2 || s.front() != '{' || s.back() != '}') return std::nullopt;
+    std::vector<std::string> out;
+    const std::size_t end = s.size() - 1;
+    std::size_t i = 1;
+    if (i == end) return out;
+    while (true) {
+        std::string e;
+        if (s[i] == '"') {
+            for (++i; i < end && s[i] != '"'; ++i) {
+                if (s[i] == '\\' && ++i == end) return std::nullopt;
+                e += s[i];
+            }
+            if (i == end) return std::nullopt;  // no closing quote
+            ++i;
+        } else {
+            for (; i < end && s[i] != ','; ++i) e += s[i];
+            // Unquoted NULL is a NULL element (a string "NULL" is printed quoted).
+            if (e.empty() || e == "NULL") return std::nullopt;
+        }
+        out.push_back(std::move(e));
+        if (i == end) return out;
+        if (s[i] != ',') return std::nullopt;
+        ++i;
+    }
+}
+
 std::optional<std::string> to_param(double v) {
     char buf[32];
     auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form

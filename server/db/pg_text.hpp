@@ -26,6 +26,10 @@ namespace roomwise::db {
 /// Array literal for `$n::type[]`: every element double-quoted and escaped; nullopt -> NULL.
 [[nodiscard]] std::string format_array(std::span<const std::optional<std::string>> elements);
 
+/// Parses a one-dimensional text[] as PostgreSQL prints it ("{a,\"b c\",\"q\\\"\"}"); nullopt
+/// if malformed or holding a NULL element.
+[[nodiscard]] std::optional<std::vector<std::string>> parse_text_array(std::string_view s);
+
 /// Text parameter of one value; nullopt is SQL NULL. Overloads cover what the repositories bind.
 [[nodiscard]] inline std::optional<std::string> to_param(std::nullopt_t) { return std::nullopt; }
 [[nodiscard]] inline std::optional<std::string> to_param(const std::string& v) { return v; }

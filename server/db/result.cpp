@@ -57,5 +57,11 @@ std::chrono::seconds parse_time_or_throw(std::string_view s, int column) {
     return *t;
 }
 
+std::vector<std::string> parse_text_array_or_throw(std::string_view s, int column) {
+    auto a = parse_text_array(s);
+    if (!a) throw_bad_value("not a text[] without NULLs", s, column);
+    return std::move(*a);
+}
+
 }  // namespace detail
 }  // namespace roomwise::db

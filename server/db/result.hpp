@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "domain/time.hpp"
 
@@ -31,7 +32,8 @@ public:
     [[nodiscard]] std::string_view text(int column) const;
 
     /// Supported T: bool, int, std::int64_t, double, std::string, domain::Timestamp,
-    /// std::chrono::seconds (a `time` column), and std::optional of any of them.
+    /// std::chrono::seconds (a `time` column), std::vector<std::string> (a one-dimensional
+    /// `text[]` without NULLs), and std::optional of any of them.
     template <class T>
     [[nodiscard]] T get(int column) const;
 
@@ -84,6 +86,7 @@ std::int64_t parse_int64(std::string_view s, int column);
 double parse_double(std::string_view s, int column);
 domain::Timestamp parse_timestamp_or_throw(std::string_view s, int column);
 std::chrono::seconds parse_time_or_throw(std::string_view s, int column);
+std::vector<std::string> parse_text_array_or_throw(std::string_view s, int column);
 }  // namespace detail
 
 template <class T>
@@ -108,6 +111,8 @@ T Row::get(int column) const {
             return detail::parse_timestamp_or_throw(s, column);
         } else if constexpr (std::is_same_v<T, std::chrono::seconds>) {
             return detail::parse_time_or_throw(s, column);
+        } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+            return detail::parse_text_array_or_throw(s, column);
         } else {
             static_assert(sizeof(T) == 0, "unsupported column type");
         }

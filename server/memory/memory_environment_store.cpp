@@ -25,7 +25,9 @@ std::vector<services::RobotRecord> MemoryEnvironmentStore::list_robots() {
     std::vector<services::RobotRecord> out;
     out.reserve(robots_.size());
     for (const auto& [id, r] : robots_) {
-        out.push_back({id, r.battery_pct, r.pose, r.connected, r.last_seen});
+        services::RobotRecord rec{id, r.battery_pct, r.pose, r.connected, r.last_seen, {}};
+        if (auto f = factsheets_.find(id); f != factsheets_.end()) rec.factsheet = f->second;
+        out.push_back(std::move(rec));
     }
     return out;
 }
@@ -68,6 +70,14 @@ std::optional<MemoryEnvironmentStore::Robot> MemoryEnvironmentStore::robot(
     const auto it = robots_.find(id);
     if (it == robots_.end()) return std::nullopt;
     return it->second;
+}
+
+absl::Status MemoryEnvironmentStore::set_robot_factsheet(const domain::RobotId& id,
+                                                         const domain::RobotFactsheet& factsheet) {
+    std::lock_guard lock(mu_);
+    if (!robots_.contains(id)) return absl::NotFoundError("robot '" + id + "' not found");
+    factsheets_[id] = factsheet;
+    return absl::OkStatus();
 }
 
 long MemoryEnvironmentStore::mark_stale_robots_disconnected(domain::Timestamp seen_before) {

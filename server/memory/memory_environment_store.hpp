@@ -17,7 +17,8 @@ namespace roomwise::memory {
 /// db::EnvironmentRepository (tests/contract): upsert_robot inserts or replaces a robot,
 /// update_heartbeats changes only robots already known and counts them,
 /// mark_stale_robots_disconnected disconnects the connected robots last seen before the
-/// given time and counts them. Rooms are the building's; doors and stations are those of
+/// given time and counts them, set_robot_factsheet keeps a known robot's factsheet apart from
+/// the rows the others replace (so they leave it alone). Rooms are the building's; doors and stations are those of
 /// `tasks` (where claims and measurements change them), open possibilities those
 /// `measurements` taught. Thread-safe.
 class MemoryEnvironmentStore final : public services::EnvironmentStore {
@@ -50,6 +51,8 @@ public:
     absl::StatusOr<long> update_heartbeats(std::span<const services::RobotHeartbeat> beats,
                                            domain::Timestamp now) override;
     long mark_stale_robots_disconnected(domain::Timestamp seen_before) override;
+    absl::Status set_robot_factsheet(const domain::RobotId& id,
+                                     const domain::RobotFactsheet& factsheet) override;
 
     /// The robot as last written; nullopt for an unknown id.
     [[nodiscard]] std::optional<Robot> robot(const domain::RobotId& id) const;
@@ -60,6 +63,7 @@ private:
     const MemoryMeasurementStore& measurements_;
     mutable std::mutex mu_;
     std::map<domain::RobotId, Robot> robots_;
+    std::map<domain::RobotId, domain::RobotFactsheet> factsheets_;  ///< known robots only
 };
 
 }  // namespace roomwise::memory

@@ -8,6 +8,7 @@
 
 #include "absl/status/statusor.h"
 #include "domain/fleet_state.hpp"
+#include "domain/robot_factsheet.hpp"
 #include "domain/task.hpp"
 #include "services/measurement_admission.hpp"
 
@@ -97,6 +98,10 @@ public:
     virtual absl::Status robot_seen(const domain::RobotId& robot, double battery_pct,
                                     domain::Pose2 pose, bool connected,
                                     std::optional<domain::TaskId> current_task) = 0;
+    /// Stores a connected robot's factsheet as received now (its received_at is set to the
+    /// clock's now), replacing the one it had. NOT_FOUND for a robot never recorded.
+    virtual absl::Status robot_factsheet(const domain::RobotId& robot,
+                                         domain::RobotFactsheet factsheet) = 0;
 };
 
 }  // namespace roomwise::services

@@ -125,6 +125,12 @@ absl::Status FleetRecorder::robot_seen(const domain::RobotId& robot, double batt
     return env_.upsert_robot(robot, battery_pct, pose, connected, clock_.now());
 }
 
+absl::Status FleetRecorder::robot_factsheet(const domain::RobotId& robot,
+                                            domain::RobotFactsheet factsheet) {
+    factsheet.received_at = clock_.now();
+    return env_.set_robot_factsheet(robot, factsheet);
+}
+
 absl::StatusOr<ImportOutcome> FleetRecorder::import_history(const std::string& source,
                                                             std::span<const HistoryReading> batch) {
     return store_sourced(source, batch, MeasurementOrigin::kHistory);

@@ -54,6 +54,8 @@ public:
                          domain::Pose2 pose) override;
     absl::Status robot_seen(const domain::RobotId& robot, double battery_pct, domain::Pose2 pose,
                             bool connected, std::optional<domain::TaskId> current_task) override;
+    absl::Status robot_factsheet(const domain::RobotId& robot,
+                                 domain::RobotFactsheet factsheet) override;
 
     absl::Status flush_heartbeats() override;
 

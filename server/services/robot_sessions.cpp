@@ -138,6 +138,12 @@ void RobotSessions::state(RobotSession& s, std::optional<domain::TaskId> current
     record_presence(s, true, current_task);
 }
 
+absl::Status RobotSessions::factsheet(const RobotSession& s, domain::RobotFactsheet factsheet) {
+    auto st = events_.robot_factsheet(s.robot_id, std::move(factsheet));
+    if (st.ok()) spdlog::info("robot {}: factsheet stored", s.robot_id);
+    return st;
+}
+
 void RobotSessions::disconnected(RobotSession& s) {
     try {
         record_presence(s, false, s.current_task, /*force=*/true);

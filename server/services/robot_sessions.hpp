@@ -125,6 +125,12 @@ public:
     /// heartbeat.
     void state(RobotSession& s, std::optional<domain::TaskId> current_task);
 
+    /// The robot described itself (Hello or later, e.g. a VDA 5050 factsheet that arrived after
+    /// the vehicle connected): stored with the robot, replacing the one it had. Call after
+    /// `welcomed` (the robot's row must exist). Returns the store's error (NOT_FOUND for a robot
+    /// never recorded); throws while the store is away.
+    absl::Status factsheet(const RobotSession& s, domain::RobotFactsheet factsheet);
+
     /// The stream ended: records the robot disconnected (a failure is ignored: the store may be
     /// why the stream ended, and the leases cover the rest).
     void disconnected(RobotSession& s);

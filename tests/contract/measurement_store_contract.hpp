@@ -279,6 +279,53 @@ TYPED_TEST_P(MeasurementStoreContract, EnvironmentListsRoomsDoorsStationsAndRobo
     EXPECT_TRUE(robots[1].connected);
 }
 
+TYPED_TEST_P(MeasurementStoreContract, RobotFactsheetsAreStoredWholeForKnownRobots) {
+    auto& env = this->backend_.environment();
+    domain::RobotFactsheet f;
+    f.protocol = "VDA 5050";
+    f.protocol_version = "2.1.0";
+    f.manufacturer = "acme";
+    f.serial_number = "sn-1";
+    f.series_name = "carrier \"X\", {big}";  // quotes, braces and commas survive
+    f.series_description = "";
+    f.agv_kinematic = "DIFF";
+    f.agv_class = "CARRIER";
+    f.max_speed_mps = 1.25;
+    f.max_load_kg = 0.0;
+    f.localization_types = {"NATURAL", "RFID"};
+    f.navigation_types = {};
+    f.supported_actions = {"roomwise.senseDoor", "a,b", "back\\slash", "NULL", ""};
+    f.received_at = at(7);
+    // Unknown robot: nothing stored.
+    EXPECT_TRUE(absl::IsNotFound(env.set_robot_factsheet("r1", f)));
+    ASSERT_TRUE(env.upsert_robot("r1", 65.0, {1, 2, 0}, true, at(2)).ok());
+    ASSERT_TRUE(env.upsert_robot("r2", 55.0, {4, 5, 0.5}, true, at(3)).ok());
+    ASSERT_TRUE(env.list_robots().at(0).factsheet == std::nullopt);
+    ASSERT_TRUE(env.set_robot_factsheet("r1", f).ok());
+    auto robots = env.list_robots();
+    ASSERT_EQ(robots.size(), 2U);
+    ASSERT_TRUE(robots[0].factsheet.has_value());
+    EXPECT_EQ(*robots[0].factsheet, f);
+    EXPECT_EQ(robots[1].factsheet, std::nullopt);  // r2 never sent one
+    // Presence writes leave it alone.
+    ASSERT_TRUE(env.upsert_robot("r1", 60.0, {1, 2, 0}, false, at(9)).ok());
+    const std::vector<services::RobotHeartbeat> beats{{"r1", 59.0, {1, 2, 0}}};
+    ASSERT_TRUE(env.update_heartbeats(beats, at(10)).ok());
+    EXPECT_EQ(env.list_robots().at(0).factsheet, std::optional(f));
+    // A new one replaces it whole (an absent speed stays absent).
+    domain::RobotFactsheet g;
+    g.protocol = "VDA 5050";
+    g.manufacturer = "acme";
+    g.serial_number = "sn-1";
+    g.agv_kinematic = "OMNI";
+    g.received_at = at(20);
+    ASSERT_TRUE(env.set_robot_factsheet("r1", g).ok());
+    robots = env.list_robots();
+    EXPECT_EQ(robots.at(0).factsheet, std::optional(g));
+    EXPECT_EQ(robots.at(0).factsheet->max_speed_mps, std::nullopt);
+    EXPECT_TRUE(robots.at(0).factsheet->supported_actions.empty());
+}
+
 TYPED_TEST_P(MeasurementStoreContract, StationStatesAreCheckedAndStored) {
     auto& env = this->backend_.environment();
     using domain::StationStatus;
@@ -312,6 +359,7 @@ REGISTER_TYPED_TEST_SUITE_P(
     DoorStatusFollowsTheNewestMeasurement, ImportedHistoryIsStoredOncePerSourceAndId,
     HeartbeatsChangeOnlyKnownRobots, StaleConnectedRobotsAreMarkedDisconnected,
     ListMeasurementsWalksByIdAndFilters, OpenPossibilitiesAreLearnedPerUtcSlot,
-    EnvironmentListsRoomsDoorsStationsAndRobots, StationStatesAreCheckedAndStored);
+    EnvironmentListsRoomsDoorsStationsAndRobots, RobotFactsheetsAreStoredWholeForKnownRobots,
+    StationStatesAreCheckedAndStored);
 
 }  // namespace roomwise::contract

@@ -10,6 +10,7 @@
 #include "domain/fleet_state.hpp"
 #include "domain/geometry.hpp"
 #include "domain/open_possibility.hpp"
+#include "domain/robot_factsheet.hpp"
 #include "domain/time.hpp"
 
 namespace roomwise::services {
@@ -28,6 +29,8 @@ struct RobotRecord {
     std::optional<domain::Pose2> pose;
     bool connected = false;
     std::optional<domain::Timestamp> last_seen;
+    /// What the robot said it is (set_robot_factsheet); nullopt: it never sent one.
+    std::optional<domain::RobotFactsheet> factsheet;
 };
 
 /// Filter of EnvironmentStore::list_open_possibilities; unset fields match everything.
@@ -67,6 +70,11 @@ public:
     virtual absl::Status upsert_robot(const domain::RobotId& id, double battery_pct,
                                       const domain::Pose2& pose, bool connected,
                                       domain::Timestamp now) = 0;
+    /// Stores the factsheet of a known robot (received_at as given), replacing the one it had;
+    /// upsert_robot and heartbeats leave it alone. NOT_FOUND for a robot the store does not
+    /// know (a robot's row is written when it connects, before its factsheet).
+    virtual absl::Status set_robot_factsheet(const domain::RobotId& id,
+                                             const domain::RobotFactsheet& factsheet) = 0;
     /// Updates the robots already known (connected, last seen `now`) in one write; returns how
     /// many changed.
     virtual absl::StatusOr<long> update_heartbeats(std::span<const RobotHeartbeat> beats,

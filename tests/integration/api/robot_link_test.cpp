@@ -679,6 +679,95 @@ TEST_F(RobotLinkTest, FirstMessageNotHelloEndsTheStreamWithFailedPrecondition) {
     EXPECT_THAT(st.error_message(), ::testing::HasSubstr("Hello"));
 }
 
+/// The robot `id` as ListRobots shows it; fails the test when it is not listed.
+v1::Robot listed_robot(v1::EnvironmentService::Stub& env, const std::string& id) {
+    v1::ListRobotsResponse resp;
+    auto st = env.ListRobots(context().get(), {}, &resp);
+    EXPECT_TRUE(st.ok()) << st.error_message();
+    for (const auto& r : resp.robots()) {
+        if (r.id() == id) return r;
+    }
+    ADD_FAILURE() << "robot " << id << " not listed";
+    return {};
+}
+
+v1::RobotFactsheet vda_factsheet(const std::string& serial, double speed_mps) {
+    v1::RobotFactsheet f;
+    f.set_protocol("VDA 5050");
+    f.set_protocol_version("2.1.0");
+    f.set_manufacturer("acme");
+    f.set_serial_number(serial);
+    f.set_series_name("carrier-s");
+    f.set_agv_kinematic("DIFF");
+    f.set_agv_class("CARRIER");
+    f.set_max_speed_mps(speed_mps);
+    f.add_localization_types("NATURAL");
+    f.add_supported_actions("roomwise.senseDoor");
+    f.add_supported_actions("cancelOrder");
+    return f;
+}
+
+TEST_F(RobotLinkTest, AFactsheetInHelloAndLaterUpdatesAreShownOnTheRobot) {
+    const std::string id = "api-test-factsheet";
+    {
+        FakeRobot robot(*link_, id);
+        auto h = hello(id, 80.0);
+        *h.mutable_hello()->mutable_factsheet() = vda_factsheet("sn-7", 1.5);
+        h.mutable_hello()->mutable_factsheet()->mutable_received_at()->set_seconds(1);  // ignored
+        const auto hello_seq = robot.send(h);
+        auto ack = robot.next(hello_seq);
+        ASSERT_TRUE(ack && ack->ack().ok()) << (ack ? ack->ack().error() : "no ack");
+        auto r = listed_robot(*env_, id);
+        ASSERT_TRUE(r.has_factsheet());
+        EXPECT_EQ(r.factsheet().manufacturer(), "acme");
+        EXPECT_EQ(r.factsheet().serial_number(), "sn-7");
+        EXPECT_EQ(r.factsheet().agv_kinematic(), "DIFF");
+        EXPECT_DOUBLE_EQ(r.factsheet().max_speed_mps(), 1.5);
+        EXPECT_FALSE(r.factsheet().has_max_load_kg());
+        EXPECT_THAT(r.factsheet().supported_actions(),
+                    ::testing::ElementsAre("roomwise.senseDoor", "cancelOrder"));
+        EXPECT_GT(r.factsheet().received_at().seconds(), 1);  // the server's time
+
+        // A later factsheet (a VDA 5050 one that arrived after the connection) replaces it.
+        v1::RobotMessage update;
+        *update.mutable_factsheet() = vda_factsheet("sn-7", 0.8);
+        update.mutable_factsheet()->set_agv_kinematic("OMNI");
+        const auto update_seq = robot.send(update);
+        ack = robot.next(update_seq);
+        ASSERT_TRUE(ack && ack->ack().ok()) << (ack ? ack->ack().error() : "no ack");
+        r = listed_robot(*env_, id);
+        EXPECT_EQ(r.factsheet().agv_kinematic(), "OMNI");
+        EXPECT_DOUBLE_EQ(r.factsheet().max_speed_mps(), 0.8);
+
+        // An invalid one is refused naming the field; the stored one stays, the stream too.
+        v1::RobotMessage bad;
+        *bad.mutable_factsheet() = vda_factsheet("sn-7", -1.0);
+        const auto bad_seq = robot.send(bad);
+        ack = robot.next(bad_seq);
+        ASSERT_TRUE(ack);
+        EXPECT_FALSE(ack->ack().ok());
+        EXPECT_THAT(ack->ack().error(), ::testing::HasSubstr("factsheet.max_speed_mps"));
+        EXPECT_DOUBLE_EQ(listed_robot(*env_, id).factsheet().max_speed_mps(), 0.8);
+        EXPECT_TRUE(robot.finish().ok());
+    }
+    // A Hello whose factsheet is invalid ends the stream, like any bad Hello.
+    FakeRobot again(*link_, id);
+    auto h = hello(id, 80.0);
+    *h.mutable_hello()->mutable_factsheet() = vda_factsheet("sn-7", 1.0);
+    h.mutable_hello()->mutable_factsheet()->set_series_name(std::string(300, 'x'));
+    again.send(h);
+    EXPECT_FALSE(again.next());
+    const auto st = again.finish();
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_THAT(st.error_message(), ::testing::HasSubstr("hello.factsheet.series_name"));
+    // A robot that never sent one (Roomwise's own agent) shows none.
+    FakeRobot plain(*link_, "api-test-no-factsheet");
+    const auto plain_seq = plain.send(hello(plain.id(), 70.0));
+    ASSERT_TRUE(plain.next(plain_seq));
+    EXPECT_FALSE(listed_robot(*env_, plain.id()).has_factsheet());
+    EXPECT_TRUE(plain.finish().ok());
+}
+
 TEST_F(RobotLinkTest, EmptyRobotIdIsInvalid) {
     FakeRobot robot(*link_, "");
     robot.send(hello("", 50.0));

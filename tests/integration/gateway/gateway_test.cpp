@@ -327,6 +327,16 @@ TEST_F(GatewayTest, OpenApiListsEveryRoute) {
     std::size_t operations = 0;
     for (const auto& [path, ops] : paths.items()) operations += ops.size();
     EXPECT_EQ(operations, routes.size());
+    // The robot's factsheet is in the schema of GET /v1/robots, by its JSON names.
+    const auto& schemas = doc.body["components"]["schemas"];
+    ASSERT_TRUE(schemas.contains("roomwise.v1.Robot"));
+    EXPECT_EQ(schemas["roomwise.v1.Robot"]["properties"]["factsheet"]["$ref"],
+              "#/components/schemas/roomwise.v1.RobotFactsheet");
+    const auto& factsheet = schemas["roomwise.v1.RobotFactsheet"]["properties"];
+    for (const char* field : {"manufacturer", "serialNumber", "agvKinematic", "maxSpeedMps",
+                              "supportedActions", "receivedAt"}) {
+        EXPECT_TRUE(factsheet.contains(field)) << field;
+    }
 }
 
 TEST_F(GatewayTest, HealthAndMetrics) {

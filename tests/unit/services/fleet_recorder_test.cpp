@@ -236,5 +236,17 @@ TEST_F(FleetRecorderTest, HeartbeatsAreOneWriteAndADisconnectWins) {
     EXPECT_TRUE(env.heartbeat_writes.back().empty());  // the earlier heartbeat was dropped
 }
 
+TEST_F(FleetRecorderTest, AFactsheetIsStoredAsReceivedNow) {
+    domain::RobotFactsheet f;
+    f.manufacturer = "acme";
+    f.received_at = domain::Timestamp{};  // what the robot says is not when the server got it
+    clock.advance(5s);
+    ASSERT_TRUE(recorder.robot_factsheet("r1", f).ok());
+    ASSERT_EQ(env.factsheets.size(), 1u);
+    EXPECT_EQ(env.factsheets[0].first, "r1");
+    EXPECT_EQ(env.factsheets[0].second.manufacturer, "acme");
+    EXPECT_EQ(env.factsheets[0].second.received_at, clock.now());
+}
+
 }  // namespace
 }  // namespace roomwise::services

@@ -172,6 +172,12 @@ public:
         heartbeat_writes.emplace_back(beats.begin(), beats.end());
         return static_cast<long>(beats.size());
     }
+    absl::Status set_robot_factsheet(const domain::RobotId& id,
+                                     const domain::RobotFactsheet& factsheet) override {
+        factsheets.emplace_back(id, factsheet);
+        return absl::OkStatus();
+    }
+    std::vector<std::pair<domain::RobotId, domain::RobotFactsheet>> factsheets;
     struct Upsert {
         domain::RobotId id;
         double battery_pct;
@@ -220,6 +226,12 @@ public:
         seen.push_back({robot, battery_pct, connected, task});
         return absl::OkStatus();
     }
+    absl::Status robot_factsheet(const domain::RobotId& robot,
+                                 domain::RobotFactsheet factsheet) override {
+        factsheets.emplace_back(robot, std::move(factsheet));
+        return absl::OkStatus();
+    }
+    std::vector<std::pair<domain::RobotId, domain::RobotFactsheet>> factsheets;
     absl::Status flush_heartbeats() override {
         ++flushes;
         if (throw_on_flush) throw std::runtime_error("database away (fake)");
