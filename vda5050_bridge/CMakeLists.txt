@@ -19,6 +19,7 @@ add_custom_command(OUTPUT ${embedded}
 add_library(roomwise_vda5050
   door_actions.cpp
   door_sensor_map.cpp
+  factsheet_proto.cpp
   message_counter.cpp
   message_decoder.cpp
   messages.cpp

@@ -30,6 +30,7 @@
 #include "vda5050_bridge/message_counter.hpp"
 #include "vda5050_bridge/message_decoder.hpp"
 #include "vda5050_bridge/message_publisher.hpp"
+#include "vda5050_bridge/messages.hpp"
 #include "vda5050_bridge/mqtt_client.hpp"
 #include "vda5050_bridge/sensor_link.hpp"
 #include "vda5050_bridge/vehicle_link.hpp"
@@ -275,6 +276,13 @@ int main(int argc, char** argv) {
                          printable(doc.value("manufacturer", "")),
                          printable(doc.value("serialNumber", "")));
             return;
+        }
+        if (parsed->topic == Topic::kFactsheet) {
+            if (auto fs = parse_factsheet(doc); !fs.ok()) {
+                counter.rejected(parsed->topic, RejectReason::kUnusable);
+                spdlog::warn("rejected a message on {}: {}", topic, std::string(fs.status().message()));
+                return;
+            }
         }
         counter.accepted(parsed->topic);
         it->second->deliver(parsed->topic, std::move(doc));

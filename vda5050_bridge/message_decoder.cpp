@@ -30,6 +30,8 @@ const char* to_string(RejectReason r) {
             return "schema";
         case RejectReason::kWrongVehicle:
             return "wrong_vehicle";
+        case RejectReason::kUnusable:
+            return "unusable";
     }
     return "?";
 }

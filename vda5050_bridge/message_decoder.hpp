@@ -21,8 +21,9 @@ struct DecoderLimits {
 /// (hostile payloads end up in parser messages).
 [[nodiscard]] std::string printable(std::string_view text, std::size_t max_bytes = 300);
 
-/// Why a message was rejected, for the metric's label.
-enum class RejectReason { kTooLarge, kNotJson, kTooDeep, kSchema, kWrongVehicle };
+/// Why a message was rejected, for the metric's label. kUnusable: schema-valid, but beyond what
+/// the mapping can forward (a factsheet string longer than the server keeps, a number 1e400).
+enum class RejectReason { kTooLarge, kNotJson, kTooDeep, kSchema, kWrongVehicle, kUnusable };
 [[nodiscard]] const char* to_string(RejectReason r);
 
 /// A rejected message: the reason kind and the text to log.

@@ -1,5 +1,7 @@
 #include "vda5050_bridge/messages.hpp"
 
+#include <cmath>
+
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
@@ -176,10 +178,13 @@ const char* to_string(ConnectionState s) {
     return "OFFLINE";
 }
 
-std::string FactsheetSummary::text() const {
-    return absl::StrFormat("series %s (%s, %s), max %.2f m/s, max load %.1f kg, actions [%s]",
-                           series_name, agv_kinematic, agv_class, max_speed_mps, max_load_mass_kg,
-                           absl::StrJoin(optional_actions, ","));
+std::string Factsheet::text() const {
+    const auto amount = [](const std::optional<double>& v, const char* unit) {
+        return v ? absl::StrFormat("%.2f %s", *v, unit) : std::string("?");
+    };
+    return absl::StrFormat("series %s (%s, %s), max %s, max load %s, actions [%s]", series_name,
+                           agv_kinematic, agv_class, amount(max_speed_mps, "m/s"),
+                           amount(max_load_kg, "kg"), absl::StrJoin(actions, ","));
 }
 
 json to_json(const Order& o) {
@@ -408,22 +413,73 @@ absl::StatusOr<Connection> parse_connection(const json& j) {
     return c;
 }
 
-absl::StatusOr<FactsheetSummary> parse_factsheet(const json& j) {
+absl::StatusOr<Factsheet> parse_factsheet(const json& j) {
     if (!j.is_object()) return absl::InvalidArgumentError("factsheet is not a JSON object");
-    FactsheetSummary f;
+    Factsheet f;
+    std::string problem;  // the first field beyond the server's limits
+    const auto text = [&](const json& o, const char* key, const std::string& where) {
+        std::string s = str(o, key);
+        if (s.size() > kFactsheetMaxTextBytes && problem.empty()) {
+            problem = absl::StrCat(where, " is ", s.size(), " bytes; at most ",
+                                    kFactsheetMaxTextBytes, " are kept");
+        }
+        return s;
+    };
+    const auto amount = [&](const json& o, const char* key,
+                            const std::string& where) -> std::optional<double> {
+        auto it = o.find(key);
+        if (it == o.end() || !it->is_number()) return std::nullopt;
+        const double v = it->get<double>();
+        if (!std::isfinite(v) && problem.empty()) problem = where + " is not finite";
+        return v;
+    };
+    const auto list = [&](const json& items, const std::string& where, auto read) {
+        std::vector<std::string> out;
+        if (items.size() > kFactsheetMaxEntries && problem.empty()) {
+            problem = absl::StrCat(where, " holds ", items.size(), " entries; at most ",
+                                    kFactsheetMaxEntries, " are kept");
+        }
+        for (std::size_t i = 0; i < items.size() && i < kFactsheetMaxEntries; ++i) {
+            if (auto s = read(items[i], absl::StrCat(where, "[", i, "]"))) out.push_back(*s);
+        }
+        return out;
+    };
+    const auto plain = [&](const json& e, const std::string& where) -> std::optional<std::string> {
+        if (!e.is_string()) return std::nullopt;
+        std::string s = e.get<std::string>();
+        if (s.size() > kFactsheetMaxTextBytes && problem.empty()) {
+            problem = absl::StrCat(where, " is ", s.size(), " bytes; at most ",
+                                    kFactsheetMaxTextBytes, " are kept");
+        }
+        return s;
+    };
+    f.version = text(j, "version", "version");
+    f.manufacturer = text(j, "manufacturer", "manufacturer");
+    f.serial_number = text(j, "serialNumber", "serialNumber");
     if (auto t = j.find("typeSpecification"); t != j.end() && t->is_object()) {
-        f.series_name = str(*t, "seriesName");
-        f.agv_kinematic = str(*t, "agvKinematic");
-        f.agv_class = str(*t, "agvClass");
-        f.max_load_mass_kg = num(*t, "maxLoadMass");
+        f.series_name = text(*t, "seriesName", "typeSpecification.seriesName");
+        f.series_description =
+            text(*t, "seriesDescription", "typeSpecification.seriesDescription");
+        f.agv_kinematic = text(*t, "agvKinematic", "typeSpecification.agvKinematic");
+        f.agv_class = text(*t, "agvClass", "typeSpecification.agvClass");
+        f.max_load_kg = amount(*t, "maxLoadMass", "typeSpecification.maxLoadMass");
+        f.localization_types = list(arr(*t, "localizationTypes"),
+                                    "typeSpecification.localizationTypes", plain);
+        f.navigation_types =
+            list(arr(*t, "navigationTypes"), "typeSpecification.navigationTypes", plain);
     }
     if (auto p = j.find("physicalParameters"); p != j.end() && p->is_object())
-        f.max_speed_mps = num(*p, "speedMax");
+        f.max_speed_mps = amount(*p, "speedMax", "physicalParameters.speedMax");
     if (auto p = j.find("protocolFeatures"); p != j.end() && p->is_object()) {
-        for (const auto& a : arr(*p, "agvActions")) {
-            if (a.is_object()) f.optional_actions.push_back(str(a, "actionType"));
-        }
+        f.actions = list(arr(*p, "agvActions"), "protocolFeatures.agvActions",
+                         [&](const json& a, const std::string& where) -> std::optional<std::string> {
+                             if (!a.is_object()) return std::nullopt;
+                             auto type = a.find("actionType");
+                             if (type == a.end()) return std::nullopt;
+                             return plain(*type, where + ".actionType");
+                         });
     }
+    if (!problem.empty()) return absl::InvalidArgumentError("factsheet: " + problem);
     return f;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -151,18 +152,32 @@ struct Connection {
     ConnectionState state = ConnectionState::kOnline;
 };
 
-/// The factsheet fields Roomwise shows (section 6.15).
-struct FactsheetSummary {
-    std::string series_name;
-    std::string agv_kinematic;
-    std::string agv_class;
-    double max_speed_mps = 0;
-    double max_load_mass_kg = 0;
-    std::vector<std::string> optional_actions;  ///< agvActions' actionTypes
+/// The factsheet fields Roomwise keeps and shows on the robot (section 6.15). The schema
+/// requires all but series_description, yet the mapping does not rely on it: a field that is
+/// missing reads as empty (max speed and load as nullopt).
+struct Factsheet {
+    std::string version;  ///< the protocol version of the message, "2.1.0"
+    std::string manufacturer;
+    std::string serial_number;
+    std::string series_name;         ///< typeSpecification.seriesName
+    std::string series_description;  ///< typeSpecification.seriesDescription (optional)
+    std::string agv_kinematic;       ///< DIFF, OMNI, THREEWHEEL
+    std::string agv_class;           ///< FORKLIFT, CONVEYOR, TUGGER, CARRIER
+    std::optional<double> max_speed_mps;  ///< physicalParameters.speedMax
+    std::optional<double> max_load_kg;    ///< typeSpecification.maxLoadMass
+    std::vector<std::string> localization_types;
+    std::vector<std::string> navigation_types;
+    std::vector<std::string> actions;  ///< protocolFeatures.agvActions' actionTypes, in order
 
-    /// One line for logs and the robot's description: "series X (DIFF, CARRIER), 1.5 m/s, ...".
+    /// One line for logs: "series X (DIFF, CARRIER), max 1.50 m/s, max load 10.0 kg, actions [...]".
     [[nodiscard]] std::string text() const;
+    bool operator==(const Factsheet&) const = default;
 };
+
+/// What the server accepts of a factsheet (roomwise.v1.RobotFactsheet): each string at most
+/// this many bytes, each list at most kFactsheetMaxEntries entries.
+inline constexpr std::size_t kFactsheetMaxTextBytes = 256;
+inline constexpr std::size_t kFactsheetMaxEntries = 256;
 
 [[nodiscard]] const char* to_string(ActionStatus s);
 [[nodiscard]] const char* to_string(ConnectionState s);
@@ -179,6 +194,9 @@ struct FactsheetSummary {
 [[nodiscard]] absl::StatusOr<InstantActions> parse_instant_actions(const nlohmann::json& j);
 [[nodiscard]] absl::StatusOr<State> parse_state(const nlohmann::json& j);
 [[nodiscard]] absl::StatusOr<Connection> parse_connection(const nlohmann::json& j);
-[[nodiscard]] absl::StatusOr<FactsheetSummary> parse_factsheet(const nlohmann::json& j);
+/// The factsheet of a schema-valid message; INVALID_ARGUMENT naming the field when it is no
+/// object, or a string or list is beyond what the server accepts (kFactsheetMaxTextBytes,
+/// kFactsheetMaxEntries), or a number is not finite (the schema allows 1e400 as a number).
+[[nodiscard]] absl::StatusOr<Factsheet> parse_factsheet(const nlohmann::json& j);
 
 }  // namespace roomwise::vda5050

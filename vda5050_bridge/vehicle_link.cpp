@@ -22,6 +22,8 @@
 #include "roomwise/v1/robot_link.grpc.pb.h"
 #include "spdlog/spdlog.h"
 #include "vda5050_bridge/door_actions.hpp"
+#include "vda5050_bridge/factsheet_proto.hpp"
+#include "vda5050_bridge/factsheet_request.hpp"
 #include "vda5050_bridge/messages.hpp"
 #include "vda5050_bridge/order_tracker.hpp"
 #include "vda5050_bridge/version.hpp"
@@ -37,6 +39,7 @@ constexpr std::size_t kMaxRememberedObservations = 10000;
 constexpr std::chrono::seconds kCleanupEvery{5};
 constexpr std::chrono::seconds kResendAfter{3};
 constexpr std::chrono::seconds kSameReading{2};
+constexpr std::chrono::seconds kFactsheetRetryAfter{5};  ///< after the server refused to store it
 
 using agent::from_proto;
 using agent::ids_text;
@@ -113,8 +116,13 @@ private:
                     spdlog::info("{}: vehicle {} is {}", id(), config_.vehicle.serial_number,
                                  to_string(c->state));
                 }
+                if (online && !vehicle_online_) {
+                    online_since_ = domain::steady_now();
+                    last_factsheet_request_.reset();
+                }
                 vehicle_online_ = online;
                 if (!online) {
+                    online_since_.reset();
                     if (tracker_) {
                         spdlog::warn("{}: vehicle went {} during task {}; the server requeues it",
                                      id(), to_string(c->state),
@@ -137,10 +145,12 @@ private:
                 break;
             }
             case Topic::kFactsheet: {
-                auto f = parse_factsheet(j);
-                if (f.ok()) {
-                    factsheet_ = f->text();
-                    spdlog::info("{}: factsheet: {}", id(), factsheet_);
+                auto f = parse_factsheet(j);  // main checked it: it parses
+                if (!f.ok()) break;
+                if (factsheet_ != *f) {
+                    spdlog::info("{}: factsheet: {}", id(), f->text());
+                    factsheet_ = std::move(*f);
+                    factsheet_sent_ = false;  // the server gets it in Hello or as an update
                 }
                 break;
             }
@@ -226,13 +236,13 @@ private:
         if (pending_result_) {
             for (auto t : pending_result_->task_ids()) hello->add_held_task_ids(t);
         }
-        // The server has no field for a VDA 5050 factsheet yet (docs/vda5050.md): the agent
-        // version carries the protocol and the factsheet's summary.
-        hello->set_agent_version(
-            absl::StrCat(config_.bridge_version, " (VDA 5050 ", kProtocolVersion, " ",
-                         config_.vehicle.manufacturer, "/", config_.vehicle.serial_number,
-                         factsheet_.empty() ? "" : "; " + factsheet_, ")"));
+        hello->set_agent_version(absl::StrCat(config_.bridge_version, " (VDA 5050 ",
+                                              kProtocolVersion, " ", config_.vehicle.manufacturer,
+                                              "/", config_.vehicle.serial_number, ")"));
+        if (factsheet_) *hello->mutable_factsheet() = to_proto(*factsheet_);
+        factsheet_sent_ = factsheet_.has_value();
         if (!send(std::move(m))) return;
+        factsheet_seq_ = factsheet_sent_ ? seq_ : 0;
         reader_ = std::thread([this] {
             v1::ServerMessage msg;
             while (stream_->Read(&msg)) {
@@ -312,7 +322,9 @@ private:
             }
         }
         check_timeouts();
+        maybe_request_factsheet();
         if (!stream_ || !welcomed_) return;
+        send_factsheet();
         send_feedback();
         if (pending_result_ && !result_sent_) {
             v1::RobotMessage m;
@@ -383,6 +395,13 @@ private:
                     spdlog::warn("{}: server rejected message {}: {}", id(), ack.seq(),
                                  ack.error());
                 outbox_.acknowledge(common::settled_measurement_ids(ack));
+                if (factsheet_seq_ != 0 && ack.seq() == factsheet_seq_) {
+                    factsheet_seq_ = 0;
+                    if (!ack.ok()) {  // not stored (store away): send it again later
+                        factsheet_sent_ = false;
+                        factsheet_retry_at_ = domain::steady_now() + kFactsheetRetryAfter;
+                    }
+                }
                 if (pending_result_ && result_sent_ && ack.seq() == pending_result_seq_) {
                     result_sent_ = false;
                     if (ack.ok()) pending_result_.reset();
@@ -478,6 +497,29 @@ private:
         last_cleanup_ = domain::steady_now();  // a cancelOrder may be on its way already
     }
 
+    /// A factsheet that changed (or arrived) after Hello, or that the server could not store.
+    void send_factsheet() {
+        if (!factsheet_ || factsheet_sent_ || domain::steady_now() < factsheet_retry_at_) return;
+        v1::RobotMessage m;
+        *m.mutable_factsheet() = to_proto(*factsheet_);
+        if (!send(std::move(m))) return;
+        factsheet_sent_ = true;
+        factsheet_seq_ = seq_;
+        spdlog::info("{}: factsheet sent to the server", id());
+    }
+
+    void maybe_request_factsheet() {
+        const auto now = domain::steady_now();
+        if (!factsheet_request_due(FactsheetRequestPolicy{}, factsheet_.has_value(), online_since_,
+                                   last_factsheet_request_, now)) {
+            return;
+        }
+        last_factsheet_request_ = now;
+        spdlog::info("{}: no factsheet from vehicle {} yet: factsheetRequest", id(),
+                     config_.vehicle.serial_number);
+        publish_instant("factsheetRequest", absl::StrCat("factsheet-request-", ++factsheet_requests_));
+    }
+
     void send_feedback() {
         const auto due = outbox_.take_due(domain::steady_now());
         if (due.empty()) return;
@@ -542,7 +584,13 @@ private:
     std::deque<std::pair<Topic, nlohmann::json>> mqtt_inbox_;
     bool vehicle_online_ = false;
     std::optional<State> last_state_;
-    std::string factsheet_;
+    std::optional<Factsheet> factsheet_;
+    bool factsheet_sent_ = false;  ///< in the Hello or an update the server has not refused
+    uint64_t factsheet_seq_ = 0;   ///< the seq of the message that carried it, until acked
+    Steady::time_point factsheet_retry_at_{};
+    std::optional<Steady::time_point> online_since_;
+    std::optional<Steady::time_point> last_factsheet_request_;
+    uint64_t factsheet_requests_ = 0;
     std::set<std::pair<int, domain::Timestamp>> seen_observations_;
     std::map<int, agent::DoorObservation> last_seen_;  ///< latest doorState information per door
     std::optional<OrderTracker> tracker_;

@@ -44,6 +44,7 @@ struct VehicleFlags {
     int state_every_ms = 1000;
     int tick = 50;
     int keep_alive_s = 3;
+    bool factsheet_on_connect = true;
     std::string log_level = "info";
 };
 
@@ -82,6 +83,9 @@ int main(int argc, char** argv) {
     parser.add("state-every-ms", &f.state_every_ms,
                "state message at least this often (VDA 5050: on events, and at least every 30 s)");
     parser.add("tick", &f.tick, "control step, wall ms");
+    parser.add("factsheet-on-connect", &f.factsheet_on_connect,
+               "publish the (retained) factsheet after each broker connect; false: only when "
+               "asked with the instant action factsheetRequest");
     parser.add("log-level", &f.log_level, "trace, debug, info, warn, error");
     if (auto s = parser.parse(argc, argv); !s.ok()) {
         std::cerr << "roomwise-vda5050-vehicle: " << s.message() << "\n";
@@ -177,6 +181,7 @@ int main(int argc, char** argv) {
         (void)publisher.publish(
             id, Topic::kConnection,
             to_json(Connection{header(Topic::kConnection), ConnectionState::kOnline}));
+        if (!f.factsheet_on_connect) return;
         nlohmann::json fs;
         {
             std::lock_guard lock(mu);

@@ -26,6 +26,8 @@ struct SimulatedVehicleConfig {
     /// must be on or near the first node).
     double accept_distance_m = 2.0;
     double charge_pct_per_s = 2.0;
+    /// The factsheet's maxLoadMass: nominal, the simulation carries no load.
+    double max_load_kg = 10.0;
     /// How long a door seen while driving stays in state.information.
     domain::Seconds info_keep{10.0};
     domain::Seconds max_substep{0.1};
@@ -49,7 +51,8 @@ public:
 
     /// The state message now (header filled by the caller).
     [[nodiscard]] State state(Header header) const;
-    /// The vehicle's factsheet (section 6.15), schema-valid.
+    /// The vehicle's factsheet (section 6.15), schema-valid: speedMax and angularSpeedMax are
+    /// the motion limits it drives with.
     [[nodiscard]] nlohmann::json factsheet(Header header) const;
     /// Something happened that the spec wants a state message for (order accepted, node
     /// traversed, action state changed, error); reading clears it.

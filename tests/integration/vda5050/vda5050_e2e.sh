@@ -6,8 +6,9 @@
 # at its closed door ("door closed") with a measurement of that door, a vehicle killed with
 # SIGKILL is reported CONNECTIONBROKEN by the broker's last will, marked disconnected and its
 # task requeued, and that every captured MQTT message validates against the official schemas
-# (and the QoS/retained rules); also door contact sensor readings and a server-side cancel
-# (cancelOrder). Every wait is bounded; all processes are stopped at the end.
+# (and the QoS/retained rules); also door contact sensor readings, a server-side cancel
+# (cancelOrder), and that each vehicle's factsheet is shown on GET /v1/robots (the fourth
+# vehicle's only after the bridge asked for it with factsheetRequest). Every wait is bounded; all processes are stopped at the end.
 set -uo pipefail
 BUILD=$1
 SRC=$2
@@ -85,6 +86,16 @@ rejected_by() { curl -sf "http://$METRICS/metrics" | grep "roomwise_vda5050_mess
 for reason in not_json schema too_deep wrong_vehicle; do
   wait_for 10 rejected_by $reason >/dev/null || fail "no rejection counted for $reason: $(curl -sf http://$METRICS/metrics)"
 done
+# Factsheets (retained topic, so published here without the flag): one that breaks the schema
+# and one that passes it but names a series longer than the server keeps.
+FS='{"headerId":1,"timestamp":"2026-12-18T00:00:00Z","version":"2.1.0","manufacturer":"roomwise","serialNumber":"vda-1","typeSpecification":{"seriesName":"SERIES","agvKinematic":"DIFF","agvClass":"CARRIER","maxLoadMass":1,"localizationTypes":["NATURAL"],"navigationTypes":["AUTONOMOUS"]},"physicalParameters":{"speedMin":0,"speedMax":1,"accelerationMax":1,"decelerationMax":1,"heightMax":1,"width":1,"length":1},"protocolLimits":{"maxStringLens":{},"maxArrayLens":{},"timing":{"minOrderInterval":1,"minStateInterval":1}},"protocolFeatures":{"optionalParameters":[],"agvActions":[]},"agvGeometry":{},"loadSpecification":{}}'
+FST=uagv/v2/roomwise/vda-1/factsheet
+mosquitto_pub -h 127.0.0.1 -p $MQTT_PORT -t "$FST" -m "${FS/DIFF/HOVER}"
+mosquitto_pub -h 127.0.0.1 -p $MQTT_PORT -t "$FST" -m "${FS/SERIES/$(head -c 300 /dev/zero | tr '\0' x)}"
+factsheet_rejected() { curl -sf "http://$METRICS/metrics" | grep "roomwise_vda5050_messages_rejected_total{topic=\"factsheet\",reason=\"$1\"}"; }
+for reason in schema unusable; do
+  wait_for 10 factsheet_rejected $reason >/dev/null || fail "no factsheet rejection counted for $reason: $(curl -sf http://$METRICS/metrics)"
+done
 kill -0 "${PIDS[-1]}" || fail "the bridge died on hostile input"
 echo "hostile messages rejected: $(curl -sf "http://$METRICS/metrics" | grep -c 'rejected_total{topic="state"') reasons"
 
@@ -112,10 +123,10 @@ PIDS+=($!)
 sleep 0.5
 
 declare -A VEHICLE_PID
-vehicle() {  # vehicle SERIAL X [BATTERY %]
+vehicle() {  # vehicle SERIAL X [BATTERY % [FLAGS...]]
   "$BUILD/vda5050_bridge/roomwise-vda5050-vehicle" --broker-port $MQTT_PORT --sim "$SIM" \
     --manufacturer roomwise --serial-number "$1" --start-x "$2" --start-y 10 --drive-speed-mps 1.5 \
-    --battery "${3:-100}" --broker-keep-alive-s 2 >> "$WORK/$1.log" 2>&1 &
+    --battery "${3:-100}" --broker-keep-alive-s 2 "${@:4}" >> "$WORK/$1.log" 2>&1 &
   PIDS+=($!)
   VEHICLE_PID[$1]=$!
 }
@@ -126,6 +137,26 @@ connected() { [[ $(api /v1/robots | grep -o '"connected":true' | wc -l) -ge 3 ]]
 wait_for 30 connected || fail "the three vehicles did not connect: $(api /v1/robots)"
 echo "robots: $(api /v1/robots | grep -o '"id":"vda-[0-9]"' | tr '\n' ' ')"
 ! api /v1/robots | grep -q '"id":"door-sensors"' || fail "the door sensors appear as a robot: $(api /v1/robots)"
+
+# Each vehicle's factsheet on its robot: what the vehicle published (its serial number, DIFF,
+# its --drive-speed-mps as speedMax), through the bridge's Hello or factsheet update.
+factsheets_shown() {  # factsheets_shown SERIAL...
+  api /v1/robots | python3 -c '
+import json, sys
+robots = {r["id"]: r for r in json.load(sys.stdin)["robots"]}
+for serial in sys.argv[1:]:
+    f = robots.get(serial, {}).get("factsheet")
+    if not f:
+        sys.exit(1)
+    assert (f["protocol"], f["protocolVersion"], f["manufacturer"], f["serialNumber"]) == \
+        ("VDA 5050", "2.1.0", "roomwise", serial), f
+    assert (f["seriesName"], f["agvKinematic"], f["agvClass"]) == ("roomwise-sim", "DIFF", "CARRIER"), f
+    assert abs(f["maxSpeedMps"] - 1.5) < 1e-9 and "roomwise.senseDoor" in f["supportedActions"], f
+    assert f["receivedAt"] and f["localizationTypes"] == ["NATURAL"], f
+' "$@"
+}
+wait_for 20 factsheets_shown vda-1 vda-2 vda-3 || fail "factsheets not shown: $(api /v1/robots)"
+echo "factsheets on GET /v1/robots: vda-1 vda-2 vda-3 (roomwise-sim, DIFF, 1.5 m/s)"
 
 # Execute tasks into offices (doors open) and one into a meeting room (door 3 closed).
 t1=$(submit 3.2 4.0) t2=$(submit 21.9 4.0) t3=$(submit 40.6 16.0)
@@ -200,12 +231,18 @@ echo "chain $chain completed by $chain_robots in one order"
 # Charging over VDA 5050: a fourth vehicle joins with 8 % battery (below the charging
 # threshold), gets a charging task at a station, charges (startCharging) to the target and the
 # bridge ends it with stopCharging; the task completes.
-vehicle vda-4 45 8
+# It publishes its factsheet only when asked, so the bridge must send factsheetRequest.
+vehicle vda-4 45 8 --factsheet-on-connect false
 charging_task() { api "/v1/tasks?robotId=vda-4&type=TASK_TYPE_CHARGING" | grep -o '"id":"[0-9]*"' | head -1 | grep -o '[0-9]*'; }
 charged() { local id; id=$(charging_task); [[ -n $id ]] && task_field "$id" status | grep -q RAN_TO_COMPLETION; }
 wait_for 150 charged || fail "vda-4 did not complete a charging task: $(api '/v1/tasks?robotId=vda-4'); $(tail -5 "$WORK/vda-4.log")"
 grep -q "instant action stopCharging" "$WORK/vda-4.log" \
   || fail "no stopCharging after the charge: $(tail -5 "$WORK/vda-4.log")"
+wait_for 20 factsheets_shown vda-4 || fail "vda-4's factsheet not shown: $(api /v1/robots)"
+grep -q "vda-4: no factsheet from vehicle vda-4 yet: factsheetRequest" "$WORK/bridge.log" \
+  && grep -q "instant action factsheetRequest" "$WORK/vda-4.log" \
+  || fail "no factsheetRequest to vda-4: $(grep -i factsheet "$WORK/bridge.log" | tail -5)"
+echo "vda-4's factsheet shown after factsheetRequest"
 echo "vda-4 charged: task $(charging_task) $(task_field "$(charging_task)" status), battery $(api /v1/robots | sed 's/},{"id"/}\n{"id"/g' | grep '"id":"vda-4"' | grep -o '"battery":[0-9.]*')"
 
 # The retained store: connection and factsheet of every vehicle, nothing else.
@@ -222,6 +259,9 @@ PIDS=()
 "$BUILD/vda5050_bridge/roomwise-vda5050-validate" < "$WORK/capture.txt" > "$WORK/validate.txt"
 rc=$?
 tail -1 "$WORK/validate.txt"
+factsheets=$(grep -c '^uagv/v2/roomwise/vda-[1234]/factsheet ' "$WORK/capture.txt")
+[[ $factsheets -ge 4 ]] || fail "captured $factsheets factsheet messages, expected one per vehicle at least"
+echo "captured factsheets: $factsheets (validated with the rest)"
 [[ $rc -eq 0 ]] || fail "captured messages: $(head -20 "$WORK/validate.txt")"
 cat "$WORK/retained.txt" | "$BUILD/vda5050_bridge/roomwise-vda5050-validate" | tail -1
 

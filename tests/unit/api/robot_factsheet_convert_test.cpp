@@ -123,6 +123,7 @@ TEST(RobotFactsheetTest, DomainRoundTripAndJsonNames) {
     to_proto(d, &out);
     EXPECT_FALSE(out.has_max_speed_mps());
     EXPECT_TRUE(out.has_max_load_kg());
+    text.clear();  // MessageToJsonString appends
     ASSERT_TRUE(google::protobuf::util::MessageToJsonString(out, &text).ok());
     EXPECT_FALSE(nlohmann::json::parse(text).contains("maxSpeedMps")) << text;
     EXPECT_EQ(factsheet_from_proto(out).max_speed_mps, std::nullopt);

@@ -1,6 +1,7 @@
 add_executable(roomwise_vda5050_tests
   decoder_test.cpp
   door_sensor_map_test.cpp
+  factsheet_test.cpp
   messages_test.cpp
   order_plan_test.cpp
   order_tracker_test.cpp
