@@ -9,7 +9,7 @@
 // proto3 JSON leaves out, and tsc checks this file against them.
 import type { Point } from '@api/common';
 import { Building, ListDoorPredictionsResponse as DoorPredictions } from '@api/environment';
-import type { Door, DoorPrediction } from '@api/environment';
+import type { Door, DoorPrediction, Robot } from '@api/environment';
 import { DashboardSnapshot as Snapshot } from '@api/dashboard';
 import { SubmitChainResponse, Task } from '@api/tasks';
 
@@ -223,6 +223,24 @@ function cell(tr: HTMLTableRowElement, text: string, cls?: string) {
   const td = tr.insertCell(); td.textContent = text; if (cls) td.className = cls;
 }
 
+/// A robot's id cell: the id, and for a robot with a factsheet (a VDA 5050 vehicle) its
+/// manufacturer and series beside it and the rest of the factsheet as the tooltip.
+function robotCell(tr: HTMLTableRowElement, r: Robot) {
+  const td = tr.insertCell();
+  td.textContent = r.id;
+  const f = r.factsheet;
+  if (!f) return;
+  const small = document.createElement('small');
+  small.className = 'factsheet';
+  small.textContent = ` ${f.manufacturer} ${f.seriesName}`.trimEnd();
+  td.append(small);
+  const amount = (v: number | undefined, unit: string) => (v === undefined ? '' : ` · max ${v} ${unit}`);
+  td.title = `${f.protocol} ${f.protocolVersion} · ${f.manufacturer} ${f.serialNumber}` +
+    ` · ${f.seriesName} (${f.agvKinematic}, ${f.agvClass})` +
+    amount(f.maxSpeedMps, 'm/s') + amount(f.maxLoadKg, 'kg') +
+    (f.supportedActions.length ? ` · actions ${f.supportedActions.join(', ')}` : '');
+}
+
 function renderTables() {
   if (!snapshot) return;
   const now = simNow()!;
@@ -234,7 +252,7 @@ function renderTables() {
   robots.replaceChildren();
   for (const r of snapshot.robots) {
     const tr = robots.insertRow();
-    cell(tr, r.id);
+    robotCell(tr, r);
     cell(tr, `${r.battery.toFixed(1)} %`);
     cell(tr, r.pose ? `(${r.pose.x.toFixed(1)}, ${r.pose.y.toFixed(1)}) ${(r.pose.yaw * 180 / Math.PI).toFixed(0)}°` : '–');
     cell(tr, r.currentTaskId && r.currentTaskId !== '0' ? `#${r.currentTaskId}` : '–');
