@@ -1,5 +1,5 @@
 #include "robot_agent/battery_model.hpp"
-#include "domain/angle.hpp"
+#include "domain/geometry.hpp"
 
 #include <cmath>
 

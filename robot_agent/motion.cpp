@@ -1,5 +1,5 @@
 #include "robot_agent/motion.hpp"
-#include "domain/angle.hpp"
+#include "domain/geometry.hpp"
 
 #include <cmath>
 

@@ -7,7 +7,6 @@
 
 #include "absl/status/statusor.h"
 #include "domain/time.hpp"
-#include "domain/week_hour.hpp"
 
 namespace roomwise::sim {
 

@@ -1,5 +1,5 @@
 #include "simulator/door_simulator.hpp"
-#include "domain/time_arithmetic.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::sim {
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace roomwise::domain {
@@ -48,6 +49,12 @@ using Trajectory = std::vector<Waypoint>;
 
 [[nodiscard]] inline bool is_finite(Point2 p) {
     return std::isfinite(p.x_m) && std::isfinite(p.y_m);
+}
+
+/// `a` wrapped to (-pi, pi], radians (headings and turns of the agent's motion and battery model).
+[[nodiscard]] inline double normalize_angle_rad(double a) {
+    a = std::remainder(a, 2.0 * std::numbers::pi);
+    return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
 }
 
 }  // namespace roomwise::domain

@@ -23,4 +23,23 @@ struct WeekTime {
     return WeekTime{static_cast<int>(wd.iso_encoding()), duration_cast<seconds>(t - day)};
 }
 
+/// ISO weekday (Monday = 1 ... Sunday = 7) and UTC hour of day 0..23: the one-hour slot the
+/// simulator's door schedule is keyed by (thesis table 3.4).
+struct WeekHour {
+    int iso_weekday = 1;
+    int hour = 0;
+};
+
+/// The hour of the week of `t`, from week_time_of, so the weekday is computed in one place.
+[[nodiscard]] inline WeekHour week_hour_of(Timestamp t) {
+    const auto wt = week_time_of(t);
+    return WeekHour{wt.iso_weekday,
+                    static_cast<int>(std::chrono::duration_cast<std::chrono::hours>(wt.time_of_day).count())};
+}
+
+/// `t + d` for a fractional-second duration (simulated sub-steps, dwell times, retry delays).
+[[nodiscard]] inline Timestamp add(Timestamp t, Seconds d) {
+    return t + std::chrono::duration_cast<Duration>(d);
+}
+
 }  // namespace roomwise::domain

@@ -6,7 +6,7 @@
 #include "vda5050_bridge/door_actions.hpp"
 #include "vda5050_bridge/version.hpp"
 #include "vda5050_bridge/wire_time.hpp"
-#include "domain/time_arithmetic.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::vda5050 {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "robot_agent/robot_core.hpp"
-#include "domain/time_arithmetic.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::agent::testing {
 

@@ -7,7 +7,7 @@
 
 #include "robot_agent/robot_core.hpp"
 #include "robot_core_fixtures.hpp"
-#include "domain/time_arithmetic.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::agent {
 namespace {

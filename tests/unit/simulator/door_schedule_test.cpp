@@ -5,7 +5,7 @@
 
 #include "simulator/door_schedule.hpp"
 #include "simulator/door_simulator.hpp"
-#include "domain/time_arithmetic.hpp"
+#include "domain/time.hpp"
 
 namespace roomwise::sim {
 namespace {
