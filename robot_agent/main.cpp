@@ -9,11 +9,11 @@
 #include <thread>
 
 #include "common/backoff.hpp"
-#include "common/building.hpp"
 #include "common/fetch_building.hpp"
 #include "common/flags.hpp"
 #include "common/proto_convert.hpp"
 #include "common/shutdown.hpp"
+#include "domain/corridor_points.hpp"
 #include "robot_agent/robot_session.hpp"
 #include "roomwise/v1/environment.grpc.pb.h"
 #include "spdlog/spdlog.h"
@@ -108,8 +108,8 @@ int main(int argc, char** argv) {
         std::cerr << "roomwise-agent: " << building_channel.status().message() << "\n";
         return 2;
     }
-    const auto building = common::fetch_building(f.server, *building_channel, 7);
-    if (!building) return common::Shutdown::requested() ? 0 : 1;
+    const auto building_map = common::fetch_building(f.server, *building_channel, 7);
+    if (!building_map) return common::Shutdown::requested() ? 0 : 1;
 
     std::vector<std::string> ids;
     if (f.count == 1) {
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
         for (int i = 1; i <= f.count; ++i) ids.push_back(f.robot_id + "-" + std::to_string(i));
     }
     const bool start_given = std::isfinite(f.start_x) && std::isfinite(f.start_y);
-    const auto slots = common::corridor_points(*building, 64, 0.5, 1.5);
+    const auto slots = domain::corridor_points(*building_map, 64, 0.5, 1.5);
 
     std::vector<std::unique_ptr<agent::RobotSession>> sessions;
     for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
         rc.motion = {f.speed, f.turn_rate};
         rc.battery = {f.w_position, f.w_angle};
         rc.sensing.range_m = f.sensor_range;
-        for (const auto& d : building->doors) rc.door_points[d.id] = d.position;
+        for (const auto& d : building_map->building.doors) rc.door_points[d.id] = d.position;
         domain::Pose2 start{f.start_x, f.start_y, f.start_yaw};
         if (start_given) {
             // Several robots from one given point: a row 1 m apart along x.

@@ -2,7 +2,7 @@
 
 namespace roomwise::sim {
 
-std::vector<TruthRow> ground_truth(const DoorSchedule& schedule, const common::Building& building) {
+std::vector<TruthRow> ground_truth(const DoorSchedule& schedule, const domain::Building& building) {
     std::vector<TruthRow> rows;
     for (const auto& d : building.doors) {
         const auto* room = building.room(d.room_id);

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "common/building.hpp"
+#include "domain/building.hpp"
 #include "simulator/door_schedule.hpp"
 
 namespace roomwise::sim {
@@ -21,6 +21,6 @@ struct TruthRow {
 /// Every door's open probability per ISO weekday and hour from `schedule` (the door's room
 /// kind picks the profile), door by door.
 [[nodiscard]] std::vector<TruthRow> ground_truth(const DoorSchedule& schedule,
-                                                 const common::Building& building);
+                                                 const domain::Building& building);
 
 }  // namespace roomwise::sim

@@ -68,7 +68,7 @@ bool retry_until_up(const char* what, const std::string& address, Call call) {
     return false;
 }
 
-void write_truth(const std::string& path, const sim::DoorSchedule& schedule, const common::Building& b) {
+void write_truth(const std::string& path, const sim::DoorSchedule& schedule, const domain::Building& b) {
     std::ofstream out(path);
     out << "door_id,room_id,room_kind,weekday,hour,open_probability\n";
     for (const auto& r : sim::ground_truth(schedule, b)) {
@@ -192,11 +192,12 @@ int main(int argc, char** argv) {
         })) {
         return 0;
     }
-    auto building = common::from_proto(building_msg);
-    if (!building.ok()) {
-        spdlog::error("the server's building is unusable: {}", std::string(building.status().message()));
+    auto building_map = common::from_proto(building_msg);
+    if (!building_map.ok()) {
+        spdlog::error("the server's building is unusable: {}", std::string(building_map.status().message()));
         return 1;
     }
+    const domain::Building& building = building_map->building;
     domain::ScaledClock clock;  // real time until the server's ClockInfo arrives
     auto fetch_clock = [&] {
         grpc::ClientContext ctx;
@@ -207,16 +208,16 @@ int main(int argc, char** argv) {
         return s;
     };
     if (!retry_until_up("GetClock", f.server, fetch_clock)) return 0;
-    spdlog::info("building '{}': {} rooms, {} doors, {} stations; clock speed {:.1f}x", building->name,
-                 building->rooms.size(), building->doors.size(), building->stations.size(), clock.speed());
+    spdlog::info("building '{}': {} rooms, {} doors, {} stations; clock speed {:.1f}x", building.name,
+                 building.rooms.size(), building.doors.size(), building.stations.size(), clock.speed());
     if (!f.truth_out.empty()) {
-        write_truth(f.truth_out, *schedule, *building);
+        write_truth(f.truth_out, *schedule, building);
         spdlog::info("ground truth written to {}", f.truth_out);
     }
 
     std::vector<sim::SimDoor> doors;
-    for (const auto& d : building->doors) {
-        const auto* room = building->room(d.room_id);
+    for (const auto& d : building.doors) {
+        const auto* room = building.room(d.room_id);
         doors.push_back({d.id, d.position, d.room_id, room != nullptr ? room->kind : ""});
     }
     sim::DoorSimulator door_sim(*schedule, doors, static_cast<uint64_t>(f.seed));
@@ -224,7 +225,7 @@ int main(int argc, char** argv) {
     sim::DoorSensorsService door_service(broadcaster);
 
     std::map<int, sim::ChargingStation> stations;
-    for (const auto& s : building->stations) {
+    for (const auto& s : building.stations) {
         stations.emplace(s.id, sim::ChargingStation(s.id, {f.charge_rate}));
     }
     auto reporter = [&env](const sim::StationSnapshot& s) {
@@ -267,7 +268,7 @@ int main(int argc, char** argv) {
     wc.deadline_min = f.deadline_min;
     wc.seed = static_cast<uint64_t>(f.seed) * 7919 + 1;
     if (f.workload_from_epoch) wc.start = clock.epoch();
-    sim::WorkloadGenerator workload(wc, *building);
+    sim::WorkloadGenerator workload(wc, *building_map);
 
     sim::SubmissionQueue submissions([&](const sim::Submission& s) { submit(*tasks, s); });
     std::size_t max_backlog = 0;  // submissions waiting for the server: is it keeping up?

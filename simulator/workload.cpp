@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+
+#include "domain/clearance_map.hpp"
 #include "domain/time.hpp"
 
 namespace roomwise::sim {
@@ -11,29 +13,30 @@ namespace {
 
 /// Cells reachable from a charging station through cells `pass_clearance_m` from walls
 /// (4-connected); empty when the building has no station.
-std::vector<bool> reachable_cells(const common::Building& building, double pass_clearance_m) {
-    const auto& g = building.grid;
+std::vector<bool> reachable_cells(const domain::BuildingMap& map,
+                                  const domain::ClearanceMap& clearance, double pass_clearance_m) {
+    const auto& g = map.grid;
     std::vector<bool> seen;
-    if (building.stations.empty()) return seen;
+    if (map.building.stations.empty()) return seen;
     seen.assign(static_cast<std::size_t>(g.width()) * static_cast<std::size_t>(g.height()), false);
-    const auto index = [&](common::Cell c) {
-        return static_cast<std::size_t>(c.row) * static_cast<std::size_t>(g.width()) +
-               static_cast<std::size_t>(c.col);
+    const auto index = [&](domain::CellIndex c) {
+        return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(g.width()) +
+               static_cast<std::size_t>(c.x);
     };
-    const auto passable = [&](common::Cell c) {
-        return c.col >= 0 && c.row >= 0 && c.col < g.width() && c.row < g.height() &&
-               g.value(c) == 0 && g.clearance_m(c) >= pass_clearance_m;
+    const auto passable = [&](domain::CellIndex c) {
+        return g.contains(c) && g.at(c) == domain::CellState::kFree &&
+               clearance.clearance_m(c) >= pass_clearance_m;
     };
-    std::deque<common::Cell> queue;
+    std::deque<domain::CellIndex> queue;
     // Start from the passable cells within 1 m of each station (a station may stand by a wall).
     const int reach = static_cast<int>(std::ceil(1.0 / g.resolution_m()));
-    for (const auto& s : building.stations) {
+    for (const auto& s : map.building.stations) {
         const auto centre = g.cell_of(s.position);
         if (!centre) continue;
-        for (int dr = -reach; dr <= reach; ++dr) {
-            for (int dc = -reach; dc <= reach; ++dc) {
-                const common::Cell c{centre->col + dc, centre->row + dr};
-                if (dr * dr + dc * dc > reach * reach || !passable(c) || seen[index(c)]) continue;
+        for (int dy = -reach; dy <= reach; ++dy) {
+            for (int dx = -reach; dx <= reach; ++dx) {
+                const domain::CellIndex c{centre->x + dx, centre->y + dy};
+                if (dy * dy + dx * dx > reach * reach || !passable(c) || seen[index(c)]) continue;
                 seen[index(c)] = true;
                 queue.push_back(c);
             }
@@ -42,8 +45,8 @@ std::vector<bool> reachable_cells(const common::Building& building, double pass_
     while (!queue.empty()) {
         const auto c = queue.front();
         queue.pop_front();
-        for (const auto& n : {common::Cell{c.col + 1, c.row}, common::Cell{c.col - 1, c.row},
-                              common::Cell{c.col, c.row + 1}, common::Cell{c.col, c.row - 1}}) {
+        for (const auto& n : {domain::CellIndex{c.x + 1, c.y}, domain::CellIndex{c.x - 1, c.y},
+                              domain::CellIndex{c.x, c.y + 1}, domain::CellIndex{c.x, c.y - 1}}) {
             if (!passable(n) || seen[index(n)]) continue;
             seen[index(n)] = true;
             queue.push_back(n);
@@ -54,25 +57,30 @@ std::vector<bool> reachable_cells(const common::Building& building, double pass_
 
 }  // namespace
 
-FreePointSampler::FreePointSampler(const common::Building& building, double clearance_m,
+FreePointSampler::FreePointSampler(const domain::BuildingMap& map, double clearance_m,
                                    double pass_clearance_m)
-    : building_(building), clearance_m_(clearance_m) {
-    const auto& g = building.grid;
-    const auto reachable = reachable_cells(building, std::min(pass_clearance_m, clearance_m));
-    std::vector<std::vector<common::Cell>> by_room(building.rooms.size());
-    for (int r = 0; r < g.height(); ++r) {
-        for (int c = 0; c < g.width(); ++c) {
-            const common::Cell cell{c, r};
-            if (g.value(cell) != 0 || g.clearance_m(cell) < clearance_m) continue;
-            if (!reachable.empty() &&
-                !reachable[static_cast<std::size_t>(r) * static_cast<std::size_t>(g.width()) +
-                           static_cast<std::size_t>(c)]) {
+    : map_(map), clearance_m_(clearance_m) {
+    const auto& g = map.grid;
+    const auto& rooms = map.building.rooms;
+    const domain::ClearanceMap clearance(g);
+    const auto reachable = reachable_cells(map, clearance, std::min(pass_clearance_m, clearance_m));
+    std::vector<std::vector<domain::CellIndex>> by_room(rooms.size());
+    // From the top row (max y) down: the order of the cells decides which one a draw picks.
+    for (int y = g.height() - 1; y >= 0; --y) {
+        for (int x = 0; x < g.width(); ++x) {
+            const domain::CellIndex cell{x, y};
+            if (g.at(cell) != domain::CellState::kFree || clearance.clearance_m(cell) < clearance_m) {
                 continue;
             }
-            const auto p = g.centre_of(cell);
+            if (!reachable.empty() &&
+                !reachable[static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width()) +
+                           static_cast<std::size_t>(x)]) {
+                continue;
+            }
+            const auto p = g.center_of(cell);
             bool in_room = false;
-            for (std::size_t i = 0; i < building.rooms.size(); ++i) {
-                if (building.rooms[i].contains(p)) {
+            for (std::size_t i = 0; i < rooms.size(); ++i) {
+                if (rooms[i].contains(p)) {
                     by_room[i].push_back(cell);
                     in_room = true;
                     break;
@@ -92,9 +100,9 @@ std::size_t FreePointSampler::room_cell_count() const {
     return n;
 }
 
-domain::Point2 FreePointSampler::jitter(common::Cell c, std::mt19937_64& /*rng*/) const {
+domain::Point2 FreePointSampler::jitter(domain::CellIndex c, std::mt19937_64& /*rng*/) const {
     // The cell centre: its clearance was measured there.
-    return building_.grid.centre_of(c);
+    return map_.grid.center_of(c);
 }
 
 std::optional<domain::Point2> FreePointSampler::sample(std::mt19937_64& rng, double room_fraction) const {
@@ -110,8 +118,8 @@ std::optional<domain::Point2> FreePointSampler::sample(std::mt19937_64& rng, dou
     return std::nullopt;
 }
 
-WorkloadGenerator::WorkloadGenerator(WorkloadConfig config, const common::Building& building)
-    : config_(config), sampler_(building, config.clearance_m), rng_(config.seed),
+WorkloadGenerator::WorkloadGenerator(WorkloadConfig config, const domain::BuildingMap& map)
+    : config_(config), sampler_(map, config.clearance_m), rng_(config.seed),
       deadline_rng_(config.seed ^ 0x9e3779b97f4a7c15ULL) {}
 
 Submission WorkloadGenerator::make(domain::Timestamp arrival) {

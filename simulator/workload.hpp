@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "common/building.hpp"
+#include "domain/building_map.hpp"
 #include "domain/time.hpp"
 
 namespace roomwise::sim {
@@ -20,7 +20,7 @@ class FreePointSampler {
 public:
     static constexpr double kDefaultPassClearanceM = 0.25;
 
-    FreePointSampler(const common::Building& building, double clearance_m,
+    FreePointSampler(const domain::BuildingMap& map, double clearance_m,
                      double pass_clearance_m = kDefaultPassClearanceM);
 
     /// A point in a room with probability `room_fraction`, else in the corridor (falls back to
@@ -30,11 +30,11 @@ public:
     [[nodiscard]] std::size_t corridor_cell_count() const { return corridor_.size(); }
 
 private:
-    [[nodiscard]] domain::Point2 jitter(common::Cell c, std::mt19937_64& rng) const;
-    const common::Building& building_;
+    [[nodiscard]] domain::Point2 jitter(domain::CellIndex c, std::mt19937_64& rng) const;
+    const domain::BuildingMap& map_;
     double clearance_m_;
-    std::vector<std::vector<common::Cell>> rooms_;  // non-empty rooms only
-    std::vector<common::Cell> corridor_;
+    std::vector<std::vector<domain::CellIndex>> rooms_;  // non-empty rooms only
+    std::vector<domain::CellIndex> corridor_;
 };
 
 struct WorkloadConfig {
@@ -70,7 +70,7 @@ public:
     /// At most this many submissions per call of due().
     static constexpr std::size_t kMaxPerCall = 100;
 
-    WorkloadGenerator(WorkloadConfig config, const common::Building& building);
+    WorkloadGenerator(WorkloadConfig config, const domain::BuildingMap& map);
     /// The submissions that arrived up to `now`; the first call only starts the process.
     [[nodiscard]] std::vector<Submission> due(domain::Timestamp now);
 

@@ -17,7 +17,6 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "common/backoff.hpp"
-#include "common/building.hpp"
 #include "common/fetch_building.hpp"
 #include "common/flags.hpp"
 #include "common/proto_convert.hpp"
@@ -188,8 +187,8 @@ int main(int argc, char** argv) {
         std::cerr << "roomwise-vda5050: " << channel.status().message() << "\n";
         return 2;
     }
-    const auto building = common::fetch_building(f.server, *channel, 11);
-    if (!building) return common::Shutdown::requested() ? 0 : 1;
+    const auto building_map = common::fetch_building(f.server, *channel, 11);
+    if (!building_map) return common::Shutdown::requested() ? 0 : 1;
 
     std::optional<DoorSensorReader> sensors;
     std::unique_ptr<SensorLink> sensor_link;
@@ -202,7 +201,7 @@ int main(int argc, char** argv) {
         std::stringstream text;
         text << in.rdbuf();
         std::set<int> doors;
-        for (const auto& d : building->doors) doors.insert(d.id);
+        for (const auto& d : building_map->building.doors) doors.insert(d.id);
         auto mappings = parse_door_sensor_map(text.str(), doors);
         if (!mappings.ok()) {
             spdlog::error("--door-sensor-map {}: {}", f.door_sensor_map,
@@ -226,7 +225,7 @@ int main(int argc, char** argv) {
         VehicleLinkConfig vc;
         vc.vehicle = VehicleId{f.interface_name, f.manufacturer, serial};
         vc.robot_id = f.robot_id_prefix + serial;
-        for (const auto& d : building->doors) vc.orders.door_points[d.id] = d.position;
+        for (const auto& d : building_map->building.doors) vc.orders.door_points[d.id] = d.position;
         vc.orders.release_nodes = static_cast<std::size_t>(f.release_nodes);
         vc.orders.sense_doors = f.sense_doors;
         for (auto t : {Topic::kState, Topic::kConnection, Topic::kFactsheet})

@@ -12,11 +12,11 @@
 namespace roomwise::api {
 namespace {
 
-int cell_value(world::CellState s) {
+int cell_value(domain::CellState s) {
     switch (s) {
-        case world::CellState::kFree: return 0;
-        case world::CellState::kOccupied: return 100;
-        case world::CellState::kUnknown: return -1;
+        case domain::CellState::kFree: return 0;
+        case domain::CellState::kOccupied: return 100;
+        case domain::CellState::kUnknown: return -1;
     }
     return -1;
 }

@@ -1,5 +1,8 @@
 add_library(roomwise_domain
   clock.cpp
+  clearance_map.cpp
+  corridor_points.cpp
+  occupancy_grid.cpp
   task.cpp
   fleet_state.cpp
 )

@@ -43,8 +43,8 @@ struct ChargingStation {
     Point2 position;
 };
 
-/// The semantic layer of a building (rooms, doors, stations). The occupancy grid lives in
-/// world::OccupancyGrid; the two together are a world::World.
+/// The semantic layer of a building (rooms, doors, stations). The occupancy grid is a
+/// domain::OccupancyGrid; the two together are a domain::BuildingMap (building_map.hpp).
 struct Building {
     std::string name;
     std::vector<Room> rooms;
@@ -57,6 +57,12 @@ struct Building {
             if (r.contains(p)) return r.id;
         }
         return std::nullopt;
+    }
+    [[nodiscard]] const Room* room(RoomId id) const {
+        for (const auto& r : rooms) {
+            if (r.id == id) return &r;
+        }
+        return nullptr;
     }
     [[nodiscard]] const Door* door_of_room(RoomId room) const {
         for (const auto& d : doors) {

@@ -1,5 +1,4 @@
 add_library(roomwise_world
-  occupancy_grid.cpp
   collision_grid.cpp
   pgm_image.cpp
   map_file.cpp

@@ -6,18 +6,18 @@
 
 namespace roomwise::world {
 
-CollisionGrid CollisionGrid::inflate(const OccupancyGrid& grid, double robot_radius_m) {
+CollisionGrid CollisionGrid::inflate(const domain::OccupancyGrid& grid, double robot_radius_m) {
     CollisionGrid out;
     out.robot_radius_m_ = std::max(0.0, robot_radius_m);
     const int w = grid.width();
     const int h = grid.height();
     const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
     out.free_.assign(n, 1);
-    const auto blocked = [&](int x, int y) { return grid.at({x, y}) != CellState::kFree; };
+    const auto blocked = [&](int x, int y) { return grid.at({x, y}) != domain::CellState::kFree; };
     // Disc of cell offsets whose centres are within the radius.
     const double r_cells = out.robot_radius_m_ / grid.resolution_m();
     const int r = static_cast<int>(std::floor(r_cells));
-    std::vector<CellIndex> disc;
+    std::vector<domain::CellIndex> disc;
     for (int dy = -r; dy <= r; ++dy) {
         for (int dx = -r; dx <= r; ++dx) {
             if (dx * dx + dy * dy <= r_cells * r_cells + 1e-9) disc.push_back({dx, dy});
@@ -74,11 +74,11 @@ CollisionGrid CollisionGrid::inflate(const OccupancyGrid& grid, double robot_rad
             out.clearance_[idx(x, y)] = d;
         }
     }
-    std::vector<CellState> cells(n);
+    std::vector<domain::CellState> cells(n);
     for (std::size_t i = 0; i < n; ++i) {
-        cells[i] = out.free_[i] != 0 ? CellState::kFree : CellState::kOccupied;
+        cells[i] = out.free_[i] != 0 ? domain::CellState::kFree : domain::CellState::kOccupied;
     }
-    out.grid_ = OccupancyGrid(w, h, grid.resolution_m(), grid.origin(), std::move(cells));
+    out.grid_ = domain::OccupancyGrid(w, h, grid.resolution_m(), grid.origin(), std::move(cells));
     return out;
 }
 
@@ -151,13 +151,13 @@ bool CollisionGrid::traverse_free(domain::Point2 a, domain::Point2 b) const {
                                   : kInf;
     const int max_steps = std::abs(x_end - x) + std::abs(y_end - y) + 2;
     for (int i = 0; i <= max_steps; ++i) {
-        if (!is_free(CellIndex{x, y})) return false;
+        if (!is_free(domain::CellIndex{x, y})) return false;
         if (x == x_end && y == y_end) return true;
         // Past the end of the segment: rounding put the end in a neighbouring cell, both free.
         if (std::min(t_max_x, t_max_y) > 1.0) return true;
         constexpr double kEps = 1e-12;
         if (std::abs(t_max_x - t_max_y) < kEps) {
-            if (!is_free(CellIndex{x + step_x, y}) || !is_free(CellIndex{x, y + step_y})) return false;
+            if (!is_free(domain::CellIndex{x + step_x, y}) || !is_free(domain::CellIndex{x, y + step_y})) return false;
             x += step_x;
             y += step_y;
             t_max_x += t_delta_x;
@@ -185,7 +185,7 @@ std::optional<domain::Point2> CollisionGrid::nearest_free(domain::Point2 p,
     std::optional<domain::Point2> out;
     for (int dy = -r; dy <= r; ++dy) {
         for (int dx = -r; dx <= r; ++dx) {
-            const CellIndex c{cx + dx, cy + dy};
+            const domain::CellIndex c{cx + dx, cy + dy};
             if (!is_free(c)) continue;
             const auto q = grid_.center_of(c);
             const double d = domain::distance_m(p, q);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "domain/geometry.hpp"
-#include "world/occupancy_grid.hpp"
+#include "domain/occupancy_grid.hpp"
 
 namespace roomwise::world {
 
@@ -17,12 +17,12 @@ public:
     CollisionGrid() = default;
 
     /// Inflates `grid` by `robot_radius_m` (>= 0).
-    [[nodiscard]] static CollisionGrid inflate(const OccupancyGrid& grid, double robot_radius_m);
+    [[nodiscard]] static CollisionGrid inflate(const domain::OccupancyGrid& grid, double robot_radius_m);
 
-    [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
+    [[nodiscard]] const domain::OccupancyGrid& grid() const { return grid_; }
     [[nodiscard]] double robot_radius_m() const { return robot_radius_m_; }
 
-    [[nodiscard]] bool is_free(CellIndex c) const {
+    [[nodiscard]] bool is_free(domain::CellIndex c) const {
         return grid_.contains(c) && free_[static_cast<std::size_t>(c.y) * grid_.width() + c.x] != 0;
     }
     [[nodiscard]] bool is_free(domain::Point2 p) const {
@@ -38,7 +38,7 @@ public:
 private:
     bool traverse_free(domain::Point2 a, domain::Point2 b) const;
 
-    OccupancyGrid grid_;  ///< the inflated grid: kOccupied where blocked
+    domain::OccupancyGrid grid_;  ///< the inflated grid: kOccupied where blocked
     std::vector<unsigned char> free_;
     /// Chebyshev distance in cells to the nearest blocked or off-map cell (0 when blocked): every
     /// cell within clearance - 1 of a cell is free, so segment checks can stride through open

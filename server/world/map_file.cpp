@@ -9,7 +9,7 @@ namespace roomwise::world {
 
 using detail::FieldPath;
 
-absl::StatusOr<OccupancyGrid> load_occupancy_grid(const std::filesystem::path& map_yaml) {
+absl::StatusOr<domain::OccupancyGrid> load_occupancy_grid(const std::filesystem::path& map_yaml) {
     ROOMWISE_ASSIGN_OR_RETURN(const YAML::Node root, detail::load_yaml_file(map_yaml.string()));
     const FieldPath at{map_yaml.string(), ""};
     if (!root.IsMap()) {
@@ -61,23 +61,23 @@ absl::StatusOr<OccupancyGrid> load_occupancy_grid(const std::filesystem::path& m
                                                    : map_yaml.parent_path() / image;
     ROOMWISE_ASSIGN_OR_RETURN(const PgmImage img, read_pgm(image_path));
 
-    std::vector<CellState> cells(img.pixels.size());
+    std::vector<domain::CellState> cells(img.pixels.size());
     const double maxv = img.max_value;
     for (int row = 0; row < img.height; ++row) {
         const int y = img.height - 1 - row;  // image row 0 is the top of the map
         for (int col = 0; col < img.width; ++col) {
             const double v = img.at(col, row);
             const double p = negate != 0 ? v / maxv : (maxv - v) / maxv;
-            CellState s = CellState::kUnknown;
+            domain::CellState s = domain::CellState::kUnknown;
             if (p > occ) {
-                s = CellState::kOccupied;
+                s = domain::CellState::kOccupied;
             } else if (p < free) {
-                s = CellState::kFree;
+                s = domain::CellState::kFree;
             }
             cells[static_cast<std::size_t>(y) * img.width + col] = s;
         }
     }
-    return OccupancyGrid(img.width, img.height, resolution, domain::Point2{o[0], o[1]},
+    return domain::OccupancyGrid(img.width, img.height, resolution, domain::Point2{o[0], o[1]},
                          std::move(cells));
 }
 

@@ -22,11 +22,11 @@ double distance_to_rect(Point2 p, const domain::Room& r) {
     return std::hypot(dx, dy);
 }
 
-const char* state_name(CellState s) {
+const char* state_name(domain::CellState s) {
     switch (s) {
-        case CellState::kFree: return "free";
-        case CellState::kOccupied: return "occupied";
-        case CellState::kUnknown: return "unknown";
+        case domain::CellState::kFree: return "free";
+        case domain::CellState::kOccupied: return "occupied";
+        case domain::CellState::kUnknown: return "unknown";
     }
     return "?";
 }
@@ -95,7 +95,7 @@ absl::StatusOr<domain::ChargingStation> parse_station(const YAML::Node& n, const
     return s;
 }
 
-absl::Status check_point_free(const OccupancyGrid& grid, Point2 p, const FieldPath& at,
+absl::Status check_point_free(const domain::OccupancyGrid& grid, Point2 p, const FieldPath& at,
                               const std::string& what, int id) {
     const auto s = grid.state_at(p);
     if (!s) {
@@ -104,7 +104,7 @@ absl::Status check_point_free(const OccupancyGrid& grid, Point2 p, const FieldPa
             what, show_point(p), grid.origin().x_m, grid.max_corner().x_m, grid.origin().y_m,
             grid.max_corner().y_m));
     }
-    if (*s != CellState::kFree) {
+    if (*s != domain::CellState::kFree) {
         return absl::InvalidArgumentError(absl::StrFormat(
             "%s (id %d): %s position %s is in an %s cell of the map", at.str(), id, what,
             show_point(p), state_name(*s)));
@@ -125,22 +125,15 @@ absl::Status World::validate_target(Point2 p) const {
             "target %s is outside the map [%g, %g] x [%g, %g]", show_point(p), grid.origin().x_m,
             grid.max_corner().x_m, grid.origin().y_m, grid.max_corner().y_m));
     }
-    if (*s == CellState::kOccupied) {
+    if (*s == domain::CellState::kOccupied) {
         return absl::InvalidArgumentError(
             absl::StrCat("target ", show_point(p), " is in an occupied cell"));
     }
-    if (*s == CellState::kUnknown) {
+    if (*s == domain::CellState::kUnknown) {
         return absl::InvalidArgumentError(
             absl::StrCat("target ", show_point(p), " is in an unknown (unmapped) cell"));
     }
     return absl::OkStatus();
-}
-
-const domain::Room* World::room(domain::RoomId id) const {
-    for (const auto& r : building.rooms) {
-        if (r.id == id) return &r;
-    }
-    return nullptr;
 }
 
 absl::StatusOr<World> load_world(const std::filesystem::path& building_yaml) {

@@ -6,8 +6,9 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "domain/building.hpp"
+#include "domain/building_map.hpp"
 #include "domain/geometry.hpp"
-#include "world/occupancy_grid.hpp"
+#include "domain/occupancy_grid.hpp"
 
 namespace roomwise::world {
 
@@ -19,20 +20,19 @@ struct RobotParameters {
     std::optional<double> radius_m;  ///< footprint radius, metres
 };
 
-/// A building: its occupancy grid and its semantic layer, validated against each other.
-struct World {
-    OccupancyGrid grid;
-    domain::Building building;
+/// A building file loaded: the building map (its semantic layer and occupancy grid, validated
+/// against each other) and the robot parameters the file may carry.
+struct World : domain::BuildingMap {
     RobotParameters robot;
 
     /// Whether a robot may be sent to `p` as far as the map alone tells: on the map and in a free
     /// cell. INVALID_ARGUMENT naming the point otherwise. Reachability is the planner's.
     [[nodiscard]] absl::Status validate_target(domain::Point2 p) const;
     /// State of the cell at `p`; nullopt off the map.
-    [[nodiscard]] std::optional<CellState> cell_state(domain::Point2 p) const {
+    [[nodiscard]] std::optional<domain::CellState> cell_state(domain::Point2 p) const {
         return grid.state_at(p);
     }
-    [[nodiscard]] const domain::Room* room(domain::RoomId id) const;
+    [[nodiscard]] const domain::Room* room(domain::RoomId id) const { return building.room(id); }
 };
 
 /// Loads a building file (docs/building-format.md) and the map it names (relative to the

@@ -1,5 +1,5 @@
 # Helpers shared by the robot agent and the simulator (never by the server): ClockInfo applied
-# to the core's domain::ScaledClock, building and occupancy grid, proto conversion, backoff,
+# to the core's domain::ScaledClock, the Building message converted to domain::BuildingMap, backoff,
 # flags, shutdown, and the connection to the server (TLS, bearer token).
 # Command-line flags (CLI11) with the ROOMWISE_* environment fallback: every binary but the
 # server (app/config.cpp, which adds its YAML file) parses its flags with it.
@@ -10,9 +10,7 @@ target_link_libraries(roomwise_flags PUBLIC absl::status PRIVATE CLI11::CLI11 ab
 add_library(roomwise::flags ALIAS roomwise_flags)
 
 add_library(roomwise_sim_common
-  building.cpp
   fetch_building.cpp
-  occupancy_grid.cpp
   proto_convert.cpp
   server_connection.cpp
   shutdown.cpp

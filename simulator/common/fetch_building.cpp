@@ -12,7 +12,7 @@
 
 namespace roomwise::common {
 
-std::optional<Building> fetch_building(const std::string& address,
+std::optional<domain::BuildingMap> fetch_building(const std::string& address,
                                        const std::shared_ptr<grpc::Channel>& channel,
                                        unsigned backoff_seed) {
     auto stub = roomwise::v1::EnvironmentService::NewStub(channel);

@@ -6,14 +6,14 @@
 #include <optional>
 #include <string>
 
-#include "common/building.hpp"
+#include "domain/building_map.hpp"
 
 namespace roomwise::common {
 
 /// The server's building (GetBuilding), asked again with back-off (seeded with
 /// `backoff_seed`) until the server answers or a shutdown is requested; logs once while it
 /// waits. Nullopt on shutdown or when the answer is no usable building (logged).
-[[nodiscard]] std::optional<Building> fetch_building(const std::string& address,
+[[nodiscard]] std::optional<domain::BuildingMap> fetch_building(const std::string& address,
                                                      const std::shared_ptr<grpc::Channel>& channel,
                                                      unsigned backoff_seed);
 

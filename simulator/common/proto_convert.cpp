@@ -1,5 +1,9 @@
 #include "common/proto_convert.hpp"
 
+#include <cstddef>
+
+#include "absl/strings/str_cat.h"
+
 namespace roomwise::common {
 
 domain::Timestamp from_proto(const google::protobuf::Timestamp& t) {
@@ -41,20 +45,73 @@ roomwise::v1::Point to_proto(domain::Point2 p) {
     return out;
 }
 
-absl::StatusOr<Building> from_proto(const roomwise::v1::Building& b) {
-    std::vector<int32_t> rle(b.occupancy_rle().begin(), b.occupancy_rle().end());
-    auto grid = OccupancyGrid::from_rle(b.origin_x(), b.origin_y(), b.resolution(), b.width(),
-                                        b.height(), rle);
+namespace {
+
+/// A cell value of Building.occupancy_rle (as a ROS map: 0 free, 100 occupied, -1 unknown; any
+/// other value is not free, as the agent's int8 grid held it).
+domain::CellState cell_state(int32_t value) {
+    const auto v = static_cast<int8_t>(value);
+    if (v == 0) return domain::CellState::kFree;
+    return v < 0 ? domain::CellState::kUnknown : domain::CellState::kOccupied;
+}
+
+/// The grid of Building.occupancy_rle: run-length pairs (value, count) in image order, row 0 at
+/// the top (max y). The one place the message's rows are flipped to the grid's, row 0 at the
+/// bottom (environment_service.cpp encodes them).
+absl::StatusOr<domain::OccupancyGrid> occupancy_grid(const roomwise::v1::Building& b) {
+    const int width = b.width();
+    const int height = b.height();
+    if (width <= 0 || height <= 0 || !(b.resolution() > 0.0)) {
+        return absl::InvalidArgumentError(absl::StrCat("bad grid geometry: width ", width,
+                                                       ", height ", height, ", resolution ",
+                                                       b.resolution()));
+    }
+    const auto& rle = b.occupancy_rle();
+    if (rle.size() % 2 != 0) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("occupancy_rle has an odd length ", rle.size()));
+    }
+    const auto w = static_cast<std::size_t>(width);
+    const auto cells = w * static_cast<std::size_t>(height);
+    std::vector<domain::CellState> out(cells, domain::CellState::kUnknown);
+    std::size_t decoded = 0;  // cells so far, in image order
+    for (int i = 0; i < rle.size(); i += 2) {
+        const int32_t count = rle[i + 1];
+        if (count < 0 || decoded + static_cast<std::size_t>(count) > cells) {
+            return absl::InvalidArgumentError(absl::StrCat("occupancy_rle run ", i / 2, " of ",
+                                                           count, " cells overflows ", cells,
+                                                           " cells"));
+        }
+        const auto state = cell_state(rle[i]);
+        for (int32_t k = 0; k < count; ++k, ++decoded) {
+            const std::size_t image_row = decoded / w;
+            const std::size_t y = static_cast<std::size_t>(height) - 1 - image_row;
+            out[y * w + decoded % w] = state;
+        }
+    }
+    if (decoded != cells) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("occupancy_rle decodes to ", decoded, " cells, expected ", cells));
+    }
+    return domain::OccupancyGrid(width, height, b.resolution(),
+                                 domain::Point2{b.origin_x(), b.origin_y()}, std::move(out));
+}
+
+}  // namespace
+
+absl::StatusOr<domain::BuildingMap> from_proto(const roomwise::v1::Building& b) {
+    auto grid = occupancy_grid(b);
     if (!grid.ok()) return grid.status();
-    Building out{b.name(), std::move(*grid), {}, {}, {}};
+    domain::BuildingMap out{{b.name(), {}, {}, {}}, std::move(*grid)};
     for (const auto& r : b.rooms()) {
-        out.rooms.push_back({r.id(), r.name(), r.kind(), r.x_min(), r.x_max(), r.y_min(), r.y_max()});
+        out.building.rooms.push_back(
+            {r.id(), r.name(), r.kind(), r.x_min(), r.x_max(), r.y_min(), r.y_max()});
     }
     for (const auto& d : b.doors()) {
-        out.doors.push_back({d.id(), d.name(), from_proto(d.position()), d.room_id()});
+        out.building.doors.push_back({d.id(), d.name(), from_proto(d.position()), d.room_id()});
     }
     for (const auto& s : b.stations()) {
-        out.stations.push_back({s.id(), s.name(), from_proto(s.position())});
+        out.building.stations.push_back({s.id(), s.name(), from_proto(s.position())});
     }
     return out;
 }

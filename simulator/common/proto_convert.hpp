@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "common/building.hpp"
+#include "domain/building_map.hpp"
 #include "domain/time.hpp"
 #include "domain/clock.hpp"
 #include "google/protobuf/timestamp.pb.h"
@@ -23,8 +23,9 @@ namespace roomwise::common {
 [[nodiscard]] domain::Point2 from_proto(const roomwise::v1::Point& p);
 [[nodiscard]] roomwise::v1::Point to_proto(domain::Point2 p);
 
-/// The building of GetBuilding; fails on an undecodable occupancy grid.
-[[nodiscard]] absl::StatusOr<Building> from_proto(const roomwise::v1::Building& b);
+/// The building of GetBuilding; fails on an undecodable occupancy grid. The message's grid rows
+/// run from the top (max y), the domain grid's from the bottom: flipped here.
+[[nodiscard]] absl::StatusOr<domain::BuildingMap> from_proto(const roomwise::v1::Building& b);
 
 /// The measurement ids an Ack settles, which the sender may forget: the stored ones and the
 /// ones refused for good (`rejected_measurements`: resending them changes nothing).

@@ -4,7 +4,7 @@
 # tests reach it.
 find_package(nlohmann_json REQUIRED)
 add_library(roomwise_whatif_core
-  building_view.cpp
+  oracle_rows.cpp
   fleet_simulation.cpp
   scenario.cpp
   strategy.cpp

@@ -6,13 +6,14 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
+#include "domain/corridor_points.hpp"
 #include "prediction/building_predictor_config.hpp"
 #include "prediction/predictor_factory.hpp"
 #include "services/chain_result.hpp"
 #include "simulator/charging_station.hpp"
 #include "simulator/door_simulator.hpp"
 #include "simulator/workload.hpp"
-#include "whatif/building_view.hpp"
+#include "whatif/oracle_rows.hpp"
 #include "whatif/strategy.hpp"
 
 namespace roomwise::whatif {
@@ -134,7 +135,6 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     : world_(world),
       schedule_(schedule),
       options_(std::move(options)),
-      building_(building_view(world)),
       clock_(domain::Timestamp{}),
       model_(*weights_for(options_.strategy, options_.weights)) {
     // The server's wiring (app/server_app.cpp), with the in-memory stores for PostgreSQL.
@@ -158,7 +158,7 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     table_ = std::make_unique<allocator::OpenPossibilityTable>(tc);
     table_->set_priors(world_.building);
     if (oracle) {
-        for (const auto& row : oracle_rows(sim::ground_truth(schedule_, building_))) {
+        for (const auto& row : oracle_rows(sim::ground_truth(schedule_, world_.building))) {
             (void)table_->load(row);
         }
         // The database goes on learning under the oracle; the learning metrics read that.
@@ -392,13 +392,13 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
 
     // A fresh simulator: doors, stations (reported Free) and the workload of the day's seed.
     std::vector<sim::SimDoor> doors;
-    for (const auto& d : building_.doors) {
-        const auto* room = building_.room(d.room_id);
+    for (const auto& d : world_.building.doors) {
+        const auto* room = world_.building.room(d.room_id);
         doors.push_back({d.id, d.position, d.room_id, room != nullptr ? room->kind : ""});
     }
     sim::DoorSimulator door_sim(schedule_, doors, day_seed);
     std::map<int, sim::ChargingStation> stations;
-    for (const auto& s : building_.stations) {
+    for (const auto& s : world_.building.stations) {
         stations.emplace(s.id, sim::ChargingStation(s.id, {options_.charge_rate_pct_per_s}));
     }
     const auto report = [this](const sim::StationSnapshot& s) {
@@ -415,19 +415,19 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
     wc.deadline_min = options_.deadline_min;
     wc.seed = day_seed * 7919 + 1;
     wc.start = start;
-    sim::WorkloadGenerator workload(wc, building_);
+    sim::WorkloadGenerator workload(wc, world_);
     (void)workload.due(start);
 
     // Fresh agents (roomwise-agent --count N): corridor start slots, full battery.
     robots_.clear();
-    const auto slots = common::corridor_points(building_, 64, 0.5, 1.5);
+    const auto slots = domain::corridor_points(world_, 64, 0.5, 1.5);
     for (int i = 0; i < options_.robots; ++i) {
         agent::RobotConfig rc;
         rc.robot_id = absl::StrCat("robot-", i + 1);
         rc.motion = {options_.server.robot_speed_mps, options_.server.robot_turn_rate_radps};
         rc.battery = {options_.server.battery_w_position, options_.server.battery_w_angle};
-        for (const auto& d : building_.doors) rc.door_points[d.id] = d.position;
-        const auto p = slots.empty() ? domain::Point2{building_.stations.front().position}
+        for (const auto& d : world_.building.doors) rc.door_points[d.id] = d.position;
+        const auto p = slots.empty() ? domain::Point2{world_.building.stations.front().position}
                                      : slots[static_cast<std::size_t>(i) % slots.size()];
         auto r = std::make_unique<Robot>();
         r->id = rc.robot_id;
@@ -608,7 +608,7 @@ std::vector<eval::PossibilitySlot> FleetSimulation::possibility_slots() const {
 
 eval::Truth FleetSimulation::truth() const {
     eval::Truth t;
-    for (const auto& row : sim::ground_truth(schedule_, building_)) {
+    for (const auto& row : sim::ground_truth(schedule_, world_.building)) {
         t[{row.door_id, row.iso_weekday, row.hour}] = row.open_probability;
     }
     return t;

@@ -12,7 +12,6 @@
 #include "allocator/allocator.hpp"
 #include "allocator/open_possibility_table.hpp"
 #include "app/config.hpp"
-#include "common/building.hpp"
 #include "domain/clock.hpp"
 #include "domain/weights.hpp"
 #include "eval_results/run_results.hpp"
@@ -153,7 +152,6 @@ private:
     const world::World& world_;
     const sim::DoorSchedule& schedule_;
     FleetOptions options_;
-    common::Building building_;
     domain::ManualClock clock_;
     domain::CostModel model_;
     std::unique_ptr<planner::Planner> planner_;

@@ -357,16 +357,16 @@ TEST(Planner, DisconnectedRegionIsNotFound) {
     // 6 x 3 m, a full-height wall at x = 3: two free halves with no passage.
     const int w = 60;
     const int h = 30;
-    std::vector<world::CellState> cells(static_cast<std::size_t>(w * h), world::CellState::kFree);
+    std::vector<domain::CellState> cells(static_cast<std::size_t>(w * h), domain::CellState::kFree);
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             if (x == 0 || y == 0 || x == w - 1 || y == h - 1 || (x >= 29 && x <= 31)) {
-                cells[static_cast<std::size_t>(y * w + x)] = world::CellState::kOccupied;
+                cells[static_cast<std::size_t>(y * w + x)] = domain::CellState::kOccupied;
             }
         }
     }
     world::World world;
-    world.grid = world::OccupancyGrid(w, h, 0.1, {0.0, 0.0}, cells);
+    world.grid = domain::OccupancyGrid(w, h, 0.1, {0.0, 0.0}, cells);
     PlannerConfig cfg = test_config();
     cfg.roadmap.samples = 200;
     const Planner p(world, cfg);

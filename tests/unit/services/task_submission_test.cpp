@@ -20,8 +20,8 @@ class TaskSubmissionDeadlineTest : public ::testing::Test {
 protected:
     TaskSubmissionDeadlineTest() {
         // 20 m x 4 m, all free: every point inside is a valid target.
-        world.grid = world::OccupancyGrid(
-            200, 40, 0.1, {0.0, 0.0}, std::vector<world::CellState>(200 * 40, world::CellState::kFree));
+        world.grid = domain::OccupancyGrid(
+            200, 40, 0.1, {0.0, 0.0}, std::vector<domain::CellState>(200 * 40, domain::CellState::kFree));
         world.building = testing::corridor();
     }
 

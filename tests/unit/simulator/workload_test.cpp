@@ -2,44 +2,42 @@
 
 #include "simulator/workload.hpp"
 
+#include "domain/clearance_map.hpp"
+#include "domain/corridor_points.hpp"
+
 namespace roomwise::sim {
 namespace {
 
-// A 10 m x 6 m building at 0.1 m: outer walls, a wall at y = 3 with a 1 m door gap, the room
-// below it and a corridor above, and a pillar in the room.
-common::Building small_building() {
+// A 10 m x 6 m building at 0.1 m: outer walls, a wall at y = 3 with a 1 m door gap (walled up
+// when `door_closed`), the room below it and a corridor above, and a pillar in the room.
+domain::BuildingMap small_building(bool door_closed = false) {
     const int w = 100;
     const int h = 60;
-    std::vector<int8_t> v(static_cast<std::size_t>(w * h), 0);
-    auto set = [&](int c, int r, int8_t value) { v[static_cast<std::size_t>(r * w + c)] = value; };
-    for (int c = 0; c < w; ++c) {
-        set(c, 0, 100);
-        set(c, h - 1, 100);
-        if (c < 45 || c >= 55) set(c, 30, 100);  // row 30 is y = 2.95 .. 3.05
+    std::vector<domain::CellState> cells(static_cast<std::size_t>(w * h), domain::CellState::kFree);
+    auto set = [&](int x, int y, domain::CellState s) { cells[static_cast<std::size_t>(y * w + x)] = s; };
+    const auto wall = domain::CellState::kOccupied;
+    for (int x = 0; x < w; ++x) {
+        set(x, 0, wall);
+        set(x, h - 1, wall);
+        if (door_closed || x < 45 || x >= 55) set(x, 29, wall);  // y = 2.9 .. 3.0
     }
-    for (int r = 0; r < h; ++r) {
-        set(0, r, 100);
-        set(w - 1, r, 100);
+    for (int y = 0; y < h; ++y) {
+        set(0, y, wall);
+        set(w - 1, y, wall);
     }
-    for (int r = 40; r < 45; ++r) {
-        for (int c = 20; c < 25; ++c) set(c, r, 100);  // pillar at x 2..2.5, y 1.5..2
+    for (int y = 15; y < 20; ++y) {
+        for (int x = 20; x < 25; ++x) set(x, y, wall);  // pillar at x 2..2.5, y 1.5..2
     }
-    set(70, 10, -1);  // an unknown cell in the corridor
-    common::Building b{"small", common::OccupancyGrid(0, 0, 0.1, w, h, v), {}, {}, {}};
-    b.rooms.push_back({1, "Room", "office", 0.0, 10.0, 0.0, 2.95});
+    set(70, 49, domain::CellState::kUnknown);  // an unknown cell in the corridor
+    domain::BuildingMap b{{"small", {}, {}, {}}, domain::OccupancyGrid(w, h, 0.1, {0.0, 0.0}, cells)};
+    b.building.rooms.push_back({1, "Room", "office", 0.0, 10.0, 0.0, 2.95});
     return b;
 }
 
-TEST(OccupancyGrid, DecodesRunLengthsWithRowZeroAtTheTop) {
-    // 3 x 2: top row free, bottom row occupied except its last cell.
-    auto g = common::OccupancyGrid::from_rle(0, 0, 1.0, 3, 2, {0, 3, 100, 2, 0, 1});
-    ASSERT_TRUE(g.ok()) << g.status().message();
-    EXPECT_EQ(g->value(*g->cell_of({0.5, 1.5})), 0);
-    EXPECT_EQ(g->value(*g->cell_of({0.5, 0.5})), 100);
-    EXPECT_EQ(g->value(*g->cell_of({2.5, 0.5})), 0);
-    EXPECT_FALSE(g->cell_of({3.5, 0.5}).has_value());
-    EXPECT_FALSE(common::OccupancyGrid::from_rle(0, 0, 1.0, 3, 2, {0, 5}).ok());
-    EXPECT_FALSE(common::OccupancyGrid::from_rle(0, 0, 1.0, 3, 2, {0, 7}).ok());
+/// Whether `p` is in a free cell at least `clearance_m` from every non-free one.
+bool is_clear(const domain::BuildingMap& b, domain::Point2 p, double clearance_m) {
+    const auto cell = b.grid.cell_of(p);
+    return cell && domain::ClearanceMap(b.grid).is_clear(*cell, clearance_m);
 }
 
 TEST(FreePointSampler, PointsStayInFreeCellsAwayFromWalls) {
@@ -55,28 +53,22 @@ TEST(FreePointSampler, PointsStayInFreeCellsAwayFromWalls) {
         const auto cell = b.grid.cell_of(*p);
         ASSERT_TRUE(cell.has_value());
         // Every cell within 0.45 m is free (0.5 m less half a cell of rounding).
-        for (int dr = -4; dr <= 4; ++dr) {
-            for (int dc = -4; dc <= 4; ++dc) {
-                if (dr * dr + dc * dc > 20) continue;
-                ASSERT_EQ(b.grid.value({cell->col + dc, cell->row + dr}), 0)
+        for (int dy = -4; dy <= 4; ++dy) {
+            for (int dx = -4; dx <= 4; ++dx) {
+                if (dy * dy + dx * dx > 20) continue;
+                ASSERT_EQ(b.grid.at({cell->x + dx, cell->y + dy}), domain::CellState::kFree)
                     << "(" << p->x_m << ", " << p->y_m << ") is near a wall";
             }
         }
-        in_room += b.rooms[0].contains(*p) ? 1 : 0;
+        in_room += b.building.rooms[0].contains(*p) ? 1 : 0;
     }
     EXPECT_NEAR(in_room / 2000.0, 0.7, 0.05);
 }
 
 TEST(FreePointSampler, OnlyPointsReachableFromAStation) {
     // The small building with the door gap walled up: the room is free but closed off.
-    auto b = small_building();
-    std::vector<int8_t> v;
-    for (int r = 0; r < b.grid.height(); ++r) {
-        for (int c = 0; c < b.grid.width(); ++c) v.push_back(b.grid.value({c, r}));
-    }
-    for (int c = 45; c < 55; ++c) v[static_cast<std::size_t>(30 * b.grid.width() + c)] = 100;
-    b.grid = common::OccupancyGrid(0, 0, 0.1, b.grid.width(), b.grid.height(), v);
-    b.stations.push_back({1, "Station", {8.0, 5.0}});  // in the corridor
+    auto b = small_building(true);
+    b.building.stations.push_back({1, "Station", {8.0, 5.0}});  // in the corridor
     FreePointSampler closed(b, 0.5);
     EXPECT_EQ(closed.room_cell_count(), 0U) << "the room cannot be reached";
     EXPECT_GT(closed.corridor_cell_count(), 0U);
@@ -84,12 +76,12 @@ TEST(FreePointSampler, OnlyPointsReachableFromAStation) {
     for (int i = 0; i < 200; ++i) {
         const auto p = closed.sample(rng, 0.7);
         ASSERT_TRUE(p.has_value());
-        EXPECT_FALSE(b.rooms[0].contains(*p)) << "falls back to the corridor";
+        EXPECT_FALSE(b.building.rooms[0].contains(*p)) << "falls back to the corridor";
     }
     // With the door open again the room is reachable through the 1 m gap.
     const auto open = small_building();
     auto with_station = open;
-    with_station.stations.push_back({1, "Station", {8.0, 5.0}});
+    with_station.building.stations.push_back({1, "Station", {8.0, 5.0}});
     EXPECT_GT(FreePointSampler(with_station, 0.5).room_cell_count(), 0U);
     EXPECT_EQ(FreePointSampler(with_station, 0.5).room_cell_count(),
               FreePointSampler(open, 0.5).room_cell_count());
@@ -114,7 +106,7 @@ TEST(WorkloadGenerator, PoissonRateChainsAndPriorities) {
                 ++chains;
                 EXPECT_LE(s.points.size(), 4U);
             }
-            for (const auto& p : s.points) EXPECT_TRUE(b.grid.is_free(p, 0.45));
+            for (const auto& p : s.points) EXPECT_TRUE(is_clear(b, p, 0.45));
         }
     }
     EXPECT_NEAR(static_cast<double>(n), 600.0, 90.0);  // 10 h at 60 / h
@@ -136,7 +128,7 @@ TEST(WorkloadGenerator, RoomFractionZeroPutsEveryPointInTheCorridor) {
             for (const auto& s : gen.due(t0 + std::chrono::minutes{minute})) {
                 for (const auto& p : s.points) {
                     ++points;
-                    EXPECT_EQ(b.room_at(p) != nullptr, fraction == 1.0) << p.x_m << ", " << p.y_m;
+                    EXPECT_EQ(b.building.room_at(p).has_value(), fraction == 1.0) << p.x_m << ", " << p.y_m;
                 }
             }
         }
@@ -221,11 +213,11 @@ namespace {
 
 TEST(CorridorPoints, DefaultStartPointsAreFreeCorridorPointsApart) {
     const auto b = small_building();
-    const auto points = common::corridor_points(b, 4, 0.5, 1.5);
+    const auto points = domain::corridor_points(b, 4, 0.5, 1.5);
     ASSERT_EQ(points.size(), 4U);
     for (std::size_t i = 0; i < points.size(); ++i) {
-        EXPECT_EQ(b.room_at(points[i]), nullptr);
-        EXPECT_TRUE(b.grid.is_free(points[i], 0.5));
+        EXPECT_FALSE(b.building.room_at(points[i]).has_value());
+        EXPECT_TRUE(is_clear(b, points[i], 0.5));
         for (std::size_t j = 0; j < i; ++j) EXPECT_GE(domain::distance_m(points[i], points[j]), 1.5);
     }
 }

@@ -1,4 +1,4 @@
-#include "world/occupancy_grid.hpp"
+#include "domain/occupancy_grid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,6 +6,10 @@
 
 namespace roomwise::world {
 namespace {
+
+using domain::CellIndex;
+using domain::CellState;
+using domain::OccupancyGrid;
 
 // 10 x 10 cells of 0.1 m with origin (1, 2); a single occupied cell at (5, 5).
 OccupancyGrid small_grid() {
@@ -48,6 +52,9 @@ TEST(CollisionGrid, SegmentCheckSeesThinObstacles) {
 
 namespace roomwise::world {
 namespace {
+
+using domain::CellState;
+using domain::OccupancyGrid;
 
 // The strided exact check agrees with dense sampling: never "free" when a 2 mm sample is blocked.
 TEST(CollisionGrid, SegmentCheckIsConservativeAgainstDenseSampling) {

@@ -10,6 +10,7 @@
 namespace roomwise::world {
 namespace {
 
+using domain::CellState;
 using domain::Point2;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
