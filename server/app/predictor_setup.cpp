@@ -11,9 +11,7 @@ namespace roomwise::app {
 
 prediction::PredictorConfig predictor_config_for(const Config& config,
                                                  const domain::Building& building) {
-    const auto learning = possibility_learning(config);
-    return prediction::building_predictor_config(building, learning.slot_length,
-                                                 learning.pseudo_count);
+    return prediction::building_predictor_config(building, possibility_learning(config));
 }
 
 std::optional<domain::Timestamp> predictor_history_start(const Config& config,

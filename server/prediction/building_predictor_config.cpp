@@ -3,11 +3,10 @@
 namespace roomwise::prediction {
 
 PredictorConfig building_predictor_config(const domain::Building& building,
-                                          std::chrono::minutes slot_length,
-                                          double prior_strength) {
+                                          const domain::PossibilityLearning& learning) {
     PredictorConfig pc;
-    pc.slot.slot_length = slot_length;
-    pc.slot.pseudo_count = prior_strength;
+    pc.slot.slot_length = learning.slot_length;
+    pc.slot.pseudo_count = learning.pseudo_count;
     double sum = 0.0;
     for (const auto& d : building.doors) {
         sum += d.init_open_possibility;

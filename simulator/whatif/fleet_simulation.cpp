@@ -71,8 +71,7 @@ agent::TaskAssignment assignment_for_robot(const services::Assignment& a) {
 
 /// The server's prediction settings for its config (app::predictor_config_for).
 prediction::PredictorConfig predictor_config(const app::Config& c, const domain::Building& b) {
-    return prediction::building_predictor_config(b, std::chrono::minutes(c.slot_minutes),
-                                                 c.prior_strength);
+    return prediction::building_predictor_config(b, app::possibility_learning(c));
 }
 
 double unix_s(domain::Timestamp t) {
@@ -110,7 +109,8 @@ absl::StatusOr<std::unique_ptr<FleetSimulation>> FleetSimulation::create(
             return m.status();
         }
     }
-    if (is_oracle(options.strategy) && c.slot_minutes != 60) {
+    if (is_oracle(options.strategy) &&
+        app::possibility_learning(c).slot_length != std::chrono::hours(1)) {
         return absl::InvalidArgumentError("the oracle needs hourly slots (slot-minutes 60)");
     }
     if (options.robots < 1 || !(options.day_hours > 0) || !(options.speed > 0) ||
@@ -151,10 +151,13 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     pc.roadmap.max_costs_per_search = 4096;
     planner_ = std::make_unique<planner::Planner>(world_, pc);
 
+    // How the possibilities are learned: the one value the server gives its stores and table
+    // (app::possibility_learning), also for the in-memory measurement store below.
+    const auto learning = app::possibility_learning(config);
     const bool oracle = is_oracle(options_.strategy);
     allocator::OpenPossibilityTableConfig tc;
-    tc.slot_length = std::chrono::minutes(config.slot_minutes);
-    tc.pseudo_count = oracle ? 1e12 : config.prior_strength;
+    tc.slot_length = learning.slot_length;
+    tc.pseudo_count = oracle ? 1e12 : learning.pseudo_count;
     table_ = std::make_unique<allocator::OpenPossibilityTable>(tc);
     table_->set_priors(world_.building);
     if (oracle) {
@@ -162,9 +165,9 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
             (void)table_->load(row);
         }
         // The database goes on learning under the oracle; the learning metrics read that.
-        allocator::OpenPossibilityTableConfig learning = tc;
-        learning.pseudo_count = config.prior_strength;
-        learned_ = std::make_unique<allocator::OpenPossibilityTable>(learning);
+        allocator::OpenPossibilityTableConfig learned = tc;
+        learned.pseudo_count = learning.pseudo_count;
+        learned_ = std::make_unique<allocator::OpenPossibilityTable>(learned);
         learned_->set_priors(world_.building);
     }
     if (config.predictor != "table") {
@@ -178,8 +181,7 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
                                                         app::allocator_config(config));
 
     store_ = std::make_unique<memory::MemoryTaskStore>(world_.building);
-    measurements_ = std::make_unique<memory::MemoryMeasurementStore>(
-        *store_, app::possibility_learning(config));
+    measurements_ = std::make_unique<memory::MemoryMeasurementStore>(*store_, learning);
     env_ = std::make_unique<memory::MemoryEnvironmentStore>(world_.building, *store_,
                                                             *measurements_);
 
