@@ -6,13 +6,14 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
+#include "domain/corridor_points.hpp"
 #include "prediction/building_predictor_config.hpp"
 #include "prediction/predictor_factory.hpp"
 #include "services/chain_result.hpp"
 #include "simulator/charging_station.hpp"
 #include "simulator/door_simulator.hpp"
 #include "simulator/workload.hpp"
-#include "whatif/building_view.hpp"
+#include "whatif/oracle_rows.hpp"
 #include "whatif/strategy.hpp"
 
 namespace roomwise::whatif {
@@ -70,8 +71,7 @@ agent::TaskAssignment assignment_for_robot(const services::Assignment& a) {
 
 /// The server's prediction settings for its config (app::predictor_config_for).
 prediction::PredictorConfig predictor_config(const app::Config& c, const domain::Building& b) {
-    return prediction::building_predictor_config(b, std::chrono::minutes(c.slot_minutes),
-                                                 c.prior_strength);
+    return prediction::building_predictor_config(b, app::possibility_learning(c));
 }
 
 double unix_s(domain::Timestamp t) {
@@ -110,7 +110,8 @@ absl::StatusOr<std::unique_ptr<FleetSimulation>> FleetSimulation::create(
             return m.status();
         }
     }
-    if (is_oracle(options.strategy) && c.slot_minutes != 60) {
+    if (is_oracle(options.strategy) &&
+        app::possibility_learning(c).slot_length != std::chrono::hours(1)) {
         return absl::InvalidArgumentError("the oracle needs hourly slots (slot-minutes 60)");
     }
     if (options.robots < 1 || !(options.day_hours > 0) || !(options.speed > 0) ||
@@ -135,7 +136,6 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     : world_(world),
       schedule_(schedule),
       options_(std::move(options)),
-      building_(building_view(world)),
       clock_(domain::Timestamp{}),
       model_(*weights_for(options_.strategy, options_.weights)) {
     // The server's wiring (app/server_app.cpp), with the in-memory stores for PostgreSQL.
@@ -154,20 +154,23 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
     // malloc's time (a fragmented heap: _int_malloc 8 -> 17 % of the bench), a net loss.
     planner_ = std::make_unique<planner::Planner>(world_, pc);
 
+    // How the possibilities are learned: the one value the server gives its stores and table
+    // (app::possibility_learning), also for the in-memory measurement store below.
+    const auto learning = app::possibility_learning(config);
     const bool oracle = is_oracle(options_.strategy);
     allocator::OpenPossibilityTableConfig tc;
-    tc.slot_length = std::chrono::minutes(config.slot_minutes);
-    tc.pseudo_count = oracle ? 1e12 : config.prior_strength;
+    tc.slot_length = learning.slot_length;
+    tc.pseudo_count = oracle ? 1e12 : learning.pseudo_count;
     table_ = std::make_unique<allocator::OpenPossibilityTable>(tc);
     table_->set_priors(world_.building);
     if (oracle) {
-        for (const auto& row : oracle_rows(sim::ground_truth(schedule_, building_))) {
+        for (const auto& row : oracle_rows(sim::ground_truth(schedule_, world_.building))) {
             (void)table_->load(row);
         }
         // The database goes on learning under the oracle; the learning metrics read that.
-        allocator::OpenPossibilityTableConfig learning = tc;
-        learning.pseudo_count = config.prior_strength;
-        learned_ = std::make_unique<allocator::OpenPossibilityTable>(learning);
+        allocator::OpenPossibilityTableConfig learned = tc;
+        learned.pseudo_count = learning.pseudo_count;
+        learned_ = std::make_unique<allocator::OpenPossibilityTable>(learned);
         learned_->set_priors(world_.building);
     }
     if (const auto name = app::effective_predictor(config, oracle); name != "table") {
@@ -181,8 +184,7 @@ FleetSimulation::FleetSimulation(const world::World& world, const sim::DoorSched
                                                         app::allocator_config(config));
 
     store_ = std::make_unique<memory::MemoryTaskStore>(world_.building);
-    measurements_ = std::make_unique<memory::MemoryMeasurementStore>(
-        *store_, app::possibility_learning(config));
+    measurements_ = std::make_unique<memory::MemoryMeasurementStore>(*store_, learning);
     env_ = std::make_unique<memory::MemoryEnvironmentStore>(world_.building, *store_,
                                                             *measurements_);
 
@@ -395,13 +397,13 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
 
     // A fresh simulator: doors, stations (reported Free) and the workload of the day's seed.
     std::vector<sim::SimDoor> doors;
-    for (const auto& d : building_.doors) {
-        const auto* room = building_.room(d.room_id);
+    for (const auto& d : world_.building.doors) {
+        const auto* room = world_.building.room(d.room_id);
         doors.push_back({d.id, d.position, d.room_id, room != nullptr ? room->kind : ""});
     }
     sim::DoorSimulator door_sim(schedule_, doors, day_seed);
     std::map<int, sim::ChargingStation> stations;
-    for (const auto& s : building_.stations) {
+    for (const auto& s : world_.building.stations) {
         stations.emplace(s.id, sim::ChargingStation(s.id, {options_.charge_rate_pct_per_s}));
     }
     const auto report = [this](const sim::StationSnapshot& s) {
@@ -418,19 +420,19 @@ void FleetSimulation::run_day(int day, domain::Timestamp start) {
     wc.deadline_min = options_.deadline_min;
     wc.seed = day_seed * 7919 + 1;
     wc.start = start;
-    sim::WorkloadGenerator workload(wc, building_);
+    sim::WorkloadGenerator workload(wc, world_);
     (void)workload.due(start);
 
     // Fresh agents (roomwise-agent --count N): corridor start slots, full battery.
     robots_.clear();
-    const auto slots = common::corridor_points(building_, 64, 0.5, 1.5);
+    const auto slots = domain::corridor_points(world_, 64, 0.5, 1.5);
     for (int i = 0; i < options_.robots; ++i) {
         agent::RobotConfig rc;
         rc.robot_id = absl::StrCat("robot-", i + 1);
         rc.motion = {options_.server.robot_speed_mps, options_.server.robot_turn_rate_radps};
         rc.battery = {options_.server.battery_w_position, options_.server.battery_w_angle};
-        for (const auto& d : building_.doors) rc.door_points[d.id] = d.position;
-        const auto p = slots.empty() ? domain::Point2{building_.stations.front().position}
+        for (const auto& d : world_.building.doors) rc.door_points[d.id] = d.position;
+        const auto p = slots.empty() ? domain::Point2{world_.building.stations.front().position}
                                      : slots[static_cast<std::size_t>(i) % slots.size()];
         auto r = std::make_unique<Robot>();
         r->id = rc.robot_id;
@@ -611,7 +613,7 @@ std::vector<eval::PossibilitySlot> FleetSimulation::possibility_slots() const {
 
 eval::Truth FleetSimulation::truth() const {
     eval::Truth t;
-    for (const auto& row : sim::ground_truth(schedule_, building_)) {
+    for (const auto& row : sim::ground_truth(schedule_, world_.building)) {
         t[{row.door_id, row.iso_weekday, row.hour}] = row.open_probability;
     }
     return t;
