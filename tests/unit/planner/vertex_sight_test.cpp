@@ -18,10 +18,10 @@ struct Scene {
 Scene scene(int vertices) {
     const int w = 60;
     const int h = 40;
-    std::vector<world::CellState> cells(static_cast<std::size_t>(w * h), world::CellState::kFree);
-    for (int y = 0; y < 30; ++y) cells[static_cast<std::size_t>(y * w + 30)] = world::CellState::kOccupied;
+    std::vector<domain::CellState> cells(static_cast<std::size_t>(w * h), domain::CellState::kFree);
+    for (int y = 0; y < 30; ++y) cells[static_cast<std::size_t>(y * w + 30)] = domain::CellState::kOccupied;
     Scene s;
-    s.grid = world::CollisionGrid::inflate(world::OccupancyGrid(w, h, 0.1, {0.0, 0.0}, cells), 0.15);
+    s.grid = world::CollisionGrid::inflate(domain::OccupancyGrid(w, h, 0.1, {0.0, 0.0}, cells), 0.15);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> ux(0.0, 6.0);
     std::uniform_real_distribution<double> uy(0.0, 4.0);
