@@ -161,9 +161,12 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
     // 2., 3. The work kinds in priority order: execute, then gather. Their candidates' first
     // legs are priced in one coarse batch from the robot (one search for all kinds).
     ExecuteKind execute;
-    // Filled between the kinds' offers: execute's deferrals value the gather trips.
+    // Gather by value (on only with a positive gather_release_value): filled between the
+    // kinds' offers, execute's deferrals value the gather trips.
+    const bool gather_by_value = config_.policy == DispatchPolicy::kExpected &&
+                                 config_.expected.gather_release_value > 0.0;
     std::unordered_map<domain::DoorId, int> held_back;
-    GatherKind gather(config_.policy == DispatchPolicy::kExpected ? &held_back : nullptr);
+    GatherKind gather(gather_by_value ? &held_back : nullptr);
     const std::array<TaskKind*, 2> kinds{&execute, &gather};
     std::vector<Point2> targets;
     std::array<std::size_t, kinds.size() + 1> begin{};
@@ -178,7 +181,7 @@ Decision Allocator::decide(Timestamp now, const domain::TaskRequest& request,
     for (std::size_t k = 0; k < kinds.size(); ++k) {
         const std::span<const std::optional<TravelCost>> mine(legs.data() + begin[k],
                                                               begin[k + 1] - begin[k]);
-        if (k == 1) held_back = execute.held_back();
+        if (gather_by_value && kinds[k] == &gather) held_back = execute.held_back();
         if (kinds[k]->offer(ctx, mine, before, d, why_not)) {
             d.kind = kinds[k]->decision_kind();
             return d;

@@ -178,9 +178,13 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
         latest_s < e.pass_over_s ? e.deadline_min_attempt_p : e.min_attempt_p;
     double start_s = 0.0;
     bool found = true;
-    std::vector<domain::DoorId> below;  // the doors that held the chain back
-    const auto hold = [&below](domain::DoorId door) {
-        if (std::find(below.begin(), below.end(), door) == below.end()) below.push_back(door);
+    // The doors that held the chain back, kept only for gather by value (held_back).
+    const bool track = e.gather_release_value > 0.0;
+    std::vector<domain::DoorId> below;
+    const auto hold = [&below, track](domain::DoorId door) {
+        if (track && std::find(below.begin(), below.end(), door) == below.end()) {
+            below.push_back(door);
+        }
     };
     if (outlook_->informed()) {
         for (int round = 0; round < 4; ++round) {  // a later door may push an earlier one's arrival
@@ -199,10 +203,10 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
             if (!found || start_s == before) break;
         }
     }
-    if (below.empty()) {
+    if (!below.empty()) {
+        held_by_[c] = std::move(below);
+    } else if (track) {
         held_by_.erase(c);
-    } else {
-        held_by_[c] = below;
     }
     if (!found || start_s > 0.0) {
         const double horizon_s = domain::Seconds(outlook_->horizon_end() - ctx.now).count();

@@ -33,7 +33,8 @@ public:
     /// Expected policy, after offer(): per door, how many pending tasks wait behind it in
     /// chains deferred because that door is below the attempt floor at their arrival; what a
     /// look at the door may release (GatherKind values gather trips by it). Empty under the
-    /// thesis policy and for the occupancy-blind view.
+    /// thesis policy, for the occupancy-blind view and while gather_release_value is 0 (off:
+    /// nothing is recorded on the decision's hot path).
     [[nodiscard]] std::unordered_map<domain::DoorId, int> held_back() const;
 
 private:

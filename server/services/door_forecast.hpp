@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "allocator/door_outlook.hpp"
 #include "domain/fleet_state.hpp"
 #include "domain/time.hpp"
 #include "services/door_prediction_source.hpp"
@@ -39,7 +40,7 @@ struct NextOpenRule {
     domain::Duration step = std::chrono::minutes(5);
     /// A door's last measurement holds this long, as in the allocator's outlook
     /// (allocator::OutlookConfig::observation_hold_s): seen closed 2 minutes ago is closed now.
-    double observation_hold_s = 300.0;
+    double observation_hold_s = allocator::OutlookConfig{}.observation_hold_s;
 };
 
 /// The 24 hours of ISO weekday `iso_weekday` (1..7, precondition), hour 0 first, each at its
