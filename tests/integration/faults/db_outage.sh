@@ -18,9 +18,19 @@ for _ in $(seq 1 60); do
   [[ $(sql "SELECT count(*) FROM measurements") -ge 20 ]] && break
   sleep 0.5
 done
+# Stop the database while the robots drive: a robot that drives passes doors and measures them,
+# so the outage has measurements to lose. (Robots that have all just finished may stand out of
+# every door's range for the whole outage and measure nothing; then the check below proves
+# nothing and would fail for the wrong reason.)
+for _ in $(seq 1 75); do
+  [[ $(sql "SELECT count(DISTINCT robot_id) FROM tasks WHERE status='Running'") -ge 3 ]] && break
+  sleep 0.2
+done
+running_at_down=$(sql "SELECT count(DISTINCT robot_id) FROM tasks WHERE status='Running'")
 m_before=$(sql "SELECT count(*) FROM measurements")
+id_before=$(sql "SELECT coalesce(max(id), 0) FROM measurements")
 done_before=$(sql "SELECT count(*) FROM tasks WHERE type='Execute' AND status='RanToCompletion'")
-log "before the outage: $m_before measurements, $done_before tasks completed"
+log "before the outage: $m_before measurements, $done_before tasks completed, $running_at_down robots driving"
 
 pg_down
 t_down=$(date +%s.%N)
@@ -65,8 +75,14 @@ done
 [[ $m_after -gt $m_before ]] || fail "measurements stuck at $m_before after recovery"
 # Measurements taken while the database was away reach it later: received well after measured
 # (simulated seconds; 20x speed makes the 10 s outage 200 s).
+# The agents resend an unacknowledged measurement every 3 s (wall), so all are back within a few
+# seconds; a loaded machine gets up to 12 s.
 sleep 4
-m_late=$(sql "SELECT count(*) FROM measurements WHERE received_at - measured_at > interval '60 seconds'")
+for _ in $(seq 1 16); do
+  m_late=$(sql "SELECT count(*) FROM measurements WHERE received_at - measured_at > interval '60 seconds'")
+  [[ $m_late -gt 0 ]] && break
+  sleep 0.5
+done
 m_end=$(sql "SELECT count(*) FROM measurements")
 submit_batch "$HTTP" 4
 log "submitted $ACCEPTED more tasks after recovery"
@@ -77,8 +93,14 @@ for _ in $(seq 1 60); do
   sleep 0.5
 done
 [[ $done_after -gt $done_before ]] || fail "no task completed after recovery"
-[[ $m_late -gt 0 ]] || fail "no measurement taken during the outage was stored afterwards"
+if [[ $m_late -eq 0 ]]; then
+  echo "measurements stored after the outage (id, robot, door, measured_at, received_at - measured_at):"
+  sql "SELECT id, robot_id, door_id, measured_at, received_at - measured_at FROM measurements
+       WHERE id > $id_before ORDER BY id" | head -40
+  for f in "$WORK"/agent-*.log; do echo "--- $f"; grep -v "server rejected\|Is the server running" "$f" | tail -15; done
+  fail "no measurement taken during the outage was stored afterwards ($running_at_down robots were driving when it began)"
+fi
 audit "$HTTP"
-echo "FIGURES db_outage: submitted=$total completed_before=$done_before completed_at_end=$done_after db_down_s=$downtime readyz_503_after_s=$(elapsed "$t_down" "$t_503") recovery_s=$recovery measurements_before=$m_before measurements_after=$m_end resent_late=$m_late lease_expiries=$(grep -c 'lease expired' "$WORK/server-a.log") stale_results=$(grep -c "not applied" "$WORK/server-a.log") results_stored_on_retry=$(grep -c "stored on a retry" "$WORK/server-a.log") statuses='$AUDIT_STATUS'"
+echo "FIGURES db_outage: submitted=$total completed_before=$done_before completed_at_end=$done_after db_down_s=$downtime readyz_503_after_s=$(elapsed "$t_down" "$t_503") recovery_s=$recovery measurements_before=$m_before measurements_after=$m_end resent_late=$m_late robots_driving_at_down=$running_at_down lease_expiries=$(grep -c 'lease expired' "$WORK/server-a.log") stale_results=$(grep -c "not applied" "$WORK/server-a.log") results_stored_on_retry=$(grep -c "stored on a retry" "$WORK/server-a.log") statuses='$AUDIT_STATUS'"
 finish 52352 18352 52362
 echo "1 passed, 0 failed"
