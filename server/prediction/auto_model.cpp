@@ -68,6 +68,11 @@ double AutoModel::p_open(domain::DoorId door, domain::Timestamp at) const {
     return chosen(door).p_open(door, at);
 }
 
+double AutoModel::p_open_over(domain::DoorId door, domain::Timestamp window_begin,
+                              domain::Timestamp window_end) const {
+    return chosen(door).p_open_over(door, window_begin, window_end);
+}
+
 double AutoModel::uncertainty(domain::DoorId door, domain::Timestamp at) const {
     return chosen(door).uncertainty(door, at);
 }

@@ -25,6 +25,9 @@ public:
     void reset() override;
     [[nodiscard]] double p_open(domain::DoorId door, domain::Timestamp at) const override;
     [[nodiscard]] double uncertainty(domain::DoorId door, domain::Timestamp at) const override;
+    /// The chosen candidate's p_open_over (it answers every sample of the window).
+    [[nodiscard]] double p_open_over(domain::DoorId door, domain::Timestamp window_begin,
+                                     domain::Timestamp window_end) const override;
 
     /// The candidate that answers for `door` now.
     [[nodiscard]] const Predictor& chosen(domain::DoorId door) const;

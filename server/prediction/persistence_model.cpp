@@ -1,6 +1,8 @@
 #include "prediction/persistence_model.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 namespace roomwise::prediction {
@@ -120,6 +122,40 @@ double PersistenceModel::p_open(domain::DoorId door, domain::Timestamp at) const
     const double r = rho(door, unix_seconds(at));
     if (r <= 0.0) return prof;
     return r * (doors_.at(door).last_open ? 1.0 : 0.0) + (1.0 - r) * prof;
+}
+
+double PersistenceModel::p_open_over(domain::DoorId door, domain::Timestamp window_begin,
+                                     domain::Timestamp window_end) const {
+    const Predictor& prof = profile(door);
+    const bool pooled = &prof == &pooled_;
+    // rho's inputs (see rho()), once for the window.
+    const auto it = doors_.find(door);
+    const bool has_last = it != doors_.end() && it->second.has_last;
+    const double last_s = has_last ? it->second.last_s : 0.0;
+    const double y0 = has_last && it->second.last_open ? 1.0 : 0.0;
+    const double tau = has_last ? tau_s(door, it->second.last_open) : 0.0;
+    const double max_gap_s = std::chrono::duration<double>(config_.max_gap).count();
+    std::int64_t slot = std::numeric_limits<std::int64_t>::min();
+    double slot_p = 0.0;
+    return trapezoid(window_begin, window_end, [&](domain::Timestamp at) {
+        double p;
+        if (pooled) {
+            const auto key = pooled_.slot_key(at);
+            if (key != slot) {
+                slot = key;
+                slot_p = pooled_.p_open(door, at);
+            }
+            p = slot_p;
+        } else {
+            p = prof.p_open(door, at);
+        }
+        if (!has_last) return p;
+        const double t_s = unix_seconds(at);
+        if (t_s < last_s || t_s - last_s > max_gap_s) return p;
+        const double r = tau > 0.0 ? std::exp(-(t_s - last_s) / tau) : 0.0;
+        if (r <= 0.0) return p;
+        return r * y0 + (1.0 - r) * p;
+    });
 }
 
 double PersistenceModel::uncertainty(domain::DoorId door, domain::Timestamp at) const {

@@ -37,6 +37,11 @@ public:
     void reset() override;
     [[nodiscard]] double p_open(domain::DoorId door, domain::Timestamp at) const override;
     [[nodiscard]] double uncertainty(domain::DoorId door, domain::Timestamp at) const override;
+    /// The same samples and sum as Predictor::p_open_over, with the door's state looked up
+    /// once per window instead of once per sample, and the pooled profile once per slot (it
+    /// is constant within one).
+    [[nodiscard]] double p_open_over(domain::DoorId door, domain::Timestamp window_begin,
+                                     domain::Timestamp window_end) const override;
 
     /// The learned time constant (seconds) after a measurement that saw the door `open`.
     [[nodiscard]] double tau_s(domain::DoorId door, bool open) const;

@@ -42,6 +42,13 @@ PooledModel::Place PooledModel::place_of(domain::Timestamp at) const {
     return p;
 }
 
+std::int64_t PooledModel::slot_key(domain::Timestamp at) const {
+    const auto since = std::chrono::floor<std::chrono::seconds>(at.time_since_epoch()).count();
+    const std::int64_t length =
+        std::chrono::duration_cast<std::chrono::seconds>(config_.slot_length).count();
+    return since >= 0 ? since / length : -((-since + length - 1) / length);
+}
+
 const std::string& PooledModel::group_of(domain::DoorId door) const {
     const auto it = config_.door_group.find(door);
     return it == config_.door_group.end() ? kNoGroup : it->second;

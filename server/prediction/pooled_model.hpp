@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -37,6 +38,10 @@ public:
     void reset() override;
     [[nodiscard]] double p_open(domain::DoorId door, domain::Timestamp at) const override;
     [[nodiscard]] double uncertainty(domain::DoorId door, domain::Timestamp at) const override;
+
+    /// Which slot of which UTC day `at` is in (slots since the epoch): two times with the same
+    /// key get the same p_open and uncertainty from the same state.
+    [[nodiscard]] std::int64_t slot_key(domain::Timestamp at) const;
 
 private:
     struct Sums {

@@ -8,16 +8,8 @@ namespace roomwise::prediction {
 
 double Predictor::p_open_over(domain::DoorId door, domain::Timestamp window_begin,
                               domain::Timestamp window_end) const {
-    if (window_end <= window_begin) return p_open(door, window_begin);
-    // The trapezoid rule over one-minute steps: door states last minutes, so a finer step
-    // changes nothing and a long window stays cheap (a 2 h window is 121 queries).
-    constexpr auto kStep = std::chrono::minutes(1);
-    const auto span = window_end - window_begin;
-    const auto steps = std::max<long>(1, static_cast<long>(span / kStep));
-    const auto step = span / steps;
-    double sum = 0.5 * (p_open(door, window_begin) + p_open(door, window_end));
-    for (long i = 1; i < steps; ++i) sum += p_open(door, window_begin + step * i);
-    return sum / static_cast<double>(steps);
+    return trapezoid(window_begin, window_end,
+                     [&](domain::Timestamp t) { return p_open(door, t); });
 }
 
 std::string Predictor::describe(domain::DoorId) const { return {}; }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <span>
 #include <string>
 #include <string_view>
@@ -54,6 +56,31 @@ public:
     /// Replaces the state by one built from `measurements` (any order; sorted by measured_at,
     /// then id, before they are observed).
     virtual void rebuild(std::span<const domain::Measurement> measurements);
+
+protected:
+    /// p_open_over's rule with `p(t)` for p_open: the trapezoid rule over one-minute steps of
+    /// [window_begin, window_end]. A model that answers many times of one door faster than
+    /// one p_open each overrides p_open_over with this and its own `p` (the same samples, in
+    /// the same order, so the same sum to the last bit).
+    template <class P>
+    [[nodiscard]] static double trapezoid(domain::Timestamp window_begin,
+                                          domain::Timestamp window_end, P&& p);
 };
+
+template <class P>
+double Predictor::trapezoid(domain::Timestamp window_begin, domain::Timestamp window_end, P&& p) {
+    if (window_end <= window_begin) return p(window_begin);
+    // Door states last minutes, so a finer step changes nothing and a long window stays cheap
+    // (a 2 h window is 121 queries).
+    constexpr auto kStep = std::chrono::minutes(1);
+    const auto span = window_end - window_begin;
+    const auto steps = std::max<long>(1, static_cast<long>(span / kStep));
+    const auto step = span / steps;
+    const double first = p(window_begin);
+    const double last = p(window_end);
+    double sum = 0.5 * (first + last);
+    for (long i = 1; i < steps; ++i) sum += p(window_begin + step * i);
+    return sum / static_cast<double>(steps);
+}
 
 }  // namespace roomwise::prediction

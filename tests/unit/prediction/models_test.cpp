@@ -181,6 +181,51 @@ TEST(Predictor, OpenOverAWindowIsTheMeanOverTheArrival) {
     EXPECT_DOUBLE_EQ(m.p_open_over(1, at(7, 11), at(7, 10)), m.p_open(1, at(7, 11)));
 }
 
+// The rule p_open_over documents, from p_open alone: models that answer a window faster
+// (persistence, auto) must give the same number.
+double mean_over_by_the_rule(const Predictor& m, domain::DoorId door, domain::Timestamp b,
+                             domain::Timestamp e) {
+    if (e <= b) return m.p_open(door, b);
+    const auto steps = std::max<long>(1, static_cast<long>((e - b) / minutes(1)));
+    const auto step = (e - b) / steps;
+    double sum = 0.5 * (m.p_open(door, b) + m.p_open(door, e));
+    for (long i = 1; i < steps; ++i) sum += m.p_open(door, b + step * i);
+    return sum / static_cast<double>(steps);
+}
+
+TEST(Predictor, EveryModelsWindowIsTheMeanOfItsOwnAnswers) {
+    std::mt19937_64 rng(5);
+    std::exponential_distribution<double> dwell_h(2.0);
+    std::bernoulli_distribution coin(0.5);
+    std::uniform_int_distribution<int> second(0, 7 * 86400);
+    std::uniform_int_distribution<int> width_s(0, 3 * 3600);
+    for (const auto& name : predictor_names()) {
+        auto m = make_predictor(name, {});
+        ASSERT_TRUE(m.ok()) << name;
+        auto change = at(0, 0);
+        bool open = false;
+        // Door 1 is sticky, door 2 follows a weekday profile: persistence, pooled and periodic
+        // profiles all get to answer; the windows start before, at and after the last
+        // measurement, cross slot boundaries and run past max_gap.
+        for (auto t = at(0, 0); t < at(10, 0); t += minutes(7)) {
+            while (change <= t) {
+                open = coin(rng);
+                change += duration_cast<domain::Duration>(duration<double>(3600.0 * dwell_h(rng)));
+            }
+            (*m)->observe(1, t, open);
+            (*m)->observe(2, t, open_10_to_12_on_weekdays(t));
+        }
+        for (int i = 0; i < 200; ++i) {
+            const auto b = at(9, 0) + std::chrono::seconds(second(rng));
+            const auto e = b + std::chrono::seconds(width_s(rng));
+            for (domain::DoorId door : {1, 2, 3}) {
+                EXPECT_DOUBLE_EQ((*m)->p_open_over(door, b, e), mean_over_by_the_rule(**m, door, b, e))
+                    << name << " door " << door << " window " << i;
+            }
+        }
+    }
+}
+
 TEST(Predictor, UncertaintyShrinksWithEvidence) {
     for (const auto& name : predictor_names()) {
         auto m = make_predictor(name, {});
