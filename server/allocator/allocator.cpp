@@ -88,6 +88,11 @@ absl::Status validate(const AllocatorConfig& c) {
             "and %g",
             e.min_attempt_p, e.deadline_min_attempt_p));
     }
+    if (bad(e.idle_min_attempt_p, 0.0) || e.idle_min_attempt_p > 1.0) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "allocator expected idle_min_attempt_p must be in 0..1 (0 = off), got %g",
+            e.idle_min_attempt_p));
+    }
     if (bad(e.outlook.observation_hold_s, 0.0) || bad(e.delay_value, 0.0) ||
         bad(e.priority_factor, 1.0) || bad(e.aging_s, 1e-9) || bad(e.pass_over_s, 0.0) ||
         bad(e.deadline_slack_s, 0.0) || bad(e.deadline_miss_s, 0.0) ||

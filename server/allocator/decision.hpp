@@ -87,6 +87,7 @@ struct DecisionStats {
     std::size_t reserve_rejected = 0;        ///< candidates that would break the battery reserve
     std::size_t excluded = 0;                ///< candidates removed by AllocateOptions
     std::size_t deferred = 0;                ///< expected policy: chains planned for later
+    std::size_t idle_attempt = 0;            ///< 1 when the offer is a deferred chain tried now
     std::size_t fleet_robots = 0;            ///< fleet assignment: other robots it planned with
     std::size_t fleet_yielded = 0;           ///< 1 when the requester gave up its own best chain
     std::size_t estimator_batch_calls = 0;   ///< estimate_many calls

@@ -208,7 +208,29 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
     } else if (track) {
         held_by_.erase(c);
     }
+    // What offering it now would score (the rank below), for idle attempts.
+    const auto now_scored = [&] {
+        Scored out = sc;
+        out.terms = now_terms;
+        out.terms.waiting -= v * e.pass_over_s;
+        if (latest_s < e.pass_over_s) out.terms.priority = -e.deadline_miss_s;
+        out.cost = out.terms.sum();
+        return out;
+    };
+    const auto keep_for_idle = [&] {
+        if (!(e.idle_min_attempt_p > 0.0) || !outlook_->informed()) return;
+        for (const auto& p : passes) {
+            const auto arrival = after(ctx.now, p.eta_s);
+            const auto ok = outlook_->next_at_least(p.door, arrival, e.idle_min_attempt_p);
+            if (!ok || *ok > arrival) {
+                idle_now_.erase(c);
+                return;
+            }
+        }
+        idle_now_[c] = IdleChoice{now_scored(), plan(0.0, p0, false)};
+    };
     if (!found || start_s > 0.0) {
+        keep_for_idle();
         const double horizon_s = domain::Seconds(outlook_->horizon_end() - ctx.now).count();
         found = found && start_s <= horizon_s;
         plans_[c] = plan(found ? start_s : horizon_s, found ? p_success(ctx, passes, start_s) : p0,
@@ -221,6 +243,7 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
         const double d1 = retry_wait(ctx, passes, delay_s).first;
         const CostTerms later = expected_execute_cost({travel_s, p1, d1, delay_s, v});
         if (later.sum() < now_terms.sum()) {
+            keep_for_idle();
             plans_[c] = plan(delay_s, p1, true);
             deferred_[c] = true;
             return std::nullopt;
@@ -228,13 +251,21 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
     }
     plans_[c] = plan(0.0, p0, false);
     deferred_[c] = false;
+    idle_now_.erase(c);
     // The rank: what doing it now costs, less what passing it over would cost in delay, and
     // less the deadline's price when passing it over would miss the deadline.
-    sc.terms = now_terms;
-    sc.terms.waiting -= v * e.pass_over_s;
-    if (latest_s < e.pass_over_s) sc.terms.priority = -e.deadline_miss_s;
-    sc.cost = sc.terms.sum();
-    return sc;
+    return now_scored();
+}
+
+std::vector<Scored> ExecuteKind::idle_attempts() const {
+    std::vector<Scored> out;
+    out.reserve(idle_now_.size());
+    for (const auto& [c, sc] : idle_now_) {
+        const auto it = deferred_.find(c);
+        if (it != deferred_.end() && it->second) out.push_back(sc.scored);
+    }
+    rank(out);
+    return out;
 }
 
 double ExecuteKind::latest_start_s(const DecisionContext& ctx, std::size_t c,
@@ -473,8 +504,31 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
         }
         feasible.push_back(Feasible{&sc, *left});
     }
+    // Idle attempts: nothing to offer now, so the robot would idle while chains wait for a
+    // likely-open window; it tries the best of them whose doors all have a fair chance now.
+    std::vector<Scored> idle;
+    if (feasible.empty() && expected() && !idle_now_.empty()) {
+        idle = idle_attempts();
+        for (const auto& sc : idle) {
+            if (feasible.size() >= ctx.wanted) break;
+            if (ctx.battery_pct - sc.inputs.battery_pct < th.reserve_battery_pct) continue;
+            const auto chain = chains_.chain(sc.index);
+            const auto left =
+                ctx.reserve_after(tasks[chain.back()].target, sc.inputs.battery_pct, d.stats);
+            if (!left || *left < th.reserve_battery_pct) continue;
+            feasible.push_back(Feasible{&sc, *left});
+        }
+        if (!feasible.empty()) {
+            d.stats.idle_attempt = 1;
+            for (const auto& f : feasible) {
+                const std::size_t c = f.scored->index;
+                plans_[c] = idle_now_.at(c).plan;
+                deferred_[c] = false;
+            }
+        }
+    }
     std::string fleet_note;
-    if (fleet) assign_over_fleet(ctx, feasible, d, fleet_note);
+    if (fleet && d.stats.idle_attempt == 0) assign_over_fleet(ctx, feasible, d, fleet_note);
     for (const auto& f : feasible) {
         if (offer_count(d) >= ctx.wanted) break;
         const Scored& sc = *f.scored;
@@ -518,6 +572,12 @@ bool ExecuteKind::offer(const DecisionContext& ctx,
             d.offer->terms.battery, d.offer->terms.waiting, d.offer->terms.possibility,
             d.offer->terms.priority, chains_.size());
         if (!fleet_note.empty()) d.reason += "; " + fleet_note;
+        if (d.stats.idle_attempt != 0) {
+            d.reason += absl::StrFormat(
+                "; idle attempt: every chain was deferred to a likely-open window, this one is "
+                "tried now at p=%.3f (>= %.3f at each door)",
+                d.offer->inputs.possibility, ctx.config.expected.idle_min_attempt_p);
+        }
         return true;
     }
     why_not = absl::StrFormat(

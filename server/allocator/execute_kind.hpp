@@ -113,6 +113,15 @@ private:
     mutable std::unordered_map<std::size_t, bool> deferred_;
     /// Expected policy: the doors below the floor that deferred chain `c` (latest costing wins).
     mutable std::unordered_map<std::size_t, std::vector<domain::DoorId>> held_by_;
+    /// Expected policy with idle attempts: each deferred chain whose doors all reach
+    /// idle_min_attempt_p at their arrival now, scored as if offered now (latest costing wins).
+    struct IdleChoice {
+        Scored scored;
+        std::vector<TaskPlan> plan;  ///< its plan when it leaves now
+    };
+    mutable std::unordered_map<std::size_t, IdleChoice> idle_now_;
+    /// Idle attempts: the deferred chains tried now when nothing else is offered, best first.
+    [[nodiscard]] std::vector<Scored> idle_attempts() const;
     std::unordered_map<domain::DoorId, domain::Point2> door_at_;
 };
 

@@ -48,6 +48,14 @@ struct ExpectedCostConfig {
     /// chain at risk of missing its deadline has the lower deadline_min_attempt_p instead
     /// (priority alone does not make a trip to a shut door worth it). The occupancy-blind view never defers (p = 0.5).
     double min_attempt_p = 0.1;
+    /// Idle attempts: a robot that would get no execute chain (every chain deferred) takes
+    /// the best deferred chain whose every door has at least this open probability at its
+    /// arrival now (0..1; 0 turns it off). The floor and the deferral weigh a failed trip at
+    /// full robot time, but a robot with nothing else to do loses only the trip: on doors
+    /// whose states last 10-40 minutes the fleet otherwise idled while tasks waited for a
+    /// likely-open window (docs/cost-model.md, "Idle attempts"). Above 0, so that a door just
+    /// seen closed (p = 0 for the observation hold) is not tried.
+    double idle_min_attempt_p = 0.02;
     /// Gather by value: what one pending task held back behind a door is worth in a gather
     /// trip's eq. 3.3 cost, times the door's open probability at arrival (>= 0; 0, the
     /// default, turns it off: it measured no effect, docs/cost-model.md). 1000 puts any door

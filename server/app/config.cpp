@@ -179,6 +179,12 @@ std::vector<Setting> settings() {
                  "expected policy: no trip whose chance of finding its doors open is below this "
                  "(0..1, default 0.1); it waits until the prediction reaches it",
                  double_setter("expected-min-attempt-p", &Config::expected_min_attempt_p, 0.0, 1.0)});
+    s.push_back({"expected-idle-min-attempt-p",
+                 "expected policy: a robot that would get no execute task (all deferred) tries "
+                 "the best deferred one whose doors all have at least this chance now (0..1, "
+                 "default 0.02; 0 = off); docs/cost-model.md",
+                 double_setter("expected-idle-min-attempt-p", &Config::expected_idle_min_attempt_p,
+                               0.0, 1.0)});
     s.push_back({"expected-observation-hold-s",
                  "expected policy: a door's last measurement stands for this many simulated "
                  "seconds (0 ignores fresh measurements; default 300)",

@@ -59,6 +59,8 @@ struct Config {
     /// min_attempt_p and OutlookConfig::observation_hold_s; docs/cost-model.md).
     double expected_min_attempt_p = allocator::ExpectedCostConfig{}.min_attempt_p;
     double expected_observation_hold_s = allocator::OutlookConfig{}.observation_hold_s;
+    /// The expected policy's idle attempts (ExpectedCostConfig::idle_min_attempt_p; 0 off).
+    double expected_idle_min_attempt_p = allocator::ExpectedCostConfig{}.idle_min_attempt_p;
     /// The expected policy's gather by value (ExpectedCostConfig::gather_release_value; 0 off).
     double expected_gather_release_value = allocator::ExpectedCostConfig{}.gather_release_value;
     /// The expected policy's fleet-level assignment (allocator::FleetAssignmentConfig, off by
@@ -108,6 +110,7 @@ struct Config {
     allocator::AllocatorConfig out;
     out.policy = config.dispatch_policy;
     out.expected.min_attempt_p = config.expected_min_attempt_p;
+    out.expected.idle_min_attempt_p = config.expected_idle_min_attempt_p;
     out.expected.outlook.observation_hold_s = config.expected_observation_hold_s;
     out.expected.fleet.enabled = config.fleet_assignment;
     out.expected.gather_release_value = config.expected_gather_release_value;

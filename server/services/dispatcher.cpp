@@ -111,6 +111,7 @@ absl::StatusOr<Assignment> Dispatcher::decide_and_claim(const domain::TaskReques
             }
             if (*claimed) {
                 (*claimed)->explanation = absl::StrCat(decision.reason, "; ", explain(*offer));
+                (*claimed)->idle_attempt = decision.stats.idle_attempt != 0;
                 return std::move(**claimed);
             }
             // Lost the race for this offer: leave it out of the next decision too.

@@ -34,6 +34,9 @@ struct Assignment {
     std::int64_t attempt_token = 0;
     double cost = 0.0;
     std::string explanation;
+    /// An execute chain every door of which was below the attempt floor's deferral, handed
+    /// out because the robot had nothing else (ExpectedCostConfig::idle_min_attempt_p).
+    bool idle_attempt = false;
     std::optional<domain::StationId> station;
     std::optional<domain::DoorId> door;
     double charge_to_pct = 100.0;

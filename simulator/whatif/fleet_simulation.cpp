@@ -330,6 +330,8 @@ void FleetSimulation::audit(const services::Assignment& a, domain::Timestamp now
             ++audit_.below_seen_open;
         } else if (i < a.tasks.size() && a.tasks[i].deadline) {
             ++audit_.below_deadline;
+        } else if (a.idle_attempt && p >= config.expected.idle_min_attempt_p) {
+            ++audit_.below_idle_attempt;
         } else {
             ++audit_.below_unexplained;
         }

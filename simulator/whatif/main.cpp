@@ -55,6 +55,7 @@ struct Flags {
     std::string dispatch_policy = "expected";
     double min_attempt_p = app::Config{}.expected_min_attempt_p;
     double observation_hold_s = app::Config{}.expected_observation_hold_s;
+    double idle_min_attempt_p = app::Config{}.expected_idle_min_attempt_p;
     bool fleet_assignment = app::Config{}.fleet_assignment;
     double gather_release_value = app::Config{}.expected_gather_release_value;
     std::string first_monday = "2027-01-04";
@@ -174,6 +175,7 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
     if (options.server.dispatch_policy == allocator::DispatchPolicy::kExpected) {
         run.policy_settings = {{"min_attempt_p", options.server.expected_min_attempt_p},
                                {"observation_hold_s", options.server.expected_observation_hold_s},
+                               {"idle_min_attempt_p", options.server.expected_idle_min_attempt_p},
                                {"fleet_assignment", options.server.fleet_assignment ? 1.0 : 0.0},
                                {"gather_release_value", options.server.expected_gather_release_value}};
     }
@@ -202,6 +204,7 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
                                       {"goals_inside_room", audit.inside_room},
                                       {"below_seen_open", audit.below_seen_open},
                                       {"below_deadline", audit.below_deadline},
+                                      {"below_idle_attempt", audit.below_idle_attempt},
                                       {"below_unexplained", audit.below_unexplained}};
     r.document = eval::run_document(run, weights_json((*sim)->model()), std::move(metrics));
     if (!f.stations_removed.empty()) r.document["stations_removed"] = f.stations_removed;
@@ -240,6 +243,7 @@ whatif::FleetOptions run_options(const Flags& f, allocator::DispatchPolicy polic
     o.server.dispatch_policy = policy;
     o.server.expected_min_attempt_p = f.min_attempt_p;
     o.server.expected_observation_hold_s = f.observation_hold_s;
+    o.server.expected_idle_min_attempt_p = f.idle_min_attempt_p;
     o.server.fleet_assignment = f.fleet_assignment;
     o.server.expected_gather_release_value = f.gather_release_value;
     return o;
@@ -486,6 +490,8 @@ int main(int argc, char** argv) {
                "the server's --dispatch-policy (thesis or expected, docs/cost-model.md)");
     parser.add("expected-min-attempt-p", &f.min_attempt_p,
                "the server's --expected-min-attempt-p (the expected policy's attempt floor)");
+    parser.add("expected-idle-min-attempt-p", &f.idle_min_attempt_p,
+               "the server's --expected-idle-min-attempt-p (idle attempts; 0 = off)");
     parser.add("expected-observation-hold-s", &f.observation_hold_s,
                "the server's --expected-observation-hold-s (how long a door's last measurement stands)");
     parser.add("expected-gather-release-value", &f.gather_release_value,
@@ -521,6 +527,11 @@ int main(int argc, char** argv) {
         std::cerr << "roomwise-whatif: --expected-min-attempt-p must be in 0..1 and "
                      "--expected-observation-hold-s >= 0, got "
                   << f.min_attempt_p << " and " << f.observation_hold_s << "\n";
+        return 2;
+    }
+    if (!(f.idle_min_attempt_p >= 0.0 && f.idle_min_attempt_p <= 1.0)) {
+        std::cerr << "roomwise-whatif: --expected-idle-min-attempt-p must be in 0..1, got "
+                  << f.idle_min_attempt_p << "\n";
         return 2;
     }
     if (parser.help_requested()) {

@@ -23,6 +23,8 @@ const std::vector<Tunable>& tunables() {
     static const std::vector<Tunable> t = {
         {"min-attempt-p", 0.0, 1.0,
          [](FleetOptions& o) { return &o.server.expected_min_attempt_p; }},
+        {"idle-min-attempt-p", 0.0, 1.0,
+         [](FleetOptions& o) { return &o.server.expected_idle_min_attempt_p; }},
         {"observation-hold-s", 0.0, 86400.0,
          [](FleetOptions& o) { return &o.server.expected_observation_hold_s; }},
         {"charging-battery-pct", 0.0, 99.0,

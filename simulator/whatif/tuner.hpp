@@ -20,6 +20,7 @@ struct TuneParameter {
 
 /// The settings `roomwise-whatif --tune` knows (docs/evaluation.md, "Tuning the weights"):
 ///   min-attempt-p          the expected policy's attempt floor (0..1)
+///   idle-min-attempt-p     the expected policy's idle-attempt floor (0..1, 0 = off)
 ///   observation-hold-s     how long a door's last measurement stands (s, >= 0)
 ///   charging-battery-pct   thresholds.charging_battery_pct (0..100)
 ///   reserve-battery-pct    thresholds.reserve_battery_pct (0..100)

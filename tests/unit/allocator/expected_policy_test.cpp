@@ -273,6 +273,7 @@ TEST_F(ExpectedPolicyTest, NoRobotIsSentToADoorJustSeenClosed) {
 // a product far below 0.1 (every door is passed, some twice), and is still worth a try (the
 // real-server test robot_link_test's chains found this); one shut door defers it.
 TEST_F(ExpectedPolicyTest, TheAttemptFloorIsPerDoorNotOnTheChainsProduct) {
+    config.expected.idle_min_attempt_p = 0.0;  // the floor alone: no idle attempts
     const Timestamp now = monday_10am();
     lookup.fn = [](domain::DoorId, Timestamp) { return 0.4; };
     auto first = execute_task(1, {2.0, 4.0}, now - 5min);
@@ -294,6 +295,7 @@ TEST_F(ExpectedPolicyTest, TheAttemptFloorIsPerDoorNotOnTheChainsProduct) {
 }
 
 TEST_F(ExpectedPolicyTest, AShutRoomWaitsUntilItsPredictionRisesAboveTheFloor) {
+    config.expected.idle_min_attempt_p = 0.0;  // the floor alone: no idle attempts
     const Timestamp ten = monday_10am();
     const Timestamp noon = ten + 2h;
     lookup.fn = [noon](domain::DoorId door, Timestamp at) {
@@ -321,6 +323,7 @@ TEST_F(ExpectedPolicyTest, AShutRoomWaitsUntilItsPredictionRisesAboveTheFloor) {
 // prefers. A door the prediction is sure is shut (p = 0) releases nothing, and the thesis
 // policy gathers by eq. 3.3 alone.
 TEST_F(ExpectedPolicyTest, AnIdleRobotLooksAtTheDoorATaskIsDeferredBehind) {
+    config.expected.idle_min_attempt_p = 0.0;  // the floor alone: no idle attempts
     const Timestamp ten = monday_10am();
     double p_behind = 0.05;  // below the floor (0.1) all day: the task is deferred
     lookup.fn = [&p_behind](domain::DoorId door, Timestamp) {
@@ -357,6 +360,7 @@ TEST_F(ExpectedPolicyTest, AnIdleRobotLooksAtTheDoorATaskIsDeferredBehind) {
 // deadline already lost is no reason to hurry: the chain is treated as one without a deadline
 // (before, it stayed "at risk" for ever and was sent into closed doors again and again).
 TEST_F(ExpectedPolicyTest, ADeadlineLowersTheAttemptFloorOnlyWhileItCanBeMet) {
+    config.expected.idle_min_attempt_p = 0.0;  // the floor alone: no idle attempts
     const Timestamp now = monday_10am();
     lookup.fn = [](domain::DoorId, Timestamp) { return 0.05; };  // below the floor (0.1)
     auto task = task_in_room_2(7, now - 30min);
@@ -373,6 +377,52 @@ TEST_F(ExpectedPolicyTest, ADeadlineLowersTheAttemptFloorOnlyWhileItCanBeMet) {
     const auto lost = decide(now, snapshot(now, {task}));
     EXPECT_EQ(lost.kind, DecisionKind::kIdle) << lost.reason;
     EXPECT_EQ(lost.stats.deferred, 1u);
+}
+
+// Idle attempts (ExpectedCostConfig::idle_min_attempt_p): a robot that would get nothing
+// because every chain is deferred takes the best deferred chain whose doors all reach the idle
+// floor at its arrival now; a door just seen closed (p = 0 while the hold lasts) is never
+// tried, and a chain that can be offered normally always comes first.
+TEST_F(ExpectedPolicyTest, AnIdleRobotTriesADeferredChainWithAFairChance) {
+    const Timestamp now = monday_10am();
+    lookup.fn = [](domain::DoorId door, Timestamp) { return door == kDoor ? 0.05 : 0.5; };
+    const auto snap = snapshot(now, {task_in_room_2(7, now - 30min)});
+    AllocatorConfig idle = config;
+    idle.expected.idle_min_attempt_p = 0.02;
+
+    AllocatorConfig off = config;
+    off.expected.idle_min_attempt_p = 0.0;
+    const auto without = decide(now, snap, off);  // below the floor (0.1): deferred, robot idles
+    EXPECT_EQ(without.kind, DecisionKind::kIdle) << without.reason;
+    EXPECT_EQ(without.stats.deferred, 1u);
+
+    const auto with = decide(now, snap, idle);
+    ASSERT_EQ(with.kind, DecisionKind::kExecute) << with.reason;
+    EXPECT_EQ(with.offer->task_ids, (std::vector<domain::TaskId>{7}));
+    EXPECT_EQ(with.stats.idle_attempt, 1u);
+    EXPECT_NE(with.reason.find("idle attempt"), std::string::npos) << with.reason;
+    EXPECT_NEAR(with.offer->inputs.possibility, 0.05, 1e-9);
+    const TaskPlan* plan = plan_of(with, 7);
+    ASSERT_NE(plan, nullptr);
+    EXPECT_FALSE(plan->deferred);
+    EXPECT_EQ(plan->planned_start, now);
+
+    // Below the idle floor too: still deferred.
+    AllocatorConfig high = idle;
+    high.expected.idle_min_attempt_p = 0.06;
+    EXPECT_EQ(decide(now, snap, high).kind, DecisionKind::kIdle);
+
+    // A door just seen closed is not tried, idle or not.
+    const auto closed = decide(now + 10s, found_closed(now, task_in_room_2(7, now - 30min)), idle);
+    EXPECT_EQ(closed.kind, DecisionKind::kIdle) << closed.reason;
+
+    // A chain offered normally (room 1's door at 0.5) wins over the idle attempt.
+    auto other = execute_task(8, {2.0, 4.0}, now - 5min);
+    other.target_room = 1;
+    const auto both = decide(now, snapshot(now, {task_in_room_2(7, now - 30min), other}), idle);
+    ASSERT_EQ(both.kind, DecisionKind::kExecute) << both.reason;
+    EXPECT_EQ(both.offer->task_ids, (std::vector<domain::TaskId>{8}));
+    EXPECT_EQ(both.stats.idle_attempt, 0u);
 }
 
 TEST_F(ExpectedPolicyTest, BlindDefersNothing) {

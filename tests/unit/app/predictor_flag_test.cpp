@@ -88,6 +88,16 @@ TEST(ConfigPredictor, ExpectedPolicySettingsReachTheAllocator) {
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.min_attempt_p, 0.1);
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.outlook.observation_hold_s, 300.0);
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.gather_release_value, 0.0);
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.idle_min_attempt_p, 0.02);
+    c = parse({"--expected-idle-min-attempt-p", "0"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_DOUBLE_EQ(allocator_config(*c).expected.idle_min_attempt_p, 0.0);
+    EXPECT_FALSE(parse({"--expected-idle-min-attempt-p", "1.5"}).ok());
+    {
+        auto cfg = allocator_config(*c);
+        cfg.expected.idle_min_attempt_p = -0.1;
+        EXPECT_FALSE(allocator::validate(cfg).ok());
+    }
     c = parse({"--expected-gather-release-value", "1000"});
     ASSERT_TRUE(c.ok()) << c.status();
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.gather_release_value, 1000.0);
