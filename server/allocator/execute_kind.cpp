@@ -129,6 +129,18 @@ std::pair<double, bool> ExecuteKind::retry_wait(const DecisionContext& ctx,
     return {wait_s, every};
 }
 
+double ExecuteKind::passed_over_delay_cost(const DecisionContext& ctx,
+                                           std::span<const DoorPass> passes, double travel_s,
+                                           double delay_s, double v) const {
+    const double po = ctx.config.expected.pass_over_s;
+    const double p = p_success(ctx, passes, po);
+    const double d = retry_wait(ctx, passes, po).first;
+    const CostTerms later = expected_execute_cost({travel_s, p, d, delay_s + po, v});
+    // Only the delay-valued part: the robot time of a later trip is another robot's (and
+    // this robot's nearness is what the rank should keep).
+    return later.sum() - later.time - (1.0 - std::clamp(p, 0.0, 1.0)) * std::max(0.0, travel_s);
+}
+
 std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, std::size_t c,
                                                   Scored sc,
                                                   std::span<const DoorPass> passes) const {
@@ -208,11 +220,18 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
     } else if (track) {
         held_by_.erase(c);
     }
-    // What offering it now would score (the rank below), for idle attempts.
+    // What offering it now would score (the rank below; also for idle attempts): what doing
+    // it now costs, less what passing it over would cost (marginal_rank: its whole expected
+    // cost started pass_over_s later; otherwise that delay's value), and less the deadline's
+    // price when passing it over would miss the deadline.
     const auto now_scored = [&] {
         Scored out = sc;
         out.terms = now_terms;
-        out.terms.waiting -= v * e.pass_over_s;
+        if (e.marginal_rank) {
+            out.terms.waiting -= passed_over_delay_cost(ctx, passes, travel_s, 0.0, v);
+        } else {
+            out.terms.waiting -= v * e.pass_over_s;
+        }
         if (latest_s < e.pass_over_s) out.terms.priority = -e.deadline_miss_s;
         out.cost = out.terms.sum();
         return out;
@@ -252,8 +271,6 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
     plans_[c] = plan(0.0, p0, false);
     deferred_[c] = false;
     idle_now_.erase(c);
-    // The rank: what doing it now costs, less what passing it over would cost in delay, and
-    // less the deadline's price when passing it over would miss the deadline.
     return now_scored();
 }
 
@@ -358,7 +375,14 @@ std::optional<double> ExecuteKind::rank_for(const DecisionContext& ctx, std::siz
     const double retry_s = retry_wait(ctx, passes, 0.0).first;  // passes count from now
     const CostTerms terms =
         expected_execute_cost({in->travel_s, in->possibility, retry_s, delay_s, v});
-    double rank = terms.sum() - v * e.pass_over_s;
+    // As score_expected ranks the requester's chains (passes count from now, the robot's wait
+    // included).
+    double rank = terms.sum();
+    if (e.marginal_rank) {
+        rank -= passed_over_delay_cost(ctx, passes, in->travel_s, delay_s, v);
+    } else {
+        rank -= v * e.pass_over_s;
+    }
     if (meets_deadline_only_now) rank -= e.deadline_miss_s;
     return rank;
 }

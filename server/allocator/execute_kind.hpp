@@ -63,6 +63,12 @@ private:
     [[nodiscard]] std::optional<Scored> score_expected(const DecisionContext& ctx, std::size_t c,
                                                        Scored sc,
                                                        std::span<const DoorPass> passes) const;
+    /// marginal_rank: the delay-valued part of the chain's expected cost when it is started
+    /// pass_over_s later (after `delay_s` already), for a trip of `travel_s` at delay value
+    /// `v`: v (delay + pass_over + T) + (1 - P) v (D + T), P and D at that later start.
+    [[nodiscard]] double passed_over_delay_cost(const DecisionContext& ctx,
+                                                std::span<const DoorPass> passes,
+                                                double travel_s, double delay_s, double v) const;
     /// Counts a chain score() dropped: deferred, or a later leg unreachable.
     void count_dropped(std::size_t c, DecisionStats& stats) const;
     [[nodiscard]] bool expected() const { return outlook_.has_value(); }

@@ -29,6 +29,13 @@ struct ExpectedCostConfig {
     /// How long a task passed over now waits for the next robot, roughly (s, >= 0): the rank
     /// of a chain offered now subtracts what that wait would cost (so urgent chains go first).
     double pass_over_s = 600.0;
+    /// How a chain offered now is ranked against the others (docs/cost-model.md, "The rank"):
+    /// true, its expected cost now less the delay-valued part of its expected cost when started
+    /// pass_over_s later (what serving it now saves; the robot time stays, so nearness counts);
+    /// false, its expected cost now less only the delay value of pass_over_s. With false, a chain whose doors have no good window within the horizon
+    /// carries the horizon-long retry wait in its cost now, ranks last behind every likelier
+    /// chain and grows worse with aging: such tasks waited until their door was seen open.
+    bool marginal_rank = true;
     /// A chain is at risk of missing a deadline when now + pass_over_s + its travel (+ the
     /// deferral) is later than deadline - deadline_slack_s (s, >= 0). It is then never deferred
     /// and its rank is lowered by deadline_miss_s.

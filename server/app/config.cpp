@@ -185,6 +185,11 @@ std::vector<Setting> settings() {
                  "default 0.02; 0 = off); docs/cost-model.md",
                  double_setter("expected-idle-min-attempt-p", &Config::expected_idle_min_attempt_p,
                                0.0, 1.0)});
+    s.push_back({"expected-marginal-rank",
+                 "expected policy: rank a chain by what serving it now saves against starting it "
+                 "a pass-over later (true, the default) or by its cost now less the pass-over's "
+                 "delay value (false, the ninth session's rule); docs/cost-model.md",
+                 bool_setter("expected-marginal-rank", &Config::expected_marginal_rank)});
     s.push_back({"expected-observation-hold-s",
                  "expected policy: a door's last measurement stands for this many simulated "
                  "seconds (0 ignores fresh measurements; default 300)",

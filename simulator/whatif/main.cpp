@@ -56,6 +56,7 @@ struct Flags {
     double min_attempt_p = app::Config{}.expected_min_attempt_p;
     double observation_hold_s = app::Config{}.expected_observation_hold_s;
     double idle_min_attempt_p = app::Config{}.expected_idle_min_attempt_p;
+    bool marginal_rank = app::Config{}.expected_marginal_rank;
     bool fleet_assignment = app::Config{}.fleet_assignment;
     double gather_release_value = app::Config{}.expected_gather_release_value;
     std::string first_monday = "2027-01-04";
@@ -176,6 +177,7 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
         run.policy_settings = {{"min_attempt_p", options.server.expected_min_attempt_p},
                                {"observation_hold_s", options.server.expected_observation_hold_s},
                                {"idle_min_attempt_p", options.server.expected_idle_min_attempt_p},
+                               {"marginal_rank", options.server.expected_marginal_rank ? 1.0 : 0.0},
                                {"fleet_assignment", options.server.fleet_assignment ? 1.0 : 0.0},
                                {"gather_release_value", options.server.expected_gather_release_value}};
     }
@@ -244,6 +246,7 @@ whatif::FleetOptions run_options(const Flags& f, allocator::DispatchPolicy polic
     o.server.expected_min_attempt_p = f.min_attempt_p;
     o.server.expected_observation_hold_s = f.observation_hold_s;
     o.server.expected_idle_min_attempt_p = f.idle_min_attempt_p;
+    o.server.expected_marginal_rank = f.marginal_rank;
     o.server.fleet_assignment = f.fleet_assignment;
     o.server.expected_gather_release_value = f.gather_release_value;
     return o;
@@ -492,6 +495,8 @@ int main(int argc, char** argv) {
                "the server's --expected-min-attempt-p (the expected policy's attempt floor)");
     parser.add("expected-idle-min-attempt-p", &f.idle_min_attempt_p,
                "the server's --expected-idle-min-attempt-p (idle attempts; 0 = off)");
+    parser.add("expected-marginal-rank", &f.marginal_rank,
+               "the server's --expected-marginal-rank (true or false)");
     parser.add("expected-observation-hold-s", &f.observation_hold_s,
                "the server's --expected-observation-hold-s (how long a door's last measurement stands)");
     parser.add("expected-gather-release-value", &f.gather_release_value,

@@ -425,6 +425,37 @@ TEST_F(ExpectedPolicyTest, AnIdleRobotTriesADeferredChainWithAFairChance) {
     EXPECT_EQ(both.stats.idle_attempt, 0u);
 }
 
+// The rank (ExpectedCostConfig::marginal_rank): a task behind a door with no good window
+// within the horizon (p 0.3 all day, good_p 0.5) carries the horizon-long retry wait in its
+// cost whenever it is tried. Ranked by its cost now it came last behind every likelier task and
+// aging made it worse (its delay value multiplies that wait), so it waited until its door was
+// seen open; ranked by what serving it now saves against a pass-over later, the old task goes
+// first.
+TEST_F(ExpectedPolicyTest, AnOldTaskBehindAnUncertainDoorIsNotStarvedByLikelierOnes) {
+    const Timestamp now = monday_10am();
+    lookup.fn = [](domain::DoorId door, Timestamp) { return door == kDoor ? 0.3 : 0.9; };
+    auto fresh = execute_task(8, {2.0, 4.0}, now - 1min);  // room 1, likely open
+    fresh.target_room = 1;
+    const auto snap = snapshot(now, {task_in_room_2(7, now - 2h), fresh});
+
+    const auto marginal = decide(now, snap);
+    ASSERT_EQ(marginal.kind, DecisionKind::kExecute) << marginal.reason;
+    EXPECT_EQ(marginal.offer->task_ids, (std::vector<domain::TaskId>{7})) << marginal.reason;
+
+    AllocatorConfig absolute = config;
+    absolute.expected.marginal_rank = false;
+    const auto old = decide(now, snap, absolute);
+    ASSERT_EQ(old.kind, DecisionKind::kExecute) << old.reason;
+    EXPECT_EQ(old.offer->task_ids, (std::vector<domain::TaskId>{8})) << old.reason;
+
+    // Equally old, the likelier one still goes first.
+    auto old_likely = fresh;
+    old_likely.created_at = now - 2h;
+    const auto both_old = decide(now, snapshot(now, {task_in_room_2(7, now - 2h), old_likely}));
+    ASSERT_EQ(both_old.kind, DecisionKind::kExecute) << both_old.reason;
+    EXPECT_EQ(both_old.offer->task_ids, (std::vector<domain::TaskId>{8})) << both_old.reason;
+}
+
 TEST_F(ExpectedPolicyTest, BlindDefersNothing) {
     const Timestamp ten = monday_10am();
     lookup.fn = [ten](domain::DoorId door, Timestamp at) {

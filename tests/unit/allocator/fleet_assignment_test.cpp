@@ -100,6 +100,11 @@ protected:
     FleetAssignmentTest() {
         config.policy = DispatchPolicy::kExpected;
         config.expected.fleet.enabled = true;
+        // The assignment's scenes are written for the ninth session's rank, under which a lone
+        // r1 greedily takes the near task behind the door that opens in 5 minutes. The
+        // marginal rank (the default) already leaves that task alone:
+        // MarginalRankLeavesTheTaskWhoseDoorOpensSoon below.
+        config.expected.marginal_rank = false;
         model.thresholds.gather_enabled = false;
         lookup.fn = [this](domain::DoorId door, Timestamp at) {
             if (door != kDoor) return 0.5;
@@ -153,6 +158,19 @@ TEST_F(FleetAssignmentTest, TwoRobotsAndTwoTasksAreAssignedCrosswiseWhenThatSave
     AllocatorConfig off = config;
     off.expected.fleet.enabled = false;
     EXPECT_EQ(chosen(decide(off, {r2_free_at(now + 6min)})), 1);
+}
+
+TEST_F(FleetAssignmentTest, MarginalRankLeavesTheTaskWhoseDoorOpensSoon) {
+    // Task 1's door is likely closed at r1's arrival (p 0.3) and likely open from 10:05
+    // (0.95); serving it a pass-over later saves more than serving it now, so alone, without the
+    // fleet assignment, r1 takes the corridor task.
+    AllocatorConfig marginal = config;
+    marginal.expected.marginal_rank = true;
+    marginal.expected.fleet.enabled = false;
+    const auto alone = decide(marginal, {});
+    ASSERT_EQ(alone.kind, DecisionKind::kExecute) << alone.reason;
+    EXPECT_EQ(chosen(alone), 2) << alone.reason;
+    EXPECT_EQ(chosen(decide(config, {})), 1);  // the ninth session's rank: the near task
 }
 
 TEST_F(FleetAssignmentTest, NoTradeWhenTheOtherRobotWouldAlsoFindTheDoorClosed) {
