@@ -89,6 +89,12 @@ TEST(ConfigPredictor, ExpectedPolicySettingsReachTheAllocator) {
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.outlook.observation_hold_s, 300.0);
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.gather_release_value, 0.0);
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.idle_min_attempt_p, 0.02);
+    EXPECT_TRUE(allocator_config(*c).expected.marginal_rank);
+    c = parse({"--expected-marginal-rank", "false"});
+    ASSERT_TRUE(c.ok()) << c.status();
+    EXPECT_FALSE(allocator_config(*c).expected.marginal_rank);
+    c = parse({});
+    ASSERT_TRUE(c.ok()) << c.status();
     c = parse({"--expected-idle-min-attempt-p", "0"});
     ASSERT_TRUE(c.ok()) << c.status();
     EXPECT_DOUBLE_EQ(allocator_config(*c).expected.idle_min_attempt_p, 0.0);
