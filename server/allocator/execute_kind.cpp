@@ -57,7 +57,7 @@ void ExecuteKind::collect(const DecisionContext& ctx, Decision& d, std::vector<P
 
 double ExecuteKind::leg_possibility(const DecisionContext& ctx, Point2 from, Point2 to,
                                     double depart_s, double duration_s,
-                                    std::vector<DoorPass>* passes) const {
+                                    std::vector<DoorPass>* passes, int goal) const {
     // Each door is placed along the leg by its share of the straight line from -> door -> to.
     double prod = 1.0;
     for (const domain::DoorId id : ctx.building.doors_between(from, to)) {
@@ -68,11 +68,17 @@ double ExecuteKind::leg_possibility(const DecisionContext& ctx, Point2 from, Poi
             if (a + b > 0.0) frac = a / (a + b);
         }
         const double eta_s = depart_s + frac * duration_s;
-        if (passes) passes->push_back(DoorPass{id, eta_s});
+        if (passes) passes->push_back(DoorPass{id, eta_s, goal});
         prod *= outlook_ ? outlook_->p_open(id, after(ctx.now, eta_s), ctx.arrival_half_width(eta_s))
                          : ctx.arrival_possibility(id, eta_s);
     }
     return prod;
+}
+
+double ExecuteKind::floor_for(const DecisionContext& ctx, const DoorPass& p, double floor) {
+    constexpr double kNotKnownClosed = 1e-9;
+    if (p.goal == 0 || ctx.config.expected.floor_whole_chain) return floor;
+    return std::min(floor, kNotKnownClosed);
 }
 
 void ExecuteKind::count_dropped(std::size_t c, DecisionStats& stats) const {
@@ -203,7 +209,7 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
             const double before = start_s;
             for (const auto& p : passes) {
                 const auto arrival = after(ctx.now, start_s + p.eta_s);
-                const auto ok = outlook_->next_at_least(p.door, arrival, floor);
+                const auto ok = outlook_->next_at_least(p.door, arrival, floor_for(ctx, p, floor));
                 if (!ok) {
                     hold(p.door);
                     found = false;
@@ -240,7 +246,8 @@ std::optional<Scored> ExecuteKind::score_expected(const DecisionContext& ctx, st
         if (!(e.idle_min_attempt_p > 0.0) || !outlook_->informed()) return;
         for (const auto& p : passes) {
             const auto arrival = after(ctx.now, p.eta_s);
-            const auto ok = outlook_->next_at_least(p.door, arrival, e.idle_min_attempt_p);
+            const auto ok =
+                outlook_->next_at_least(p.door, arrival, floor_for(ctx, p, e.idle_min_attempt_p));
             if (!ok || *ok > arrival) {
                 idle_now_.erase(c);
                 return;
@@ -326,7 +333,7 @@ std::optional<CostInputs> ExecuteKind::chain_inputs(const DecisionContext& ctx, 
         const auto leg = ctx.estimator.estimate(prev.target, cur.target);
         if (!leg) return std::nullopt;
         in.possibility *= leg_possibility(ctx, prev.target, cur.target, depart_s + in.travel_s,
-                                          leg->duration_s, passes);
+                                          leg->duration_s, passes, static_cast<int>(k));
         in.battery_pct += leg->battery_pct;
         in.travel_s += leg->duration_s;
         in.priority = std::max(in.priority, cur.priority);
@@ -367,7 +374,7 @@ std::optional<double> ExecuteKind::rank_for(const DecisionContext& ctx, std::siz
         const double floor = meets_deadline_only_now ? e.deadline_min_attempt_p : e.min_attempt_p;
         for (const auto& p : passes) {
             const auto arrival = after(ctx.now, p.eta_s);
-            const auto ok = outlook_->next_at_least(p.door, arrival, floor);
+            const auto ok = outlook_->next_at_least(p.door, arrival, floor_for(ctx, p, floor));
             if (!ok || *ok > arrival) return std::nullopt;
         }
     }

@@ -42,13 +42,20 @@ private:
     struct DoorPass {
         domain::DoorId door = 0;
         double eta_s = 0.0;
+        int goal = 0;  ///< whose leg: 0 for the way to the chain's first goal
     };
     /// Product of the open possibilities of the doors the leg from -> to passes, each looked
     /// up when the robot is expected there (departure `depart_s` after now).
     /// `passes`, if given, collects the doors and their arrival offsets.
     [[nodiscard]] double leg_possibility(const DecisionContext& ctx, domain::Point2 from,
                                          domain::Point2 to, double depart_s, double duration_s,
-                                         std::vector<DoorPass>* passes) const;
+                                         std::vector<DoorPass>* passes, int goal = 0) const;
+    /// The attempt floor for door pass `p` when the chain's first goal has `floor`: the same
+    /// on the way to the first goal (and everywhere with floor_whole_chain); on the ways to
+    /// later goals only "not known closed" (p > 0: not seen closed within the hold, not shut
+    /// by the state oracle).
+    [[nodiscard]] static double floor_for(const DecisionContext& ctx, const DoorPass& p,
+                                          double floor);
     /// The product of the doors' open probabilities when the chain leaves `delay_s` from now.
     [[nodiscard]] double p_success(const DecisionContext& ctx, std::span<const DoorPass> passes,
                                    double delay_s) const;

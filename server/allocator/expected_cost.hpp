@@ -55,6 +55,16 @@ struct ExpectedCostConfig {
     /// chain at risk of missing its deadline has the lower deadline_min_attempt_p instead
     /// (priority alone does not make a trip to a shut door worth it). The occupancy-blind view never defers (p = 0.5).
     double min_attempt_p = 0.1;
+    /// Whether the attempt floor (and the idle floor) also hold a chain back for the doors on
+    /// the ways to its later goals (true), or there only for a door known closed at the
+    /// arrival (p = 0: seen closed within the hold, or shut for the state oracle; false, the
+    /// default since the tenth session). A chain's goals before a closed door are
+    /// done when its attempt fails there (services::chain_task_outcome), so a shut later room
+    /// need not keep the earlier tasks waiting: with the whole chain floored, chains through
+    /// several rooms waited until every room reached the floor at once, and on doors whose
+    /// states last 10-40 minutes that made the expected policy slower than blind (without
+    /// chains it was faster; docs/cost-model.md, "The attempt floor").
+    bool floor_whole_chain = false;
     /// Idle attempts: a robot that would get no execute chain (every chain deferred) takes
     /// the best deferred chain whose every door has at least this open probability at its
     /// arrival now (0..1; 0 turns it off). The floor and the deferral weigh a failed trip at

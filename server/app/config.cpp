@@ -185,6 +185,11 @@ std::vector<Setting> settings() {
                  "default 0.02; 0 = off); docs/cost-model.md",
                  double_setter("expected-idle-min-attempt-p", &Config::expected_idle_min_attempt_p,
                                0.0, 1.0)});
+    s.push_back({"expected-floor-whole-chain",
+                 "expected policy: the attempt floor also holds a chain back for the rooms of its "
+                 "later goals (true) or only for its first goal's (false, the default: the goals "
+                 "before a closed door are done anyway); docs/cost-model.md",
+                 bool_setter("expected-floor-whole-chain", &Config::expected_floor_whole_chain)});
     s.push_back({"expected-marginal-rank",
                  "expected policy: rank a chain by what serving it now saves against starting it "
                  "a pass-over later (true, the default) or by its cost now less the pass-over's "

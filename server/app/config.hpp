@@ -59,6 +59,8 @@ struct Config {
     /// min_attempt_p and OutlookConfig::observation_hold_s; docs/cost-model.md).
     double expected_min_attempt_p = allocator::ExpectedCostConfig{}.min_attempt_p;
     double expected_observation_hold_s = allocator::OutlookConfig{}.observation_hold_s;
+    /// The expected policy's floor over a chain (ExpectedCostConfig::floor_whole_chain).
+    bool expected_floor_whole_chain = allocator::ExpectedCostConfig{}.floor_whole_chain;
     /// The expected policy's rank (ExpectedCostConfig::marginal_rank).
     bool expected_marginal_rank = allocator::ExpectedCostConfig{}.marginal_rank;
     /// The expected policy's idle attempts (ExpectedCostConfig::idle_min_attempt_p; 0 off).
@@ -114,6 +116,7 @@ struct Config {
     out.expected.min_attempt_p = config.expected_min_attempt_p;
     out.expected.idle_min_attempt_p = config.expected_idle_min_attempt_p;
     out.expected.marginal_rank = config.expected_marginal_rank;
+    out.expected.floor_whole_chain = config.expected_floor_whole_chain;
     out.expected.outlook.observation_hold_s = config.expected_observation_hold_s;
     out.expected.fleet.enabled = config.fleet_assignment;
     out.expected.gather_release_value = config.expected_gather_release_value;

@@ -332,6 +332,8 @@ void FleetSimulation::audit(const services::Assignment& a, domain::Timestamp now
             ++audit_.below_deadline;
         } else if (a.idle_attempt && p >= config.expected.idle_min_attempt_p) {
             ++audit_.below_idle_attempt;
+        } else if (i > 0 && !config.expected.floor_whole_chain && p > 0.0) {
+            ++audit_.below_later_goal;
         } else {
             ++audit_.below_unexplained;
         }

@@ -127,14 +127,15 @@ public:
     /// (config expected_min_attempt_p) at the goal's expected arrival, over the allocator's
     /// arrival window. Those are split by what allows them: the door seen open within the
     /// observation hold before the hand-out, a deadline on the task, an idle attempt (the
-    /// robot had nothing else; its doors at least idle_min_attempt_p), or nothing.
+    /// robot had nothing else; its doors at least idle_min_attempt_p), a chain's later goal
+    /// (the floor covers the first goal only unless floor_whole_chain), or nothing.
     struct FloorAudit {
         double floor = 0.0;
         std::uint64_t goals = 0;
         /// The other goals handed out: a room without a door, or the robot already inside.
         std::uint64_t no_door = 0, inside_room = 0;
         std::uint64_t below_seen_open = 0, below_deadline = 0, below_idle_attempt = 0,
-                      below_unexplained = 0;
+                      below_later_goal = 0, below_unexplained = 0;
     };
     [[nodiscard]] const FloorAudit& floor_audit() const { return audit_; }
     [[nodiscard]] const Counters& counters() const { return counters_; }

@@ -57,6 +57,7 @@ struct Flags {
     double observation_hold_s = app::Config{}.expected_observation_hold_s;
     double idle_min_attempt_p = app::Config{}.expected_idle_min_attempt_p;
     bool marginal_rank = app::Config{}.expected_marginal_rank;
+    bool floor_whole_chain = app::Config{}.expected_floor_whole_chain;
     bool fleet_assignment = app::Config{}.fleet_assignment;
     double gather_release_value = app::Config{}.expected_gather_release_value;
     std::string first_monday = "2027-01-04";
@@ -178,6 +179,7 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
                                {"observation_hold_s", options.server.expected_observation_hold_s},
                                {"idle_min_attempt_p", options.server.expected_idle_min_attempt_p},
                                {"marginal_rank", options.server.expected_marginal_rank ? 1.0 : 0.0},
+                               {"floor_whole_chain", options.server.expected_floor_whole_chain ? 1.0 : 0.0},
                                {"fleet_assignment", options.server.fleet_assignment ? 1.0 : 0.0},
                                {"gather_release_value", options.server.expected_gather_release_value}};
     }
@@ -207,6 +209,7 @@ RunResult run_one(const world::World& world, const sim::DoorSchedule& schedule,
                                       {"below_seen_open", audit.below_seen_open},
                                       {"below_deadline", audit.below_deadline},
                                       {"below_idle_attempt", audit.below_idle_attempt},
+                                      {"below_later_goal", audit.below_later_goal},
                                       {"below_unexplained", audit.below_unexplained}};
     r.document = eval::run_document(run, weights_json((*sim)->model()), std::move(metrics));
     if (!f.stations_removed.empty()) r.document["stations_removed"] = f.stations_removed;
@@ -247,6 +250,7 @@ whatif::FleetOptions run_options(const Flags& f, allocator::DispatchPolicy polic
     o.server.expected_observation_hold_s = f.observation_hold_s;
     o.server.expected_idle_min_attempt_p = f.idle_min_attempt_p;
     o.server.expected_marginal_rank = f.marginal_rank;
+    o.server.expected_floor_whole_chain = f.floor_whole_chain;
     o.server.fleet_assignment = f.fleet_assignment;
     o.server.expected_gather_release_value = f.gather_release_value;
     return o;
@@ -495,6 +499,8 @@ int main(int argc, char** argv) {
                "the server's --expected-min-attempt-p (the expected policy's attempt floor)");
     parser.add("expected-idle-min-attempt-p", &f.idle_min_attempt_p,
                "the server's --expected-idle-min-attempt-p (idle attempts; 0 = off)");
+    parser.add("expected-floor-whole-chain", &f.floor_whole_chain,
+               "the server's --expected-floor-whole-chain (true or false)");
     parser.add("expected-marginal-rank", &f.marginal_rank,
                "the server's --expected-marginal-rank (true or false)");
     parser.add("expected-observation-hold-s", &f.observation_hold_s,

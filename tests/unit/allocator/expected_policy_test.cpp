@@ -288,10 +288,23 @@ TEST_F(ExpectedPolicyTest, TheAttemptFloorIsPerDoorNotOnTheChainsProduct) {
     EXPECT_EQ(d.offer->task_ids, (std::vector<domain::TaskId>{1, 2, 3}));
     EXPECT_LT(d.offer->inputs.possibility, 0.1);
 
-    lookup.fn = [](domain::DoorId door, Timestamp) { return door == 3 ? 0.05 : 0.4; };
+    // One shut door on the way to the first goal defers it.
+    lookup.fn = [](domain::DoorId door, Timestamp) { return door == 1 ? 0.05 : 0.4; };
     const auto shut = decide(now, snap);
     EXPECT_EQ(shut.kind, DecisionKind::kIdle) << shut.reason;
     EXPECT_EQ(shut.stats.deferred, 1u);
+
+    // A shut room further on does not hold back the goals before it (they are done when the
+    // attempt fails there), unless the floor is asked to cover the whole chain.
+    lookup.fn = [](domain::DoorId door, Timestamp) { return door == 3 ? 0.05 : 0.4; };
+    const auto later_shut = decide(now, snap);
+    ASSERT_EQ(later_shut.kind, DecisionKind::kExecute) << later_shut.reason;
+    EXPECT_EQ(later_shut.offer->task_ids, (std::vector<domain::TaskId>{1, 2, 3}));
+    AllocatorConfig whole = config;
+    whole.expected.floor_whole_chain = true;
+    const auto whole_shut = decide(now, snap, whole);
+    EXPECT_EQ(whole_shut.kind, DecisionKind::kIdle) << whole_shut.reason;
+    EXPECT_EQ(whole_shut.stats.deferred, 1u);
 }
 
 TEST_F(ExpectedPolicyTest, AShutRoomWaitsUntilItsPredictionRisesAboveTheFloor) {
