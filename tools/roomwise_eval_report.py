@@ -3,12 +3,16 @@
 `roomwise-eval-metrics collect` writes (one JSON file per strategy and seed; scripts/roomwise-eval
 runs the fleet and calls both).
 
-    roomwise_eval_report.py --results DIR[,DIR...] --out-dir docs/evaluation
+    roomwise_eval_report.py --results DIR[:LABEL][,DIR[:LABEL]...] --out-dir docs/evaluation
         [--timings timings.tsv[,timings.tsv...]] [--max-unsent 0.01]
 
-writes results.md (mean and 95 % t-interval over seeds, paired differences, learning curve, day
-by day with two days or more, the ranked weight sweep, runs; also printed) and the plots
-first_attempt_success, distance_per_completed, completion_time and learning_curve as SVG and PNG.
+writes results.md (mean and 95 % t-interval over seeds, paired differences and per-seed ratios,
+learning curve overall and per weekday, day by day with two days or more, the ranked weight
+sweep, runs; also printed) and the plots first_attempt_success, distance_per_completed,
+completion_time, learning_curve and learning_weekday as SVG and PNG. DIR:LABEL names the
+strategies of that folder's documents STRATEGY-LABEL (e.g. aware run with --dispatch-policy
+thesis as aware-thesis), so runs of one strategy with other settings sit beside the defaults;
+each labelled strategy is paired with blind and with its own unlabelled strategy.
 Intervals use Student's t quantile from scipy.stats.t; the tables are read with pandas and drawn
 with matplotlib (python3-scipy, python3-pandas, python3-matplotlib from Debian).
 """
@@ -93,6 +97,10 @@ class StrategyRuns:
     """The runs (one per seed) of one strategy."""
     strategy: str
     runs: list = field(default_factory=list)
+    base: str = ""  # the documents' own strategy (without a DIR:LABEL label)
+
+    def __post_init__(self):
+        self.base = self.base or self.strategy
 
     def stat(self, key, scale=1.0):
         return stat_of(num(r["metrics"], key) * scale for r in self.runs)
@@ -116,6 +124,29 @@ class StrategyRuns:
             if per_day is not None and 1 <= d <= len(per_day):
                 v.append(num(per_day[d - 1], key))
         return stat_of(v)
+
+    def mae_by_weekday_after(self, d, w):
+        """The learned model's error on weekday w (0 = Monday .. 4 = Friday, working hours) after
+        day d (1-based; 0: the prior), over the runs: learning_curve[d - 1]'s
+        mae_working_hours_by_weekday[w], whatever weekday day d itself was."""
+        v = []
+        for r in self.runs:
+            c = r["metrics"].get("learning_curve") or []
+            if d == 0 and c:
+                by = c[0].get("mae_prior_working_hours_by_weekday") or []
+            elif 1 <= d <= len(c):
+                by = c[d - 1].get("mae_working_hours_by_weekday") or []
+            else:
+                by = []
+            if 0 <= w < len(by):
+                v.append(num({"x": by[w]}, "x"))
+        return stat_of(v)
+
+    def weekdays(self):
+        """How many weekdays the runs' learning curves split the error into (5: Mon-Fri)."""
+        return max((len(c[0].get("mae_working_hours_by_weekday") or [])
+                    for c in (r["metrics"].get("learning_curve") for r in self.runs) if c),
+                   default=0)
 
     def mae_weekday_after(self, d):
         return self.day_stat(1, "mae_prior_day_weekday") if d == 0 else self.day_stat(
@@ -143,6 +174,27 @@ def paired(a, b, key, scale=1.0):
     """Per-seed differences a - b of `key` (runs matched on the seed: the same workload)."""
     return stat_of((num(ra["metrics"], key) - num(rb["metrics"], key)) * scale
                    for ra in a.runs for rb in b.runs if ra["seed"] == rb["seed"])
+
+
+def ratio(a, b, key):
+    """Per-seed ratios a / b of `key` (seeds where b is 0 or either is missing are left out)."""
+    return stat_of(num(ra["metrics"], key) / num(rb["metrics"], key)
+                   for ra in a.runs for rb in b.runs if ra["seed"] == rb["seed"]
+                   and num(rb["metrics"], key) != 0)
+
+
+def pairs_of(by_name):
+    """The fixed PAIRS present, then every labelled strategy (STRATEGY-LABEL, from DIR:LABEL)
+    against blind and against its own unlabelled strategy."""
+    pairs = [(a, b) for a, b in PAIRS if a in by_name and b in by_name]
+    for name, sr in by_name.items():
+        base = sr.base
+        if name == base:
+            continue
+        for b in ("blind", base):
+            if b in by_name and b != name and (name, b) not in pairs:
+                pairs.append((name, b))
+    return pairs
 
 
 def paired_day(a, b, d, key):
@@ -173,16 +225,28 @@ def read_unsent(timings_files):
     return unsent
 
 
+def results_spec(entry):
+    """DIR or DIR:LABEL -> (DIR, LABEL or "")."""
+    d, sep, label = entry.rpartition(":")
+    return (d, label) if sep and d and label and "/" not in label else (entry, "")
+
+
 def load(results_dirs, timings_files, max_unsent):
-    files = sorted(os.path.join(d, name) for d in results_dirs for name in os.listdir(d)
-                   if name.endswith(".json"))
+    files = []
+    for entry in results_dirs:
+        d, label = results_spec(entry)
+        files += [(os.path.join(d, name), label) for name in os.listdir(d) if name.endswith(".json")]
+    files.sort()
     unsent = read_unsent(timings_files)
     by_name, left_out, excluded = {}, [], []
-    for path in files:
+    for path, label in files:
         with open(path, encoding="utf-8") as f:
             r = json.load(f)
         r.setdefault("seed", 1)
-        key = (int(r["seed"]), r["strategy"])
+        base = r["strategy"]
+        if label:
+            r["strategy"] = f"{base}-{label}"
+        key = (int(r["seed"]), base)
         submitted = num(r["metrics"], "execute_submitted")
         if key in unsent:
             r["submissions_not_sent"] = unsent[key]
@@ -191,10 +255,13 @@ def load(results_dirs, timings_files, max_unsent):
                 r["left_out"] = True
                 left_out.append(r)
                 continue
-        by_name.setdefault(r["strategy"], StrategyRuns(r["strategy"])).runs.append(r)
+        by_name.setdefault(r["strategy"], StrategyRuns(r["strategy"], base=base)).runs.append(r)
 
     def order(a, b):
-        ra, rb = strategy_rank(a.strategy), strategy_rank(b.strategy)
+        ra, rb = strategy_rank(a.base), strategy_rank(b.base)
+        if ra != rb:
+            return -1 if ra < rb else 1
+        ra, rb = int(a.base != a.strategy), int(b.base != b.strategy)  # unlabelled first
         if ra != rb:
             return -1 if ra < rb else 1
         pa, pb = execute_possibility(a.runs[0]), execute_possibility(b.runs[0])
@@ -286,6 +353,38 @@ def learning_chart(out_dir, all_runs):
     save(fig, out_dir, "learning_curve")
 
 
+def learning_weekday_chart(out_dir, all_runs):
+    """Per strategy, the learned model's error on each weekday after every day (mean over seeds,
+    95 % band): how each weekday's slots learn from that weekday's days and from the others."""
+    shown = [sr for sr in all_runs if sr.weekdays() > 0]
+    n = max(len(shown), 1)
+    fig, axes = plt.subplots(1, n, figsize=(3.2 * n + 0.8, 3.0), sharey=True, squeeze=False)
+    days = max([1] + [sr.days() for sr in shown])
+    for ax, sr in zip(axes[0], shown):
+        for w in range(sr.weekdays()):
+            xs, means, lo, hi = [], [], [], []
+            for d in range(sr.days() + 1):
+                s = sr.mae_by_weekday_after(d, w)
+                if math.isfinite(s.mean):
+                    h = s.half if math.isfinite(s.half) else 0.0
+                    xs.append(d), means.append(s.mean), lo.append(s.mean - h), hi.append(s.mean + h)
+            ax.plot(xs, means, color=COLOURS[w % 6], linewidth=1.5, label=WEEKDAYS[w + 1])
+            ax.fill_between(xs, lo, hi, color=COLOURS[w % 6], alpha=0.15)
+        ax.set_title(sr.strategy, fontsize=9)
+        step = max(1, (days + 9) // 10)
+        ax.set_xticks(range(0, days + 1, step))
+        ax.set_xlabel("after day (0: prior)", fontsize=8, color="#555")
+        ax.grid(axis="y", color="#ddd")
+    axes[0][0].set_ylim(0, 0.35)
+    axes[0][0].set_ylabel("MAE, working hours", fontsize=8)
+    if shown:
+        axes[0][0].legend(fontsize=7, loc="upper right")
+    fig.suptitle("Learned vs true open possibility per weekday (mean over seeds; band: 95 % "
+                 "t-interval)", fontsize=9)
+    fig.tight_layout()
+    save(fig, out_dir, "learning_weekday")
+
+
 # ---- tables -------------------------------------------------------------------------------------
 
 def markdown(all_runs, left_out, excluded, max_unsent):
@@ -347,20 +446,30 @@ def markdown(all_runs, left_out, excluded, max_unsent):
                       f"{fmt(st('below_unexplained'), 1)} | {fmt(st('goals_no_door'), 1)} / "
                       f"{fmt(st('goals_inside_room'), 1)} |\n")
     by_name = {sr.strategy: sr for sr in all_runs}
-    pairs = [(a, b) for a, b in PAIRS if a in by_name and b in by_name]
+    pairs = pairs_of(by_name)
     if pairs:
         md.append("\n**Paired differences** (per seed, the same workload and door schedule for both; "
                   "mean ± 95 % t-interval; an interval that excludes 0 is a difference beyond the "
                   "run-to-run noise)\n\n| difference | first-attempt success | failed trips per "
-                  "completed | completion mean (min) | completed | distance per completed (m) |\n"
-                  "|---|---|---|---|---|---|\n")
+                  "completed | completion mean (min) | completed | distance per completed (m) | "
+                  "completion p95 (min) |\n|---|---|---|---|---|---|---|\n")
         for a, b in pairs:
             ra, rb = by_name[a], by_name[b]
             md.append(f"| {a} − {b} | {fmt(paired(ra, rb, 'first_attempt_success'))} | "
                       f"{fmt(paired(ra, rb, 'failed_trips_per_completed'), 2)} | "
                       f"{fmt(paired(ra, rb, 'completion_mean_s', 1 / 60.0), 1)} | "
                       f"{fmt(paired(ra, rb, 'execute_completed'), 0)} | "
-                      f"{fmt(paired(ra, rb, 'distance_per_completed_m'), 1)} |\n")
+                      f"{fmt(paired(ra, rb, 'distance_per_completed_m'), 1)} | "
+                      f"{fmt(paired(ra, rb, 'completion_p95_s', 1 / 60.0), 1)} |\n")
+        md.append("\n**Per-seed ratios** a / b (mean ± 95 % t-interval over the seeds; 1: no "
+                  "difference)\n\n| ratio | failed trips per completed | completed | completion "
+                  "mean | completion p95 |\n|---|---|---|---|---|\n")
+        for a, b in pairs:
+            ra, rb = by_name[a], by_name[b]
+            md.append(f"| {a} / {b} | {fmt(ratio(ra, rb, 'failed_trips_per_completed'))} | "
+                      f"{fmt(ratio(ra, rb, 'execute_completed'), 4)} | "
+                      f"{fmt(ratio(ra, rb, 'completion_mean_s'))} | "
+                      f"{fmt(ratio(ra, rb, 'completion_p95_s'))} |\n")
     days = max([0] + [sr.days() for sr in all_runs])
     md.append("\n**Learning curve**: MAE of the learned open possibilities against the truth, "
               "working hours of working days, after each day (day 0: the prior)\n\n| day |")
@@ -368,6 +477,18 @@ def markdown(all_runs, left_out, excluded, max_unsent):
     md.append("\n|---|" + "---|" * len(all_runs) + "\n")
     for d in range(days + 1):
         md.append(f"| {d} |" + "".join(f" {fmt(sr.mae_after(d))} |" for sr in all_runs) + "\n")
+    split = [sr for sr in all_runs if sr.weekdays() > 0]
+    if split:
+        n_wd = max(sr.weekdays() for sr in split)
+        md.append("\n**Learning curve per weekday**: MAE of the learned open possibilities of each "
+                  "weekday's working hours after each day (day 0: the prior), whatever weekday the "
+                  "day was\n\n| strategy | day |" + "".join(f" {WEEKDAYS[w + 1]} |"
+                                                         for w in range(n_wd))
+                  + "\n|---|---|" + "---|" * n_wd + "\n")
+        for sr in split:
+            for d in range(sr.days() + 1):
+                md.append(f"| {sr.strategy} | {d} |" + "".join(
+                    f" {fmt(sr.mae_by_weekday_after(d, w))} |" for w in range(n_wd)) + "\n")
     if days >= 2:
         md.append("\n**Day by day**: first-attempt success of the execute tasks submitted that day, "
                   "and the MAE of the learned possibilities of that day's weekday (working hours) "
@@ -449,7 +570,8 @@ def markdown(all_runs, left_out, excluded, max_unsent):
 def main(argv=None):
     p = argparse.ArgumentParser(prog="roomwise-eval-report", allow_abbrev=False,
                                 description=__doc__.split("\n\n")[0])
-    p.add_argument("--results", required=True, help="folder(s) of result JSON, comma-separated")
+    p.add_argument("--results", required=True, help="folder(s) of result JSON, comma-separated; DIR:LABEL names "
+                   "its strategies STRATEGY-LABEL")
     p.add_argument("--out-dir", required=True, help="where results.md and the plots go")
     p.add_argument("--timings", default="", help="roomwise-eval timings.tsv file(s), comma-separated")
     p.add_argument("--max-unsent", type=float, default=0.01,
@@ -465,6 +587,7 @@ def main(argv=None):
               "Fleet distance per completed execute task, m")
     completion_chart(a.out_dir, all_runs)
     learning_chart(a.out_dir, all_runs)
+    learning_weekday_chart(a.out_dir, all_runs)
     md = markdown(all_runs, left_out, excluded, a.max_unsent)
     with open(os.path.join(a.out_dir, "results.md"), "w", encoding="utf-8") as f:
         f.write(md)

@@ -30,6 +30,16 @@ def scipy_interval(values):
     return v.mean(), (hi - lo) / 2
 
 
+def interval_text(values, digits):
+    """The report's "mean ± half" for values; scipy's interval, or ± 0 when they are all equal
+    (scipy answers NaN for a zero standard error)."""
+    v = np.asarray(values, dtype=float)
+    if np.all(v == v[0]):
+        return f"{v[0]:.{digits}f} ± {0:.{digits}f}"
+    mean, half = scipy_interval(v)
+    return f"{mean:.{digits}f} ± {half:.{digits}f}"
+
+
 def runs_of(strategy):
     out = []
     for path in sorted(glob.glob(os.path.join(FIXTURE, "results", f"{strategy}-s*.json"))):
@@ -121,9 +131,74 @@ class Report(unittest.TestCase):
         self.assertEqual(left_out[0][:3], ["aware", "3", "40"])
         self.assertEqual(self.stdout, self.md)
 
+    def test_paired_p95_matches_scipy(self):
+        p95 = {}
+
+        def spread_p95(doc):  # the fixture's p95 are equal; make the differences differ by seed
+            doc["metrics"]["completion_p95_s"] += 60 * doc["seed"] ** 2 * (doc["strategy"] == "aware")
+            p95[(doc["strategy"], doc["seed"])] = doc["metrics"]["completion_p95_s"]
+        md = self.report_of_modified(spread_p95)
+        rows = table_rows(md, "| difference | first-attempt success |")
+        self.assertEqual(rows[0][0], "aware − blind")
+        d = [(p95[("aware", s)] - p95[("blind", s)]) / 60 for s in (1, 2, 3)]
+        self.assertEqual(rows[0][6], interval_text(d, 1))
+        self.assertNotEqual(rows[0][6], "0.0 ± 0.0")
+
+    def test_ratios_are_per_seed_and_match_scipy(self):
+        rows = {r[0]: r for r in table_rows(self.md, "| ratio | failed trips per completed |")}
+        by_seed = {r["seed"]: r for r in runs_of("blind")}
+        for col, key, digits in ((1, "failed_trips_per_completed", 3), (2, "execute_completed", 4),
+                                 (4, "completion_p95_s", 3)):
+            v = [a["metrics"][key] / by_seed[a["seed"]]["metrics"][key]
+                 for a in runs_of("aware") if a["seed"] != 3]
+            self.assertEqual(rows["aware / blind"][col], interval_text(v, digits), key)
+        # Not the ratio of the means.
+        a = [r["metrics"]["failed_trips_per_completed"] for r in runs_of("aware") if r["seed"] != 3]
+        b = [by_seed[r["seed"]]["metrics"]["failed_trips_per_completed"]
+             for r in runs_of("aware") if r["seed"] != 3]
+        self.assertNotEqual(rows["aware / blind"][1].split(" ")[0], f"{sum(a) / sum(b):.3f}")
+
+    def test_learning_curve_per_weekday_matches_scipy(self):
+        rows = table_rows(self.md, "| strategy | day | Mon | Tue |")
+        aware = [r for r in runs_of("aware") if r["seed"] != 3]
+        self.assertEqual([r[:2] for r in rows],
+                         [[s, str(d)] for s in ("aware", "blind") for d in range(3)])
+        by = {(r[0], r[1]): r for r in rows}
+        for d in (0, 1, 2):
+            for w in range(5):
+                if d == 0:
+                    v = [r["metrics"]["learning_curve"][0]["mae_prior_working_hours_by_weekday"][w]
+                         for r in aware]
+                else:
+                    v = [r["metrics"]["learning_curve"][d - 1]["mae_working_hours_by_weekday"][w]
+                         for r in aware]
+                self.assertEqual(by[("aware", str(d))][2 + w], interval_text(v, 3), (d, w))
+        # The fixture's days are Mondays: Monday learns, Tuesday keeps its prior.
+        self.assertNotEqual(by[("aware", "2")][2], by[("aware", "0")][2])
+        self.assertEqual(by[("aware", "2")][3], by[("aware", "0")][3])
+
+    def test_a_labelled_folder_is_a_strategy_of_its_own(self):
+        results = os.path.join(FIXTURE, "results")
+        out = tempfile.mkdtemp(prefix="eval-report-labelled-")
+        subprocess.run(
+            [sys.executable, os.path.join(SOURCE, "tools/roomwise_eval_report.py"),
+             "--results", f"{results},{results}:thesis", "--out-dir", out],
+            capture_output=True, text=True, check=True)
+        with open(os.path.join(out, "results.md"), encoding="utf-8") as f:
+            md = f.read()
+        rows = table_rows(md, "| strategy | runs |")
+        self.assertEqual([r[0] for r in rows], ["aware", "aware-thesis", "blind", "blind-thesis"])
+        pairs = {r[0]: r for r in table_rows(md, "| difference | first-attempt success |")}
+        self.assertIn("aware-thesis − blind", pairs)
+        self.assertEqual(pairs["aware-thesis − aware"][1], "0.000 ± 0.000")  # the same documents
+        self.assertEqual(pairs["aware-thesis − blind"][1], pairs["aware − blind"][1])
+        self.assertNotIn("aware-thesis − aware-thesis", pairs)
+        self.assertEqual(report.results_spec("a/b:thesis"), ("a/b", "thesis"))
+        self.assertEqual(report.results_spec("a/b"), ("a/b", ""))
+
     def test_plots_in_svg_and_png(self):
         for name in ("first_attempt_success", "distance_per_completed", "completion_time",
-                     "learning_curve"):
+                     "learning_curve", "learning_weekday"):
             with open(os.path.join(self.out, name + ".png"), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", name)
             with open(os.path.join(self.out, name + ".svg"), encoding="utf-8") as f:
