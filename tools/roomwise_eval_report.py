@@ -176,11 +176,29 @@ def paired(a, b, key, scale=1.0):
                    for ra in a.runs for rb in b.runs if ra["seed"] == rb["seed"])
 
 
-def ratio(a, b, key):
-    """Per-seed ratios a / b of `key` (seeds where b is 0 or either is missing are left out)."""
+def ratio(a, b, key, scale=1.0):
+    """Per-seed ratios a / b of `key` (seeds where b is 0 or either is missing are left out; a
+    scale cancels)."""
     return stat_of(num(ra["metrics"], key) / num(rb["metrics"], key)
                    for ra in a.runs for rb in b.runs if ra["seed"] == rb["seed"]
                    and num(rb["metrics"], key) != 0)
+
+
+# (key, digits, scale) of the paired-difference and ratio tables' columns, in order.
+PAIRED_COLUMNS = [("first_attempt_success", 3, 1.0), ("failed_trips_per_completed", 2, 1.0),
+                  ("completion_mean_s", 1, 1 / 60.0), ("execute_completed", 0, 1.0),
+                  ("distance_per_completed_m", 1, 1.0), ("completion_p95_s", 1, 1 / 60.0)]
+RATIO_COLUMNS = [("failed_trips_per_completed", 3, 1.0), ("execute_completed", 4, 1.0),
+                 ("completion_mean_s", 3, 1.0), ("completion_p95_s", 3, 1.0)]
+
+
+def comparison_rows(pairs, by_name, sign, compare, columns):
+    """One table row per pair: `a sign b` and compare(a, b, key, scale) for each column."""
+    return "".join(
+        f"| {a} {sign} {b} |" + "".join(
+            f" {fmt(compare(by_name[a], by_name[b], key, scale), digits)} |"
+            for key, digits, scale in columns) + "\n"
+        for a, b in pairs)
 
 
 def pairs_of(by_name):
@@ -453,23 +471,11 @@ def markdown(all_runs, left_out, excluded, max_unsent):
                   "run-to-run noise)\n\n| difference | first-attempt success | failed trips per "
                   "completed | completion mean (min) | completed | distance per completed (m) | "
                   "completion p95 (min) |\n|---|---|---|---|---|---|---|\n")
-        for a, b in pairs:
-            ra, rb = by_name[a], by_name[b]
-            md.append(f"| {a} − {b} | {fmt(paired(ra, rb, 'first_attempt_success'))} | "
-                      f"{fmt(paired(ra, rb, 'failed_trips_per_completed'), 2)} | "
-                      f"{fmt(paired(ra, rb, 'completion_mean_s', 1 / 60.0), 1)} | "
-                      f"{fmt(paired(ra, rb, 'execute_completed'), 0)} | "
-                      f"{fmt(paired(ra, rb, 'distance_per_completed_m'), 1)} | "
-                      f"{fmt(paired(ra, rb, 'completion_p95_s', 1 / 60.0), 1)} |\n")
+        md.append(comparison_rows(pairs, by_name, "−", paired, PAIRED_COLUMNS))
         md.append("\n**Per-seed ratios** a / b (mean ± 95 % t-interval over the seeds; 1: no "
                   "difference)\n\n| ratio | failed trips per completed | completed | completion "
                   "mean | completion p95 |\n|---|---|---|---|---|\n")
-        for a, b in pairs:
-            ra, rb = by_name[a], by_name[b]
-            md.append(f"| {a} / {b} | {fmt(ratio(ra, rb, 'failed_trips_per_completed'))} | "
-                      f"{fmt(ratio(ra, rb, 'execute_completed'), 4)} | "
-                      f"{fmt(ratio(ra, rb, 'completion_mean_s'))} | "
-                      f"{fmt(ratio(ra, rb, 'completion_p95_s'))} |\n")
+        md.append(comparison_rows(pairs, by_name, "/", ratio, RATIO_COLUMNS))
     days = max([0] + [sr.days() for sr in all_runs])
     md.append("\n**Learning curve**: MAE of the learned open possibilities against the truth, "
               "working hours of working days, after each day (day 0: the prior)\n\n| day |")
