@@ -376,9 +376,14 @@ def learning_weekday_chart(out_dir, all_runs):
     95 % band): how each weekday's slots learn from that weekday's days and from the others."""
     shown = [sr for sr in all_runs if sr.weekdays() > 0]
     n = max(len(shown), 1)
-    fig, axes = plt.subplots(1, n, figsize=(3.2 * n + 0.8, 3.0), sharey=True, squeeze=False)
+    cols = min(n, 3)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols + 0.8, 2.6 * rows + 0.4), sharey=True,
+                             squeeze=False)
     days = max([1] + [sr.days() for sr in shown])
-    for ax, sr in zip(axes[0], shown):
+    for ax in axes.flat[len(shown):]:
+        ax.set_visible(False)
+    for ax, sr in zip(axes.flat, shown):
         for w in range(sr.weekdays()):
             xs, means, lo, hi = [], [], [], []
             for d in range(sr.days() + 1):
